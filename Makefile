@@ -1,0 +1,125 @@
+# Landing-rig simulation core — top-level build.
+#
+#   make               core libraries (fixed and double) and build/landing
+#   make test          build and run every test; ends "N passed, N failed"
+#   make check         static analysis (cppcheck + MISRA report, gcc -fanalyzer)
+#                      and the unit tests under ASan+UBSan
+#   make reproduce     the main job: build/landing reproduce
+#   WERROR=1           turn warnings into errors (CI sets it)
+#
+# The core (core/*.c) is compiled twice: fixed point (the product, suffix _q)
+# and double (the reference, -DLM_REAL_DOUBLE, suffix _d). host/sim_*.c are
+# the bridges between the double-valued harness and each build, so they are
+# compiled twice as well.
+
+CC      ?= cc
+BUILD   ?= build
+OPT     ?= -O2 -g
+WARN    := -Wall -Wextra -pedantic -Wshadow -Wstrict-prototypes -Wformat=2 -Wvla
+ifeq ($(WERROR),1)
+WARN    += -Werror
+endif
+CSTD    := -std=c99
+CFLAGS_BASE := $(CSTD) $(WARN) $(OPT) -D_DEFAULT_SOURCE $(EXTRA_CFLAGS)
+LDLIBS  := -lm -lpthread
+
+FX_SRC    := core/fx.c
+CORE_SRC  := $(filter-out $(FX_SRC),$(wildcard core/*.c))
+BRIDGE_SRC:= $(wildcard host/sim_*.c)
+HOST_SRC  := $(filter-out $(BRIDGE_SRC) host/main.c,$(wildcard host/*.c))
+HAL_SRC   := $(wildcard hal/*.c)
+DATA_FILES:= $(sort $(wildcard data/*/*.ini data/*/*/*.ini))
+
+FX_OBJ      := $(BUILD)/obj/fx/core/fx.o
+CORE_Q_OBJ  := $(CORE_SRC:%.c=$(BUILD)/obj/q/%.o) $(BRIDGE_SRC:%.c=$(BUILD)/obj/q/%.o)
+CORE_D_OBJ  := $(CORE_SRC:%.c=$(BUILD)/obj/d/%.o) $(BRIDGE_SRC:%.c=$(BUILD)/obj/d/%.o)
+HOST_OBJ    := $(HOST_SRC:%.c=$(BUILD)/obj/host/%.o) $(HAL_SRC:%.c=$(BUILD)/obj/host/%.o) \
+               $(BUILD)/obj/gen/embedded_data.o
+MAIN_OBJ    := $(BUILD)/obj/host/host/main.o
+
+LIB_FX     := $(BUILD)/libfx.a
+LIB_CORE_Q := $(BUILD)/libcore_q.a
+LIB_CORE_D := $(BUILD)/libcore_d.a
+LIB_HOST   := $(BUILD)/libhost.a
+LIBS       := $(LIB_HOST) $(LIB_CORE_Q) $(LIB_CORE_D) $(LIB_FX)
+
+TEST_SRC  := $(wildcard tests/test_*.c)
+TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+
+.PHONY: all test test-unit check reproduce clean deps
+.DELETE_ON_ERROR:
+
+all: $(BUILD)/landing $(LIB_CORE_Q) $(LIB_CORE_D)
+
+$(BUILD)/obj/fx/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -MMD -MP -c $< -o $@
+
+$(BUILD)/obj/q/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -MMD -MP -c $< -o $@
+
+$(BUILD)/obj/d/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -DLM_REAL_DOUBLE -MMD -MP -c $< -o $@
+
+$(BUILD)/obj/host/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -MMD -MP -c $< -o $@
+
+$(BUILD)/tools/embed: tools/embed.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) $< -o $@
+
+$(BUILD)/gen/embedded_data.c: $(BUILD)/tools/embed $(DATA_FILES)
+	@mkdir -p $(dir $@)
+	$(BUILD)/tools/embed $@ $(DATA_FILES)
+
+$(BUILD)/obj/gen/embedded_data.o: $(BUILD)/gen/embedded_data.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -Wno-overlength-strings -c $< -o $@
+
+$(LIB_FX): $(FX_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+$(LIB_CORE_Q): $(CORE_Q_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+$(LIB_CORE_D): $(CORE_D_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+$(LIB_HOST): $(HOST_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/landing: $(MAIN_OBJ) $(LIBS)
+	$(CC) $(CFLAGS_BASE) $(MAIN_OBJ) $(LIBS) $(LDLIBS) -o $@
+
+$(BUILD)/tests/%: tests/%.c tests/check.h $(LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -MMD -MP $< $(LIBS) $(LDLIBS) -o $@
+
+# fx tests once more with the portable 128-bit paths forced, as on 32-bit ARM
+$(BUILD)/tests/test_fx_portable: tests/test_fx.c tests/check.h core/fx.c core/fx.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -DFX_PORTABLE_128 tests/test_fx.c core/fx.c $(LDLIBS) -o $@
+
+test-unit: all $(TEST_BIN) $(BUILD)/tests/test_fx_portable
+	@BUILD=$(BUILD) sh tests/run.sh
+
+test: deps
+	@$(MAKE) --no-print-directory test-unit
+
+deps:
+	@sh tools/deps.sh test
+
+reproduce: all
+	$(BUILD)/landing reproduce
+
+check: deps
+	@sh tools/check.sh
+
+clean:
+	rm -rf build
+
+-include $(shell find $(BUILD)/obj $(BUILD)/tests -name '*.d' 2>/dev/null)

@@ -1,0 +1,135 @@
+/*
+ * real.h — the model's number type, chosen at build time.
+ *
+ * The model sources are written once against real_t and the r_* operations
+ * below. The product builds them in fixed point (Q32.32, core/fx.h); the
+ * reference builds the very same sources with LM_REAL_DOUBLE defined, so any
+ * difference between the two is quantisation, not algorithm.
+ *
+ * Every r_* operation takes the caller's num_status (held in the model's
+ * mutable data). In fixed point it records saturation, division by zero
+ * and sqrt domain errors (sticky bits, see fx.h). In double it records
+ * division by zero and sqrt of a negative value, and — so the reference
+ * shows where the fixed build would have saturated — any result whose
+ * magnitude exceeds the Q32.32 range (FX_F_*_OVF).
+ *
+ * Public core functions are renamed per number type with LM_NS() so both
+ * builds can be linked into one host program (suffix _q or _d).
+ */
+#ifndef LM_REAL_H
+#define LM_REAL_H
+
+#include <stdint.h>
+#include "fx.h"
+
+typedef fx_status num_status;
+
+#if defined(LM_REAL_DOUBLE)
+
+#include <math.h>
+
+typedef double real_t;
+#define LM_NS(name) name##_d
+#define LM_NUMBER_NAME "double"
+#define RC(x) ((real_t)(x))
+#define R_MAX_VALUE 2147483647.99999999976716935634613037109375
+#define R_ZERO 0.0
+#define R_ONE 1.0
+
+static inline real_t r_check(num_status *st, real_t v, uint32_t bit)
+{
+    if ((v > R_MAX_VALUE) || (v < -R_MAX_VALUE)) {
+        st->flags |= bit;
+        if (st->events != UINT32_MAX) {
+            st->events++;
+        }
+    }
+    return v;
+}
+static inline real_t r_add(num_status *st, real_t a, real_t b) { return r_check(st, a + b, FX_F_ADD_OVF); }
+static inline real_t r_sub(num_status *st, real_t a, real_t b) { return r_check(st, a - b, FX_F_ADD_OVF); }
+static inline real_t r_neg(num_status *st, real_t a) { (void)st; return -a; }
+static inline real_t r_abs(num_status *st, real_t a) { (void)st; return (a < 0.0) ? -a : a; }
+static inline real_t r_mul(num_status *st, real_t a, real_t b) { return r_check(st, a * b, FX_F_MUL_OVF); }
+static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return r_check(st, a * (double)k, FX_F_MUL_OVF); }
+static inline real_t r_div(num_status *st, real_t a, real_t b)
+{
+    if (b == 0.0) {
+        st->flags |= FX_F_DIV_ZERO;
+        if (st->events != UINT32_MAX) {
+            st->events++;
+        }
+        return (a > 0.0) ? R_MAX_VALUE : ((a < 0.0) ? -R_MAX_VALUE : 0.0);
+    }
+    return r_check(st, a / b, FX_F_DIV_OVF);
+}
+static inline real_t r_sqrt(num_status *st, real_t a)
+{
+    if (a < 0.0) {
+        st->flags |= FX_F_DOMAIN;
+        if (st->events != UINT32_MAX) {
+            st->events++;
+        }
+        return 0.0;
+    }
+    return sqrt(a);
+}
+static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c)
+{
+    (void)st;
+    *s = sin(a);
+    *c = cos(a);
+}
+static inline real_t r_from_int(int32_t i) { return (real_t)i; }
+/* Host-only conversions (the double build is host-only anyway). */
+static inline real_t r_from_double(double x) { return x; }
+static inline double r_to_double(real_t x) { return x; }
+
+#else /* fixed point */
+
+typedef fx_t real_t;
+#define LM_NS(name) name##_q
+#define LM_NUMBER_NAME "fixed"
+#define RC(x) FX_CONST(x)
+#define R_ZERO ((fx_t)0)
+#define R_ONE FX_ONE
+
+static inline real_t r_add(num_status *st, real_t a, real_t b) { return fx_add(st, a, b); }
+static inline real_t r_sub(num_status *st, real_t a, real_t b) { return fx_sub(st, a, b); }
+static inline real_t r_neg(num_status *st, real_t a) { return fx_neg(st, a); }
+static inline real_t r_abs(num_status *st, real_t a) { return fx_abs(st, a); }
+static inline real_t r_mul(num_status *st, real_t a, real_t b) { return fx_mul(st, a, b); }
+static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return fx_mul_int(st, a, k); }
+static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
+static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
+static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }
+static inline real_t r_from_int(int32_t i) { return fx_from_int(i); }
+
+#if !defined(LM_FREESTANDING)
+/* Host-only conversions, used at the edge (parsing data, printing). The
+ * freestanding target never sees a double. */
+static inline real_t r_from_double(double x)
+{
+    double s = x * 4294967296.0;
+    if (s >= 9223372036854775807.0) {
+        return FX_MAX;
+    }
+    if (s <= -9223372036854775807.0) {
+        return FX_MIN_SAT;
+    }
+    return (fx_t)((s >= 0.0) ? (s + 0.5) : (s - 0.5));
+}
+static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
+#endif
+
+#endif /* LM_REAL_DOUBLE */
+
+/* Shared helpers, written once for both number types. */
+static inline real_t r_min(real_t a, real_t b) { return (a < b) ? a : b; }
+static inline real_t r_max(real_t a, real_t b) { return (a > b) ? a : b; }
+static inline real_t r_clamp(real_t v, real_t lo, real_t hi) { return r_min(r_max(v, lo), hi); }
+static inline real_t r_sq(num_status *st, real_t a) { return r_mul(st, a, a); }
+/* a*b + c */
+static inline real_t r_madd(num_status *st, real_t a, real_t b, real_t c) { return r_add(st, r_mul(st, a, b), c); }
+
+#endif

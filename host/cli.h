@@ -1,0 +1,27 @@
+/*
+ * cli.h — the `landing` harness's subcommands. Exit status: 0 success,
+ * 1 failure (bad data, a check that did not pass, I/O error), 2 usage error.
+ */
+#ifndef LM_CLI_H
+#define LM_CLI_H
+
+#define CLI_OK 0
+#define CLI_FAIL 1
+#define CLI_USAGE 2
+
+typedef struct cli_command {
+    const char *name;
+    int (*run)(int argc, char **argv); /* argv[0] is the subcommand name */
+    const char *summary;
+} cli_command;
+
+/* Print "landing CMD: message" and a hint to stderr; returns CLI_USAGE. */
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+int cmd_mat_tables(int argc, char **argv);
+
+#endif

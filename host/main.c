@@ -1,0 +1,57 @@
+/*
+ * main.c — `landing`, the host harness: dispatches to subcommands.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const cli_command commands[] = {
+    { "mat-tables", cmd_mat_tables, "reproduce the Chapter 3 mat tables (3.14-3.17, model 5, FIG test)" },
+};
+#define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
+
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "landing %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n(see 'landing %s --help')\n", cmd);
+    return CLI_USAGE;
+}
+
+static void usage(FILE *out)
+{
+    int i;
+    fprintf(out, "usage: landing COMMAND [OPTIONS]\n\n"
+                 "Simulation harness for the Mills (2005) gymnast-landing-mat model.\n\ncommands:\n");
+    for (i = 0; i < N_COMMANDS; ++i) {
+        fprintf(out, "  %-14s %s\n", commands[i].name, commands[i].summary);
+    }
+    fprintf(out, "\n'landing COMMAND --help' describes a command's options.\n"
+                 "Exit status: 0 success, 1 failure, 2 usage error.\n");
+}
+
+int main(int argc, char **argv)
+{
+    int i;
+    if (argc < 2) {
+        usage(stderr);
+        return CLI_USAGE;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+        usage(stdout);
+        return CLI_OK;
+    }
+    for (i = 0; i < N_COMMANDS; ++i) {
+        if (strcmp(argv[1], commands[i].name) == 0) {
+            return commands[i].run(argc - 1, argv + 1);
+        }
+    }
+    fprintf(stderr, "landing: unknown command '%s'\n\n", argv[1]);
+    usage(stderr);
+    return CLI_USAGE;
+}

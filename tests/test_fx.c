@@ -1,0 +1,425 @@
+/*
+ * test_fx.c — Q32.32 arithmetic against exact integer references and double,
+ * over grids, random inputs and the edges of the range.
+ */
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "../core/fx.h"
+#include "check.h"
+
+__extension__ typedef __int128 i128;
+__extension__ typedef unsigned __int128 u128;
+
+#define ULP (1.0 / 4294967296.0)
+
+static double to_d(fx_t a) { return (double)a / 4294967296.0; }
+static fx_t from_d(double x)
+{
+    return (fx_t)((x >= 0.0) ? (x * 4294967296.0 + 0.5) : (x * 4294967296.0 - 0.5));
+}
+
+/* exact reference for round-half-away-from-zero of (a*b)/2^32 */
+static int ref_mul(fx_t a, fx_t b, fx_t *out)
+{
+    i128 p = (i128)a * b;
+    i128 m = (p < 0) ? -p : p;
+    i128 r = (m + ((i128)1 << 31)) >> 32;
+    if (r > (i128)INT64_MAX) {
+        return 0;
+    }
+    *out = (fx_t)((p < 0) ? -r : r);
+    return 1;
+}
+
+static int ref_div(fx_t a, fx_t b, fx_t *out)
+{
+    i128 ua = (a < 0) ? -(i128)a : (i128)a;
+    i128 ub = (b < 0) ? -(i128)b : (i128)b;
+    i128 q = ((ua << 32) + (ub >> 1)) / ub;
+    if (q > (i128)INT64_MAX) {
+        return 0;
+    }
+    *out = (fx_t)(((a < 0) != (b < 0)) ? -q : q);
+    return 1;
+}
+
+static fx_t rand_fx(void)
+{
+    /* mix of magnitudes: full range, mid range, small */
+    unsigned long long r = check_rand64();
+    switch (r & 3u) {
+    case 0: return (fx_t)check_rand64();
+    case 1: return (fx_t)(check_rand64() >> 20) * ((r & 4u) ? 1 : -1);
+    case 2: return (fx_t)(check_rand64() >> 40) * ((r & 4u) ? 1 : -1);
+    default: return from_d(check_rand_uniform(-1e4, 1e4));
+    }
+}
+
+static const fx_t edges[] = {
+    0, 1, -1, 2, -2, FX_ONE, -FX_ONE, FX_ONE / 2, -(FX_ONE / 2), FX_ONE + 1,
+    FX_MAX, -FX_MAX, INT64_MIN, FX_MAX - 1, (fx_t)1 << 62, -((fx_t)1 << 62),
+    (fx_t)1 << 31, -((fx_t)1 << 31), ((fx_t)1 << 31) + 1, 3, -3,
+    FX_CONST(46340.95), FX_CONST(-46340.95), FX_CONST(1e-9), FX_CONST(123456.789)
+};
+#define N_EDGES ((int)(sizeof edges / sizeof edges[0]))
+
+static void test_add_sub(void)
+{
+    fx_status st;
+    int i;
+    int j;
+    TEST_CASE("add/sub/neg saturate with sticky flag, exact otherwise");
+    for (i = 0; i < N_EDGES; ++i) {
+        for (j = 0; j < N_EDGES; ++j) {
+            i128 s = (i128)edges[i] + edges[j];
+            i128 d = (i128)edges[i] - edges[j];
+            fx_t rs;
+            fx_t rd;
+            fx_status_reset(&st);
+            rs = fx_add(&st, edges[i], edges[j]);
+            if ((s > FX_MAX) || (s < FX_MIN_SAT)) {
+                CHECK(st.flags & FX_F_ADD_OVF);
+                CHECK(rs == ((s > 0) ? FX_MAX : FX_MIN_SAT));
+            } else {
+                CHECK(st.flags == 0u);
+                CHECK(rs == (fx_t)s);
+            }
+            fx_status_reset(&st);
+            rd = fx_sub(&st, edges[i], edges[j]);
+            if ((d > FX_MAX) || (d < FX_MIN_SAT)) {
+                CHECK(st.flags & FX_F_ADD_OVF);
+                CHECK(rd == ((d > 0) ? FX_MAX : FX_MIN_SAT));
+            } else {
+                CHECK(st.flags == 0u);
+                CHECK(rd == (fx_t)d);
+            }
+        }
+    }
+    fx_status_reset(&st);
+    CHECK(fx_neg(&st, INT64_MIN) == FX_MAX);
+    CHECK(st.flags == FX_F_ADD_OVF && st.events == 1u);
+    CHECK(fx_neg(&st, FX_MAX) == -FX_MAX);
+    CHECK(st.events == 1u); /* sticky: still set, no new event */
+    CHECK(fx_abs(&st, -5) == 5);
+}
+
+static void test_mul(void)
+{
+    fx_status st;
+    int i;
+    int j;
+    long n;
+    int mismatches = 0;
+    double worst_rel = 0.0;
+    TEST_CASE("mul: exact rounding vs i128 reference on edges and 1e6 random");
+    for (i = 0; i < N_EDGES; ++i) {
+        for (j = 0; j < N_EDGES; ++j) {
+            fx_t ref;
+            fx_t r;
+            fx_status_reset(&st);
+            r = fx_mul(&st, edges[i], edges[j]);
+            if (ref_mul(edges[i], edges[j], &ref)) {
+                CHECK_MSG(r == ref && st.flags == 0u, "mul(%lld,%lld)", (long long)edges[i], (long long)edges[j]);
+            } else {
+                CHECK(st.flags & FX_F_MUL_OVF);
+                CHECK(r == ((((edges[i] < 0) != (edges[j] < 0))) ? FX_MIN_SAT : FX_MAX));
+            }
+        }
+    }
+    for (n = 0; n < 1000000; ++n) {
+        fx_t a = rand_fx();
+        fx_t b = rand_fx();
+        fx_t ref;
+        fx_t r;
+        fx_status_reset(&st);
+        r = fx_mul(&st, a, b);
+        if (ref_mul(a, b, &ref)) {
+            if (r != ref || st.flags != 0u) {
+                mismatches++;
+            }
+        } else if (!(st.flags & FX_F_MUL_OVF)) {
+            mismatches++;
+        }
+    }
+    CHECK_MSG(mismatches == 0, "%d random mismatches", mismatches);
+
+    TEST_CASE("mul: against double on a grid, error <= 0.5 ulp + double rounding");
+    for (i = -200; i <= 200; ++i) {
+        for (j = -200; j <= 200; ++j) {
+            double x = i * 0.37 + 0.001 * j;
+            double y = j * 1.93 - 0.0007 * i;
+            fx_t a = from_d(x);
+            fx_t b = from_d(y);
+            double exact = to_d(a) * to_d(b);
+            double got;
+            fx_status_reset(&st);
+            got = to_d(fx_mul(&st, a, b));
+            if (fabs(exact) > 1.0) {
+                double rel = fabs(got - exact) / fabs(exact);
+                if (rel > worst_rel) {
+                    worst_rel = rel;
+                }
+            }
+            CHECK(fabs(got - exact) <= 0.5 * ULP + fabs(exact) * 2.3e-16);
+        }
+    }
+    TEST_CASE("mul: sign symmetry and mul_int");
+    for (n = 0; n < 100000; ++n) {
+        fx_t a = rand_fx();
+        fx_t b = rand_fx();
+        fx_status_reset(&st);
+        if (a != INT64_MIN && b != INT64_MIN) {
+            CHECK(fx_mul(&st, -a, b) == -fx_mul(&st, a, b));
+        }
+    }
+    fx_status_reset(&st);
+    CHECK(fx_mul_int(&st, FX_CONST(1.5), 3) == FX_CONST(4.5));
+    CHECK(fx_mul_int(&st, FX_CONST(-1.5), 3) == FX_CONST(-4.5));
+    CHECK(st.flags == 0u);
+    CHECK(fx_mul_int(&st, FX_CONST(2e9), 2) == FX_MAX);
+    CHECK(st.flags & FX_F_MUL_OVF);
+}
+
+static void test_div(void)
+{
+    fx_status st;
+    int i;
+    int j;
+    long n;
+    int mismatches = 0;
+    TEST_CASE("div: exact rounding vs i128 reference, edges and 1e6 random");
+    for (i = 0; i < N_EDGES; ++i) {
+        for (j = 0; j < N_EDGES; ++j) {
+            fx_t ref;
+            fx_t r;
+            if (edges[j] == 0) {
+                continue;
+            }
+            fx_status_reset(&st);
+            r = fx_div(&st, edges[i], edges[j]);
+            if (ref_div(edges[i], edges[j], &ref)) {
+                CHECK_MSG(r == ref && st.flags == 0u, "div(%lld,%lld)", (long long)edges[i], (long long)edges[j]);
+            } else {
+                CHECK(st.flags & FX_F_DIV_OVF);
+            }
+        }
+    }
+    for (n = 0; n < 1000000; ++n) {
+        fx_t a = rand_fx();
+        fx_t b = rand_fx();
+        fx_t ref;
+        fx_t r;
+        if (b == 0) {
+            continue;
+        }
+        fx_status_reset(&st);
+        r = fx_div(&st, a, b);
+        if (ref_div(a, b, &ref)) {
+            if (r != ref || st.flags != 0u) {
+                mismatches++;
+            }
+        } else if (!(st.flags & FX_F_DIV_OVF) || (r != FX_MAX && r != FX_MIN_SAT)) {
+            mismatches++;
+        }
+    }
+    CHECK_MSG(mismatches == 0, "%d random mismatches", mismatches);
+
+    TEST_CASE("div: by zero sets the flag and saturates by sign, never traps");
+    fx_status_reset(&st);
+    CHECK(fx_div(&st, FX_ONE, 0) == FX_MAX);
+    CHECK(fx_div(&st, -FX_ONE, 0) == FX_MIN_SAT);
+    CHECK(fx_div(&st, 0, 0) == 0);
+    CHECK(st.flags == FX_F_DIV_ZERO && st.events == 3u);
+    fx_status_reset(&st);
+    CHECK(fx_div(&st, INT64_MIN, -1) == FX_MAX); /* no UB on the classic trap */
+    CHECK(st.flags & FX_F_DIV_OVF);
+
+    TEST_CASE("div: against double on a grid (relative error <= 2^-32 near 1)");
+    for (i = -150; i <= 150; ++i) {
+        for (j = -150; j <= 150; ++j) {
+            double x = i * 13.1 + 0.01;
+            double y = j * 0.051 + 0.003;
+            fx_t a = from_d(x);
+            fx_t b = from_d(y);
+            double exact = to_d(a) / to_d(b);
+            fx_status_reset(&st);
+            CHECK(fabs(to_d(fx_div(&st, a, b)) - exact) <= 0.5 * ULP + fabs(exact) * 2.3e-16);
+        }
+    }
+}
+
+static void test_portable(void)
+{
+    long n;
+    int bad = 0;
+    fx_status s1;
+    fx_status s2;
+    TEST_CASE("portable 64x64->128 multiply equals i128 (2e6 random + edges)");
+    for (n = 0; n < 2000000; ++n) {
+        uint64_t a = check_rand64();
+        uint64_t b = (n & 1) ? check_rand64() : (check_rand64() >> (n % 64));
+        fx_u128 p = fx_umul64_portable(a, b);
+        u128 q = (u128)a * b;
+        if (p.lo != (uint64_t)q || p.hi != (uint64_t)(q >> 64)) {
+            bad++;
+        }
+    }
+    {
+        uint64_t e[] = { 0u, 1u, UINT64_MAX, UINT64_MAX - 1u, (uint64_t)1 << 63, 0xFFFFFFFFu, (uint64_t)0xFFFFFFFFu << 32 };
+        size_t i;
+        size_t j;
+        for (i = 0; i < sizeof e / sizeof e[0]; ++i) {
+            for (j = 0; j < sizeof e / sizeof e[0]; ++j) {
+                fx_u128 p = fx_umul64_portable(e[i], e[j]);
+                u128 q = (u128)e[i] * e[j];
+                if (p.lo != (uint64_t)q || p.hi != (uint64_t)(q >> 64)) {
+                    bad++;
+                }
+            }
+        }
+    }
+    CHECK_MSG(bad == 0, "%d mismatches", bad);
+
+    TEST_CASE("portable 128/64 division equals i128 (1e6 random)");
+    bad = 0;
+    for (n = 0; n < 1000000; ++n) {
+        fx_u128 num;
+        uint64_t d = check_rand64() >> (n % 63);
+        int fits;
+        uint64_t q;
+        u128 nn;
+        if (d == 0u) {
+            d = 1u;
+        }
+        num.hi = check_rand64() % d; /* quotient fits */
+        num.lo = check_rand64();
+        nn = ((u128)num.hi << 64) | num.lo;
+        q = fx_udiv128_portable(num, d, &fits);
+        if (!fits || q != (uint64_t)(nn / d)) {
+            bad++;
+        }
+    }
+    CHECK_MSG(bad == 0, "%d mismatches", bad);
+
+    TEST_CASE("fx_mul/fx_div portable paths give identical results and flags");
+    bad = 0;
+    for (n = 0; n < 1000000; ++n) {
+        fx_t a = rand_fx();
+        fx_t b = rand_fx();
+        fx_t r1;
+        fx_t r2;
+        fx_status_reset(&s1);
+        fx_status_reset(&s2);
+        r1 = fx_mul(&s1, a, b);
+        r2 = fx_mul_portable(&s2, a, b);
+        if (r1 != r2 || s1.flags != s2.flags) {
+            bad++;
+        }
+        fx_status_reset(&s1);
+        fx_status_reset(&s2);
+        r1 = fx_div(&s1, a, b);
+        r2 = fx_div_portable(&s2, a, b);
+        if (r1 != r2 || s1.flags != s2.flags) {
+            bad++;
+        }
+    }
+    CHECK_MSG(bad == 0, "%d mismatches", bad);
+}
+
+static void test_sqrt(void)
+{
+    fx_status st;
+    long n;
+    int bad = 0;
+    TEST_CASE("sqrt: exact rounding (0.5 ulp) on edges, grid and random");
+    for (n = 0; n < 300000; ++n) {
+        fx_t a = (n < 1000) ? (fx_t)n : ((n % 3 == 0) ? (fx_t)(check_rand64() >> 1) : from_d(check_rand_uniform(0.0, 1e3)));
+        fx_t r;
+        long double exact = sqrtl((long double)a / 4294967296.0L);
+        fx_status_reset(&st);
+        r = fx_sqrt(&st, a);
+        if (fabsl((long double)r / 4294967296.0L - exact) > 0.5L * ULP + 1e-18L || st.flags) {
+            bad++;
+        }
+    }
+    fx_status_reset(&st);
+    CHECK(fx_sqrt(&st, FX_MAX) > 0);
+    CHECK(fx_sqrt(&st, FX_CONST(4.0)) == FX_CONST(2.0));
+    CHECK(fx_sqrt(&st, FX_CONST(2.0)) == FX_CONST(1.4142135623730951));
+    CHECK(st.flags == 0u);
+    CHECK_MSG(bad == 0, "%d outside 0.5 ulp", bad);
+    TEST_CASE("sqrt: negative input sets FX_F_DOMAIN and returns 0");
+    fx_status_reset(&st);
+    CHECK(fx_sqrt(&st, -FX_ONE) == 0);
+    CHECK(st.flags == FX_F_DOMAIN);
+}
+
+static void test_sincos(void)
+{
+    fx_status st;
+    long n;
+    double worst = 0.0;
+    TEST_CASE("sin/cos: max abs error <= 3e-10 over [-1000,1000] rad (grid + random)");
+    for (n = 0; n < 400000; ++n) {
+        double x = (n < 200000) ? (-1000.0 + n * (2000.0 / 200000.0)) : check_rand_uniform(-1000.0, 1000.0);
+        fx_t a = from_d(x);
+        long double xa = (long double)a / 4294967296.0L; /* the value actually represented */
+        fx_t s;
+        fx_t c;
+        double es;
+        double ec;
+        fx_status_reset(&st);
+        fx_sincos(&st, a, &s, &c);
+        es = fabs(to_d(s) - (double)sinl(xa));
+        ec = fabs(to_d(c) - (double)cosl(xa));
+        if (es > worst) {
+            worst = es;
+        }
+        if (ec > worst) {
+            worst = ec;
+        }
+    }
+    printf("  sin/cos worst abs error %.3g\n", worst);
+    CHECK_MSG(worst <= 3e-10, "worst %.3g", worst);
+    TEST_CASE("sin/cos: exact values at quadrant points");
+    fx_status_reset(&st);
+    CHECK(fx_sin(&st, 0) == 0);
+    CHECK(fx_cos(&st, 0) == FX_ONE);
+    CHECK(llabs(fx_sin(&st, FX_CONST(1.5707963267948966)) - FX_ONE) <= 1);
+    CHECK(llabs(fx_cos(&st, FX_CONST(3.141592653589793)) + FX_ONE) <= 1);
+    CHECK(st.flags == 0u);
+}
+
+static void test_conv(void)
+{
+    fx_status st;
+    TEST_CASE("conversions: int round/floor and FX_CONST rounding");
+    fx_status_reset(&st);
+    CHECK(fx_from_int(-7) == -7 * FX_ONE);
+    CHECK(fx_from_int(INT32_MIN) == (fx_t)INT32_MIN * FX_ONE);
+    CHECK(fx_to_int_round(&st, FX_CONST(2.5)) == 3);
+    CHECK(fx_to_int_round(&st, FX_CONST(-2.5)) == -3);
+    CHECK(fx_to_int_round(&st, FX_CONST(-2.4)) == -2);
+    CHECK(fx_to_int_floor(&st, FX_CONST(-2.4)) == -3);
+    CHECK(fx_to_int_floor(&st, FX_CONST(2.9)) == 2);
+    CHECK(st.flags == 0u);
+    CHECK(fx_to_int_round(&st, FX_MAX) == INT32_MAX);
+    CHECK(st.flags & FX_F_CONV);
+    CHECK(FX_CONST(0.5) == (FX_ONE / 2));
+    CHECK(FX_CONST(-0.25) == -(FX_ONE / 4));
+    CHECK(FX_CONST(1e-10) == 0); /* below half an ulp rounds to zero */
+    CHECK(FX_CONST(3e-10) == 1);
+}
+
+int main(void)
+{
+    test_add_sub();
+    test_mul();
+    test_div();
+    test_portable();
+    test_sqrt();
+    test_sincos();
+    test_conv();
+    return test_summary("test_fx");
+}

@@ -1,0 +1,45 @@
+#!/bin/sh
+# tools/deps.sh MODE — make sure the build/test tools are installed.
+# On a fresh Debian 12 machine (as root) it installs what is missing with
+# apt-get; otherwise it says what is missing and stops. Nothing here is
+# needed by the product itself (libc and SocketCAN only).
+mode=${1:-test}
+need=""
+have() { command -v "$1" >/dev/null 2>&1; }
+want() { # want COMMAND PACKAGE
+    have "$1" || need="$need $2"
+}
+want cc gcc
+want make make
+case "$mode" in
+test|check|all)
+    want arm-none-eabi-gcc gcc-arm-none-eabi
+    want qemu-system-arm qemu-system-arm
+    want qemu-system-x86_64 qemu-system-x86
+    want candump can-utils
+    want cpio cpio
+    want xz xz-utils
+    [ -x /bin/busybox ] || [ -x /usr/bin/busybox ] || need="$need busybox-static"
+    want valgrind valgrind
+    ;;
+esac
+case "$mode" in
+check|all)
+    want cppcheck cppcheck
+    want clang clang
+    ;;
+esac
+if [ "$mode" = fuzz ] || [ "$mode" = all ]; then
+    want clang clang
+    [ -n "$(ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a 2>/dev/null)" ] || need="$need libclang-rt-14-dev"
+fi
+[ -z "$need" ] && exit 0
+echo "deps: missing packages:$need"
+if [ "$(id -u)" -ne 0 ] || ! have apt-get; then
+    echo "deps: run as root on Debian (apt-get install$need), or install them yourself" >&2
+    exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq >/dev/null 2>&1 || apt-get update
+# shellcheck disable=SC2086
+apt-get install -y -qq --no-install-recommends $need >/dev/null 2>&1 || apt-get install -y --no-install-recommends $need
