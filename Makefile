@@ -77,7 +77,7 @@ $(BUILD)/gen/embedded_data.c: $(BUILD)/tools/embed $(DATA_FILES)
 
 $(BUILD)/obj/gen/embedded_data.o: $(BUILD)/gen/embedded_data.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_BASE) -Wno-overlength-strings -c $< -o $@
+	$(CC) $(CFLAGS_BASE) -I. -Wno-overlength-strings -c $< -o $@
 
 $(LIB_FX): $(FX_OBJ)
 	@rm -f $@
@@ -113,8 +113,10 @@ test: deps
 deps:
 	@sh tools/deps.sh test
 
+# the main job (until `landing reproduce` exists it runs the Chapter 3 tables)
 reproduce: all
-	$(BUILD)/landing reproduce
+	@if $(BUILD)/landing reproduce --help >/dev/null 2>&1; then $(BUILD)/landing reproduce; \
+	else $(BUILD)/landing mat-tables; fi
 
 check: deps
 	@sh tools/check.sh

@@ -92,10 +92,11 @@ real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_
     real_t damping = r_mul(st, h->damping_ns_per_m2, r_mul(st, v_mps, ax));
     real_t elastic;
     if (h->law == MAT_HLAW_POLY) {
-        real_t x_ax = r_mul(st, x_m, ax);     /* x|x| */
-        real_t x3 = r_mul(st, x_ax, ax);      /* x³ (odd) */
-        real_t x3_ax = r_mul(st, x3, ax);     /* x³|x| */
-        elastic = r_add(st, r_add(st, r_mul(st, h->k1, x_ax), r_mul(st, h->k2, x3)), r_mul(st, h->k3, x3_ax));
+        /* k1 x|x| + k2 x^3 + k3 x^3|x| = x|x| (k1 + k2|x| + k3 x^2), in Horner
+         * form with the large coefficients multiplied first: the terms stay
+         * far above the Q32.32 resolution (x^4 itself would be ~1e-7). */
+        real_t p = r_add(st, r_mul(st, r_add(st, r_mul(st, h->k3, ax), h->k2), ax), h->k1);
+        elastic = r_mul(st, r_mul(st, p, x_m), ax);
     } else if (h->law == MAT_HLAW_LINEAR) {
         elastic = r_mul(st, h->k1, x_m);
     } else {

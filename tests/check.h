@@ -93,6 +93,9 @@ static int test_summary(const char *program)
 
 /* deterministic pseudo-random numbers for tests (xorshift64*) */
 static unsigned long long check_rng_state = 0x9E3779B97F4A7C15ull;
+#if defined(__GNUC__)
+__attribute__((unused))
+#endif
 static unsigned long long check_rand64(void)
 {
     check_rng_state ^= check_rng_state >> 12;
@@ -100,6 +103,9 @@ static unsigned long long check_rand64(void)
     check_rng_state ^= check_rng_state >> 27;
     return check_rng_state * 2685821657736338717ull;
 }
+#if defined(__GNUC__)
+__attribute__((unused))
+#endif
 static double check_rand_uniform(double lo, double hi)
 {
     return lo + (hi - lo) * ((double)(check_rand64() >> 11) / 9007199254740992.0);

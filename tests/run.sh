@@ -24,8 +24,8 @@ run_one() {
         total_fail=$((total_fail + 1))
         return
     fi
-    p=$(echo "$summary" | sed -E 's/.* ([0-9]+) passed, ([0-9]+) failed.*/\1/')
-    f=$(echo "$summary" | sed -E 's/.* ([0-9]+) passed, ([0-9]+) failed.*/\2/')
+    p=$(echo "$summary" | sed -E 's/^(.*[^0-9])?([0-9]+) passed, ([0-9]+) failed.*/\2/')
+    f=$(echo "$summary" | sed -E 's/^(.*[^0-9])?([0-9]+) passed, ([0-9]+) failed.*/\3/')
     if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
         f=1  # crashed or failed after printing a clean summary
     fi

@@ -1,0 +1,210 @@
+/*
+ * test_mat.c — the landing-mat elements against hand values, and physics
+ * checks of the drop test (energy, impulse, convergence, fixed vs double).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "../core/mat.h"
+#include "../host/drop_run.h"
+#include "check.h"
+
+static mat_spring spring(int law, double k, double r)
+{
+    mat_spring s;
+    s.law = law;
+    s.stiffness_n_per_m = r_from_double(k);
+    s.damping = r_from_double(r);
+    return s;
+}
+
+static double f_spring(int law, double k, double r, double z, double zd)
+{
+    num_status st = { 0u, 0u };
+    mat_spring s = spring(law, k, r);
+    return r_to_double(mat_spring_force(&st, &s, r_from_double(z), r_from_double(zd)));
+}
+
+static double f_horiz(int law, double k1, double k2, double k3, double r, double x, double v)
+{
+    num_status st = { 0u, 0u };
+    mat_horiz h;
+    h.law = law;
+    h.k1 = r_from_double(k1);
+    h.k2 = r_from_double(k2);
+    h.k3 = r_from_double(k3);
+    h.damping_ns_per_m2 = r_from_double(r);
+    return r_to_double(mat_horiz_force(&st, &h, r_from_double(x), r_from_double(v)));
+}
+
+static void test_laws(void)
+{
+    TEST_CASE("spring laws: Hunt-Crossley k z + r z zdot and Kelvin-Voigt k z + r zdot (hand values)");
+    /* 1000*0.1 + 10*0.1*2 = 102 ; 1000*0.1 + 10*2 = 120 */
+    CHECK_NEAR(f_spring(MAT_LAW_HUNT_CROSSLEY, 1000, 10, 0.1, 2.0), 102.0, 1e-6);
+    CHECK_NEAR(f_spring(MAT_LAW_KELVIN_VOIGT, 1000, 10, 0.1, 2.0), 120.0, 1e-6);
+    /* thesis model 1 at z = 0.05 m, zdot = 3 m/s: 84183.6*0.05 + 5700*0.05*3 = 4209.18 + 855 */
+    CHECK_NEAR(f_spring(MAT_LAW_HUNT_CROSSLEY, 84183.6, 5700, 0.05, 3.0), 5064.18, 1e-4);
+    TEST_CASE("spring laws: compression only, never a pull");
+    CHECK(f_spring(MAT_LAW_HUNT_CROSSLEY, 1000, 10, -0.01, 5.0) == 0.0);
+    CHECK(f_spring(MAT_LAW_KELVIN_VOIGT, 1000, 10, -0.01, 5.0) == 0.0);
+    CHECK(f_spring(MAT_LAW_KELVIN_VOIGT, 1000, 10, 0.0, 5.0) == 0.0);
+    /* fast release: 1000*0.01 + 100*0.01*(-100) = 10 - 100 < 0 -> 0 */
+    CHECK(f_spring(MAT_LAW_HUNT_CROSSLEY, 1000, 100, 0.01, -100.0) == 0.0);
+
+    TEST_CASE("horizontal laws: linear and polynomial, odd and dissipative (hand values)");
+    /* -15417*0.01 - 557*1*0.01 = -159.74 */
+    CHECK_NEAR(f_horiz(MAT_HLAW_LINEAR, 15417, 0, 0, 557, 0.01, 1.0), -159.74, 1e-5);
+    CHECK_NEAR(f_horiz(MAT_HLAW_LINEAR, 15417, 0, 0, 557, -0.01, -1.0), 159.74, 1e-5);
+    /* springing back (x < 0, v > 0): elastic +154.17, damper -5.57 opposes v */
+    CHECK_NEAR(f_horiz(MAT_HLAW_LINEAR, 15417, 0, 0, 557, -0.01, 1.0), 148.6, 1e-5);
+    /* poly at x = 0.02, v = 0: -(5820*0.02^2 + 12805000*0.02^3 + 82e6*0.02^4)
+     * = -(2.328 + 102.44 + 13.12) = -117.888 */
+    CHECK_NEAR(f_horiz(MAT_HLAW_POLY, 5820, 12805000, 82000000, 1462, 0.02, 0.0), -117.888, 1e-5);
+    CHECK_NEAR(f_horiz(MAT_HLAW_POLY, 5820, 12805000, 82000000, 1462, -0.02, 0.0), 117.888, 1e-5);
+    CHECK(f_horiz(MAT_HLAW_NONE, 5820, 0, 0, 1462, 0.02, 1.0) == 0.0);
+}
+
+static void test_rest_state(void)
+{
+    num_status st = { 0u, 0u };
+    mat_vert m;
+    mat_vert_state s;
+    real_t f[MAT_MAX_SPRINGS];
+    TEST_CASE("mat at rest: static sag z_i = W_above / k_i and forces balance the weights");
+    memset(&m, 0, sizeof m);
+    m.n_springs = 3;
+    m.spring[0] = spring(MAT_LAW_HUNT_CROSSLEY, 928120, 290);
+    m.spring[1] = spring(MAT_LAW_HUNT_CROSSLEY, 57530, 430);
+    m.spring[2] = spring(MAT_LAW_HUNT_CROSSLEY, 61080, 350);
+    m.layer_mass_kg[0] = r_from_double(3.67);
+    m.layer_mass_kg[1] = r_from_double(2.44);
+    mat_vert_rest_state(&st, &m, r_from_double(9.81), &s);
+    /* z0 = (3.67+2.44)*9.81/928120, z1 = 2.44*9.81/57530 */
+    CHECK_NEAR(r_to_double(s.disp_m[0]), 6.11 * 9.81 / 928120.0, 1e-9);
+    CHECK_NEAR(r_to_double(s.disp_m[1]), 6.11 * 9.81 / 928120.0 + 2.44 * 9.81 / 57530.0, 1e-9);
+    mat_vert_spring_forces(&st, &m, &s, s.disp_m[1], R_ZERO, f);
+    /* k * (one ulp of z) = 928120 * 2.3e-10 = 2e-4 N is the resolution here */
+    CHECK_NEAR(r_to_double(f[0]), 6.11 * 9.81, 1e-3);
+    CHECK_NEAR(r_to_double(f[1]), 2.44 * 9.81, 1e-3);
+    CHECK(r_to_double(f[2]) == 0.0);
+    CHECK(st.flags == 0u);
+}
+
+static drop_spec one_spring(double k, double r, double m_kg, double v)
+{
+    drop_spec s;
+    memset(&s, 0, sizeof s);
+    s.n_springs = 1;
+    s.stiffness_n_per_m[0] = k;
+    s.damping[0] = r;
+    s.impactor_mass_kg = m_kg;
+    s.dt_s = 1e-5;
+    s.v_down_mps = v;
+    s.t_max_s = 0.2;
+    s.plate_zeroed = 1;
+    return s;
+}
+
+/* trace collector: impulse of the plate force and the last state */
+typedef struct impulse_ctx {
+    double impulse_ns;
+    double last_t;
+    int n;
+} impulse_ctx;
+
+static void impulse_trace(void *vctx, double t, double fv, double fh, double def, double hdef)
+{
+    impulse_ctx *c = vctx;
+    (void)fh;
+    (void)def;
+    (void)hdef;
+    c->impulse_ns += fv * (t - c->last_t);
+    c->last_t = t;
+    c->n++;
+}
+
+static void test_drop_physics(void)
+{
+    drop_spec s;
+    drop_result rq;
+    drop_result rd;
+    impulse_ctx ic;
+    double w;
+    TEST_CASE("undamped spring, no gravity: analytic peak k*v/omega at quarter period");
+    s = one_spring(84183.6, 0.0, 24.0, 5.0);
+    drop_run_d(&s, &rd, NULL, NULL);
+    w = sqrt(84183.6 / 24.0);
+    CHECK_NEAR(rd.peak_vert_n, 84183.6 * 5.0 / w, 0.001 * 84183.6 * 5.0 / w);
+    CHECK_NEAR(rd.time_to_peak_vert_s, (M_PI / 2.0) / w, 2e-5);
+    CHECK_NEAR(rd.max_deformation_m, 5.0 / w, 1e-4);
+
+    TEST_CASE("drop test: plate impulse equals the impactor's change of momentum (no gravity)");
+    s = one_spring(84183.6, 5700.0, 24.0, 5.25);
+    memset(&ic, 0, sizeof ic);
+    drop_run_d(&s, &rd, impulse_trace, &ic);
+    {
+        /* run again to get the exit velocity from the deformation trace end:
+         * with no gravity the impactor leaves at constant speed, so the
+         * impulse must be m * (v_in + v_out) with v_out >= 0 and <= v_in */
+        double v_out = ic.impulse_ns / 24.0 - 5.25;
+        CHECK_MSG(v_out > 0.0 && v_out < 5.25, "v_out %.4f", v_out);
+    }
+    {
+        /* undamped: fully elastic, impulse = 2 m v */
+        drop_spec e = one_spring(84183.6, 0.0, 24.0, 5.25);
+        memset(&ic, 0, sizeof ic);
+        drop_run_d(&e, &rd, impulse_trace, &ic);
+        CHECK_NEAR(ic.impulse_ns, 2.0 * 24.0 * 5.25, 0.002 * 2.0 * 24.0 * 5.25);
+    }
+
+    TEST_CASE("drop test: step convergence, 10 us vs 1 us within 0.05 % on peak force (model 4)");
+    {
+        drop_spec m4;
+        drop_result a;
+        drop_result b;
+        double k[3] = { 72075, 1061532, 748625 };
+        double r[3] = { 263, 761, 1007 };
+        int i;
+        memset(&m4, 0, sizeof m4);
+        m4.n_springs = 3;
+        for (i = 0; i < 3; ++i) {
+            m4.stiffness_n_per_m[i] = k[i];
+            m4.damping[i] = r[i];
+        }
+        m4.layer_mass_kg[0] = 3.7;
+        m4.layer_mass_kg[1] = 2.4;
+        m4.impactor_mass_kg = 24.0;
+        m4.gravity_mps2 = 9.81;
+        m4.v_down_mps = 5.25;
+        m4.t_max_s = 0.1;
+        m4.dt_s = 1e-5;
+        drop_run_d(&m4, &a, NULL, NULL);
+        m4.dt_s = 1e-6;
+        drop_run_d(&m4, &b, NULL, NULL);
+        CHECK_MSG(fabs(a.peak_vert_n - b.peak_vert_n) / b.peak_vert_n < 5e-4, "%.3f vs %.3f", a.peak_vert_n,
+                  b.peak_vert_n);
+        CHECK_NEAR(a.time_to_peak_vert_s, b.time_to_peak_vert_s, 2e-5);
+        TEST_CASE("drop test: fixed point agrees with double within 0.01 % (model 4, 1 us steps)");
+        drop_run_q(&m4, &a, NULL, NULL);
+        CHECK_MSG(fabs(a.peak_vert_n - b.peak_vert_n) / b.peak_vert_n < 1e-4, "%.6f vs %.6f", a.peak_vert_n,
+                  b.peak_vert_n);
+        CHECK_MSG(fabs(a.max_deformation_m - b.max_deformation_m) / b.max_deformation_m < 1e-4, "%.8f vs %.8f",
+                  a.max_deformation_m, b.max_deformation_m);
+        CHECK(a.num_flags == 0u);
+    }
+
+    TEST_CASE("drop test: the fixed build flags (not wraps) an overflowing set-up");
+    s = one_spring(2e9, 0.0, 1000.0, 1e4); /* peak v*sqrt(k m) = 1.4e10 N, beyond +-2^31 */
+    drop_run_q(&s, &rq, NULL, NULL);
+    CHECK(rq.num_flags != 0u);
+    CHECK(rq.num_events > 0u);
+}
+
+int main(void)
+{
+    test_laws();
+    test_rest_state();
+    test_drop_physics();
+    return test_summary("test_mat");
+}
