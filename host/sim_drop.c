@@ -41,7 +41,7 @@ static void to_model(const drop_spec *s, drop_model *m)
 void drop_run(const drop_spec *spec, drop_result *res, drop_trace_fn trace, void *ctx)
 {
     drop_model m;
-    static drop_data d; /* static: keeps the large state off small stacks */
+    drop_data d; /* on the stack: runs may be concurrent */
     long max_steps = (long)(spec->t_max_s / spec->dt_s + 0.5);
     long k;
     int was_in_contact = 0;

@@ -1,0 +1,29 @@
+/*
+ * gm.h — the gymnast–mat model's public API.
+ *
+ *   gm_model_derive(&model)   once, after the harness filled a gm_model
+ *   gm_init(&model, &data)    touchdown state (model.q0/qd0) -> data
+ *   gm_step(&model, &data)    one fixed step dt: forces, accelerations and
+ *                             outputs at time t (data.out), then the state
+ *                             advanced to t + dt (semi-implicit Euler)
+ *
+ * The model is const after gm_model_derive; all mutable state is in the
+ * data. No allocation, no I/O; every loop has a fixed bound.
+ */
+#ifndef LM_GM_H
+#define LM_GM_H
+
+#include "gm_model.h"
+
+#define gm_model_derive LM_NS(gm_model_derive)
+#define gm_init LM_NS(gm_init)
+#define gm_step LM_NS(gm_step)
+#define gm_outputs_compute LM_NS(gm_outputs_compute)
+
+void gm_model_derive(gm_model *m);
+void gm_init(const gm_model *m, gm_data *d);
+void gm_step(const gm_model *m, gm_data *d);
+/* called by gm_step after the accelerations are known */
+void gm_outputs_compute(const gm_model *m, gm_data *d);
+
+#endif

@@ -1,0 +1,54 @@
+/*
+ * gm_body.h — kinematics and dynamics of the skeleton: a tree of planar
+ * rigid bodies on a floating base, in absolute-angle coordinates
+ * q = (x_mp, y_mp, φ0 … φ5).
+ *
+ * A point p fixed in body k moves with
+ *   v = (ẋ, ẏ) + Σ_j φ̇j ⊥(w_j),   a = (ẍ, ÿ) + Σ_j (φ̈j ⊥(w_j) - φ̇j² w_j)
+ * summed over body k and its chain ancestors j, with w_j the world vector
+ * from body j's origin to the next joint on the way to p (or to p itself
+ * for j = k), ⊥(x, y) = (-y, x). The mass matrix and the velocity-product
+ * forces follow in closed form from these sums (gm_body.c).
+ */
+#ifndef LM_GM_BODY_H
+#define LM_GM_BODY_H
+
+#include "gm_model.h"
+
+#define gm_kinematics LM_NS(gm_kinematics)
+#define gm_point_world LM_NS(gm_point_world)
+#define gm_mass_matrix LM_NS(gm_mass_matrix)
+#define gm_apply_point_force LM_NS(gm_apply_point_force)
+#define gm_apply_joint_torque LM_NS(gm_apply_joint_torque)
+#define gm_com_accelerations LM_NS(gm_com_accelerations)
+#define gm_joint_angle_deg LM_NS(gm_joint_angle_deg)
+#define gm_joint_rate_dps LM_NS(gm_joint_rate_dps)
+
+/* Fill work->cs/sn/origin/origin_vel/origin_bias/to_distal/to_com/com_bias
+ * from d->q, d->qd. */
+void gm_kinematics(const gm_model *m, gm_data *d);
+
+/* World position, velocity and the body-frame-to-world vector (origin ->
+ * point) of a point fixed in body k. Needs gm_kinematics first. */
+void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t k, const gm_point *p,
+                    gm_vec *pos, gm_vec *vel, gm_vec *arm);
+
+/* Mass matrix (work->mass) and velocity-product forces (work->bias). */
+void gm_mass_matrix(const gm_model *m, gm_data *d);
+
+/* Add the generalised forces of a world force f acting at a point of body
+ * k whose origin->point world vector is arm. */
+void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f);
+
+/* Add the generalised forces of a torque acting across a joint, positive in
+ * the direction that increases the joint angle. */
+void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm);
+
+/* World CoM accelerations of every body (work->com_acc) from d->qdd. */
+void gm_com_accelerations(const gm_model *m, gm_data *d);
+
+/* Joint angle (deg) and rate (deg/s) in the thesis's conventions. */
+real_t gm_joint_angle_deg(num_status *st, const gm_data *d, const gm_joint_params *j);
+real_t gm_joint_rate_dps(num_status *st, const gm_data *d, const gm_joint_params *j);
+
+#endif

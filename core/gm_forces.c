@@ -1,0 +1,228 @@
+/*
+ * gm_forces.c — the forces of one step: gravity, wobbling masses, the MP
+ * spring, the muscles and the foot–mat contact. Each adds its generalised
+ * forces to work->force (skeleton) and computes the accelerations of the
+ * bodies it alone moves (wobbling masses, mat layers).
+ */
+#include "gm_forces.h"
+
+#include "gm_body.h"
+#include "muscle.h"
+#include "vec2.h"
+
+#define DEG_TO_RAD RC(0.017453292519943295)
+
+void gm_force_gravity(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    int32_t k;
+    for (k = 0; k < GM_NB; ++k) {
+        gm_vec f = v2(R_ZERO, r_neg(st, r_mul(st, m->body[k].mass_kg, m->gravity_mps2)));
+        gm_apply_point_force(st, m, d, k, d->work.to_com[k], f);
+    }
+}
+
+void gm_force_wobble(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    int32_t i;
+    int32_t e;
+    for (i = 0; i < GM_NW; ++i) {
+        const gm_wobble_params *wp = &m->wob[i];
+        real_t c;
+        real_t s;
+        gm_vec pos = v2(d->wob_pos[i][0], d->wob_pos[i][1]);
+        gm_vec vel = v2(d->wob_vel[i][0], d->wob_vel[i][1]);
+        real_t rate = d->wob_vel[i][2];
+        gm_vec net = v2(R_ZERO, r_neg(st, r_mul(st, wp->mass_kg, m->gravity_mps2)));
+        real_t torque = R_ZERO;
+        r_sincos(st, d->wob_pos[i][2], &s, &c);
+        for (e = 0; e < 2; ++e) {
+            gm_point off;
+            gm_vec arm_w;
+            gm_vec p_w;
+            gm_vec v_w;
+            gm_vec p_b;
+            gm_vec v_b;
+            gm_vec arm_b;
+            gm_vec delta;
+            gm_vec delta_v;
+            gm_vec f;
+            real_t k_r2;
+            off.u_m = r_sub(st, wp->end[e].u_m, wp->com.u_m);
+            off.v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
+            arm_w = v_rot(st, c, s, &off);
+            p_w = v_add(st, pos, arm_w);
+            v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
+            gm_point_world(st, m, d, wp->bone, &wp->end[e], &p_b, &v_b, &arm_b);
+            delta = v_sub(st, p_w, p_b);
+            delta_v = v_sub(st, v_w, v_b);
+            /* F = -k |Δ|² Δ - c Δ̇ (the large k first keeps precision) */
+            k_r2 = r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x);
+            k_r2 = r_add(st, k_r2, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
+            w->wob_r2[i][e] = v_dot(st, delta, delta);
+            f = v_neg(st, v_add(st, v_scale(st, delta, k_r2), v_scale(st, delta_v, wp->damping_ns_per_m)));
+            w->wob_force[i][e] = f;
+            net = v_add(st, net, f);
+            torque = r_add(st, torque, v_cross(st, arm_w, f));
+            gm_apply_point_force(st, m, d, wp->bone, arm_b, v_neg(st, f));
+        }
+        w->wob_acc[i] = v_scale(st, net, r_div(st, R_ONE, wp->mass_kg));
+        w->wob_alpha[i] = r_div(st, torque, wp->inertia_kgm2);
+    }
+}
+
+void gm_force_mp(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    real_t angle = gm_joint_angle_deg(st, d, &m->mp_joint);
+    real_t rate = gm_joint_rate_dps(st, d, &m->mp_joint);
+    /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
+    real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+                               r_mul(st, m->mp_damping_nms_per_rad, r_mul(st, rate, DEG_TO_RAD))));
+    d->work.mp_torque = t;
+    gm_apply_joint_torque(st, d, &m->mp_joint, t);
+}
+
+/* SEC geometry of muscle i: extensors 360 = θ + θcc + θsec, flexors
+ * θ = θcc + θsec (§4.1.2); returns θsec and its joint-driven rate. */
+static real_t sec_angle(num_status *st, int32_t is_flexor, real_t joint_deg, real_t joint_dps, real_t cc_deg,
+                        real_t *joint_rate)
+{
+    if (is_flexor) {
+        *joint_rate = joint_dps;
+        return r_sub(st, joint_deg, cc_deg);
+    }
+    *joint_rate = r_neg(st, joint_dps);
+    return r_sub(st, r_sub(st, RC(360.0), joint_deg), cc_deg);
+}
+
+void gm_force_muscles(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    int32_t j;
+    for (j = 0; j < GM_NJ; ++j) {
+        real_t angle = gm_joint_angle_deg(st, d, &m->joint[j]);
+        real_t rate = gm_joint_rate_dps(st, d, &m->joint[j]);
+        real_t net = R_ZERO;
+        int32_t side;
+        for (side = 0; side < 2; ++side) {
+            int32_t i = 2 * j + side;
+            const gm_muscle_params *mp = &m->mus[i];
+            real_t act = muscle_ramp_level(st, &mp->act, d->time_s);
+            real_t torque;
+            d->out.activation[i] = act;
+            if (m->actuator_model == GM_ACT_TORQUE) {
+                /* ω > 0 concentric: extending for extensors, flexing for flexors */
+                real_t w_conc = side ? r_neg(st, rate) : rate;
+                torque = muscle_torque_direct(st, &mp->fn, act, angle, w_conc, m->angle_factor_floor, &d->mus[i].a_prev);
+                w->cc_rate_dps[i] = R_ZERO;
+            } else {
+                muscle_cc_in in;
+                real_t residual;
+                real_t w_cc;
+                in.activation = act;
+                in.cc_angle_deg = d->mus[i].cc_deg;
+                in.sec_angle_deg = sec_angle(st, side, angle, rate, d->mus[i].cc_deg, &in.sec_rate_joint_dps);
+                in.sec_k_nm_per_deg = mp->sec_nm_per_deg;
+                in.sec_r_nms_per_deg = mp->sec_nms_per_deg;
+                in.floor = m->angle_factor_floor;
+                in.a_lo = m->mus_a_lo[i];
+                in.a_hi = m->mus_a_hi[i];
+                w->sec_deg[i] = in.sec_angle_deg;
+                w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i].a_prev, &torque, &residual);
+                /* concentric (shortening) velocity reduces the CC angle */
+                w->cc_rate_dps[i] = r_neg(st, w_cc);
+                if (residual > r_mul(st, RC(0.001), mp->fn.t0_nm)) {
+                    d->flags |= GM_F_MUSCLE_SOLVE;
+                }
+            }
+            if (!m->on.muscles) {
+                torque = R_ZERO;
+            }
+            w->muscle_force[i] = r_div(st, torque, mp->moment_arm_m);
+            net = side ? r_sub(st, net, torque) : r_add(st, net, torque);
+        }
+        w->joint_torque[j] = net;
+        gm_apply_joint_torque(st, d, &m->joint[j], net);
+    }
+}
+
+void gm_force_contact(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    int32_t n = m->mat.n_springs;
+    int32_t top = n - 1;           /* the spring under the foot */
+    real_t u_top = (n > 1) ? d->mat.disp_m[n - 2] : R_ZERO;
+    real_t ud_top = (n > 1) ? d->mat.vel_mps[n - 2] : R_ZERO;
+    real_t sum_fv = R_ZERO;
+    const mat_spring *top_spring = &m->mat.spring[top];
+    int32_t i;
+    for (i = 0; i < GM_NC; ++i) {
+        const gm_contact_params *cp = &m->contact[i];
+        gm_vec pos;
+        gm_vec vel;
+        gm_vec arm;
+        real_t z;
+        real_t zd;
+        real_t fv;
+        real_t fh;
+        real_t limit;
+        real_t afh;
+        gm_point_world(st, m, d, cp->body, &cp->at, &pos, &vel, &arm);
+        /* compression of the top layer under this point: how far the point
+         * is below the top layer's surface (y = -u_top) */
+        z = r_sub(st, r_neg(st, pos.y), u_top);
+        zd = r_sub(st, r_neg(st, vel.y), ud_top);
+        fv = m->on.contact ? r_mul(st, cp->vert_share, mat_spring_force(st, top_spring, z, zd)) : R_ZERO;
+        d->in_contact[i] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
+        /* evaluated whether or not the point touches, so the step's cost
+         * does not depend on the contact state */
+        fh = r_mul(st, cp->horiz_share, mat_horiz_force(st, &m->mat_h, r_sub(st, pos.x, d->anchor_x_m[i]), vel.x));
+        fh = d->in_contact[i] ? fh : R_ZERO;
+        /* the foot sticks unless |Fh| exceeds μ Fv; then the force is held
+         * at the limit and the anchor moves (slip) */
+        limit = r_mul(st, m->friction_coeff, fv);
+        afh = r_abs(st, fh);
+        {
+            real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
+            int slip = (afh > limit);
+            w->slip_ratio[i] = slip ? ratio : R_ONE;
+            fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
+            if (slip) {
+                d->flags |= GM_F_SLIP;
+            }
+        }
+        w->contact_pos[i] = pos;
+        w->contact_vel[i] = vel;
+        w->contact_z[i] = z;
+        w->contact_xrel[i] = d->in_contact[i] ? r_sub(st, pos.x, d->anchor_x_m[i]) : R_ZERO;
+        w->contact_force[i] = v2(fh, fv);
+        gm_apply_point_force(st, m, d, cp->body, arm, w->contact_force[i]);
+        sum_fv = r_add(st, sum_fv, fv);
+    }
+    /* the layer chain below the top spring */
+    {
+        real_t below = R_ZERO;
+        real_t below_v = R_ZERO;
+        for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
+            if (i < top) {
+                w->layer_z[i] = r_sub(st, d->mat.disp_m[i], below);
+                w->spring_force[i] = mat_spring_force(st, &m->mat.spring[i], w->layer_z[i],
+                                                      r_sub(st, d->mat.vel_mps[i], below_v));
+                below = d->mat.disp_m[i];
+                below_v = d->mat.vel_mps[i];
+            } else if (i == top) {
+                w->layer_z[i] = R_ZERO; /* per point: contact_z */
+                w->spring_force[i] = sum_fv;
+            } else {
+                w->layer_z[i] = R_ZERO;
+                w->spring_force[i] = R_ZERO;
+            }
+        }
+    }
+    mat_vert_layer_accel(st, &m->mat, w->spring_force, m->gravity_mps2, w->layer_acc);
+}

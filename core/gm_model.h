@@ -1,0 +1,266 @@
+/*
+ * gm_model.h — the gymnast–mat model: const model (gm_model) and mutable
+ * data (gm_data), after MuJoCo's mjModel/mjData split.
+ *
+ * Planar, x forward (the gymnast faces +x), y up, mat surface at rest at
+ * y = 0. Angles inside the core are radians; the muscle functions take the
+ * thesis's degrees and are converted at their boundary (muscle.c).
+ *
+ * Skeleton: a tree of six rigid bodies on a floating base at the MP joint,
+ * described by generalised coordinates q = (x_mp, y_mp, φ0 … φ5), φk the
+ * absolute angle of body k's axis to +x:
+ *   0 toes   axis MP → toe tip
+ *   1 foot   axis heel → MP (the sole); the ankle sits above the sole
+ *   2 shank  bone, axis ankle → knee
+ *   3 thigh  bone, axis knee → hip
+ *   4 trunk  head+trunk bone, axis hip → head; shoulder on the axis
+ *   5 arm    upper arm + forearm/hand rigid at the trial's elbow angle,
+ *            axis shoulder → elbow
+ * Wobbling masses (shank, thigh, trunk soft tissue) are free planar bodies
+ * joined to their bone at both ends by non-linear spring-dampers. The mat
+ * is the vertical layer chain of mat.h under three foot contact points
+ * (heel, MP, toe tip) plus the horizontal element at each point.
+ *
+ * Everything is sized at compile time; gm_step() never allocates, prints
+ * or loops without a fixed bound.
+ */
+#ifndef LM_GM_MODEL_H
+#define LM_GM_MODEL_H
+
+#include <stdint.h>
+#include "mat.h"
+#include "real.h"
+
+#define GM_NB 6 /* skeleton bodies */
+#define GM_NQ (GM_NB + 2)
+#define GM_NW 3 /* wobbling masses */
+#define GM_NC 3 /* contact points */
+#define GM_NJ 4 /* actuated joints: ankle, knee, hip, shoulder */
+#define GM_NM (2 * GM_NJ) /* muscles / torque generators: ext + flex per joint */
+
+enum gm_body { GM_TOES = 0, GM_FOOT, GM_SHANK, GM_THIGH, GM_TRUNK, GM_ARM };
+enum gm_wobble { GM_W_SHANK = 0, GM_W_THIGH, GM_W_TRUNK };
+enum gm_contact { GM_C_HEEL = 0, GM_C_MP, GM_C_TOE };
+enum gm_joint { GM_J_ANKLE = 0, GM_J_KNEE, GM_J_HIP, GM_J_SHOULDER };
+/* muscle index = 2*joint + (0 extensor, 1 flexor) */
+enum gm_actuator_model { GM_ACT_TORQUE = 1, GM_ACT_CC_SEC = 2, GM_ACT_LUMPED = 3 };
+
+/* A point fixed in a body: offset from the body's origin joint, in the
+ * body frame (u along the axis, v along its left normal). */
+typedef struct gm_point {
+    real_t u_m;
+    real_t v_m;
+} gm_point;
+
+typedef struct gm_body_params {
+    real_t mass_kg;
+    real_t inertia_kgm2; /* about the CoM, somersault axis */
+    gm_point com;        /* CoM in the body frame */
+    gm_point distal;     /* the joint/point where the next body in the chain attaches */
+} gm_body_params;
+
+typedef struct gm_wobble_params {
+    int32_t bone;          /* enum gm_body it rides on */
+    real_t mass_kg;
+    real_t inertia_kgm2;
+    gm_point com;          /* rest position of its CoM in the bone frame */
+    gm_point end[2];       /* attachment points in the bone frame ([0] origin end, [1] far end) */
+    real_t stiffness_n_per_m3; /* F = -k |d|^2 d  (cubic, MODEL-NOTES §2) */
+    real_t damping_ns_per_m;   /*   - c d'        */
+} gm_wobble_params;
+
+/* The nine-parameter torque function of §4.2.7 (degrees, °/s, N·m). */
+typedef struct gm_ninep {
+    real_t t0_nm;
+    real_t wmax_dps;
+    real_t wc_dps;
+    real_t amin;
+    real_t m_dps;      /* slope parameter of the differential activation (°/s) */
+    real_t w1_dps;
+    real_t r_per_deg2; /* torque–angle curvature */
+    real_t opt_deg;    /* optimum angle */
+    /* derived once (gm_model_derive): */
+    real_t tc_nm;      /* T0 ωc / ωmax */
+    real_t c_nm_dps;   /* Tc (ωmax + ωc) */
+    real_t tmax_nm;    /* 1.5 T0 */
+    real_t we_dps;     /* eccentric asymptote */
+    real_t amid;       /* (amin + 1)/2 */
+} gm_ninep;
+
+/* Activation ramp (§4.1.1, §5.3): level goes from start to end along the
+ * quintic q(x) = x^3 (6x^2 - 15x + 10) over duration_s from t = 0.
+ * Levels on the 0–2 scale of Appendix K (both limbs, MODEL-NOTES §3). */
+typedef struct gm_ramp {
+    real_t start;
+    real_t end;
+    real_t duration_s;
+    real_t inv_duration_per_s; /* derived */
+} gm_ramp;
+
+typedef struct gm_muscle_params {
+    gm_ninep fn;           /* joint-angle (model 1) or muscle-angle (2, 3) fit */
+    gm_ramp act;
+    real_t sec_nm_per_deg; /* models 2/3: SEC stiffness in joint terms */
+    real_t sec_nms_per_deg;/* model 3: SEC damping in joint terms (0 for model 2) */
+    real_t moment_arm_m;   /* model 3: lumped muscle moment arm (force = torque / arm) */
+    int32_t lumped;        /* 1: linear lumped muscle (model 3, not the shoulder) */
+} gm_muscle_params;
+
+/* Joint angle θ (degrees, thesis convention) = offset + sign·(φchild − φparent) in degrees. */
+typedef struct gm_joint_params {
+    int32_t parent;
+    int32_t child;
+    int32_t sign;
+    real_t offset_deg;
+} gm_joint_params;
+
+typedef struct gm_contact_params {
+    int32_t body;          /* body the point belongs to */
+    gm_point at;           /* in that body's frame */
+    real_t vert_share;     /* share of the top mat spring under this point */
+    real_t horiz_share;    /* share of the horizontal element */
+} gm_contact_params;
+
+/* switches used by the physics tests (all 1 in normal runs) */
+typedef struct gm_switches {
+    int32_t gravity;
+    int32_t damping;   /* MP, wobble, SEC, mat dampers */
+    int32_t muscles;
+    int32_t contact;
+    int32_t wobble;    /* wobbling masses free (1) or locked to their bone (0) */
+} gm_switches;
+
+typedef struct gm_model {
+    int32_t actuator_model;            /* enum gm_actuator_model */
+    gm_switches on;
+    real_t dt_s;
+    real_t gravity_mps2;
+    gm_body_params body[GM_NB];
+    gm_point shoulder_on_trunk;        /* = trunk.distal, kept for clarity */
+    gm_wobble_params wob[GM_NW];
+    gm_joint_params joint[GM_NJ];
+    gm_joint_params mp_joint;
+    real_t mp_stiffness_nm_per_rad;
+    real_t mp_damping_nms_per_rad;
+    real_t mp_rest_deg;
+    gm_muscle_params mus[GM_NM];
+    real_t angle_factor_floor;         /* lower bound of 1 - r(θ-θopt)^2 (§5.2.3) */
+    real_t cc_speed_limit_dps;         /* clamp of the contractile velocity */
+    /* mat and contact */
+    mat_vert mat;
+    mat_horiz mat_h;
+    gm_contact_params contact[GM_NC];
+    real_t friction_coeff;             /* |Fh| <= μ Fv before a contact point slides */
+    int32_t plate_zeroed;
+    real_t rest_plate_force_n;         /* derived: the resting mat's weight on the plate */
+    /* bone geometry for the mid-bone bending torque */
+    real_t half_bone_inertia_frac;     /* I_half / I_bone (1/8 for a slender rod) */
+    /* derived by gm_model_derive() (core/gm_init.c) */
+    int32_t parent[GM_NB];             /* chain parent, -1 = the floating base (MP) */
+    int32_t ancestor[GM_NB][GM_NB];    /* [i][j] = 1 if body i is a strict ancestor of body j */
+    real_t subtree_mass_kg[GM_NB];     /* bone mass strictly below body k in the chain */
+    real_t skeleton_mass_kg;
+    real_t total_mass_kg;              /* skeleton + wobbling masses */
+    real_t mus_a_lo[GM_NM];            /* differential-activation bracket of each CC solve */
+    real_t mus_a_hi[GM_NM];
+    /* initial (touchdown) state: filled by the harness (host/gm_touchdown.c) */
+    real_t q0[GM_NQ];
+    real_t qd0[GM_NQ];
+    real_t travel_sign;                /* +1 travelling forward (the way it faces), -1 backward */
+} gm_model;
+
+/* Per-step outputs (state at the start of the step, forces that act on it). */
+typedef struct gm_outputs {
+    real_t time_s;
+    real_t grf_vert_n;          /* plate under the mat, vertical (zeroed if plate_zeroed) */
+    real_t grf_horiz_n;         /* horizontal force on the gymnast, + in the travel direction */
+    real_t mat_def_vert_m;      /* deepest mat surface point under the foot */
+    real_t mat_def_horiz_m;     /* largest |horizontal deformation| of a contact point */
+    real_t foot_mat_force_n;    /* between the foot and the mat's top layer */
+    real_t joint_deg[GM_NJ];    /* ankle, knee, hip, shoulder (thesis conventions) */
+    real_t mp_deg;
+    real_t trunk_deg;           /* trunk to the vertical, + leaning forward */
+    real_t com_m[2];
+    real_t com_vel_mps[2];      /* [0] in the travel direction */
+    real_t jrf_n[3];            /* ankle, knee, hip joint reaction (incl. lumped-muscle compression) */
+    real_t bone_torque_nm[2];   /* mid-shank, mid-thigh bending moment (signed) */
+    real_t muscle_force_n[GM_NM]; /* lumped-muscle force (model 3); torque / arm otherwise */
+    real_t joint_torque_nm[GM_NJ];/* net muscle torque, extension positive */
+    real_t activation[GM_NM];
+    real_t wobble_disp_m[GM_NW];/* distance of each wobbling mass CoM from its rest position on the bone */
+    real_t energy_kinetic_j;
+    real_t energy_potential_j;  /* gravity, relative to y = 0 */
+    real_t energy_elastic_j;    /* wobble, MP, SEC and mat springs */
+    real_t contact_flags;       /* bit i: contact point i loaded (as a number for tracing) */
+    uint32_t flags;             /* GM_F_* */
+} gm_outputs;
+
+#define GM_F_MUSCLE_SOLVE 0x01u /* a contractile-velocity solve left a residual */
+#define GM_F_SLIP 0x02u         /* a contact point slid (friction limit) */
+#define GM_F_CC_CLAMP 0x04u     /* a contractile velocity was clamped */
+#define GM_F_SINGULAR 0x08u     /* the mass matrix lost positive definiteness */
+
+typedef struct gm_vec {
+    real_t x;
+    real_t y;
+} gm_vec;
+
+/* Scratch of one step, kept in the data (static allocation, inspectable
+ * after the step; nothing in it survives to the next step). */
+typedef struct gm_work {
+    real_t cs[GM_NB];             /* cos φk */
+    real_t sn[GM_NB];             /* sin φk */
+    gm_vec origin[GM_NB];         /* world position of each body's origin joint */
+    gm_vec origin_vel[GM_NB];
+    gm_vec origin_bias[GM_NB];    /* velocity-product part of its acceleration */
+    gm_vec to_distal[GM_NB];      /* origin -> distal joint, world */
+    gm_vec to_com[GM_NB];         /* origin -> CoM, world */
+    gm_vec com_bias[GM_NB];
+    gm_vec com_acc[GM_NB];        /* after the solve */
+    real_t mass[GM_NQ][GM_NQ];
+    real_t force[GM_NQ];          /* generalised forces */
+    real_t bias[GM_NQ];           /* generalised velocity-product forces */
+    gm_vec wob_force[GM_NW][2];   /* spring force on each wobbling mass at each end */
+    gm_vec wob_acc[GM_NW];
+    real_t wob_alpha[GM_NW];
+    gm_vec contact_force[GM_NC];  /* on the foot (x horizontal, y vertical) */
+    real_t joint_torque[GM_NJ];   /* net, extension positive */
+    real_t mp_torque;
+    real_t muscle_force[GM_NM];
+    real_t cc_rate_dps[GM_NM];    /* dθcc/dt */
+    real_t layer_acc[MAT_MAX_MASSES];
+    real_t spring_force[MAT_MAX_SPRINGS];
+    real_t slip_ratio[GM_NC];     /* 1 = sticking; < 1 the anchor moves */
+    gm_vec contact_pos[GM_NC];
+    gm_vec contact_vel[GM_NC];
+    real_t contact_z[GM_NC];      /* top-layer compression under each point */
+    real_t contact_xrel[GM_NC];   /* horizontal deformation under each point */
+    real_t wob_r2[GM_NW][2];      /* |Δ|² of each wobbling-mass spring */
+    real_t sec_deg[GM_NM];        /* SEC stretch (models 2, 3) */
+    real_t layer_z[MAT_MAX_SPRINGS]; /* compression of the springs below the top one */
+} gm_work;
+
+typedef struct gm_muscle_state {
+    real_t cc_deg;     /* contractile-component angle (models 2, 3) */
+    real_t a_prev;     /* differential activation at the last solve (warm start) */
+} gm_muscle_state;
+
+typedef struct gm_data {
+    num_status num;                    /* sticky fixed-point flags */
+    uint32_t flags;                    /* sticky GM_F_* */
+    int32_t step;
+    real_t time_s;
+    real_t q[GM_NQ];
+    real_t qd[GM_NQ];
+    real_t qdd[GM_NQ];                 /* last solved accelerations */
+    real_t wob_pos[GM_NW][3];          /* x, y, angle */
+    real_t wob_vel[GM_NW][3];
+    mat_vert_state mat;
+    real_t anchor_x_m[GM_NC];          /* horizontal anchor of each contact point */
+    int32_t in_contact[GM_NC];
+    gm_muscle_state mus[GM_NM];
+    gm_outputs out;
+    gm_work work;
+} gm_data;
+
+#endif

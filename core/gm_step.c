@@ -1,0 +1,217 @@
+/*
+ * gm_step.c — model derivation, initial state and the fixed step.
+ */
+#include "gm.h"
+
+#include "gm_body.h"
+#include "gm_forces.h"
+#include "linsolve.h"
+#include "muscle.h"
+#include "vec2.h"
+
+void gm_model_derive(gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    static const int32_t parent[GM_NB] = { -1, -1, GM_FOOT, GM_SHANK, GM_THIGH, GM_TRUNK };
+    int32_t i;
+    int32_t j;
+    m->skeleton_mass_kg = R_ZERO;
+    for (i = 0; i < GM_NB; ++i) {
+        m->parent[i] = parent[i];
+        m->skeleton_mass_kg = r_add(st, m->skeleton_mass_kg, m->body[i].mass_kg);
+    }
+    for (i = 0; i < GM_NB; ++i) {
+        for (j = 0; j < GM_NB; ++j) {
+            int32_t p = m->parent[j];
+            int32_t hops;
+            m->ancestor[i][j] = 0;
+            for (hops = 0; (hops < GM_NB) && (p >= 0); ++hops) {
+                if (p == i) {
+                    m->ancestor[i][j] = 1;
+                }
+                p = m->parent[p];
+            }
+        }
+    }
+    for (i = 0; i < GM_NB; ++i) {
+        m->subtree_mass_kg[i] = R_ZERO;
+        for (j = 0; j < GM_NB; ++j) {
+            if (m->ancestor[i][j]) {
+                m->subtree_mass_kg[i] = r_add(st, m->subtree_mass_kg[i], m->body[j].mass_kg);
+            }
+        }
+    }
+    m->total_mass_kg = m->skeleton_mass_kg;
+    if (m->on.wobble) {
+        for (i = 0; i < GM_NW; ++i) {
+            m->total_mass_kg = r_add(st, m->total_mass_kg, m->wob[i].mass_kg);
+        }
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        gm_ramp *r = &m->mus[i].act;
+        muscle_ninep_derive(st, &m->mus[i].fn);
+        r->inv_duration_per_s = r_div(st, R_ONE, r->duration_s);
+        muscle_a_bounds(st, &m->mus[i].fn, m->cc_speed_limit_dps, &m->mus_a_lo[i], &m->mus_a_hi[i]);
+    }
+    m->rest_plate_force_n = R_ZERO;
+    for (i = 0; i < m->mat.n_springs - 1; ++i) {
+        m->rest_plate_force_n = r_add(st, m->rest_plate_force_n, r_mul(st, m->mat.layer_mass_kg[i], m->gravity_mps2));
+    }
+}
+
+/* CC angle at touchdown: the SEC carries what the CC produces at the joint's
+ * velocity (§4.1.2 "the CC angular velocity at time zero was assumed to be
+ * the same as the joint angular velocity"); f depends on the CC angle, so
+ * iterate the fixed point (a contraction: f varies slowly). */
+static void init_muscle(const gm_model *m, gm_data *d, int32_t i, real_t angle, real_t rate)
+{
+    num_status *st = &d->num;
+    const gm_muscle_params *mp = &m->mus[i];
+    int32_t flexor = i & 1;
+    real_t w_conc = flexor ? r_neg(st, rate) : rate;
+    real_t act = muscle_ramp_level(st, &mp->act, R_ZERO);
+    real_t slope;
+    real_t a = muscle_diff_activation(st, &mp->fn, w_conc, mp->fn.amid);
+    real_t tv;
+    real_t base = flexor ? angle : r_sub(st, RC(360.0), angle);
+    real_t sec_rate = flexor ? rate : r_neg(st, rate);
+    int32_t it;
+    for (it = 0; it < 30; ++it) {
+        a = muscle_diff_activation(st, &mp->fn, w_conc, a);
+    }
+    d->mus[i].a_prev = a;
+    if (m->actuator_model == GM_ACT_TORQUE) {
+        d->mus[i].cc_deg = R_ZERO;
+        return;
+    }
+    tv = muscle_velocity_torque(st, &mp->fn, w_conc, &slope);
+    d->mus[i].cc_deg = base; /* start: slack SEC */
+    for (it = 0; it < 30; ++it) {
+        real_t f = muscle_angle_factor(st, &mp->fn, d->mus[i].cc_deg, m->angle_factor_floor);
+        real_t t_cc = r_mul(st, r_mul(st, act, f), r_mul(st, a, tv));
+        /* K θsec + R (ρ + ω) = T  ->  θsec */
+        real_t damp = r_mul(st, mp->sec_nms_per_deg, r_add(st, sec_rate, w_conc));
+        real_t sec = r_div(st, r_sub(st, t_cc, damp), mp->sec_nm_per_deg);
+        d->mus[i].cc_deg = r_sub(st, base, r_max(sec, R_ZERO));
+    }
+}
+
+void gm_init(const gm_model *m, gm_data *d)
+{
+    num_status *st;
+    int32_t i;
+    {
+        /* clear everything (a loop, not memset: the core links no libc) */
+        unsigned char *p = (unsigned char *)d;
+        uint32_t n;
+        for (n = 0u; n < (uint32_t)sizeof *d; ++n) {
+            p[n] = 0u;
+        }
+    }
+    st = &d->num;
+    for (i = 0; i < GM_NQ; ++i) {
+        d->q[i] = m->q0[i];
+        d->qd[i] = m->qd0[i];
+    }
+    gm_kinematics(m, d);
+    /* wobbling masses start at rest on their bones, moving with them */
+    for (i = 0; i < GM_NW; ++i) {
+        const gm_wobble_params *wp = &m->wob[i];
+        gm_vec pos;
+        gm_vec vel;
+        gm_vec arm;
+        gm_point_world(st, m, d, wp->bone, &wp->com, &pos, &vel, &arm);
+        d->wob_pos[i][0] = pos.x;
+        d->wob_pos[i][1] = pos.y;
+        d->wob_pos[i][2] = d->q[2 + wp->bone];
+        d->wob_vel[i][0] = vel.x;
+        d->wob_vel[i][1] = vel.y;
+        d->wob_vel[i][2] = d->qd[2 + wp->bone];
+    }
+    mat_vert_rest_state(st, &m->mat, m->gravity_mps2, &d->mat);
+    for (i = 0; i < GM_NC; ++i) {
+        gm_vec pos;
+        gm_vec vel;
+        gm_vec arm;
+        gm_point_world(st, m, d, m->contact[i].body, &m->contact[i].at, &pos, &vel, &arm);
+        d->anchor_x_m[i] = pos.x;
+    }
+    for (i = 0; i < GM_NJ; ++i) {
+        real_t angle = gm_joint_angle_deg(st, d, &m->joint[i]);
+        real_t rate = gm_joint_rate_dps(st, d, &m->joint[i]);
+        init_muscle(m, d, 2 * i, angle, rate);
+        init_muscle(m, d, 2 * i + 1, angle, rate);
+    }
+}
+
+static void integrate(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    real_t dt = m->dt_s;
+    int32_t i;
+    /* semi-implicit Euler: velocities from the accelerations at t, then
+     * positions from the new velocities (symplectic for the conservative
+     * part: bounded energy error, see tests/test_gm_physics.c) */
+    for (i = 0; i < GM_NQ; ++i) {
+        d->qd[i] = r_add(st, d->qd[i], r_mul(st, d->qdd[i], dt));
+        d->q[i] = r_add(st, d->q[i], r_mul(st, d->qd[i], dt));
+    }
+    if (m->on.wobble) {
+        for (i = 0; i < GM_NW; ++i) {
+            d->wob_vel[i][0] = r_add(st, d->wob_vel[i][0], r_mul(st, w->wob_acc[i].x, dt));
+            d->wob_vel[i][1] = r_add(st, d->wob_vel[i][1], r_mul(st, w->wob_acc[i].y, dt));
+            d->wob_vel[i][2] = r_add(st, d->wob_vel[i][2], r_mul(st, w->wob_alpha[i], dt));
+            d->wob_pos[i][0] = r_add(st, d->wob_pos[i][0], r_mul(st, d->wob_vel[i][0], dt));
+            d->wob_pos[i][1] = r_add(st, d->wob_pos[i][1], r_mul(st, d->wob_vel[i][1], dt));
+            d->wob_pos[i][2] = r_add(st, d->wob_pos[i][2], r_mul(st, d->wob_vel[i][2], dt));
+        }
+    }
+    for (i = 0; i < m->mat.n_springs - 1; ++i) {
+        d->mat.vel_mps[i] = r_add(st, d->mat.vel_mps[i], r_mul(st, w->layer_acc[i], dt));
+        d->mat.disp_m[i] = r_add(st, d->mat.disp_m[i], r_mul(st, d->mat.vel_mps[i], dt));
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        d->mus[i].cc_deg = r_add(st, d->mus[i].cc_deg, r_mul(st, w->cc_rate_dps[i], dt));
+    }
+    for (i = 0; i < GM_NC; ++i) {
+        /* a loaded point keeps its anchor (scaled in when it slips); an
+         * unloaded one drags it along, so it lands with zero deformation */
+        real_t x = w->contact_pos[i].x;
+        real_t held = r_sub(st, x, r_mul(st, w->contact_xrel[i], w->slip_ratio[i]));
+        real_t free_x = r_add(st, x, r_mul(st, w->contact_vel[i].x, dt));
+        d->anchor_x_m[i] = d->in_contact[i] ? held : free_x;
+    }
+    d->time_s = r_add(st, d->time_s, dt);
+    d->step++;
+}
+
+void gm_step(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    real_t rhs[GM_NQ];
+    int32_t i;
+    gm_kinematics(m, d);
+    for (i = 0; i < GM_NQ; ++i) {
+        w->force[i] = R_ZERO;
+    }
+    gm_force_gravity(m, d);
+    if (m->on.wobble) {
+        gm_force_wobble(m, d);
+    }
+    gm_force_mp(m, d);
+    gm_force_muscles(m, d);
+    gm_force_contact(m, d);
+    gm_mass_matrix(m, d);
+    for (i = 0; i < GM_NQ; ++i) {
+        rhs[i] = r_sub(st, w->force[i], w->bias[i]);
+    }
+    if (!linsolve_ldl(st, GM_NQ, w->mass, rhs, d->qdd)) {
+        d->flags |= GM_F_SINGULAR;
+    }
+    gm_com_accelerations(m, d);
+    gm_outputs_compute(m, d);
+    integrate(m, d);
+}

@@ -1,0 +1,168 @@
+/*
+ * muscle.c — torque generators and their contractile component. See muscle.h.
+ */
+#include "muscle.h"
+
+/* ratio of the slopes of the eccentric and concentric branches at ω = 0
+ * (Huxley's value, §4.2.7) and Tmax / T0 (Table 4.6) */
+#define MUSCLE_K_SLOPE RC(4.3)
+#define MUSCLE_TMAX_RATIO RC(1.5)
+/* Newton iterations used where no warm start exists (model set-up) */
+#define MUSCLE_COLD_ITERS 60
+
+real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
+{
+    real_t x = r_clamp(r_mul(st, t_s, r->inv_duration_per_s), R_ZERO, R_ONE);
+    /* q(x) = x^3 (x (6x - 15) + 10) */
+    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul_i(st, x, 6), RC(15.0))), RC(10.0));
+    real_t q = r_mul(st, r_mul(st, r_mul(st, x, x), x), inner);
+    return r_add(st, r->start, r_mul(st, r_sub(st, r->end, r->start), q));
+}
+
+void muscle_ninep_derive(num_status *st, gm_ninep *fn)
+{
+    real_t sum = r_add(st, fn->wmax_dps, fn->wc_dps);
+    fn->tc_nm = r_div(st, r_mul(st, fn->t0_nm, fn->wc_dps), fn->wmax_dps);
+    fn->c_nm_dps = r_mul(st, fn->tc_nm, sum);
+    fn->tmax_nm = r_mul(st, MUSCLE_TMAX_RATIO, fn->t0_nm);
+    /* ωe = (Tmax - T0)/(k T0) · ωmax ωc/(ωmax + ωc) = (0.5/k) · ωmax ωc/(ωmax + ωc) */
+    fn->we_dps = r_mul(st, r_div(st, r_sub(st, MUSCLE_TMAX_RATIO, R_ONE), MUSCLE_K_SLOPE),
+                       r_div(st, r_mul(st, fn->wmax_dps, fn->wc_dps), sum));
+    fn->amid = r_mul(st, r_add(st, fn->amin, R_ONE), RC(0.5));
+}
+
+real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, real_t *slope)
+{
+    /* Both branches have the form base + num/den; choose the operands,
+     * then divide once (the cost is the same for either branch). */
+    int concentric = (w_dps >= R_ZERO);
+    real_t base = concentric ? r_neg(st, fn->tc_nm) : fn->tmax_nm;
+    real_t num = concentric ? fn->c_nm_dps
+                            : r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
+    real_t den = concentric ? r_add(st, fn->wc_dps, w_dps) : r_sub(st, fn->we_dps, w_dps);
+    real_t ratio = r_div(st, num, den);
+    /* d/dω of num/den: concentric -num/den^2, eccentric (den = ωe - ω) +num/den^2 */
+    real_t d = r_div(st, ratio, den);
+    *slope = concentric ? r_neg(st, d) : d;
+    return r_add(st, base, ratio);
+}
+
+real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
+{
+    real_t d = r_sub(st, angle_deg, fn->opt_deg);
+    real_t f = r_sub(st, R_ONE, r_mul(st, fn->r_per_deg2, r_mul(st, d, d)));
+    return r_max(f, floor);
+}
+
+real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *dw_da)
+{
+    real_t p = r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin)); /* (1-a)(a-amin) > 0 */
+    real_t n = r_sub(st, a, fn->amid);
+    real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, a, 2)); /* P'(a) */
+    real_t t = r_div(st, n, p);
+    /* ω = ω1 + m n/p ; dω/da = m (p - n p')/p^2 = m (1 - t p')/p */
+    *dw_da = r_div(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), p);
+    return r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
+}
+
+/* a(ω) as the root of g(a) = u (1-a)(a-amin) - m (a - amid), u = ω - ω1:
+ * a smooth quadratic with g(amin) > 0 > g(1), so exactly one root lies in
+ * (amin, 1). Safeguarded Newton: keep the bracket, bisect when a Newton
+ * step would leave it. */
+static real_t diff_activation_iters(num_status *st, const gm_ninep *fn, real_t w_dps, real_t a_guess, int iters)
+{
+    real_t u = r_sub(st, w_dps, fn->w1_dps);
+    real_t lo = fn->amin;
+    real_t hi = R_ONE;
+    real_t a = r_clamp(a_guess, fn->amin, R_ONE);
+    int i;
+    for (i = 0; i < iters; ++i) {
+        real_t g = r_sub(st, r_mul(st, u, r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin))),
+                         r_mul(st, fn->m_dps, r_sub(st, a, fn->amid)));
+        real_t dg = r_sub(st, r_mul(st, u, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, a, 2))), fn->m_dps);
+        real_t next;
+        real_t mid;
+        /* g decreases through the root: g > 0 means the root is above a */
+        if (g > R_ZERO) {
+            lo = a;
+        } else {
+            hi = a;
+        }
+        mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
+        next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
+        a = ((next > lo) && (next < hi)) ? next : mid;
+    }
+    return a;
+}
+
+real_t muscle_diff_activation(num_status *st, const gm_ninep *fn, real_t w_dps, real_t a_guess)
+{
+    return diff_activation_iters(st, fn, w_dps, a_guess, MUSCLE_NEWTON_ITERS);
+}
+
+void muscle_a_bounds(num_status *st, const gm_ninep *fn, real_t speed_limit_dps, real_t *a_lo, real_t *a_hi)
+{
+    *a_lo = diff_activation_iters(st, fn, r_neg(st, speed_limit_dps), fn->amid, MUSCLE_COLD_ITERS);
+    *a_hi = diff_activation_iters(st, fn, speed_limit_dps, fn->amid, MUSCLE_COLD_ITERS);
+}
+
+real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activation, real_t angle_deg,
+                            real_t w_dps, real_t floor, real_t *a_state)
+{
+    real_t slope;
+    real_t a = muscle_diff_activation(st, fn, w_dps, *a_state);
+    real_t t = muscle_velocity_torque(st, fn, w_dps, &slope);
+    real_t f = muscle_angle_factor(st, fn, angle_deg, floor);
+    *a_state = a;
+    return r_mul(st, r_mul(st, activation, f), r_mul(st, a, t));
+}
+
+/* G(a) = A f a T(ω(a)) - max(0, K θsec + R (ρ + ω(a))) and dG/da */
+static real_t cc_residual(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t af, real_t a,
+                          real_t *dg_da, real_t *w_out, real_t *t_sec)
+{
+    real_t dw_da;
+    real_t slope;
+    real_t w = muscle_omega_of_a(st, fn, a, &dw_da);
+    real_t t = muscle_velocity_torque(st, fn, w, &slope);
+    real_t sec = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
+                       r_mul(st, in->sec_r_nms_per_deg, r_add(st, in->sec_rate_joint_dps, w)));
+    int taut = (sec > R_ZERO);
+    real_t d_sec = taut ? r_mul(st, in->sec_r_nms_per_deg, dw_da) : R_ZERO;
+    real_t lhs = r_mul(st, af, r_mul(st, a, t));
+    real_t d_lhs = r_mul(st, af, r_add(st, t, r_mul(st, a, r_mul(st, slope, dw_da))));
+    *w_out = w;
+    *t_sec = taut ? sec : R_ZERO;
+    *dg_da = r_sub(st, d_lhs, d_sec);
+    return r_sub(st, lhs, *t_sec);
+}
+
+real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t *a_state,
+                       real_t *t_sec, real_t *residual_nm)
+{
+    real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
+    real_t lo = in->a_lo;
+    real_t hi = in->a_hi;
+    real_t a = r_clamp(*a_state, lo, hi);
+    real_t w;
+    real_t g;
+    real_t dg;
+    int i;
+    for (i = 0; i < MUSCLE_NEWTON_ITERS; ++i) {
+        real_t next;
+        real_t mid;
+        g = cc_residual(st, fn, in, af, a, &dg, &w, t_sec);
+        if (g > R_ZERO) {
+            lo = a; /* G decreases with a: the root is above */
+        } else {
+            hi = a;
+        }
+        mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
+        next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
+        a = ((next > lo) && (next < hi)) ? next : mid;
+    }
+    g = cc_residual(st, fn, in, af, a, &dg, &w, t_sec);
+    *a_state = a;
+    *residual_nm = r_abs(st, g);
+    return w;
+}

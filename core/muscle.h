@@ -1,0 +1,88 @@
+/*
+ * muscle.h — the torque generators of §4.1 and §4.2.7: the nine-parameter
+ * torque / angle / angular-velocity function, its differential activation,
+ * the quintic activation ramps, and the contractile-component (CC) solve of
+ * the CC + series-elastic (SEC) models 2 and 3.
+ *
+ * Units are the thesis's: angles in degrees, angular velocities in °/s
+ * (positive = concentric), torques in N·m. All functions are pure and run
+ * a fixed number of operations whatever the data (fixed iteration counts,
+ * both branches of piecewise laws evaluated and selected), so a step costs
+ * the same instructions every time.
+ */
+#ifndef LM_MUSCLE_H
+#define LM_MUSCLE_H
+
+#include "gm_model.h"
+
+/* Newton iterations per solve (warm-started from the previous step). */
+#define MUSCLE_NEWTON_ITERS 4
+
+#define muscle_ramp_level LM_NS(muscle_ramp_level)
+#define muscle_ninep_derive LM_NS(muscle_ninep_derive)
+#define muscle_velocity_torque LM_NS(muscle_velocity_torque)
+#define muscle_angle_factor LM_NS(muscle_angle_factor)
+#define muscle_diff_activation LM_NS(muscle_diff_activation)
+#define muscle_omega_of_a LM_NS(muscle_omega_of_a)
+#define muscle_torque_direct LM_NS(muscle_torque_direct)
+#define muscle_cc_solve LM_NS(muscle_cc_solve)
+#define muscle_a_bounds LM_NS(muscle_a_bounds)
+
+/* Activation at time t: start + (end - start) q(t / duration),
+ * q(x) = x^3 (6x^2 - 15x + 10), x clamped to [0, 1]. */
+real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s);
+
+/* Fill the derived fields of fn (Tc, C, Tmax = 1.5 T0, ωe with k = 4.3,
+ * amid). Done once when a model is built. */
+void muscle_ninep_derive(num_status *st, gm_ninep *fn);
+
+/* The four-parameter torque–velocity curve T(ω) (no activation, no angle):
+ *   ω >= 0: C/(ωc + ω) - Tc             (concentric, Hill hyperbola)
+ *   ω <  0: Tmax - (Tmax - T0) ωe/(ωe - ω) (eccentric, T0 at 0, -> Tmax)
+ * The printed eccentric form E/(ωe + ω) + Tmax has a pole at ω = -ωe; this
+ * is its mirror image that meets the concentric branch at T0 with k times
+ * its slope (MODEL-NOTES §3). dT/dω is returned in *slope (N·m per °/s). */
+real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, real_t *slope);
+
+/* 1 - r (θ - θopt)^2, floored at `floor` (the fit goes negative outside the
+ * measured range, §5.2.3). */
+real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor);
+
+/* ω(a) from the differential-activation relation
+ *   ω - ω1 = m (a - amid) / ((1 - a)(a - amin)),  amin < a < 1,
+ * and dω/da in *dw_da. */
+real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *dw_da);
+
+/* a(ω): the root in (amin, 1) of the relation above, by safeguarded
+ * Newton iterations warm-started at a_guess. */
+real_t muscle_diff_activation(num_status *st, const gm_ninep *fn, real_t w_dps, real_t a_guess);
+
+/* Bracket [a_lo, a_hi] in which ω(a) stays within ±speed_limit. */
+void muscle_a_bounds(num_status *st, const gm_ninep *fn, real_t speed_limit_dps, real_t *a_lo, real_t *a_hi);
+
+/* Model 1 torque generator: A · a(ω) · T(ω) · f(θ). *a_state holds the
+ * warm start of the differential activation and is updated. */
+real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activation, real_t angle_deg,
+                            real_t w_dps, real_t floor, real_t *a_state);
+
+/* Models 2/3: find the CC concentric velocity ω with
+ *   A f(θcc) a(ω) T(ω) = K θsec + R (θsec_rate_from_joint + ω)
+ * where θsec_rate_from_joint is the SEC stretch rate the joint alone
+ * causes (°/s). Returns ω (°/s) and the SEC torque in *t_sec (>= 0).
+ * *a_state: warm start, updated. *residual_nm: |LHS - RHS| at the answer. */
+typedef struct muscle_cc_in {
+    real_t activation;
+    real_t cc_angle_deg;
+    real_t sec_angle_deg;        /* stretch of the SEC (negative = slack) */
+    real_t sec_rate_joint_dps;   /* SEC stretch rate due to the joint motion */
+    real_t sec_k_nm_per_deg;
+    real_t sec_r_nms_per_deg;
+    real_t floor;
+    real_t a_lo;
+    real_t a_hi;
+} muscle_cc_in;
+
+real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t *a_state,
+                       real_t *t_sec, real_t *residual_nm);
+
+#endif

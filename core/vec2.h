@@ -1,0 +1,39 @@
+/*
+ * vec2.h — planar vectors over real_t (see real.h for the numeric contract).
+ */
+#ifndef LM_VEC2_H
+#define LM_VEC2_H
+
+#include "gm_model.h"
+
+static inline gm_vec v2(real_t x, real_t y)
+{
+    gm_vec r;
+    r.x = x;
+    r.y = y;
+    return r;
+}
+static inline gm_vec v_add(num_status *st, gm_vec a, gm_vec b) { return v2(r_add(st, a.x, b.x), r_add(st, a.y, b.y)); }
+static inline gm_vec v_sub(num_status *st, gm_vec a, gm_vec b) { return v2(r_sub(st, a.x, b.x), r_sub(st, a.y, b.y)); }
+static inline gm_vec v_scale(num_status *st, gm_vec a, real_t k) { return v2(r_mul(st, a.x, k), r_mul(st, a.y, k)); }
+static inline gm_vec v_neg(num_status *st, gm_vec a) { return v2(r_neg(st, a.x), r_neg(st, a.y)); }
+/* the left normal, i.e. a rotated by +90° */
+static inline gm_vec v_perp(num_status *st, gm_vec a) { return v2(r_neg(st, a.y), a.x); }
+/* z component of a × b */
+static inline real_t v_cross(num_status *st, gm_vec a, gm_vec b)
+{
+    return r_sub(st, r_mul(st, a.x, b.y), r_mul(st, a.y, b.x));
+}
+static inline real_t v_dot(num_status *st, gm_vec a, gm_vec b)
+{
+    return r_add(st, r_mul(st, a.x, b.x), r_mul(st, a.y, b.y));
+}
+/* body-frame point (u along the axis, v along its normal) rotated to world */
+static inline gm_vec v_rot(num_status *st, real_t c, real_t s, const gm_point *p)
+{
+    return v2(r_sub(st, r_mul(st, c, p->u_m), r_mul(st, s, p->v_m)), r_add(st, r_mul(st, s, p->u_m), r_mul(st, c, p->v_m)));
+}
+/* a + w * k (scaled accumulate) */
+static inline gm_vec v_madd(num_status *st, gm_vec a, gm_vec w, real_t k) { return v_add(st, a, v_scale(st, w, k)); }
+
+#endif

@@ -1,0 +1,23 @@
+/*
+ * sim_gm_core.h — the bridge's core-typed entry points, for code that
+ * works with gm_model/gm_data directly (the Cortex-M target generator, the
+ * live rig loop). Include after choosing the number type (LM_REAL_DOUBLE or
+ * not), like any core header.
+ */
+#ifndef LM_SIM_GM_CORE_H
+#define LM_SIM_GM_CORE_H
+
+#include "../core/gm_model.h"
+#include "gm_spec.h"
+#include "sim_gm.h"
+
+#define gm_build LM_NS(gm_build)
+#define gm_state_hash LM_NS(gm_state_hash)
+
+/* Build the const model from the description (runs gm_model_derive). */
+void gm_build(const gm_spec *spec, gm_model *m);
+/* FNV-1a 64 over the raw integration state (q, qd, wobbling masses, mat
+ * layers, contact anchors, muscle states), in that order. */
+uint64_t gm_state_hash(const gm_data *d);
+
+#endif
