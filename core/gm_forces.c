@@ -145,6 +145,13 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             w->muscle_force[i] = r_div(st, torque, mp->moment_arm_m);
             net = side ? r_sub(st, net, torque) : r_add(st, net, torque);
         }
+        if (m->hold_nm_per_rad > R_ZERO) {
+            /* test fixture: a stiff posture-holding spring (deg -> rad) */
+            real_t err = r_mul(st, r_sub(st, angle, m->hold_angle_deg[j]), RC(0.017453292519943295));
+            real_t hold = r_add(st, r_mul(st, m->hold_nm_per_rad, err),
+                                r_mul(st, m->hold_nms_per_rad, r_mul(st, rate, RC(0.017453292519943295))));
+            net = r_sub(st, net, hold);
+        }
         w->joint_torque[j] = net;
         gm_apply_joint_torque(st, d, &m->joint[j], net);
     }

@@ -146,6 +146,10 @@ typedef struct gm_model {
     gm_muscle_params mus[GM_NM];
     real_t angle_factor_floor;         /* lower bound of 1 - r(θ-θopt)^2 (§5.2.3) */
     real_t cc_speed_limit_dps;         /* clamp of the contractile velocity */
+    real_t hold_nm_per_rad;            /* tests only: stiff springs holding every joint at its
+                                          touchdown angle (0 in all real runs) */
+    real_t hold_nms_per_rad;
+    real_t hold_angle_deg[GM_NJ];      /* derived: the joint angles of q0 */
     /* mat and contact */
     mat_vert mat;
     mat_horiz mat_h;
@@ -191,6 +195,7 @@ typedef struct gm_outputs {
     real_t energy_kinetic_j;
     real_t energy_potential_j;  /* gravity, relative to y = 0 */
     real_t energy_elastic_j;    /* wobble, MP, SEC and mat springs */
+    real_t angular_momentum_kgm2ps; /* whole body about its CoM (z, + anticlockwise) */
     real_t contact_flags;       /* bit i: contact point i loaded (as a number for tracing) */
     uint32_t flags;             /* GM_F_* */
 } gm_outputs;

@@ -134,6 +134,10 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
     gm_vec f_knee;
     gm_vec f_hip;
     real_t inv_mass = r_div(st, R_ONE, m->total_mass_kg);
+    gm_vec pos_all[GM_NB + GM_NW];
+    gm_vec vel_all[GM_NB + GM_NW];
+    real_t mass_all[GM_NB + GM_NW];
+    real_t spin_all[GM_NB + GM_NW]; /* I ω of each body */
 
     o->time_s = d->time_s;
     o->grf_vert_n = w->spring_force[0];
@@ -167,46 +171,66 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
         o->muscle_force_n[i] = w->muscle_force[i];
     }
 
-    /* CoM and energies */
+    /* CoM, energies and angular momentum over the skeleton and the
+     * wobbling masses (the mat layers count in the energies only) */
+    for (i = 0; i < GM_NB + GM_NW; ++i) {
+        mass_all[i] = R_ZERO;
+        spin_all[i] = R_ZERO;
+        pos_all[i] = v2(R_ZERO, R_ZERO);
+        vel_all[i] = v2(R_ZERO, R_ZERO);
+    }
     for (i = 0; i < GM_NB; ++i) {
         const gm_body_params *b = &m->body[i];
-        gm_vec pos = v_add(st, w->origin[i], w->to_com[i]);
-        gm_vec vel = v_madd(st, w->origin_vel[i], v_perp(st, w->to_com[i]), d->qd[2 + i]);
         real_t rate = d->qd[2 + i];
-        mp_sum = v_add(st, mp_sum, v_scale(st, pos, b->mass_kg));
-        mv_sum = v_add(st, mv_sum, v_scale(st, vel, b->mass_kg));
-        ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, b->mass_kg, v_dot(st, vel, vel)),
-                                                     r_mul(st, b->inertia_kgm2, r_mul(st, rate, rate)))));
-        pe = r_add(st, pe, r_mul(st, r_mul(st, b->mass_kg, m->gravity_mps2), pos.y));
+        pos_all[i] = v_add(st, w->origin[i], w->to_com[i]);
+        vel_all[i] = v_madd(st, w->origin_vel[i], v_perp(st, w->to_com[i]), rate);
+        mass_all[i] = b->mass_kg;
+        spin_all[i] = r_mul(st, b->inertia_kgm2, rate);
     }
     for (i = 0; i < GM_NW; ++i) {
         const gm_wobble_params *wp = &m->wob[i];
-        gm_vec pos = v2(d->wob_pos[i][0], d->wob_pos[i][1]);
-        gm_vec vel = v2(d->wob_vel[i][0], d->wob_vel[i][1]);
-        real_t rate = d->wob_vel[i][2];
         gm_vec rest;
         gm_vec rest_vel;
         gm_vec arm;
         gm_point_world(st, m, d, wp->bone, &wp->com, &rest, &rest_vel, &arm);
-        o->wobble_disp_m[i] = m->on.wobble ? magnitude(st, v_sub(st, pos, rest)) : R_ZERO;
         if (!m->on.wobble) {
+            o->wobble_disp_m[i] = R_ZERO;
             continue;
         }
-        mp_sum = v_add(st, mp_sum, v_scale(st, pos, wp->mass_kg));
-        mv_sum = v_add(st, mv_sum, v_scale(st, vel, wp->mass_kg));
-        ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, wp->mass_kg, v_dot(st, vel, vel)),
-                                                     r_mul(st, wp->inertia_kgm2, r_mul(st, rate, rate)))));
-        pe = r_add(st, pe, r_mul(st, r_mul(st, wp->mass_kg, m->gravity_mps2), pos.y));
+        pos_all[GM_NB + i] = v2(d->wob_pos[i][0], d->wob_pos[i][1]);
+        vel_all[GM_NB + i] = v2(d->wob_vel[i][0], d->wob_vel[i][1]);
+        mass_all[GM_NB + i] = wp->mass_kg;
+        spin_all[GM_NB + i] = r_mul(st, wp->inertia_kgm2, d->wob_vel[i][2]);
+        o->wobble_disp_m[i] = magnitude(st, v_sub(st, pos_all[GM_NB + i], rest));
+    }
+    for (i = 0; i < GM_NB + GM_NW; ++i) {
+        gm_vec v = vel_all[i];
+        real_t om = (i < GM_NB) ? d->qd[2 + i] : d->wob_vel[i - GM_NB][2];
+        mp_sum = v_add(st, mp_sum, v_scale(st, pos_all[i], mass_all[i]));
+        mv_sum = v_add(st, mv_sum, v_scale(st, v, mass_all[i]));
+        ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, mass_all[i], v_dot(st, v, v)), r_mul(st, spin_all[i], om))));
+        pe = r_add(st, pe, r_mul(st, r_mul(st, mass_all[i], m->gravity_mps2), pos_all[i].y));
     }
     for (i = 0; i < m->mat.n_springs - 1; ++i) {
         real_t v = d->mat.vel_mps[i];
         ke = r_add(st, ke, r_mul(st, RC(0.5), r_mul(st, m->mat.layer_mass_kg[i], r_mul(st, v, v))));
         pe = r_sub(st, pe, r_mul(st, r_mul(st, m->mat.layer_mass_kg[i], m->gravity_mps2), d->mat.disp_m[i]));
     }
-    o->com_m[0] = r_mul(st, mp_sum.x, inv_mass);
-    o->com_m[1] = r_mul(st, mp_sum.y, inv_mass);
-    o->com_vel_mps[0] = r_mul(st, r_mul(st, mv_sum.x, inv_mass), m->travel_sign);
-    o->com_vel_mps[1] = r_mul(st, mv_sum.y, inv_mass);
+    {
+        gm_vec com = v_scale(st, mp_sum, inv_mass);
+        gm_vec com_vel = v_scale(st, mv_sum, inv_mass);
+        real_t h = R_ZERO;
+        for (i = 0; i < GM_NB + GM_NW; ++i) {
+            gm_vec rel = v_sub(st, pos_all[i], com);
+            gm_vec relv = v_sub(st, vel_all[i], com_vel);
+            h = r_add(st, h, r_add(st, spin_all[i], r_mul(st, mass_all[i], v_cross(st, rel, relv))));
+        }
+        o->angular_momentum_kgm2ps = h;
+        o->com_m[0] = com.x;
+        o->com_m[1] = com.y;
+        o->com_vel_mps[0] = r_mul(st, com_vel.x, m->travel_sign);
+        o->com_vel_mps[1] = com_vel.y;
+    }
     o->energy_kinetic_j = ke;
     o->energy_potential_j = pe;
     o->energy_elastic_j = energies_elastic(m, d);

@@ -54,6 +54,13 @@ void gm_model_derive(gm_model *m)
         r->inv_duration_per_s = r_div(st, R_ONE, r->duration_s);
         muscle_a_bounds(st, &m->mus[i].fn, m->cc_speed_limit_dps, &m->mus_a_lo[i], &m->mus_a_hi[i]);
     }
+    for (i = 0; i < GM_NJ; ++i) {
+        /* joint angles at touchdown, for the tests' posture-holding springs
+         * (the formula of gm_joint_angle_deg, on q0) */
+        const gm_joint_params *jp = &m->joint[i];
+        real_t rel = r_mul(st, r_sub(st, m->q0[2 + jp->child], m->q0[2 + jp->parent]), RC(57.29577951308232));
+        m->hold_angle_deg[i] = (jp->sign < 0) ? r_sub(st, jp->offset_deg, rel) : r_add(st, jp->offset_deg, rel);
+    }
     m->rest_plate_force_n = R_ZERO;
     for (i = 0; i < m->mat.n_springs - 1; ++i) {
         m->rest_plate_force_n = r_add(st, m->rest_plate_force_n, r_mul(st, m->mat.layer_mass_kg[i], m->gravity_mps2));

@@ -162,7 +162,7 @@ static void read_trial(ini_doc *d, int model, gm_spec *s, gm_trial_refs *refs)
     const char *base;
     memset(t, 0, sizeof *t);
     base = strrchr(d->path, '/');
-    snprintf(t->name, sizeof t->name, "%s", base ? base + 1 : d->path);
+    snprintf(t->name, sizeof t->name, "%.63s", base ? base + 1 : d->path);
     if (strlen(t->name) > 4 && strcmp(t->name + strlen(t->name) - 4, ".ini") == 0) {
         t->name[strlen(t->name) - 4] = '\0';
     }

@@ -86,6 +86,7 @@ typedef struct gm_spec {
     double contact_horiz_share[3];
     double friction_coeff;
     int plate_zeroed;
+    double hold_nm_per_rad, hold_nms_per_rad; /* tests: posture-holding springs (0 normally) */
     gm_spec_touchdown td;
     /* computed by gm_touchdown() from td */
     double q0[8];
@@ -109,6 +110,7 @@ typedef struct gm_sample {
     double activation[8];
     double wobble_disp_m[3];
     double energy_kinetic_j, energy_potential_j, energy_elastic_j;
+    double angular_momentum_kgm2ps; /* about the CoM */
     int contact_bits;
     uint32_t flags;            /* GM_F_* */
     uint32_t num_flags;        /* sticky fixed-point flags so far */

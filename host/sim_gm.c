@@ -178,6 +178,8 @@ void gm_build(const gm_spec *s, gm_model *m)
     }
     m->angle_factor_floor = r_from_double(s->angle_factor_floor);
     m->cc_speed_limit_dps = r_from_double(s->cc_speed_limit_dps);
+    m->hold_nm_per_rad = r_from_double(s->hold_nm_per_rad);
+    m->hold_nms_per_rad = r_from_double(s->hold_nms_per_rad);
     /* mat */
     m->mat.n_springs = s->mat.n_springs;
     for (i = 0; i < s->mat.n_springs && i < MAT_MAX_SPRINGS; ++i) {
@@ -277,6 +279,7 @@ static void to_sample(const gm_data *d, gm_sample *s)
     s->energy_kinetic_j = r_to_double(o->energy_kinetic_j);
     s->energy_potential_j = r_to_double(o->energy_potential_j);
     s->energy_elastic_j = r_to_double(o->energy_elastic_j);
+    s->angular_momentum_kgm2ps = r_to_double(o->angular_momentum_kgm2ps);
     s->contact_bits = (int)(r_to_double(o->contact_flags) + 0.5);
     s->flags = o->flags;
     s->num_flags = d->num.flags;

@@ -1,0 +1,208 @@
+/*
+ * test_gm_physics.c — physics checks of the gymnast–mat model:
+ * conservation of energy without dissipation, ballistic free flight with
+ * conserved angular momentum, impulse = change of momentum, quiet standing
+ * settling at body weight. Run in both number types.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../host/gm_load.h"
+#include "../host/sim_gm.h"
+#include "../host/sim_touchdown.h"
+#include "check.h"
+
+#define MAX_SAMPLES 20000
+
+typedef struct trace {
+    gm_sample s[MAX_SAMPLES];
+    int n;
+} trace;
+
+static trace tr;
+
+static void collect(void *ctx, const gm_sample *s)
+{
+    trace *t = ctx;
+    if (t->n < MAX_SAMPLES) {
+        t->s[t->n++] = *s;
+    }
+}
+
+static gm_spec base_spec(const char *trial, int model)
+{
+    gm_spec spec;
+    gm_trial_refs refs;
+    int errors = gm_load(NULL, trial, model, &spec, &refs);
+    CHECK_MSG(errors == 0, "gm_load(%s) gave %d errors", trial, errors);
+    return spec;
+}
+
+static double total_energy(const gm_sample *s)
+{
+    return s->energy_kinetic_j + s->energy_potential_j + s->energy_elastic_j;
+}
+
+static void run(const gm_spec *spec, int dbl, double duration)
+{
+    tr.n = 0;
+    if (dbl) {
+        gm_run_d(spec, duration, collect, &tr, NULL);
+    } else {
+        gm_run_q(spec, duration, collect, &tr, NULL);
+    }
+}
+
+static void test_energy(int dbl)
+{
+    gm_spec spec = base_spec("back-somersault", 1);
+    double e0;
+    double worst = 0.0;
+    double ke0;
+    int i;
+    TEST_CASE(dbl ? "energy conserved within 0.5 % of KE over 0.5 s, no damping/muscles/contact (double)"
+                  : "energy conserved within 0.5 % of KE over 0.5 s, no damping/muscles/contact (fixed)");
+    spec.damping_on = 0;
+    spec.muscles_on = 0;
+    spec.contact_on = 0;
+    gm_touchdown_d(&spec);
+    run(&spec, dbl, 0.5);
+    CHECK(tr.n == 2500);
+    e0 = total_energy(&tr.s[0]);
+    ke0 = tr.s[0].energy_kinetic_j;
+    for (i = 0; i < tr.n; ++i) {
+        double d = fabs(total_energy(&tr.s[i]) - e0);
+        if (d > worst) {
+            worst = d;
+        }
+    }
+    printf("  worst |E - E0| = %.4f J of KE0 %.1f J (%.4f %%)\n", worst, ke0, 100.0 * worst / ke0);
+    CHECK_MSG(worst < 0.005 * ke0, "worst energy drift %.3f J", worst);
+    /* the energy must actually move between forms for the test to mean
+     * anything: the wobbling masses and the MP spring oscillate */
+    {
+        double emax = 0.0;
+        for (i = 0; i < tr.n; ++i) {
+            if (tr.s[i].energy_elastic_j > emax) {
+                emax = tr.s[i].energy_elastic_j;
+            }
+        }
+        CHECK_MSG(emax > 0.01, "elastic energy stays at %.4f J: nothing was exchanged", emax);
+    }
+}
+
+static void test_free_flight(int dbl)
+{
+    gm_spec spec = base_spec("front-somersault", 2);
+    double g = spec.gravity_mps2;
+    double worst_pos = 0.0;
+    double worst_h = 0.0;
+    double h0;
+    int i;
+    TEST_CASE(dbl ? "free flight: ballistic CoM within 1 mm and constant angular momentum (double)"
+                  : "free flight: ballistic CoM within 1 mm and constant angular momentum (fixed)");
+    spec.contact_on = 0; /* muscles and damping stay on: internal forces only */
+    gm_touchdown_d(&spec);
+    run(&spec, dbl, 0.5);
+    h0 = tr.s[0].angular_momentum_kgm2ps;
+    for (i = 0; i < tr.n; ++i) {
+        double t = tr.s[i].t_s;
+        double y = tr.s[0].com_m[1] + tr.s[0].com_vel_mps[1] * t - 0.5 * g * t * t;
+        double vy = tr.s[0].com_vel_mps[1] - g * t;
+        double x = tr.s[0].com_m[0] + (tr.s[0].com_vel_mps[0] * (spec.td.travel_forward ? 1.0 : -1.0)) * t;
+        double e = fabs(tr.s[i].com_m[1] - y) + fabs(tr.s[i].com_m[0] - x) + 0.01 * fabs(tr.s[i].com_vel_mps[1] - vy);
+        if (e > worst_pos) {
+            worst_pos = e;
+        }
+        if (fabs(tr.s[i].angular_momentum_kgm2ps - h0) > worst_h) {
+            worst_h = fabs(tr.s[i].angular_momentum_kgm2ps - h0);
+        }
+    }
+    printf("  worst CoM deviation %.3g m, worst |H - H0| %.3g kg m^2/s\n", worst_pos, worst_h);
+    CHECK_MSG(worst_pos < 1e-3, "CoM off the parabola by %.3g m", worst_pos);
+    CHECK_MSG(worst_h < 0.02, "angular momentum changed by %.3g", worst_h);
+    /* the joints did move (muscles on), so the check is not trivial */
+    CHECK_MSG(fabs(tr.s[tr.n - 1].joint_deg[1] - tr.s[0].joint_deg[1]) > 1.0, "knee did not move");
+}
+
+static void test_impulse(int dbl)
+{
+    gm_spec spec = base_spec("back-somersault", 3);
+    double g = spec.gravity_mps2;
+    double imp_v = 0.0;
+    double imp_h = 0.0;
+    double mass = spec.toes.mass_kg + spec.foot.mass_kg + spec.shank.mass_kg + spec.thigh.mass_kg +
+                  spec.trunk.mass_kg + spec.upper_arm.mass_kg + spec.forearm.mass_kg + spec.wob_shank.mass_kg +
+                  spec.wob_thigh.mass_kg + spec.wob_trunk.mass_kg;
+    double dpv;
+    double dph;
+    int i;
+    TEST_CASE(dbl ? "landing: foot-mat impulse equals the change of momentum, 0.5 % (double)"
+                  : "landing: foot-mat impulse equals the change of momentum, 0.5 % (fixed)");
+    gm_touchdown_d(&spec);
+    run(&spec, dbl, 0.1);
+    for (i = 0; i + 1 < tr.n; ++i) {
+        double dt = tr.s[i + 1].t_s - tr.s[i].t_s;
+        /* sample i holds the forces that act over [t_i, t_i+1] */
+        imp_v += (tr.s[i].foot_mat_force_n - mass * g) * dt;
+        imp_h += tr.s[i].grf_horiz_n * dt;
+    }
+    dpv = mass * (tr.s[tr.n - 1].com_vel_mps[1] - tr.s[0].com_vel_mps[1]);
+    dph = mass * (tr.s[tr.n - 1].com_vel_mps[0] - tr.s[0].com_vel_mps[0]);
+    printf("  vertical impulse %.2f N s vs dp %.2f; horizontal %.2f vs %.2f\n", imp_v, dpv, imp_h, dph);
+    CHECK_MSG(fabs(imp_v - dpv) < 0.005 * fabs(dpv), "vertical %.3f vs %.3f", imp_v, dpv);
+    CHECK_MSG(fabs(imp_h - dph) < 0.005 * fabs(dpv), "horizontal %.3f vs %.3f", imp_h, dph);
+}
+
+static void test_standing(int dbl)
+{
+    gm_spec spec = base_spec("back-somersault", 1);
+    double weight;
+    double mean = 0.0;
+    int i;
+    int n = 0;
+    TEST_CASE(dbl ? "quiet standing settles at GRF = body weight within 1 % (double)"
+                  : "quiet standing settles at GRF = body weight within 1 % (fixed)");
+    /* upright: ankle 90, knee and hip straight, arms down, toes in line,
+     * at rest on the mat; joints held by stiff test springs, muscles off */
+    spec.td.ankle_deg = 90.0;
+    spec.td.knee_deg = 180.0;
+    spec.td.hip_deg = 180.0;
+    spec.td.shoulder_deg = 0.0;
+    spec.td.mp_deg = 180.0;
+    spec.td.elbow_deg = 180.0;
+    spec.td.shoulder_dps = spec.td.hip_dps = spec.td.knee_dps = spec.td.ankle_dps = spec.td.mp_dps = 0.0;
+    spec.td.v_down_mps = 0.0;
+    spec.td.v_horiz_mps = 0.0;
+    spec.td.com_ahead_of_mp_m = -0.07; /* CoM between heel and MP */
+    spec.muscles_on = 0;
+    spec.hold_nm_per_rad = 20000.0;
+    spec.hold_nms_per_rad = 200.0;
+    gm_touchdown_d(&spec);
+    weight = 9.81 * (spec.toes.mass_kg + spec.foot.mass_kg + spec.shank.mass_kg + spec.thigh.mass_kg +
+                     spec.trunk.mass_kg + spec.upper_arm.mass_kg + spec.forearm.mass_kg + spec.wob_shank.mass_kg +
+                     spec.wob_thigh.mass_kg + spec.wob_trunk.mass_kg);
+    run(&spec, dbl, 3.0);
+    for (i = tr.n - 500; i < tr.n; ++i) {
+        mean += tr.s[i].grf_vert_n;
+        n++;
+    }
+    mean /= n;
+    printf("  mean GRF over the last 0.1 s %.1f N, body weight %.1f N; final contact bits %d\n", mean, weight,
+           tr.s[tr.n - 1].contact_bits);
+    CHECK_MSG(fabs(mean - weight) < 0.01 * weight, "GRF %.1f vs weight %.1f", mean, weight);
+    CHECK(tr.s[tr.n - 1].contact_bits != 0);
+}
+
+int main(void)
+{
+    int dbl;
+    for (dbl = 1; dbl >= 0; --dbl) {
+        test_energy(dbl);
+        test_free_flight(dbl);
+        test_impulse(dbl);
+        test_standing(dbl);
+    }
+    return test_summary("test_gm_physics");
+}
