@@ -262,9 +262,8 @@ static int anneal(sa_state *s, const opt_sa_options *o, opt_result *r)
         }
     }
     for (i = 0; i < neps; ++i) {
-        fstar[i] = HUGE_VAL;
+        fstar[i] = HUGE_VAL; /* simann.f's 1e20: no stage-end value yet */
     }
-    fstar[0] = s->fx;
 
     for (;;) {
         int quit;

@@ -261,7 +261,7 @@ static void sa_bounds(void)
     opt_sa_options o;
     opt_result r;
     tf_ctx c;
-    TEST_CASE("sa: minimum outside the box → the corner, never an evaluation outside");
+    TEST_CASE("sa: minimum outside the box → the corner, never an evaluation outside; 2 threads = 1");
     opt_sa_defaults(&o);
     o.threads = 2;
     CHECK(run_sa(sphere, 2, lo, hi, x0, centre, &o, &r, &c, "sa sphere, optimum at corner") == 0);
@@ -271,6 +271,15 @@ static void sa_bounds(void)
     CHECK(r.redrawn > 0); /* the redraw rule was exercised */
     CHECK(c.calls == r.calls);
     tf_done(&c);
+    {
+        /* the whole converged run again on one thread: the same run */
+        opt_result one;
+        o.threads = 1;
+        CHECK(run_sa(sphere, 2, lo, hi, x0, centre, &o, &one, &c, "sa sphere, corner, 1 thread") == 0);
+        CHECK(same_run(&r, &one, 2));
+        CHECK(one.calls == one.evaluations && r.calls > r.evaluations);
+        tf_done(&c);
+    }
 }
 
 static void sa_reproducible(void)
