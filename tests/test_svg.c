@@ -665,6 +665,37 @@ static void bar_negative(void)
     doc_free(&d);
 }
 
+static void empty_plot(void)
+{
+    static const double xs[3] = { NAN, NAN, NAN };
+    svg_series s;
+    svg_line_plot p;
+    xml_stats st;
+    doc d;
+    TEST_CASE("line plot: no finite data still gives a valid, labelled empty plot");
+    memset(&s, 0, sizeof s);
+    memset(&p, 0, sizeof p);
+    s.label = "all NaN";
+    s.x = xs;
+    s.y = xs;
+    s.n = 3;
+    p.title = "nothing to show";
+    p.x_label = "time (s)";
+    p.y_label = "force (N)";
+    p.series = &s;
+    p.n_series = 1;
+    d = capture_line(&p);
+    CHECK(d.rc == 0 && d.text != NULL);
+    if (d.text != NULL) {
+        st = xml_check(d.text, d.len);
+        CHECK_MSG(st.ok, "not well-formed: %s", st.error);
+        CHECK(st.bad_numbers == 0 && st.texts_outside == 0);
+        CHECK(strstr(d.text, "nan") == NULL);
+        CHECK(strstr(d.text, "all NaN") != NULL);
+    }
+    doc_free(&d);
+}
+
 static void formats_and_errors(void)
 {
     char buf[64];
@@ -726,6 +757,7 @@ int main(void)
     many_series();
     bar_chart();
     bar_negative();
+    empty_plot();
     formats_and_errors();
     return test_summary("test_svg");
 }
