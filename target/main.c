@@ -14,6 +14,10 @@
 
 #define LM_MAX_SCENARIOS 64u
 
+/* start-up probes: .data must have been copied and .bss zeroed */
+static volatile uint32_t lm_data_probe = 0x1234ABCDu;
+static volatile uint32_t lm_bss_probe;
+
 /* the second space-separated word of the command line, or "" */
 static const char *first_arg(char *cmd, uint32_t size)
 {
@@ -49,6 +53,10 @@ int main(void)
     const char *name = "";
     uint32_t status = LM_EXIT_OK;
     lm_fmt f;
+    if ((lm_data_probe != 0x1234ABCDu) || (lm_bss_probe != 0u)) {
+        sh_write0("start-up failed: .data not copied or .bss not zeroed\n");
+        return (int)LM_EXIT_STARTUP;
+    }
     if (sh_get_cmdline(cmd, sizeof cmd) == 0) {
         name = first_arg(cmd, sizeof cmd);
     }

@@ -11,6 +11,7 @@
 #define LM_EXIT_USAGE 1u     /* unknown scenario name on the command line */
 #define LM_EXIT_OUTPUT 2u    /* a result line did not fit its buffer */
 #define LM_EXIT_FAULT 3u     /* a CPU fault or unexpected exception */
+#define LM_EXIT_STARTUP 4u   /* .data not copied or .bss not zeroed */
 
 /* bytes of the fixed stack section, and the most of it ever used (stack
  * painted at reset, scanned for the first overwritten word) */

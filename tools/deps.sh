@@ -21,6 +21,7 @@ test|check|all)
     want xz xz-utils
     [ -x /bin/busybox ] || [ -x /usr/bin/busybox ] || need="$need busybox-static"
     want valgrind valgrind
+    want clang clang # tests/sh/target.sh: the determinism test builds with clang too
     ;;
 esac
 case "$mode" in
