@@ -17,6 +17,15 @@ __attribute__((noinline)) void lm_step_end(void)
     __asm__ volatile("" ::: "memory");
 }
 
+/* One step between the markers; a separate, never-inlined function so that
+ * callgrind can collect exactly the steps (--toggle-collect='lm_run_step*'). */
+__attribute__((noinline)) void lm_run_step(const lm_scenario *s)
+{
+    lm_step_begin();
+    s->step();
+    lm_step_end();
+}
+
 void lm_run(const lm_scenario *s, lm_run_result *r)
 {
     uint64_t h = LM_FNV64_OFFSET;
@@ -27,9 +36,7 @@ void lm_run(const lm_scenario *s, lm_run_result *r)
     s->init();
     h = lm_hash_fields(h, s->state, s->state_fields, s->n_state_fields);
     for (k = 0u; k < s->steps; ++k) {
-        lm_step_begin();
-        s->step();
-        lm_step_end();
+        lm_run_step(s);
         h = lm_hash_fields(h, s->state, s->state_fields, s->n_state_fields);
     }
     r->hash = h;

@@ -37,5 +37,7 @@ const lm_scenario *lm_find_scenario(const char *name);
  * them; callgrind can toggle on them too. */
 void lm_step_begin(void);
 void lm_step_end(void);
+/* lm_step_begin(); s->step(); lm_step_end(); — never inlined */
+void lm_run_step(const lm_scenario *s);
 
 #endif

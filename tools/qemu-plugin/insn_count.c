@@ -3,7 +3,7 @@
  * exact counts of guest instructions executed between two marker
  * addresses, one count per visit, written one per line to a file.
  *
- *   qemu-system-arm ... -plugin ./libinsn_count.so,begin=0xADDR,end=0xADDR,out=FILE
+ *   qemu-system-arm ... -plugin ./libinsn_count.so,begin=0xADDR,end=0xADDR,out=FILE[,profile=K]
  *
  * Every guest instruction gets an inline 64-bit increment of a counter, so
  * the count is exact (independent of how code is split into translation
@@ -16,6 +16,11 @@
  * same either way). With begin == end the plugin records the count between
  * successive executions of that one address. Thumb addresses may be given
  * with bit 0 set (as `nm` prints them).
+ *
+ * profile=K additionally writes FILE.profile: for record K (0-based) only,
+ * how often each instruction address below 0x40000 executed in it
+ * ("0xADDR COUNT" lines) — diff two such profiles (a cheap and a dear step)
+ * to see which branches make a step's cost data-dependent.
  *
  * Debian ships no qemu-plugin.h: the few declarations used are written out
  * below, copied by hand from the v1 API (include/qemu/qemu-plugin.h,
@@ -74,12 +79,39 @@ static size_t cap_counts;
 static uint64_t unmatched_end;
 static char out_path[1024];
 
+#define PROFILE_LIMIT 0x40000u /* code addresses profiled: [0, PROFILE_LIMIT) */
+#define PROFILE_SLOTS (PROFILE_LIMIT / 2u)
+static long long profile_step = -1;
+static uint64_t *per_insn;      /* running execution count per halfword address */
+static uint64_t *per_insn_snap; /* snapshot at the begin of the profiled record */
+static uint64_t *per_insn_diff; /* counts within the profiled record */
+static size_t records_started;
+
+static void profile_mark(int at_begin_marker)
+{
+    size_t i;
+    if (per_insn == NULL) {
+        return;
+    }
+    if (at_begin_marker) {
+        if ((long long)records_started == profile_step) {
+            memcpy(per_insn_snap, per_insn, PROFILE_SLOTS * sizeof *per_insn);
+        }
+        records_started++;
+    } else if ((long long)n_counts == profile_step) {
+        for (i = 0; i < PROFILE_SLOTS; ++i) {
+            per_insn_diff[i] = per_insn[i] - per_insn_snap[i];
+        }
+    }
+}
+
 static void on_begin(unsigned int vcpu, void *udata)
 {
     (void)vcpu;
     (void)udata;
     at_begin = insn_total;
     armed = 1;
+    profile_mark(1);
 }
 
 static void record(uint64_t v)
@@ -104,6 +136,7 @@ static void on_end(unsigned int vcpu, void *udata)
         unmatched_end++;
         return;
     }
+    profile_mark(0);
     record(insn_total - at_begin);
     armed = 0;
 }
@@ -114,10 +147,12 @@ static void on_same(unsigned int vcpu, void *udata)
     (void)vcpu;
     (void)udata;
     if (armed) {
+        profile_mark(0);
         record(insn_total - at_begin);
     }
     at_begin = insn_total;
     armed = 1;
+    profile_mark(1);
 }
 
 static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
@@ -138,6 +173,9 @@ static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
             qemu_plugin_register_vcpu_insn_exec_cb(insn, on_end, QEMU_PLUGIN_CB_NO_REGS, NULL);
         }
         qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &insn_total, 1);
+        if (per_insn != NULL && va < PROFILE_LIMIT) {
+            qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &per_insn[va / 2u], 1);
+        }
     }
 }
 
@@ -145,7 +183,7 @@ static void at_exit(qemu_plugin_id_t id, void *udata)
 {
     FILE *f;
     size_t i;
-    char msg[256];
+    char msg[1100];
     (void)id;
     (void)udata;
     f = fopen(out_path, "w");
@@ -162,6 +200,23 @@ static void at_exit(qemu_plugin_id_t id, void *udata)
     }
     fclose(f);
     free(counts);
+    if (per_insn != NULL) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s.profile", out_path);
+        f = fopen(path, "w");
+        if (f != NULL) {
+            fprintf(f, "# insn_count profile of record %lld: address executions\n", profile_step);
+            for (i = 0; i < PROFILE_SLOTS; ++i) {
+                if (per_insn_diff[i] != 0) {
+                    fprintf(f, "0x%zx %" PRIu64 "\n", 2 * i, per_insn_diff[i]);
+                }
+            }
+            fclose(f);
+        }
+        free(per_insn);
+        free(per_insn_snap);
+        free(per_insn_diff);
+    }
 }
 
 static int parse_addr(const char *s, uint64_t *out)
@@ -188,10 +243,12 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_
             have_begin = parse_addr(a + 6, &begin_addr);
         } else if (strncmp(a, "end=", 4) == 0) {
             have_end = parse_addr(a + 4, &end_addr);
+        } else if (strncmp(a, "profile=", 8) == 0) {
+            profile_step = strtoll(a + 8, NULL, 10);
         } else if (strncmp(a, "out=", 4) == 0) {
             snprintf(out_path, sizeof out_path, "%s", a + 4);
         } else {
-            fprintf(stderr, "insn_count: unknown argument '%s' (begin=ADDR end=ADDR out=FILE)\n", a);
+            fprintf(stderr, "insn_count: unknown argument '%s' (begin=ADDR end=ADDR out=FILE profile=K)\n", a);
             return -1;
         }
     }
@@ -201,6 +258,15 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_
     }
     if (!have_end) {
         end_addr = begin_addr;
+    }
+    if (profile_step >= 0) {
+        per_insn = calloc(PROFILE_SLOTS, sizeof *per_insn);
+        per_insn_snap = calloc(PROFILE_SLOTS, sizeof *per_insn);
+        per_insn_diff = calloc(PROFILE_SLOTS, sizeof *per_insn);
+        if (per_insn == NULL || per_insn_snap == NULL || per_insn_diff == NULL) {
+            fprintf(stderr, "insn_count: out of memory for profile\n");
+            return -1;
+        }
     }
     qemu_plugin_register_vcpu_tb_trans_cb(id, tb_trans);
     qemu_plugin_register_atexit_cb(id, at_exit, NULL);
