@@ -197,10 +197,12 @@ test-unit: target-build
 target-build: $(TGT_ELFS) $(TGT_HOST_RUNS) $(TGT_DIR)/m4/neg_heap.o \
               $(TGT_DIR)/m4/neg_float.o $(TGT_DIR)/m3/neg_float.o
 
-target-test: target-build
+target-test: deps
+	@$(MAKE) --no-print-directory target-build
 	@BUILD=$(BUILD) sh tests/sh/target.sh
 
-bench-insn: target-build $(TGT_PLUGIN)
+bench-insn: deps
+	@$(MAKE) --no-print-directory target-build $(TGT_PLUGIN)
 	@BUILD=$(BUILD) sh tools/target/bench_insn.sh
 
 # scenario registry: every "const lm_scenario LM_SCENARIO(id)" line of target/scn_*.c

@@ -52,6 +52,8 @@ for cpu in m4 m3; do
     done
 done
 
+echo "(max/min <= 1.10 is the deterministic-time claim for model scenarios; fx_ops is a"
+echo " micro-benchmark of single operations on random operands, expected to exceed it)"
 echo "== host instructions per step (callgrind Ir, x86-64) =="
 if ! command -v valgrind >/dev/null 2>&1; then
     echo "bench: valgrind not installed (tools/deps.sh installs it)" >&2
