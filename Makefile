@@ -194,8 +194,9 @@ TGT_PLUGIN    := $(TGT_DIR)/plugin/libinsn_count.so
 .PHONY: target-build target-test bench-insn tgt-force
 test-unit: target-build
 
+TGT_GEN_TOOLS := $(TGT_GEN_SRC:tools/target/%.c=$(TGT_DIR)/tools/%)
 target-build: $(TGT_ELFS) $(TGT_HOST_RUNS) $(TGT_DIR)/m4/neg_heap.o \
-              $(TGT_DIR)/m4/neg_float.o $(TGT_DIR)/m3/neg_float.o
+              $(TGT_DIR)/m4/neg_float.o $(TGT_DIR)/m3/neg_float.o $(TGT_GEN_TOOLS) $(TGT_GEN_INC)
 
 target-test: deps
 	@$(MAKE) --no-print-directory target-build
