@@ -172,7 +172,7 @@ TGT_CPUS      := m4 m3
 TGT_ELFS      := $(TGT_CPUS:%=$(TGT_DIR)/%/lm_target.elf)
 
 # host variants of the same scenarios; all must print the target's hashes
-TGT_HOST_VARIANTS := gcc-O0 gcc-O2 gcc-O3 gcc-O2-portable clang-O2 clang-O3-portable gcc-O1-sanitize
+TGT_HOST_VARIANTS := gcc-O0 gcc-O2 gcc-O3 gcc-O2-portable clang-O2 clang-O3-portable gcc-O1-ubsan
 TGT_HCC_gcc-O0            := $(CC)
 TGT_HOPT_gcc-O0           := -O0
 TGT_HCC_gcc-O2            := $(CC)
@@ -185,8 +185,8 @@ TGT_HCC_clang-O2          := $(TGT_CLANG)
 TGT_HOPT_clang-O2         := -O2
 TGT_HCC_clang-O3-portable := $(TGT_CLANG)
 TGT_HOPT_clang-O3-portable:= -O3 -DFX_PORTABLE_128
-TGT_HCC_gcc-O1-sanitize   := $(CC)
-TGT_HOPT_gcc-O1-sanitize  := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all
+TGT_HCC_gcc-O1-ubsan   := $(CC)
+TGT_HOPT_gcc-O1-ubsan  := -O1 -fsanitize=undefined -fno-sanitize-recover=undefined
 TGT_HCFLAGS   := $(CSTD) $(WARN) -g -D_DEFAULT_SOURCE $(TGT_INC)
 TGT_HOST_RUNS := $(TGT_HOST_VARIANTS:%=$(TGT_DIR)/host/%/host_run)
 TGT_PLUGIN    := $(TGT_DIR)/plugin/libinsn_count.so

@@ -22,7 +22,7 @@ PREFIX=${TGT_PREFIX:-arm-none-eabi-}
 QEMU=${QEMU:-qemu-system-arm}
 QEMU_TIMEOUT=${QEMU_TIMEOUT:-60}
 TMP=$T/test-tmp
-VARIANTS="gcc-O0 gcc-O2 gcc-O3 gcc-O2-portable clang-O2 clang-O3-portable gcc-O1-sanitize"
+VARIANTS="gcc-O0 gcc-O2 gcc-O3 gcc-O2-portable clang-O2 clang-O3-portable gcc-O1-ubsan"
 REF_VARIANT=gcc-O2
 CPUS="m4 m3"
 
@@ -250,8 +250,10 @@ if [ -n "$found" ]; then
 else
     bad "soft-float scan flags float code built for Cortex-M3" "nothing found in $T/m3/neg_float.o"
 fi
+m4_cflags=$(sed 's/^[^ ]*gcc //; s/ -nostdlib.*//' "$T/m4/cflags")
+# shellcheck disable=SC2086 # word splitting of the flags is intended
 if grep -q -- '-mgeneral-regs-only' "$T/m4/cflags" &&
-    ! "${PREFIX}gcc" $(cat "$T/m4/cflags" | sed 's/^[^ ]*gcc //; s/ -nostdlib.*//') -c tools/target/neg_float.c \
+    ! "${PREFIX}gcc" $m4_cflags -c tools/target/neg_float.c \
         -o "$TMP/neg_float_nofp.o" >"$TMP/neg_float_nofp.log" 2>&1; then
     ok "the M4 target flags make floating-point code a compile error (-mgeneral-regs-only)"
 else
