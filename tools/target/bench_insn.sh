@@ -48,6 +48,12 @@ for cpu in m4 m3; do
             status=1
             continue
         fi
+        steps=$(sed -n 's/^scenario [^ ]* steps \([0-9]*\) .*/\1/p' "$OUT/$cpu-$s.console")
+        records=$(grep -vc '^#' "$f")
+        if [ "$records" != "$steps" ]; then
+            echo "bench: $cpu $s: $records records for $steps steps" >&2
+            status=1
+        fi
         sh tools/target/insn_report.sh "$cpu $s" "$f" || status=1
     done
 done
