@@ -31,46 +31,6 @@ static uint64_t fx_mag(int64_t a)
     return (a < 0) ? (0u - (uint64_t)a) : (uint64_t)a;
 }
 
-fx_t fx_add(fx_status *st, fx_t a, fx_t b)
-{
-    if ((b > 0) && (a > (FX_MAX - b))) {
-        fx_flag(st, FX_F_ADD_OVF);
-        return FX_MAX;
-    }
-    if ((b <= 0) && (a < (FX_MIN_SAT - b))) {
-        fx_flag(st, FX_F_ADD_OVF);
-        return FX_MIN_SAT;
-    }
-    return a + b;
-}
-
-fx_t fx_sub(fx_status *st, fx_t a, fx_t b)
-{
-    if ((b < 0) && (a > (FX_MAX + b))) {
-        fx_flag(st, FX_F_ADD_OVF);
-        return FX_MAX;
-    }
-    if ((b >= 0) && (a < (FX_MIN_SAT + b))) {
-        fx_flag(st, FX_F_ADD_OVF);
-        return FX_MIN_SAT;
-    }
-    return a - b;
-}
-
-fx_t fx_neg(fx_status *st, fx_t a)
-{
-    if (a < FX_MIN_SAT) { /* only INT64_MIN */
-        fx_flag(st, FX_F_ADD_OVF);
-        return FX_MAX;
-    }
-    return -a;
-}
-
-fx_t fx_abs(fx_status *st, fx_t a)
-{
-    return (a < 0) ? fx_neg(st, a) : a;
-}
-
 /* ---- 128-bit helpers ------------------------------------------------- */
 
 fx_u128 fx_umul64_portable(uint64_t a, uint64_t b)
@@ -156,11 +116,6 @@ static fx_t fx_mul_impl(fx_status *st, fx_t a, fx_t b, int portable)
     return neg ? -(fx_t)r : (fx_t)r;
 }
 
-fx_t fx_mul(fx_status *st, fx_t a, fx_t b)
-{
-    return fx_mul_impl(st, a, b, 0);
-}
-
 fx_t fx_mul_portable(fx_status *st, fx_t a, fx_t b)
 {
     return fx_mul_impl(st, a, b, 1);
@@ -198,12 +153,23 @@ static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
 #if FX_HAVE_INT128
     if (!portable) {
         fx_native_u128 n = ((fx_native_u128)ua << 32) + (ub >> 1);
-        fx_native_u128 qq = n / ub;
-        if (qq > (fx_native_u128)FX_MAX) {
+        uint64_t n_hi = (uint64_t)(n >> 64);
+        if (n_hi >= ub) { /* quotient >= 2^64 */
             fits = 0;
             q = 0u;
         } else {
-            q = (uint64_t)qq;
+#if defined(__x86_64__) && defined(__GNUC__)
+            /* one 128/64 hardware divide (exact, so the same result as the
+             * portable path); safe because n_hi < ub, so it cannot trap */
+            uint64_t rem;
+            __asm__("divq %4" : "=a"(q), "=d"(rem) : "a"((uint64_t)n), "d"(n_hi), "rm"(ub) : "cc");
+            (void)rem;
+#else
+            q = (uint64_t)(n / ub);
+#endif
+        }
+        if (fits && (q > (uint64_t)FX_MAX)) {
+            fits = 0;
         }
     } else
 #endif

@@ -60,14 +60,15 @@ typedef struct fx_u128 {
 
 void fx_status_reset(fx_status *st);
 
-/* a + b, a - b, -a: saturating. */
-fx_t fx_add(fx_status *st, fx_t a, fx_t b);
-fx_t fx_sub(fx_status *st, fx_t a, fx_t b);
-fx_t fx_neg(fx_status *st, fx_t a);
-fx_t fx_abs(fx_status *st, fx_t a);
+/* a + b, a - b, -a, |a|: saturating (inline, below). */
+static inline fx_t fx_add(fx_status *st, fx_t a, fx_t b);
+static inline fx_t fx_sub(fx_status *st, fx_t a, fx_t b);
+static inline fx_t fx_neg(fx_status *st, fx_t a);
+static inline fx_t fx_abs(fx_status *st, fx_t a);
 
-/* a * b in Q32.32, rounded to nearest (ties away from zero), saturating. */
-fx_t fx_mul(fx_status *st, fx_t a, fx_t b);
+/* a * b in Q32.32, rounded to nearest (ties away from zero), saturating
+ * (inline, below). */
+static inline fx_t fx_mul(fx_status *st, fx_t a, fx_t b);
 /* a * k for an integer k (exact, saturating). */
 fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k);
 /* a / b in Q32.32, rounded to nearest (ties away from zero). b == 0 sets
@@ -103,5 +104,89 @@ uint64_t fx_udiv128_portable(fx_u128 n, uint64_t d, int *fits);
  * the equivalence tests; identical results to fx_mul / fx_div by design). */
 fx_t fx_mul_portable(fx_status *st, fx_t a, fx_t b);
 fx_t fx_div_portable(fx_status *st, fx_t a, fx_t b);
+
+/* ---- inline hot path: add, sub, neg, abs, mul ------------------------ */
+
+#if defined(__SIZEOF_INT128__) && !defined(FX_PORTABLE_128)
+#define FX_INLINE_INT128 1
+__extension__ typedef unsigned __int128 fx_inline_u128;
+#else
+#define FX_INLINE_INT128 0
+#endif
+
+/* record a saturating event (sticky) */
+static inline void fx_flag_inline(fx_status *st, uint32_t bit)
+{
+    st->flags |= bit;
+    if (st->events != UINT32_MAX) {
+        st->events++;
+    }
+}
+
+static inline fx_t fx_add(fx_status *st, fx_t a, fx_t b)
+{
+    if ((b > 0) && (a > (FX_MAX - b))) {
+        fx_flag_inline(st, FX_F_ADD_OVF);
+        return FX_MAX;
+    }
+    if ((b <= 0) && (a < (FX_MIN_SAT - b))) {
+        fx_flag_inline(st, FX_F_ADD_OVF);
+        return FX_MIN_SAT;
+    }
+    return a + b;
+}
+
+static inline fx_t fx_sub(fx_status *st, fx_t a, fx_t b)
+{
+    if ((b < 0) && (a > (FX_MAX + b))) {
+        fx_flag_inline(st, FX_F_ADD_OVF);
+        return FX_MAX;
+    }
+    if ((b >= 0) && (a < (FX_MIN_SAT + b))) {
+        fx_flag_inline(st, FX_F_ADD_OVF);
+        return FX_MIN_SAT;
+    }
+    return a - b;
+}
+
+static inline fx_t fx_neg(fx_status *st, fx_t a)
+{
+    if (a < FX_MIN_SAT) { /* only INT64_MIN */
+        fx_flag_inline(st, FX_F_ADD_OVF);
+        return FX_MAX;
+    }
+    return -a;
+}
+
+static inline fx_t fx_abs(fx_status *st, fx_t a)
+{
+    return (a < 0) ? fx_neg(st, a) : a;
+}
+
+static inline fx_t fx_mul(fx_status *st, fx_t a, fx_t b)
+{
+    uint64_t ua = (a < 0) ? (0u - (uint64_t)a) : (uint64_t)a;
+    uint64_t ub = (b < 0) ? (0u - (uint64_t)b) : (uint64_t)b;
+    int neg = ((a < 0) != (b < 0));
+    uint64_t hi;
+    uint64_t lo;
+    uint64_t r;
+#if FX_INLINE_INT128
+    fx_inline_u128 p = (fx_inline_u128)ua * ub + ((fx_inline_u128)1 << 31); /* round half away from zero */
+    hi = (uint64_t)(p >> 64);
+    lo = (uint64_t)p;
+#else
+    fx_u128 p = fx_umul64_portable(ua, ub);
+    lo = p.lo + ((uint64_t)1u << 31);
+    hi = p.hi + ((lo < p.lo) ? 1u : 0u);
+#endif
+    /* result = p >> 32 must be < 2^63, i.e. hi < 2^31 */
+    if ((hi >> 31) != 0u) {
+        fx_flag_inline(st, FX_F_MUL_OVF);
+        return neg ? FX_MIN_SAT : FX_MAX;
+    }
+    r = (hi << 32) | (lo >> 32);
+    return neg ? -(fx_t)r : (fx_t)r;
+}
 
 #endif

@@ -65,11 +65,38 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
             f = v_neg(st, v_add(st, v_scale(st, delta, k_r2), v_scale(st, delta_v, wp->damping_ns_per_m)));
             w->wob_force[i][e] = f;
             net = v_add(st, net, f);
-            torque = r_add(st, torque, v_cross(st, arm_w, f));
+            /* the pair (f on the wobbling mass, -f on the bone) acts at one
+             * point, the bone's attachment, so it carries no net moment and
+             * the whole body's angular momentum is conserved (applying f at
+             * the wobbling mass's own end would leave Δ × f_damping) */
+            torque = r_add(st, torque, v_cross(st, v_sub(st, p_b, pos), f));
             gm_apply_point_force(st, m, d, wp->bone, arm_b, v_neg(st, f));
         }
         w->wob_acc[i] = v_scale(st, net, r_div(st, R_ONE, wp->mass_kg));
         w->wob_alpha[i] = r_div(st, torque, wp->inertia_kgm2);
+    }
+}
+
+void gm_force_limits(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    int32_t j;
+    for (j = 0; j <= GM_NJ; ++j) {
+        const gm_joint_params *jp = (j < GM_NJ) ? &m->joint[j] : &m->mp_joint;
+        real_t angle = gm_joint_angle_deg(st, d, jp);
+        real_t rate = gm_joint_rate_dps(st, d, jp);
+        /* signed penetration past the nearer limit (0 inside the range);
+         * both sides are computed every time, so the cost is constant */
+        real_t below = r_min(r_sub(st, angle, m->limit_min_deg[j]), R_ZERO);
+        real_t above = r_max(r_sub(st, angle, m->limit_max_deg[j]), R_ZERO);
+        real_t pen = r_add(st, below, above);
+        /* the damper fades in over the first 2° past the limit, so meeting
+         * the stop at speed is not an impulse the fixed step cannot follow */
+        real_t fade = r_min(r_mul(st, r_abs(st, pen), RC(0.5)), R_ONE);
+        real_t t = r_neg(st, r_add(st, r_mul(st, m->limit_k_nm_per_deg[j], pen),
+                                   r_mul(st, r_mul(st, m->limit_c_nms_per_deg[j], fade), rate)));
+        d->work.limit_torque[j] = t;
+        gm_apply_joint_torque(st, d, jp, t);
     }
 }
 
@@ -186,20 +213,29 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         zd = r_sub(st, r_neg(st, vel.y), ud_top);
         fv = m->on.contact ? r_mul(st, cp->vert_share, mat_spring_force(st, top_spring, z, zd)) : R_ZERO;
         d->in_contact[i] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
+        /* at the start of a step (stage 0) an unloaded point drags its
+         * anchor along, so it touches down with zero horizontal deformation;
+         * the anchor then stays fixed through the step's stages */
+        if (d->stage == 0 && !d->in_contact[i]) {
+            d->anchor_x_m[i] = pos.x;
+        }
         /* evaluated whether or not the point touches, so the step's cost
          * does not depend on the contact state */
         fh = r_mul(st, cp->horiz_share, mat_horiz_force(st, &m->mat_h, r_sub(st, pos.x, d->anchor_x_m[i]), vel.x));
         fh = d->in_contact[i] ? fh : R_ZERO;
         /* the foot sticks unless |Fh| exceeds μ Fv; then the force is held
-         * at the limit and the anchor moves (slip) */
+         * at the limit and (at stage 0) the anchor is pulled in by the
+         * same ratio: the point slides */
         limit = r_mul(st, m->friction_coeff, fv);
         afh = r_abs(st, fh);
         {
             real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
             int slip = (afh > limit);
+            real_t xrel = r_sub(st, pos.x, d->anchor_x_m[i]);
             w->slip_ratio[i] = slip ? ratio : R_ONE;
             fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
-            if (slip) {
+            if (slip && d->stage == 0) {
+                d->anchor_x_m[i] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
                 d->flags |= GM_F_SLIP;
             }
         }

@@ -146,6 +146,12 @@ typedef struct gm_model {
     gm_muscle_params mus[GM_NM];
     real_t angle_factor_floor;         /* lower bound of 1 - r(θ-θopt)^2 (§5.2.3) */
     real_t cc_speed_limit_dps;         /* clamp of the contractile velocity */
+    /* passive range-of-motion stops (not in the thesis, see data/gymnast/model.ini):
+     * beyond [min, max] a joint meets -k Δ - c ω (Δ in °, ω in °/s) */
+    real_t limit_min_deg[GM_NJ + 1];   /* ankle, knee, hip, shoulder, MP */
+    real_t limit_max_deg[GM_NJ + 1];
+    real_t limit_k_nm_per_deg[GM_NJ + 1];
+    real_t limit_c_nms_per_deg[GM_NJ + 1];
     real_t hold_nm_per_rad;            /* tests only: stiff springs holding every joint at its
                                           touchdown angle (0 in all real runs) */
     real_t hold_nms_per_rad;
@@ -231,6 +237,7 @@ typedef struct gm_work {
     gm_vec contact_force[GM_NC];  /* on the foot (x horizontal, y vertical) */
     real_t joint_torque[GM_NJ];   /* net, extension positive */
     real_t mp_torque;
+    real_t limit_torque[GM_NJ + 1];   /* passive stop torques, extension positive */
     real_t muscle_force[GM_NM];
     real_t cc_rate_dps[GM_NM];    /* dθcc/dt */
     real_t layer_acc[MAT_MAX_MASSES];
@@ -263,6 +270,7 @@ typedef struct gm_data {
     mat_vert_state mat;
     real_t anchor_x_m[GM_NC];          /* horizontal anchor of each contact point */
     int32_t in_contact[GM_NC];
+    int32_t stage;                     /* Runge–Kutta stage being evaluated (0 … 3) */
     gm_muscle_state mus[GM_NM];
     gm_outputs out;
     gm_work work;

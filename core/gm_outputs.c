@@ -107,7 +107,7 @@ static real_t energies_elastic(const gm_model *m, gm_data *d)
         e = r_add(st, e, r_mul(st, r_mul(st, m->mat.spring[i].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
     }
     for (i = 0; i < GM_NC; ++i) {
-        real_t z = r_max(w->contact_z[i], R_ZERO);
+        real_t z = m->on.contact ? r_max(w->contact_z[i], R_ZERO) : R_ZERO;
         real_t k = r_mul(st, m->mat.spring[top].stiffness_n_per_m, m->contact[i].vert_share);
         e = r_add(st, e, r_mul(st, r_mul(st, k, r_mul(st, z, z)), RC(0.5)));
         if (m->mat_h.law == MAT_HLAW_LINEAR) {

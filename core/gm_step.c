@@ -152,49 +152,100 @@ void gm_init(const gm_model *m, gm_data *d)
     }
 }
 
-static void integrate(const gm_model *m, gm_data *d)
+/* The integrated state, as one flat vector (fixed layout):
+ *   q, qd, wobbling masses (x, y, angle, then their rates), mat layers
+ *   (displacement, velocity), contractile-component angles. */
+#define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * MAT_MAX_MASSES + GM_NM)
+
+static void state_get(const gm_data *d, real_t x[GM_NX])
 {
-    num_status *st = &d->num;
-    gm_work *w = &d->work;
-    real_t dt = m->dt_s;
+    int32_t n = 0;
     int32_t i;
-    /* semi-implicit Euler: velocities from the accelerations at t, then
-     * positions from the new velocities (symplectic for the conservative
-     * part: bounded energy error, see tests/test_gm_physics.c) */
+    int32_t k;
     for (i = 0; i < GM_NQ; ++i) {
-        d->qd[i] = r_add(st, d->qd[i], r_mul(st, d->qdd[i], dt));
-        d->q[i] = r_add(st, d->q[i], r_mul(st, d->qd[i], dt));
+        x[n++] = d->q[i];
     }
-    if (m->on.wobble) {
-        for (i = 0; i < GM_NW; ++i) {
-            d->wob_vel[i][0] = r_add(st, d->wob_vel[i][0], r_mul(st, w->wob_acc[i].x, dt));
-            d->wob_vel[i][1] = r_add(st, d->wob_vel[i][1], r_mul(st, w->wob_acc[i].y, dt));
-            d->wob_vel[i][2] = r_add(st, d->wob_vel[i][2], r_mul(st, w->wob_alpha[i], dt));
-            d->wob_pos[i][0] = r_add(st, d->wob_pos[i][0], r_mul(st, d->wob_vel[i][0], dt));
-            d->wob_pos[i][1] = r_add(st, d->wob_pos[i][1], r_mul(st, d->wob_vel[i][1], dt));
-            d->wob_pos[i][2] = r_add(st, d->wob_pos[i][2], r_mul(st, d->wob_vel[i][2], dt));
+    for (i = 0; i < GM_NQ; ++i) {
+        x[n++] = d->qd[i];
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        for (k = 0; k < 3; ++k) {
+            x[n++] = d->wob_pos[i][k];
+        }
+        for (k = 0; k < 3; ++k) {
+            x[n++] = d->wob_vel[i][k];
         }
     }
-    for (i = 0; i < m->mat.n_springs - 1; ++i) {
-        d->mat.vel_mps[i] = r_add(st, d->mat.vel_mps[i], r_mul(st, w->layer_acc[i], dt));
-        d->mat.disp_m[i] = r_add(st, d->mat.disp_m[i], r_mul(st, d->mat.vel_mps[i], dt));
+    for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        x[n++] = d->mat.disp_m[i];
+        x[n++] = d->mat.vel_mps[i];
     }
     for (i = 0; i < GM_NM; ++i) {
-        d->mus[i].cc_deg = r_add(st, d->mus[i].cc_deg, r_mul(st, w->cc_rate_dps[i], dt));
+        x[n++] = d->mus[i].cc_deg;
     }
-    for (i = 0; i < GM_NC; ++i) {
-        /* a loaded point keeps its anchor (scaled in when it slips); an
-         * unloaded one drags it along, so it lands with zero deformation */
-        real_t x = w->contact_pos[i].x;
-        real_t held = r_sub(st, x, r_mul(st, w->contact_xrel[i], w->slip_ratio[i]));
-        real_t free_x = r_add(st, x, r_mul(st, w->contact_vel[i].x, dt));
-        d->anchor_x_m[i] = d->in_contact[i] ? held : free_x;
-    }
-    d->time_s = r_add(st, d->time_s, dt);
-    d->step++;
 }
 
-void gm_step(const gm_model *m, gm_data *d)
+static void state_set(gm_data *d, const real_t x[GM_NX])
+{
+    int32_t n = 0;
+    int32_t i;
+    int32_t k;
+    for (i = 0; i < GM_NQ; ++i) {
+        d->q[i] = x[n++];
+    }
+    for (i = 0; i < GM_NQ; ++i) {
+        d->qd[i] = x[n++];
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        for (k = 0; k < 3; ++k) {
+            d->wob_pos[i][k] = x[n++];
+        }
+        for (k = 0; k < 3; ++k) {
+            d->wob_vel[i][k] = x[n++];
+        }
+    }
+    for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        d->mat.disp_m[i] = x[n++];
+        d->mat.vel_mps[i] = x[n++];
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        d->mus[i].cc_deg = x[n++];
+    }
+}
+
+/* time derivative of the state, from the forces just computed */
+static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
+{
+    const gm_work *w = &d->work;
+    int32_t n = 0;
+    int32_t i;
+    for (i = 0; i < GM_NQ; ++i) {
+        dx[n++] = d->qd[i];
+    }
+    for (i = 0; i < GM_NQ; ++i) {
+        dx[n++] = d->qdd[i];
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        int32_t on = m->on.wobble;
+        dx[n++] = on ? d->wob_vel[i][0] : R_ZERO;
+        dx[n++] = on ? d->wob_vel[i][1] : R_ZERO;
+        dx[n++] = on ? d->wob_vel[i][2] : R_ZERO;
+        dx[n++] = on ? w->wob_acc[i].x : R_ZERO;
+        dx[n++] = on ? w->wob_acc[i].y : R_ZERO;
+        dx[n++] = on ? w->wob_alpha[i] : R_ZERO;
+    }
+    for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        int32_t on = (i < m->mat.n_springs - 1);
+        dx[n++] = on ? d->mat.vel_mps[i] : R_ZERO;
+        dx[n++] = on ? w->layer_acc[i] : R_ZERO;
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        dx[n++] = w->cc_rate_dps[i];
+    }
+}
+
+/* forces and accelerations at the state now in d (time d->time_s) */
+static void evaluate(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
@@ -209,6 +260,7 @@ void gm_step(const gm_model *m, gm_data *d)
         gm_force_wobble(m, d);
     }
     gm_force_mp(m, d);
+    gm_force_limits(m, d);
     gm_force_muscles(m, d);
     gm_force_contact(m, d);
     gm_mass_matrix(m, d);
@@ -218,7 +270,52 @@ void gm_step(const gm_model *m, gm_data *d)
     if (!linsolve_ldl(st, GM_NQ, w->mass, rhs, d->qdd)) {
         d->flags |= GM_F_SINGULAR;
     }
-    gm_com_accelerations(m, d);
-    gm_outputs_compute(m, d);
-    integrate(m, d);
+}
+
+void gm_step(const gm_model *m, gm_data *d)
+{
+    /* Classical fourth-order Runge–Kutta at the fixed step. (Semi-implicit
+     * Euler was tried first: it is first order in the absolute-angle
+     * coordinates, and at 0.2 ms its momentum error over a landing was
+     * 3.5 % of the impulse; RK4 at 0.5 ms brings it below 0.1 %, see
+     * tests/test_gm_physics.c.) The outputs describe the state at the
+     * start of the step (stage 0). */
+    num_status *st = &d->num;
+    real_t x0[GM_NX];
+    real_t k[GM_NX];
+    real_t acc[GM_NX];
+    real_t xs[GM_NX];
+    real_t dt = m->dt_s;
+    real_t half = r_mul(st, dt, RC(0.5));
+    real_t t0 = d->time_s;
+    int32_t i;
+    int32_t s;
+    state_get(d, x0);
+    for (s = 0; s < 4; ++s) {
+        d->stage = s;
+        evaluate(m, d);
+        if (s == 0) {
+            gm_com_accelerations(m, d);
+            gm_outputs_compute(m, d);
+        }
+        state_rate(m, d, k);
+        for (i = 0; i < GM_NX; ++i) {
+            /* weights 1, 2, 2, 1 */
+            real_t kk = ((s == 1) || (s == 2)) ? r_mul_i(st, k[i], 2) : k[i];
+            acc[i] = (s == 0) ? kk : r_add(st, acc[i], kk);
+            /* next stage point: x0 + dt/2 k (stages 1, 2), x0 + dt k (3) */
+            xs[i] = r_add(st, x0[i], r_mul(st, k[i], (s == 2) ? dt : half));
+        }
+        if (s < 3) {
+            state_set(d, xs);
+            d->time_s = r_add(st, t0, (s == 2) ? dt : half);
+        }
+    }
+    for (i = 0; i < GM_NX; ++i) {
+        xs[i] = r_add(st, x0[i], r_mul(st, acc[i], r_mul(st, dt, RC(1.0 / 6.0))));
+    }
+    state_set(d, xs);
+    d->stage = 0;
+    d->time_s = r_add(st, t0, dt);
+    d->step++;
 }

@@ -40,9 +40,10 @@ real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, 
     real_t num = concentric ? fn->c_nm_dps
                             : r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
     real_t den = concentric ? r_add(st, fn->wc_dps, w_dps) : r_sub(st, fn->we_dps, w_dps);
-    real_t ratio = r_div(st, num, den);
+    real_t inv_den = r_div(st, R_ONE, den);
+    real_t ratio = r_mul(st, num, inv_den);
     /* d/dω of num/den: concentric -num/den^2, eccentric (den = ωe - ω) +num/den^2 */
-    real_t d = r_div(st, ratio, den);
+    real_t d = r_mul(st, ratio, inv_den);
     *slope = concentric ? r_neg(st, d) : d;
     return r_add(st, base, ratio);
 }
@@ -59,9 +60,10 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
     real_t p = r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin)); /* (1-a)(a-amin) > 0 */
     real_t n = r_sub(st, a, fn->amid);
     real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, a, 2)); /* P'(a) */
-    real_t t = r_div(st, n, p);
+    real_t inv_p = r_div(st, R_ONE, p);
+    real_t t = r_mul(st, n, inv_p);
     /* ω = ω1 + m n/p ; dω/da = m (p - n p')/p^2 = m (1 - t p')/p */
-    *dw_da = r_div(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), p);
+    *dw_da = r_mul(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), inv_p);
     return r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
 }
 
@@ -148,10 +150,15 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
     real_t g;
     real_t dg;
     int i;
+    /* MUSCLE_NEWTON_ITERS evaluations; the answer is the last point
+     * evaluated (its residual is what is reported) */
     for (i = 0; i < MUSCLE_NEWTON_ITERS; ++i) {
         real_t next;
         real_t mid;
         g = cc_residual(st, fn, in, af, a, &dg, &w, t_sec);
+        if (i == MUSCLE_NEWTON_ITERS - 1) {
+            break;
+        }
         if (g > R_ZERO) {
             lo = a; /* G decreases with a: the root is above */
         } else {
@@ -161,7 +168,6 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
         next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
         a = ((next > lo) && (next < hi)) ? next : mid;
     }
-    g = cc_residual(st, fn, in, af, a, &dg, &w, t_sec);
     *a_state = a;
     *residual_nm = r_abs(st, g);
     return w;

@@ -38,7 +38,8 @@ typedef double real_t;
 
 static inline real_t r_check(num_status *st, real_t v, uint32_t bit)
 {
-    if ((v > R_MAX_VALUE) || (v < -R_MAX_VALUE)) {
+    /* written so that NaN (which compares false) is flagged too */
+    if (!((v <= R_MAX_VALUE) && (v >= -R_MAX_VALUE))) {
         st->flags |= bit;
         if (st->events != UINT32_MAX) {
             st->events++;

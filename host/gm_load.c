@@ -107,6 +107,24 @@ static void read_model(ini_doc *d, gm_spec *s)
         snprintf(key, sizeof key, "contact.%s.horiz_share", pts[i]);
         num(d, "model", key, 0.0, 1.0, &s->contact_horiz_share[i]);
     }
+    {
+        static const char *const jn[5] = { "ankle", "knee", "hip", "shoulder", "mp" };
+        for (i = 0; i < 5; ++i) {
+            snprintf(key, sizeof key, "limit.%s.min_deg", jn[i]);
+            num(d, "model", key, -360.0, 720.0, &s->limit_min_deg[i]);
+            snprintf(key, sizeof key, "limit.%s.max_deg", jn[i]);
+            num(d, "model", key, -360.0, 720.0, &s->limit_max_deg[i]);
+            snprintf(key, sizeof key, "limit.%s.k_nm_per_deg", jn[i]);
+            num(d, "model", key, 0.0, 1e4, &s->limit_k_nm_per_deg[i]);
+            snprintf(key, sizeof key, "limit.%s.c_nms_per_deg", jn[i]);
+            num(d, "model", key, 0.0, 1e3, &s->limit_c_nms_per_deg[i]);
+            if (s->limit_min_deg[i] >= s->limit_max_deg[i]) {
+                const ini_entry *e = ini_find(d, "model", key);
+                ini_error(d, e ? e->line : 0, "limit.%s: min_deg must be below max_deg", jn[i]);
+            }
+        }
+        s->limits_on = 1;
+    }
     num(d, "mat", "springs", 1.0, 4.0, &n);
     s->mat.n_springs = (int)n;
     for (i = 0; i < s->mat.n_springs; ++i) {

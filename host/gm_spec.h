@@ -85,6 +85,8 @@ typedef struct gm_spec {
     double contact_vert_share[3];  /* heel, MP, toe */
     double contact_horiz_share[3];
     double friction_coeff;
+    double limit_min_deg[5], limit_max_deg[5], limit_k_nm_per_deg[5], limit_c_nms_per_deg[5];
+    int limits_on;
     int plate_zeroed;
     double hold_nm_per_rad, hold_nms_per_rad; /* tests: posture-holding springs (0 normally) */
     gm_spec_touchdown td;

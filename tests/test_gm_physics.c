@@ -68,7 +68,7 @@ static void test_energy(int dbl)
     spec.contact_on = 0;
     gm_touchdown_d(&spec);
     run(&spec, dbl, 0.5);
-    CHECK(tr.n == 2500);
+    CHECK(tr.n == (int)(0.5 / spec.dt_s + 0.5));
     e0 = total_energy(&tr.s[0]);
     ke0 = tr.s[0].energy_kinetic_j;
     for (i = 0; i < tr.n; ++i) {
@@ -92,38 +92,60 @@ static void test_energy(int dbl)
     }
 }
 
-static void test_free_flight(int dbl)
+static void free_flight_errors(gm_spec *spec, int dbl, double *worst_pos, double *worst_h)
 {
-    gm_spec spec = base_spec("front-somersault", 2);
-    double g = spec.gravity_mps2;
-    double worst_pos = 0.0;
-    double worst_h = 0.0;
+    double g = spec->gravity_mps2;
     double h0;
+    double sx = spec->td.travel_forward ? 1.0 : -1.0;
     int i;
-    TEST_CASE(dbl ? "free flight: ballistic CoM within 1 mm and constant angular momentum (double)"
-                  : "free flight: ballistic CoM within 1 mm and constant angular momentum (fixed)");
-    spec.contact_on = 0; /* muscles and damping stay on: internal forces only */
-    gm_touchdown_d(&spec);
-    run(&spec, dbl, 0.5);
+    gm_touchdown_d(spec);
+    run(spec, dbl, 0.5);
     h0 = tr.s[0].angular_momentum_kgm2ps;
+    *worst_pos = 0.0;
+    *worst_h = 0.0;
     for (i = 0; i < tr.n; ++i) {
         double t = tr.s[i].t_s;
         double y = tr.s[0].com_m[1] + tr.s[0].com_vel_mps[1] * t - 0.5 * g * t * t;
-        double vy = tr.s[0].com_vel_mps[1] - g * t;
-        double x = tr.s[0].com_m[0] + (tr.s[0].com_vel_mps[0] * (spec.td.travel_forward ? 1.0 : -1.0)) * t;
-        double e = fabs(tr.s[i].com_m[1] - y) + fabs(tr.s[i].com_m[0] - x) + 0.01 * fabs(tr.s[i].com_vel_mps[1] - vy);
-        if (e > worst_pos) {
-            worst_pos = e;
+        double x = tr.s[0].com_m[0] + sx * tr.s[0].com_vel_mps[0] * t;
+        double e = fabs(tr.s[i].com_m[1] - y) + fabs(tr.s[i].com_m[0] - x);
+        if (e > *worst_pos) {
+            *worst_pos = e;
         }
-        if (fabs(tr.s[i].angular_momentum_kgm2ps - h0) > worst_h) {
-            worst_h = fabs(tr.s[i].angular_momentum_kgm2ps - h0);
+        if (fabs(tr.s[i].angular_momentum_kgm2ps - h0) > *worst_h) {
+            *worst_h = fabs(tr.s[i].angular_momentum_kgm2ps - h0);
         }
     }
-    printf("  worst CoM deviation %.3g m, worst |H - H0| %.3g kg m^2/s\n", worst_pos, worst_h);
-    CHECK_MSG(worst_pos < 1e-3, "CoM off the parabola by %.3g m", worst_pos);
-    CHECK_MSG(worst_h < 0.02, "angular momentum changed by %.3g", worst_h);
-    /* the joints did move (muscles on), so the check is not trivial */
-    CHECK_MSG(fabs(tr.s[tr.n - 1].joint_deg[1] - tr.s[0].joint_deg[1]) > 1.0, "knee did not move");
+}
+
+static void test_free_flight(int dbl)
+{
+    gm_spec spec = base_spec("front-somersault", 2);
+    double pos;
+    double h;
+    double pos2;
+    double h2;
+    TEST_CASE(dbl ? "free flight, passive body: ballistic CoM within 0.1 mm, |dH| < 1e-3 kg m^2/s over 0.5 s (double)"
+                  : "free flight, passive body: ballistic CoM within 0.1 mm, |dH| < 1e-3 kg m^2/s over 0.5 s (fixed)");
+    spec.contact_on = 0;
+    spec.muscles_on = 0; /* wobbling masses, MP spring and dampers stay on */
+    free_flight_errors(&spec, dbl, &pos, &h);
+    printf("  worst CoM deviation %.3g m, worst |H - H0| %.3g kg m^2/s\n", pos, h);
+    CHECK_MSG(pos < 1e-4, "CoM off the parabola by %.3g m", pos);
+    CHECK_MSG(h < 1e-3, "angular momentum changed by %.3g", h);
+    CHECK_MSG(tr.s[tr.n - 1].wobble_disp_m[2] > 1e-4 || tr.s[tr.n / 2].wobble_disp_m[0] > 1e-4,
+              "the wobbling masses did not move: the check would be trivial");
+
+    TEST_CASE(dbl ? "free flight, muscles on: CoM and H errors small and shrink with the step (double)"
+                  : "free flight, muscles on: CoM and H errors small and shrink with the step (fixed)");
+    spec.muscles_on = 1;
+    free_flight_errors(&spec, dbl, &pos, &h);
+    CHECK_MSG(fabs(tr.s[tr.n - 1].joint_deg[1] - tr.s[0].joint_deg[1]) > 1.0, "the knee did not move");
+    spec.dt_s /= 2.0;
+    free_flight_errors(&spec, dbl, &pos2, &h2);
+    printf("  dt %.2g: CoM %.3g m, dH %.3g; dt/2: CoM %.3g m, dH %.3g\n", 2.0 * spec.dt_s, pos, h, pos2, h2);
+    CHECK_MSG(pos < 1e-3 && h < 0.05, "errors %.3g m, %.3g", pos, h);
+    /* integration error (not a modelling error): halving dt must cut it */
+    CHECK_MSG(h2 < 0.5 * h || h < 1e-6, "dH %.3g -> %.3g did not converge", h, h2);
 }
 
 static void test_impulse(int dbl)
@@ -138,15 +160,15 @@ static void test_impulse(int dbl)
     double dpv;
     double dph;
     int i;
-    TEST_CASE(dbl ? "landing: foot-mat impulse equals the change of momentum, 0.5 % (double)"
-                  : "landing: foot-mat impulse equals the change of momentum, 0.5 % (fixed)");
+    TEST_CASE(dbl ? "landing: foot-mat impulse equals the change of momentum within 0.5 % (double)"
+                  : "landing: foot-mat impulse equals the change of momentum within 0.5 % (fixed)");
     gm_touchdown_d(&spec);
     run(&spec, dbl, 0.1);
     for (i = 0; i + 1 < tr.n; ++i) {
         double dt = tr.s[i + 1].t_s - tr.s[i].t_s;
-        /* sample i holds the forces that act over [t_i, t_i+1] */
-        imp_v += (tr.s[i].foot_mat_force_n - mass * g) * dt;
-        imp_h += tr.s[i].grf_horiz_n * dt;
+        /* trapezoid rule over the samples (forces at each step's start) */
+        imp_v += (0.5 * (tr.s[i].foot_mat_force_n + tr.s[i + 1].foot_mat_force_n) - mass * g) * dt;
+        imp_h += 0.5 * (tr.s[i].grf_horiz_n + tr.s[i + 1].grf_horiz_n) * dt;
     }
     dpv = mass * (tr.s[tr.n - 1].com_vel_mps[1] - tr.s[0].com_vel_mps[1]);
     dph = mass * (tr.s[tr.n - 1].com_vel_mps[0] - tr.s[0].com_vel_mps[0]);
@@ -177,8 +199,8 @@ static void test_standing(int dbl)
     spec.td.v_horiz_mps = 0.0;
     spec.td.com_ahead_of_mp_m = -0.07; /* CoM between heel and MP */
     spec.muscles_on = 0;
-    spec.hold_nm_per_rad = 20000.0;
-    spec.hold_nms_per_rad = 200.0;
+    spec.hold_nm_per_rad = 3000.0; /* stiff, yet slow enough for the step (see core/README.md) */
+    spec.hold_nms_per_rad = 20.0;
     gm_touchdown_d(&spec);
     weight = 9.81 * (spec.toes.mass_kg + spec.foot.mass_kg + spec.shank.mass_kg + spec.thigh.mass_kg +
                      spec.trunk.mass_kg + spec.upper_arm.mass_kg + spec.forearm.mass_kg + spec.wob_shank.mass_kg +
