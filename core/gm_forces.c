@@ -108,6 +108,12 @@ void gm_force_mp(const gm_model *m, gm_data *d)
     /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
     real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
                                r_mul(st, m->mp_damping_nms_per_rad, r_mul(st, rate, DEG_TO_RAD))));
+    if (m->hold_nm_per_rad > R_ZERO) {
+        /* test fixture: hold the MP too (gm_model.h) */
+        /* the toes are light (0.3 g m^2): a softer hold keeps the step stable */
+        t = r_sub(st, t, r_add(st, r_mul(st, RC(1000.0), r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+                               r_mul(st, RC(0.05), r_mul(st, rate, DEG_TO_RAD))));
+    }
     d->work.mp_torque = t;
     gm_apply_joint_torque(st, d, &m->mp_joint, t);
 }
@@ -158,6 +164,7 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
                 in.floor = m->angle_factor_floor;
                 in.a_lo = m->mus_a_lo[i];
                 in.a_hi = m->mus_a_hi[i];
+                in.a_zero = m->mus_a_zero[i];
                 w->sec_deg[i] = in.sec_angle_deg;
                 w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i].a_prev, &torque, &residual);
                 /* concentric (shortening) velocity reduces the CC angle */
@@ -190,13 +197,13 @@ void gm_force_contact(const gm_model *m, gm_data *d)
     gm_work *w = &d->work;
     int32_t n = m->mat.n_springs;
     int32_t top = n - 1;           /* the spring under the foot */
-    real_t u_top = (n > 1) ? d->mat.disp_m[n - 2] : R_ZERO;
-    real_t ud_top = (n > 1) ? d->mat.vel_mps[n - 2] : R_ZERO;
-    real_t sum_fv = R_ZERO;
-    const mat_spring *top_spring = &m->mat.spring[top];
     int32_t i;
-    for (i = 0; i < GM_NC; ++i) {
-        const gm_contact_params *cp = &m->contact[i];
+    int32_t c;
+    for (c = 0; c < GM_NC; ++c) {
+        const gm_contact_params *cp = &m->contact[c];
+        const mat_vert *col = &m->mat_col[c];
+        real_t u_top = (n > 1) ? d->mat[c].disp_m[n - 2] : R_ZERO;
+        real_t ud_top = (n > 1) ? d->mat[c].vel_mps[n - 2] : R_ZERO;
         gm_vec pos;
         gm_vec vel;
         gm_vec arm;
@@ -207,22 +214,31 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         real_t limit;
         real_t afh;
         gm_point_world(st, m, d, cp->body, &cp->at, &pos, &vel, &arm);
-        /* compression of the top layer under this point: how far the point
-         * is below the top layer's surface (y = -u_top) */
+        /* compression of the column's top spring: how far the point is
+         * below its top layer's surface (y = -u_top) */
         z = r_sub(st, r_neg(st, pos.y), u_top);
         zd = r_sub(st, r_neg(st, vel.y), ud_top);
-        fv = m->on.contact ? r_mul(st, cp->vert_share, mat_spring_force(st, top_spring, z, zd)) : R_ZERO;
-        d->in_contact[i] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
+        fv = m->on.contact ? mat_spring_force(st, &col->spring[top], z, zd) : R_ZERO;
+        {
+            /* a 0.20 m mat cannot compress further than its thickness: past
+             * the onset the foam is fully dense and the column pushes back
+             * on the point like the floor beneath it */
+            real_t past = r_max(r_sub(st, r_neg(st, pos.y), m->bottom_onset_m), R_ZERO);
+            real_t fb = r_mul(st, r_mul(st, m->bottom_n_per_m, cp->vert_share), past);
+            fv = m->on.contact ? r_add(st, fv, fb) : R_ZERO;
+            w->bottom_force[c] = m->on.contact ? fb : R_ZERO;
+        }
+        d->in_contact[c] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
         /* at the start of a step (stage 0) an unloaded point drags its
          * anchor along, so it touches down with zero horizontal deformation;
          * the anchor then stays fixed through the step's stages */
-        if (d->stage == 0 && !d->in_contact[i]) {
-            d->anchor_x_m[i] = pos.x;
+        if (d->stage == 0 && !d->in_contact[c]) {
+            d->anchor_x_m[c] = pos.x;
         }
         /* evaluated whether or not the point touches, so the step's cost
          * does not depend on the contact state */
-        fh = r_mul(st, cp->horiz_share, mat_horiz_force(st, &m->mat_h, r_sub(st, pos.x, d->anchor_x_m[i]), vel.x));
-        fh = d->in_contact[i] ? fh : R_ZERO;
+        fh = r_mul(st, cp->horiz_share, mat_horiz_force(st, &m->mat_h, r_sub(st, pos.x, d->anchor_x_m[c]), vel.x));
+        fh = d->in_contact[c] ? fh : R_ZERO;
         /* the foot sticks unless |Fh| exceeds μ Fv; then the force is held
          * at the limit and (at stage 0) the anchor is pulled in by the
          * same ratio: the point slides */
@@ -231,41 +247,39 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         {
             real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
             int slip = (afh > limit);
-            real_t xrel = r_sub(st, pos.x, d->anchor_x_m[i]);
-            w->slip_ratio[i] = slip ? ratio : R_ONE;
+            real_t xrel = r_sub(st, pos.x, d->anchor_x_m[c]);
+            w->slip_ratio[c] = slip ? ratio : R_ONE;
             fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
             if (slip && d->stage == 0) {
-                d->anchor_x_m[i] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
+                d->anchor_x_m[c] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
                 d->flags |= GM_F_SLIP;
             }
         }
-        w->contact_pos[i] = pos;
-        w->contact_vel[i] = vel;
-        w->contact_z[i] = z;
-        w->contact_xrel[i] = d->in_contact[i] ? r_sub(st, pos.x, d->anchor_x_m[i]) : R_ZERO;
-        w->contact_force[i] = v2(fh, fv);
-        gm_apply_point_force(st, m, d, cp->body, arm, w->contact_force[i]);
-        sum_fv = r_add(st, sum_fv, fv);
-    }
-    /* the layer chain below the top spring */
-    {
-        real_t below = R_ZERO;
-        real_t below_v = R_ZERO;
-        for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
-            if (i < top) {
-                w->layer_z[i] = r_sub(st, d->mat.disp_m[i], below);
-                w->spring_force[i] = mat_spring_force(st, &m->mat.spring[i], w->layer_z[i],
-                                                      r_sub(st, d->mat.vel_mps[i], below_v));
-                below = d->mat.disp_m[i];
-                below_v = d->mat.vel_mps[i];
-            } else if (i == top) {
-                w->layer_z[i] = R_ZERO; /* per point: contact_z */
-                w->spring_force[i] = sum_fv;
-            } else {
-                w->layer_z[i] = R_ZERO;
-                w->spring_force[i] = R_ZERO;
+        w->contact_pos[c] = pos;
+        w->contact_vel[c] = vel;
+        w->contact_z[c] = z;
+        w->contact_xrel[c] = d->in_contact[c] ? r_sub(st, pos.x, d->anchor_x_m[c]) : R_ZERO;
+        w->contact_force[c] = v2(fh, fv);
+        gm_apply_point_force(st, m, d, cp->body, arm, w->contact_force[c]);
+        /* the column's springs below the top one, and its layers */
+        {
+            real_t below = R_ZERO;
+            real_t below_v = R_ZERO;
+            for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
+                if (i < top) {
+                    w->layer_z[c][i] = r_sub(st, d->mat[c].disp_m[i], below);
+                    w->spring_force[c][i] = mat_spring_force(st, &col->spring[i], w->layer_z[c][i],
+                                                             r_sub(st, d->mat[c].vel_mps[i], below_v));
+                    below = d->mat[c].disp_m[i];
+                    below_v = d->mat[c].vel_mps[i];
+                } else {
+                    w->layer_z[c][i] = R_ZERO; /* the top spring: contact_z */
+                    /* the top spring carries fv less what the dense foam
+                     * passes straight to the floor */
+                    w->spring_force[c][i] = (i == top) ? r_sub(st, fv, w->bottom_force[c]) : R_ZERO;
+                }
             }
         }
+        mat_vert_layer_accel(st, col, w->spring_force[c], m->gravity_mps2, w->layer_acc[c]);
     }
-    mat_vert_layer_accel(st, &m->mat, w->spring_force, m->gravity_mps2, w->layer_acc);
 }

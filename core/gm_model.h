@@ -79,6 +79,9 @@ typedef struct gm_ninep {
     real_t w1_dps;
     real_t r_per_deg2; /* torque–angle curvature */
     real_t opt_deg;    /* optimum angle */
+    real_t r_long_per_deg2; /* curvature on the side where the muscle is longer than at
+                               the optimum (§5.2.3 adjustment; = r_per_deg2 if none) */
+    int32_t long_above;     /* 1: angles above opt_deg are the longer side */
     /* derived once (gm_model_derive): */
     real_t tc_nm;      /* T0 ωc / ωmax */
     real_t c_nm_dps;   /* Tc (ωmax + ωc) */
@@ -117,7 +120,7 @@ typedef struct gm_joint_params {
 typedef struct gm_contact_params {
     int32_t body;          /* body the point belongs to */
     gm_point at;           /* in that body's frame */
-    real_t vert_share;     /* share of the top mat spring under this point */
+    real_t vert_share;     /* stiffness of the mat column under this point, × the mat's */
     real_t horiz_share;    /* share of the horizontal element */
 } gm_contact_params;
 
@@ -156,11 +159,17 @@ typedef struct gm_model {
                                           touchdown angle (0 in all real runs) */
     real_t hold_nms_per_rad;
     real_t hold_angle_deg[GM_NJ];      /* derived: the joint angles of q0 */
-    /* mat and contact */
+    /* mat and contact: the mat as described (Table 6.3) and, derived from
+     * it, one column under each contact point (springs × the point's
+     * share, layer masses split in proportion to the shares) */
     mat_vert mat;
+    mat_vert mat_col[GM_NC];
     mat_horiz mat_h;
     gm_contact_params contact[GM_NC];
     real_t friction_coeff;             /* |Fh| <= μ Fv before a contact point slides */
+    real_t mat_depth_m;                /* the mat's thickness (Table 6.3 mat: 0.20 m) */
+    real_t bottom_onset_m;             /* surface depth where the mat starts to bottom out */
+    real_t bottom_n_per_m;             /* stiffness of a bottomed-out column (× its share) */
     int32_t plate_zeroed;
     real_t rest_plate_force_n;         /* derived: the resting mat's weight on the plate */
     /* bone geometry for the mid-bone bending torque */
@@ -173,6 +182,7 @@ typedef struct gm_model {
     real_t total_mass_kg;              /* skeleton + wobbling masses */
     real_t mus_a_lo[GM_NM];            /* differential-activation bracket of each CC solve */
     real_t mus_a_hi[GM_NM];
+    real_t mus_a_zero[GM_NM];          /* a(ω = 0), the branch point of the CC solve */
     /* initial (touchdown) state: filled by the harness (host/gm_touchdown.c) */
     real_t q0[GM_NQ];
     real_t qd0[GM_NQ];
@@ -187,6 +197,8 @@ typedef struct gm_outputs {
     real_t mat_def_vert_m;      /* deepest mat surface point under the foot */
     real_t mat_def_horiz_m;     /* largest |horizontal deformation| of a contact point */
     real_t foot_mat_force_n;    /* between the foot and the mat's top layer */
+    real_t foot_mat_force_step_n; /* its Runge-Kutta average over the step [t, t+dt]:
+                                     the force that actually acted (impulse / dt) */
     real_t joint_deg[GM_NJ];    /* ankle, knee, hip, shoulder (thesis conventions) */
     real_t mp_deg;
     real_t trunk_deg;           /* trunk to the vertical, + leaning forward */
@@ -203,6 +215,7 @@ typedef struct gm_outputs {
     real_t energy_elastic_j;    /* wobble, MP, SEC and mat springs */
     real_t angular_momentum_kgm2ps; /* whole body about its CoM (z, + anticlockwise) */
     real_t contact_flags;       /* bit i: contact point i loaded (as a number for tracing) */
+    real_t bottomed_out;        /* 1 while the mat is bottomed out under a point */
     uint32_t flags;             /* GM_F_* */
 } gm_outputs;
 
@@ -240,16 +253,17 @@ typedef struct gm_work {
     real_t limit_torque[GM_NJ + 1];   /* passive stop torques, extension positive */
     real_t muscle_force[GM_NM];
     real_t cc_rate_dps[GM_NM];    /* dθcc/dt */
-    real_t layer_acc[MAT_MAX_MASSES];
-    real_t spring_force[MAT_MAX_SPRINGS];
+    real_t layer_acc[GM_NC][MAT_MAX_MASSES];
+    real_t spring_force[GM_NC][MAT_MAX_SPRINGS];
     real_t slip_ratio[GM_NC];     /* 1 = sticking; < 1 the anchor moves */
     gm_vec contact_pos[GM_NC];
     gm_vec contact_vel[GM_NC];
     real_t contact_z[GM_NC];      /* top-layer compression under each point */
+    real_t bottom_force[GM_NC];   /* bottoming-out force under each point (goes to the floor) */
     real_t contact_xrel[GM_NC];   /* horizontal deformation under each point */
     real_t wob_r2[GM_NW][2];      /* |Δ|² of each wobbling-mass spring */
     real_t sec_deg[GM_NM];        /* SEC stretch (models 2, 3) */
-    real_t layer_z[MAT_MAX_SPRINGS]; /* compression of the springs below the top one */
+    real_t layer_z[GM_NC][MAT_MAX_SPRINGS]; /* compression of each column's springs below the top one */
 } gm_work;
 
 typedef struct gm_muscle_state {
@@ -267,7 +281,7 @@ typedef struct gm_data {
     real_t qdd[GM_NQ];                 /* last solved accelerations */
     real_t wob_pos[GM_NW][3];          /* x, y, angle */
     real_t wob_vel[GM_NW][3];
-    mat_vert_state mat;
+    mat_vert_state mat[GM_NC];         /* the mat column under each contact point */
     real_t anchor_x_m[GM_NC];          /* horizontal anchor of each contact point */
     int32_t in_contact[GM_NC];
     int32_t stage;                     /* Runge–Kutta stage being evaluated (0 … 3) */

@@ -82,6 +82,7 @@ static real_t energies_elastic(const gm_model *m, gm_data *d)
     gm_work *w = &d->work;
     real_t e = R_ZERO;
     int32_t i;
+    int32_t c;
     int32_t top = m->mat.n_springs - 1;
     if (m->on.wobble) {
         for (i = 0; i < GM_NW; ++i) {
@@ -101,18 +102,20 @@ static real_t energies_elastic(const gm_model *m, gm_data *d)
             e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->mus[i].sec_nm_per_deg, r_mul(st, s, s)), RC(0.5)), DEG_TO_RAD));
         }
     }
-    /* mat: the elastic part ½ k z² of each spring */
-    for (i = 0; i < top; ++i) {
-        real_t z = r_max(w->layer_z[i], R_ZERO);
-        e = r_add(st, e, r_mul(st, r_mul(st, m->mat.spring[i].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
-    }
-    for (i = 0; i < GM_NC; ++i) {
-        real_t z = m->on.contact ? r_max(w->contact_z[i], R_ZERO) : R_ZERO;
-        real_t k = r_mul(st, m->mat.spring[top].stiffness_n_per_m, m->contact[i].vert_share);
-        e = r_add(st, e, r_mul(st, r_mul(st, k, r_mul(st, z, z)), RC(0.5)));
+    /* mat: the elastic part ½ k z² of each column's springs */
+    for (c = 0; c < GM_NC; ++c) {
+        const mat_vert *col = &m->mat_col[c];
+        for (i = 0; i < top; ++i) {
+            real_t z = r_max(w->layer_z[c][i], R_ZERO);
+            e = r_add(st, e, r_mul(st, r_mul(st, col->spring[i].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
+        }
+        {
+            real_t z = m->on.contact ? r_max(w->contact_z[c], R_ZERO) : R_ZERO;
+            e = r_add(st, e, r_mul(st, r_mul(st, col->spring[top].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
+        }
         if (m->mat_h.law == MAT_HLAW_LINEAR) {
-            real_t x = w->contact_xrel[i];
-            real_t kh = r_mul(st, m->mat_h.k1, m->contact[i].horiz_share);
+            real_t x = w->contact_xrel[c];
+            real_t kh = r_mul(st, m->mat_h.k1, m->contact[c].horiz_share);
             e = r_add(st, e, r_mul(st, r_mul(st, kh, r_mul(st, x, x)), RC(0.5)));
         }
     }
@@ -125,6 +128,7 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
     gm_work *w = &d->work;
     gm_outputs *o = &d->out;
     int32_t i;
+    int32_t k;
     int32_t lumped = (m->actuator_model == GM_ACT_LUMPED);
     real_t ke = R_ZERO;
     real_t pe = R_ZERO;
@@ -140,12 +144,17 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
     real_t spin_all[GM_NB + GM_NW]; /* I ω of each body */
 
     o->time_s = d->time_s;
-    o->grf_vert_n = w->spring_force[0];
+    o->grf_vert_n = r_add(st, r_add(st, w->spring_force[0][0], w->spring_force[1][0]), w->spring_force[2][0]);
+    for (i = 0; i < GM_NC; ++i) {
+        /* a bottomed-out column presses straight on the plate */
+        o->grf_vert_n = r_add(st, o->grf_vert_n, w->bottom_force[i]);
+    }
     if (m->plate_zeroed) {
         o->grf_vert_n = r_sub(st, o->grf_vert_n, m->rest_plate_force_n);
     }
     o->grf_horiz_n = R_ZERO;
     o->foot_mat_force_n = R_ZERO;
+    o->bottomed_out = R_ZERO;
     o->mat_def_vert_m = R_ZERO;
     o->mat_def_horiz_m = R_ZERO;
     o->contact_flags = R_ZERO;
@@ -154,9 +163,15 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
         o->grf_horiz_n = r_add(st, o->grf_horiz_n, w->contact_force[i].x);
         o->foot_mat_force_n = r_add(st, o->foot_mat_force_n, w->contact_force[i].y);
         if (d->in_contact[i]) {
-            o->mat_def_vert_m = r_max(o->mat_def_vert_m, depth);
-            o->mat_def_horiz_m = r_max(o->mat_def_horiz_m, r_abs(st, w->contact_xrel[i]));
+            /* the mat's deformation is read under the sole (heel and MP),
+             * as the thesis estimated it from the MP's displacement (Table
+             * 5.4); the toe tip's soft 2 % column would overstate it */
+            if (i != GM_C_TOE) {
+                o->mat_def_vert_m = r_max(o->mat_def_vert_m, depth);
+                o->mat_def_horiz_m = r_max(o->mat_def_horiz_m, r_abs(st, w->contact_xrel[i]));
+            }
             o->contact_flags = r_add(st, o->contact_flags, r_from_int((int32_t)1 << i));
+            o->bottomed_out = (w->bottom_force[i] > R_ZERO) ? R_ONE : o->bottomed_out;
         }
     }
     o->grf_horiz_n = r_mul(st, o->grf_horiz_n, m->travel_sign);
@@ -211,10 +226,13 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
         ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, mass_all[i], v_dot(st, v, v)), r_mul(st, spin_all[i], om))));
         pe = r_add(st, pe, r_mul(st, r_mul(st, mass_all[i], m->gravity_mps2), pos_all[i].y));
     }
-    for (i = 0; i < m->mat.n_springs - 1; ++i) {
-        real_t v = d->mat.vel_mps[i];
-        ke = r_add(st, ke, r_mul(st, RC(0.5), r_mul(st, m->mat.layer_mass_kg[i], r_mul(st, v, v))));
-        pe = r_sub(st, pe, r_mul(st, r_mul(st, m->mat.layer_mass_kg[i], m->gravity_mps2), d->mat.disp_m[i]));
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < m->mat.n_springs - 1; ++i) {
+            real_t v = d->mat[k].vel_mps[i];
+            real_t lm = m->mat_col[k].layer_mass_kg[i];
+            ke = r_add(st, ke, r_mul(st, RC(0.5), r_mul(st, lm, r_mul(st, v, v))));
+            pe = r_sub(st, pe, r_mul(st, r_mul(st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
+        }
     }
     {
         gm_vec com = v_scale(st, mp_sum, inv_mass);

@@ -52,7 +52,8 @@ void gm_model_derive(gm_model *m)
         gm_ramp *r = &m->mus[i].act;
         muscle_ninep_derive(st, &m->mus[i].fn);
         r->inv_duration_per_s = r_div(st, R_ONE, r->duration_s);
-        muscle_a_bounds(st, &m->mus[i].fn, m->cc_speed_limit_dps, &m->mus_a_lo[i], &m->mus_a_hi[i]);
+        muscle_a_bounds(st, &m->mus[i].fn, m->cc_speed_limit_dps, &m->mus_a_lo[i], &m->mus_a_hi[i],
+                        &m->mus_a_zero[i]);
     }
     for (i = 0; i < GM_NJ; ++i) {
         /* joint angles at touchdown, for the tests' posture-holding springs
@@ -60,6 +61,27 @@ void gm_model_derive(gm_model *m)
         const gm_joint_params *jp = &m->joint[i];
         real_t rel = r_mul(st, r_sub(st, m->q0[2 + jp->child], m->q0[2 + jp->parent]), RC(57.29577951308232));
         m->hold_angle_deg[i] = (jp->sign < 0) ? r_sub(st, jp->offset_deg, rel) : r_add(st, jp->offset_deg, rel);
+    }
+    {
+        /* one mat column per contact point (see gm_model.h) */
+        real_t share_sum = R_ZERO;
+        int32_t c;
+        for (c = 0; c < GM_NC; ++c) {
+            share_sum = r_add(st, share_sum, m->contact[c].vert_share);
+        }
+        for (c = 0; c < GM_NC; ++c) {
+            real_t s = m->contact[c].vert_share;
+            real_t mass_frac = r_div(st, s, share_sum);
+            mat_vert *col = &m->mat_col[c];
+            *col = m->mat;
+            for (i = 0; i < m->mat.n_springs; ++i) {
+                col->spring[i].stiffness_n_per_m = r_mul(st, m->mat.spring[i].stiffness_n_per_m, s);
+                col->spring[i].damping = r_mul(st, m->mat.spring[i].damping, s);
+            }
+            for (i = 0; i < m->mat.n_springs - 1; ++i) {
+                col->layer_mass_kg[i] = r_mul(st, m->mat.layer_mass_kg[i], mass_frac);
+            }
+        }
     }
     m->rest_plate_force_n = R_ZERO;
     for (i = 0; i < m->mat.n_springs - 1; ++i) {
@@ -136,7 +158,9 @@ void gm_init(const gm_model *m, gm_data *d)
         d->wob_vel[i][1] = vel.y;
         d->wob_vel[i][2] = d->qd[2 + wp->bone];
     }
-    mat_vert_rest_state(st, &m->mat, m->gravity_mps2, &d->mat);
+    for (i = 0; i < GM_NC; ++i) {
+        mat_vert_rest_state(st, &m->mat_col[i], m->gravity_mps2, &d->mat[i]);
+    }
     for (i = 0; i < GM_NC; ++i) {
         gm_vec pos;
         gm_vec vel;
@@ -155,7 +179,7 @@ void gm_init(const gm_model *m, gm_data *d)
 /* The integrated state, as one flat vector (fixed layout):
  *   q, qd, wobbling masses (x, y, angle, then their rates), mat layers
  *   (displacement, velocity), contractile-component angles. */
-#define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * MAT_MAX_MASSES + GM_NM)
+#define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * GM_NC * MAT_MAX_MASSES + GM_NM)
 
 static void state_get(const gm_data *d, real_t x[GM_NX])
 {
@@ -176,9 +200,11 @@ static void state_get(const gm_data *d, real_t x[GM_NX])
             x[n++] = d->wob_vel[i][k];
         }
     }
-    for (i = 0; i < MAT_MAX_MASSES; ++i) {
-        x[n++] = d->mat.disp_m[i];
-        x[n++] = d->mat.vel_mps[i];
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            x[n++] = d->mat[k].disp_m[i];
+            x[n++] = d->mat[k].vel_mps[i];
+        }
     }
     for (i = 0; i < GM_NM; ++i) {
         x[n++] = d->mus[i].cc_deg;
@@ -204,9 +230,11 @@ static void state_set(gm_data *d, const real_t x[GM_NX])
             d->wob_vel[i][k] = x[n++];
         }
     }
-    for (i = 0; i < MAT_MAX_MASSES; ++i) {
-        d->mat.disp_m[i] = x[n++];
-        d->mat.vel_mps[i] = x[n++];
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            d->mat[k].disp_m[i] = x[n++];
+            d->mat[k].vel_mps[i] = x[n++];
+        }
     }
     for (i = 0; i < GM_NM; ++i) {
         d->mus[i].cc_deg = x[n++];
@@ -219,6 +247,7 @@ static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
     const gm_work *w = &d->work;
     int32_t n = 0;
     int32_t i;
+    int32_t c;
     for (i = 0; i < GM_NQ; ++i) {
         dx[n++] = d->qd[i];
     }
@@ -234,10 +263,12 @@ static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
         dx[n++] = on ? w->wob_acc[i].y : R_ZERO;
         dx[n++] = on ? w->wob_alpha[i] : R_ZERO;
     }
-    for (i = 0; i < MAT_MAX_MASSES; ++i) {
-        int32_t on = (i < m->mat.n_springs - 1);
-        dx[n++] = on ? d->mat.vel_mps[i] : R_ZERO;
-        dx[n++] = on ? w->layer_acc[i] : R_ZERO;
+    for (c = 0; c < GM_NC; ++c) {
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            int32_t on = (i < m->mat.n_springs - 1);
+            dx[n++] = on ? d->mat[c].vel_mps[i] : R_ZERO;
+            dx[n++] = on ? w->layer_acc[c][i] : R_ZERO;
+        }
     }
     for (i = 0; i < GM_NM; ++i) {
         dx[n++] = w->cc_rate_dps[i];
@@ -290,14 +321,20 @@ void gm_step(const gm_model *m, gm_data *d)
     real_t t0 = d->time_s;
     int32_t i;
     int32_t s;
+    real_t foot_avg = R_ZERO;
     state_get(d, x0);
     for (s = 0; s < 4; ++s) {
+        real_t foot = R_ZERO;
         d->stage = s;
         evaluate(m, d);
         if (s == 0) {
             gm_com_accelerations(m, d);
             gm_outputs_compute(m, d);
         }
+        for (i = 0; i < GM_NC; ++i) {
+            foot = r_add(st, foot, d->work.contact_force[i].y);
+        }
+        foot_avg = r_add(st, foot_avg, ((s == 1) || (s == 2)) ? r_mul_i(st, foot, 2) : foot);
         state_rate(m, d, k);
         for (i = 0; i < GM_NX; ++i) {
             /* weights 1, 2, 2, 1 */
@@ -315,6 +352,7 @@ void gm_step(const gm_model *m, gm_data *d)
         xs[i] = r_add(st, x0[i], r_mul(st, acc[i], r_mul(st, dt, RC(1.0 / 6.0))));
     }
     state_set(d, xs);
+    d->out.foot_mat_force_step_n = r_mul(st, foot_avg, RC(1.0 / 6.0));
     d->stage = 0;
     d->time_s = r_add(st, t0, dt);
     d->step++;

@@ -51,7 +51,9 @@ real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, 
 real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
 {
     real_t d = r_sub(st, angle_deg, fn->opt_deg);
-    real_t f = r_sub(st, R_ONE, r_mul(st, fn->r_per_deg2, r_mul(st, d, d)));
+    int longer = fn->long_above ? (d > R_ZERO) : (d < R_ZERO);
+    real_t r = longer ? fn->r_long_per_deg2 : fn->r_per_deg2;
+    real_t f = r_sub(st, R_ONE, r_mul(st, r, r_mul(st, d, d)));
     return r_max(f, floor);
 }
 
@@ -87,12 +89,15 @@ static real_t diff_activation_iters(num_status *st, const gm_ninep *fn, real_t w
         /* g decreases through the root: g > 0 means the root is above a */
         if (g > R_ZERO) {
             lo = a;
+        } else if (g < R_ZERO) {
+            hi = a;
         } else {
+            lo = a; /* exact root: stay */
             hi = a;
         }
         mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
         next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
-        a = ((next > lo) && (next < hi)) ? next : mid;
+        a = ((next >= lo) && (next <= hi)) ? next : mid;
     }
     return a;
 }
@@ -102,10 +107,12 @@ real_t muscle_diff_activation(num_status *st, const gm_ninep *fn, real_t w_dps, 
     return diff_activation_iters(st, fn, w_dps, a_guess, MUSCLE_NEWTON_ITERS);
 }
 
-void muscle_a_bounds(num_status *st, const gm_ninep *fn, real_t speed_limit_dps, real_t *a_lo, real_t *a_hi)
+void muscle_a_bounds(num_status *st, const gm_ninep *fn, real_t speed_limit_dps, real_t *a_lo, real_t *a_hi,
+                     real_t *a_zero)
 {
     *a_lo = diff_activation_iters(st, fn, r_neg(st, speed_limit_dps), fn->amid, MUSCLE_COLD_ITERS);
     *a_hi = diff_activation_iters(st, fn, speed_limit_dps, fn->amid, MUSCLE_COLD_ITERS);
+    *a_zero = diff_activation_iters(st, fn, R_ZERO, fn->amid, MUSCLE_COLD_ITERS);
 }
 
 real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activation, real_t angle_deg,
@@ -143,9 +150,22 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
                        real_t *t_sec, real_t *residual_nm)
 {
     real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
-    real_t lo = in->a_lo;
-    real_t hi = in->a_hi;
-    real_t a = r_clamp(*a_state, lo, hi);
+    real_t lo;
+    real_t hi;
+    real_t a;
+    {
+        /* Which branch holds the root? At ω = 0 (a = a_zero) the curve has
+         * its kink (the eccentric slope is 4.3 times the concentric one);
+         * G there decides, and Newton then works on one smooth branch, so
+         * it converges quadratically instead of stalling on the kink. */
+        real_t sec0 = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
+                            r_mul(st, in->sec_r_nms_per_deg, in->sec_rate_joint_dps));
+        real_t g0 = r_sub(st, r_mul(st, af, r_mul(st, in->a_zero, fn->t0_nm)), r_max(sec0, R_ZERO));
+        int concentric = (g0 > R_ZERO);
+        lo = concentric ? in->a_zero : in->a_lo;
+        hi = concentric ? in->a_hi : in->a_zero;
+        a = r_clamp(*a_state, lo, hi);
+    }
     real_t w;
     real_t g;
     real_t dg;
@@ -161,12 +181,15 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
         }
         if (g > R_ZERO) {
             lo = a; /* G decreases with a: the root is above */
+        } else if (g < R_ZERO) {
+            hi = a;
         } else {
+            lo = a; /* exact root: stay */
             hi = a;
         }
         mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
         next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
-        a = ((next > lo) && (next < hi)) ? next : mid;
+        a = ((next >= lo) && (next <= hi)) ? next : mid;
     }
     *a_state = a;
     *residual_nm = r_abs(st, g);

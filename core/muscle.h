@@ -16,7 +16,7 @@
 #include "gm_model.h"
 
 /* Newton iterations per solve (warm-started from the previous step). */
-#define MUSCLE_NEWTON_ITERS 3
+#define MUSCLE_NEWTON_ITERS 4
 
 #define muscle_ramp_level LM_NS(muscle_ramp_level)
 #define muscle_ninep_derive LM_NS(muscle_ninep_derive)
@@ -45,7 +45,8 @@ void muscle_ninep_derive(num_status *st, gm_ninep *fn);
 real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, real_t *slope);
 
 /* 1 - r (θ - θopt)^2, floored at `floor` (the fit goes negative outside the
- * measured range, §5.2.3). */
+ * measured range, §5.2.3); r is r_long_per_deg2 on the side where the
+ * muscle is longer than at the optimum. */
 real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor);
 
 /* ω(a) from the differential-activation relation
@@ -57,8 +58,9 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
  * Newton iterations warm-started at a_guess. */
 real_t muscle_diff_activation(num_status *st, const gm_ninep *fn, real_t w_dps, real_t a_guess);
 
-/* Bracket [a_lo, a_hi] in which ω(a) stays within ±speed_limit. */
-void muscle_a_bounds(num_status *st, const gm_ninep *fn, real_t speed_limit_dps, real_t *a_lo, real_t *a_hi);
+/* Bracket [a_lo, a_hi] in which ω(a) stays within ±speed_limit, and a(0). */
+void muscle_a_bounds(num_status *st, const gm_ninep *fn, real_t speed_limit_dps, real_t *a_lo, real_t *a_hi,
+                     real_t *a_zero);
 
 /* Model 1 torque generator: A · a(ω) · T(ω) · f(θ). *a_state holds the
  * warm start of the differential activation and is updated. */
@@ -80,6 +82,7 @@ typedef struct muscle_cc_in {
     real_t floor;
     real_t a_lo;
     real_t a_hi;
+    real_t a_zero;               /* a(ω = 0): where the concentric and eccentric branches meet */
 } muscle_cc_in;
 
 real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t *a_state,

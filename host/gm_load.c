@@ -76,6 +76,10 @@ static void read_muscles(ini_doc *d, gm_spec *s)
         num(d, sec, "joint.opt_deg", 0.0, 400.0, &m->fn.opt_joint_deg);
         num(d, sec, "muscle.r_per_deg2", 0.0, 0.01, &m->fn.r_muscle_per_deg2);
         num(d, sec, "muscle.opt_deg", 0.0, 400.0, &m->fn.opt_muscle_deg);
+        m->fn.r_long_joint_per_deg2 = m->fn.r_joint_per_deg2;
+        m->fn.r_long_muscle_per_deg2 = m->fn.r_muscle_per_deg2;
+        ini_get_number(d, sec, "joint.r_long_per_deg2", 0, 0.0, 0.01, &m->fn.r_long_joint_per_deg2);
+        ini_get_number(d, sec, "muscle.r_long_per_deg2", 0, 0.0, 0.01, &m->fn.r_long_muscle_per_deg2);
         num(d, sec, "sec_rot_nm_per_deg", 0.01, 1e5, &m->sec_rot_nm_per_deg);
         num(d, sec, "sec_lin_n_per_m", 0.0, 1e9, &m->sec_lin_n_per_m);
         num(d, sec, "moment_arm_m", 0.001, 0.5, &m->moment_arm_m);
@@ -94,7 +98,13 @@ static void read_model(ini_doc *d, gm_spec *s)
     double depth;
     char key[INI_NAME_MAX];
     int i;
-    num(d, "model", "dt_s", 1e-6, 1e-3, &s->dt_s);
+    {
+        double dts[3] = { 0.0, 0.0, 0.0 };
+        num(d, "model", "dt_s.model1", 1e-6, 1e-3, &dts[0]);
+        num(d, "model", "dt_s.model2", 1e-6, 1e-3, &dts[1]);
+        num(d, "model", "dt_s.model3", 1e-6, 1e-3, &dts[2]);
+        s->dt_s = dts[(s->actuator_model >= 1 && s->actuator_model <= 3) ? s->actuator_model - 1 : 0];
+    }
     num(d, "model", "gravity_mps2", 0.0, 20.0, &s->gravity_mps2);
     num(d, "model", "angle_factor_floor", 0.0, 1.0, &s->angle_factor_floor);
     num(d, "model", "cc_speed_limit_dps", 100.0, 20000.0, &s->cc_speed_limit_dps);
@@ -145,6 +155,13 @@ static void read_model(ini_doc *d, gm_spec *s)
     ini_get_number(d, "mat", "horizontal.k3", 0, 0.0, 2e9, &s->mat.horiz_k3);
     num(d, "mat", "horizontal.damping", 0.0, 1e7, &s->mat.horiz_damping);
     num(d, "mat", "depth_m", 0.01, 2.0, &depth);
+    s->mat_depth_m = depth;
+    num(d, "mat", "bottom_onset_m", 0.0, 2.0, &s->bottom_onset_m);
+    num(d, "mat", "bottom_n_per_m", 0.0, 1e9, &s->bottom_n_per_m);
+    if (s->bottom_onset_m > depth) {
+        const ini_entry *e = ini_find(d, "mat", "bottom_onset_m");
+        ini_error(d, e ? e->line : 0, "bottom_onset_m (%g) is deeper than the mat (%g m)", s->bottom_onset_m, depth);
+    }
     ini_report_unused(d, NULL);
 }
 
@@ -200,7 +217,10 @@ static void read_trial(ini_doc *d, int model, gm_spec *s, gm_trial_refs *refs)
     num(d, "touchdown", "ankle_dps", -3000.0, 3000.0, &t->ankle_dps);
     num(d, "touchdown", "mp_dps", -3000.0, 3000.0, &t->mp_dps);
     t->have_trunk_angle = ini_get_number(d, "touchdown", "trunk_deg", 0, -180.0, 180.0, &t->trunk_deg);
-    num(d, "touchdown", "com_ahead_of_mp_m", -1.0, 1.0, &t->com_ahead_of_mp_m);
+    t->have_shank_angle = ini_get_number(d, "touchdown", "shank_deg", 0, -60.0, 60.0, &t->shank_deg);
+    t->have_foot_pitch = ini_get_number(d, "touchdown", "foot_pitch_deg", 0, -60.0, 89.0, &t->foot_pitch_deg);
+    ini_get_number(d, "touchdown", "com_ahead_of_mp_m", !t->have_trunk_angle && !t->have_foot_pitch && !t->have_shank_angle,
+                   -1.0, 1.0, &t->com_ahead_of_mp_m);
     num(d, "touchdown", "angular_momentum_kgm2ps", -500.0, 500.0, &t->angular_momentum_kgm2ps);
     num(d, "touchdown", "duration_s", 0.001, 10.0, &t->duration_s);
     for (mi = 1; mi <= 3; ++mi) {

@@ -30,6 +30,8 @@ typedef struct gm_spec_ninep {
     double t0_nm, wmax_dps, wc_dps, amin, m_dps, w1_dps;
     double r_joint_per_deg2, opt_joint_deg;   /* Tables 4.9 / 4.10 */
     double r_muscle_per_deg2, opt_muscle_deg; /* Tables 4.15 / 4.16 */
+    double r_long_joint_per_deg2, r_long_muscle_per_deg2; /* §5.2.3 adjusted curvature where
+                                                            the muscle is long (= r if not given) */
 } gm_spec_ninep;
 
 typedef struct gm_spec_muscle {
@@ -60,7 +62,11 @@ typedef struct gm_spec_touchdown {
     double shoulder_deg, hip_deg, knee_deg, ankle_deg, mp_deg, elbow_deg;
     double shoulder_dps, hip_dps, knee_dps, ankle_dps; /* + extending */
     double mp_dps;
-    int have_trunk_angle;       /* else: CoM over the MP joint (estimate) */
+    int have_trunk_angle;       /* else: from the foot pitch, or the CoM offset */
+    int have_shank_angle;
+    double shank_deg;           /* shank to the vertical at touchdown, + knee ahead of the ankle */
+    int have_foot_pitch;
+    double foot_pitch_deg;      /* sole to the horizontal at touchdown, + toes down */
     double trunk_deg;           /* to the vertical, + leaning forward */
     double com_ahead_of_mp_m;
     double angular_momentum_kgm2ps; /* about the CoM, + = rotating forward (in the facing sense) */
@@ -85,6 +91,7 @@ typedef struct gm_spec {
     double contact_vert_share[3];  /* heel, MP, toe */
     double contact_horiz_share[3];
     double friction_coeff;
+    double mat_depth_m, bottom_onset_m, bottom_n_per_m;
     double limit_min_deg[5], limit_max_deg[5], limit_k_nm_per_deg[5], limit_c_nms_per_deg[5];
     int limits_on;
     int plate_zeroed;
@@ -102,6 +109,7 @@ typedef struct gm_sample {
     double grf_vert_n, grf_horiz_n;
     double mat_def_vert_m, mat_def_horiz_m;
     double foot_mat_force_n;
+    double foot_mat_force_step_n; /* RK4 average over the step: impulse / dt */
     double joint_deg[4];       /* ankle, knee, hip, shoulder */
     double mp_deg, trunk_deg;
     double com_m[2], com_vel_mps[2];
@@ -114,6 +122,7 @@ typedef struct gm_sample {
     double energy_kinetic_j, energy_potential_j, energy_elastic_j;
     double angular_momentum_kgm2ps; /* about the CoM */
     int contact_bits;
+    int bottomed_out;
     uint32_t flags;            /* GM_F_* */
     uint32_t num_flags;        /* sticky fixed-point flags so far */
 } gm_sample;

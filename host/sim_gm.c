@@ -44,8 +44,13 @@ static void merge(double *mass, double *inertia, double *com_u, double wm, doubl
     *com_u = c;
 }
 
-static void set_ninep(gm_ninep *fn, const gm_spec_ninep *s, int muscle_angle)
+static void set_ninep(gm_ninep *fn, const gm_spec_ninep *s, int muscle_angle, int flexor)
 {
+    /* the longer side: in muscle angle (models 2, 3) the CC angle grows as
+     * the muscle lengthens for both extensors and flexors; in joint angle
+     * an extensor lengthens as the joint flexes (angle below the optimum) */
+    fn->long_above = muscle_angle ? 1 : (flexor ? 1 : 0);
+    fn->r_long_per_deg2 = r_from_double(muscle_angle ? s->r_long_muscle_per_deg2 : s->r_long_joint_per_deg2);
     fn->t0_nm = r_from_double(s->t0_nm);
     fn->wmax_dps = r_from_double(s->wmax_dps);
     fn->wc_dps = r_from_double(s->wc_dps);
@@ -159,8 +164,13 @@ void gm_build(const gm_spec *s, gm_model *m)
         gm_muscle_params *mp = &m->mus[i];
         int lumped = (s->actuator_model == 3) && sm->lumped_in_model3;
         double k_deg = sm->sec_rot_nm_per_deg;
-        double r_deg = 0.0;
-        set_ninep(&mp->fn, &sm->fn, s->actuator_model != 1);
+        /* rotational SEC (model 2, and the shoulder in model 3): the thesis's
+         * Tsec = k θsec has no damper; a small one (the same time constant as
+         * model 3's linear SEC) is added, because where a(ω) T(ω) is flat the
+         * CC velocity is otherwise ill-determined and rounding alone moves
+         * the solution (see core/README.md, fixed vs double) */
+        double r_deg = s->damping_on ? k_deg * s->sec_damping_time_s : 0.0;
+        set_ninep(&mp->fn, &sm->fn, s->actuator_model != 1, i & 1);
         if (lumped) {
             /* a linear SEC of stiffness k at moment arm d is, at the joint,
              * k d² N·m/rad = k d² π/180 N·m/°; its damper likewise */
@@ -209,6 +219,9 @@ void gm_build(const gm_spec *s, gm_model *m)
         }
     }
     m->friction_coeff = r_from_double(s->friction_coeff);
+    m->mat_depth_m = r_from_double(s->mat_depth_m);
+    m->bottom_onset_m = r_from_double(s->bottom_onset_m);
+    m->bottom_n_per_m = r_from_double(s->bottom_n_per_m);
     for (i = 0; i <= GM_NJ; ++i) {
         m->limit_min_deg[i] = r_from_double(s->limits_on ? s->limit_min_deg[i] : -1e4);
         m->limit_max_deg[i] = r_from_double(s->limits_on ? s->limit_max_deg[i] : 1e4);
@@ -243,8 +256,10 @@ uint64_t gm_state_hash(const gm_data *d)
     fnv(&h, d->qd, sizeof d->qd);
     fnv(&h, d->wob_pos, sizeof d->wob_pos);
     fnv(&h, d->wob_vel, sizeof d->wob_vel);
-    fnv(&h, d->mat.disp_m, sizeof d->mat.disp_m);
-    fnv(&h, d->mat.vel_mps, sizeof d->mat.vel_mps);
+    for (i = 0; i < GM_NC; ++i) {
+        fnv(&h, d->mat[i].disp_m, sizeof d->mat[i].disp_m);
+        fnv(&h, d->mat[i].vel_mps, sizeof d->mat[i].vel_mps);
+    }
     fnv(&h, d->anchor_x_m, sizeof d->anchor_x_m);
     for (i = 0; i < GM_NM; ++i) {
         fnv(&h, &d->mus[i].cc_deg, sizeof d->mus[i].cc_deg);
@@ -263,6 +278,7 @@ static void to_sample(const gm_data *d, gm_sample *s)
     s->mat_def_vert_m = r_to_double(o->mat_def_vert_m);
     s->mat_def_horiz_m = r_to_double(o->mat_def_horiz_m);
     s->foot_mat_force_n = r_to_double(o->foot_mat_force_n);
+    s->foot_mat_force_step_n = r_to_double(o->foot_mat_force_step_n);
     for (i = 0; i < 4; ++i) {
         s->joint_deg[i] = r_to_double(o->joint_deg[i]);
         s->joint_torque_nm[i] = r_to_double(o->joint_torque_nm[i]);
@@ -287,6 +303,7 @@ static void to_sample(const gm_data *d, gm_sample *s)
     s->energy_elastic_j = r_to_double(o->energy_elastic_j);
     s->angular_momentum_kgm2ps = r_to_double(o->angular_momentum_kgm2ps);
     s->contact_bits = (int)(r_to_double(o->contact_flags) + 0.5);
+    s->bottomed_out = r_to_double(o->bottomed_out) > 0.5;
     s->flags = o->flags;
     s->num_flags = d->num.flags;
 }

@@ -143,6 +143,14 @@ void gm_touchdown(gm_spec *s)
     }
     if (s->td.have_trunk_angle) {
         trunk_phi = (90.0 - s->td.trunk_deg) * deg;
+    } else if (s->td.have_shank_angle) {
+        set_angles(s, trunk_phi);
+        trunk_phi += (90.0 - s->td.shank_deg) * deg - s->q0[4];
+    } else if (s->td.have_foot_pitch) {
+        /* the foot's absolute angle is φ4 minus a constant set by the joint
+         * angles: shift φ4 until the sole is pitched as given */
+        set_angles(s, trunk_phi);
+        trunk_phi += (-s->td.foot_pitch_deg * deg) - s->q0[3];
     } else {
         /* rotate the posture about the MP so the CoM sits com_ahead_of_mp_m
          * in front of it (in the facing direction) */

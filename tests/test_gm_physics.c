@@ -13,7 +13,7 @@
 #include "../host/sim_touchdown.h"
 #include "check.h"
 
-#define MAX_SAMPLES 20000
+#define MAX_SAMPLES 25000
 
 typedef struct trace {
     gm_sample s[MAX_SAMPLES];
@@ -160,20 +160,22 @@ static void test_impulse(int dbl)
     double dpv;
     double dph;
     int i;
-    TEST_CASE(dbl ? "landing: foot-mat impulse equals the change of momentum within 0.5 % (double)"
-                  : "landing: foot-mat impulse equals the change of momentum within 0.5 % (fixed)");
+    TEST_CASE(dbl ? "landing: foot-mat impulse = change of momentum, vertical 0.1 %, horizontal 0.5 % (double)"
+                  : "landing: foot-mat impulse = change of momentum, vertical 0.1 %, horizontal 0.5 % (fixed)");
     gm_touchdown_d(&spec);
     run(&spec, dbl, 0.1);
     for (i = 0; i + 1 < tr.n; ++i) {
         double dt = tr.s[i + 1].t_s - tr.s[i].t_s;
         /* trapezoid rule over the samples (forces at each step's start) */
-        imp_v += (0.5 * (tr.s[i].foot_mat_force_n + tr.s[i + 1].foot_mat_force_n) - mass * g) * dt;
+        /* the step-averaged (Runge-Kutta weighted) force is what acted over
+         * [t_i, t_i+1]; the sample at t_i is instantaneous */
+        imp_v += (tr.s[i].foot_mat_force_step_n - mass * g) * dt;
         imp_h += 0.5 * (tr.s[i].grf_horiz_n + tr.s[i + 1].grf_horiz_n) * dt;
     }
     dpv = mass * (tr.s[tr.n - 1].com_vel_mps[1] - tr.s[0].com_vel_mps[1]);
     dph = mass * (tr.s[tr.n - 1].com_vel_mps[0] - tr.s[0].com_vel_mps[0]);
     printf("  vertical impulse %.2f N s vs dp %.2f; horizontal %.2f vs %.2f\n", imp_v, dpv, imp_h, dph);
-    CHECK_MSG(fabs(imp_v - dpv) < 0.005 * fabs(dpv), "vertical %.3f vs %.3f", imp_v, dpv);
+    CHECK_MSG(fabs(imp_v - dpv) < 0.001 * fabs(dpv), "vertical %.3f vs %.3f", imp_v, dpv);
     CHECK_MSG(fabs(imp_h - dph) < 0.005 * fabs(dpv), "horizontal %.3f vs %.3f", imp_h, dph);
 }
 
@@ -181,14 +183,15 @@ static void test_standing(int dbl)
 {
     gm_spec spec = base_spec("back-somersault", 1);
     double weight;
-    double mean = 0.0;
+    double mean_step = 0.0;
+    double mean_plate = 0.0;
     int i;
     int n = 0;
     TEST_CASE(dbl ? "quiet standing settles at GRF = body weight within 1 % (double)"
                   : "quiet standing settles at GRF = body weight within 1 % (fixed)");
-    /* upright: ankle 90, knee and hip straight, arms down, toes in line,
-     * at rest on the mat; joints held by stiff test springs, muscles off */
-    spec.td.ankle_deg = 90.0;
+    /* upright, foot flat, CoM over the foot, at rest on the mat; joints held
+     * by stiff test springs (muscles off) */
+    spec.td.ankle_deg = 89.0;
     spec.td.knee_deg = 180.0;
     spec.td.hip_deg = 180.0;
     spec.td.shoulder_deg = 0.0;
@@ -197,24 +200,45 @@ static void test_standing(int dbl)
     spec.td.shoulder_dps = spec.td.hip_dps = spec.td.knee_dps = spec.td.ankle_dps = spec.td.mp_dps = 0.0;
     spec.td.v_down_mps = 0.0;
     spec.td.v_horiz_mps = 0.0;
-    spec.td.com_ahead_of_mp_m = -0.07; /* CoM between heel and MP */
+    spec.td.have_foot_pitch = 1;
+    spec.td.foot_pitch_deg = 0.0;
     spec.muscles_on = 0;
-    spec.hold_nm_per_rad = 3000.0; /* stiff, yet slow enough for the step (see core/README.md) */
+    spec.hold_nm_per_rad = 3000.0;
     spec.hold_nms_per_rad = 20.0;
+    /* A passive rigid body cannot stand on the thesis's mat: its rocking
+     * stiffness (sum of k d^2 under the foot, about 700 N m/rad) is below
+     * m g h (750 N m/rad), and its z-proportional damping vanishes as a
+     * bounce unloads it, so the body rocks off its forefoot and falls over
+     * (people balance actively). This test is about the vertical
+     * equilibrium - gravity, contact, the mat columns, plate zeroing - so it
+     * stands on a floor-like single Kelvin-Voigt layer (10x the mat's
+     * series stiffness, damped), at a step fine enough for that damper. */
+    spec.mat.n_springs = 1;
+    spec.mat.law[0] = 1;
+    spec.mat.stiffness_n_per_m[0] = 288000.0;
+    spec.mat.damping[0] = 5000.0;
+    spec.contact_vert_share[2] = 0.02; /* the toe tip's effective mass is 0.07 kg: a damper that
+                                          settles the body would make it chatter at any step */
+    spec.dt_s = 0.0001;
     gm_touchdown_d(&spec);
     weight = 9.81 * (spec.toes.mass_kg + spec.foot.mass_kg + spec.shank.mass_kg + spec.thigh.mass_kg +
                      spec.trunk.mass_kg + spec.upper_arm.mass_kg + spec.forearm.mass_kg + spec.wob_shank.mass_kg +
                      spec.wob_thigh.mass_kg + spec.wob_trunk.mass_kg);
-    run(&spec, dbl, 3.0);
-    for (i = tr.n - 500; i < tr.n; ++i) {
-        mean += tr.s[i].grf_vert_n;
+    run(&spec, dbl, 2.0);
+    for (i = tr.n / 2; i < tr.n; ++i) {
+        mean_step += tr.s[i].foot_mat_force_step_n;
+        mean_plate += tr.s[i].grf_vert_n;
         n++;
     }
-    mean /= n;
-    printf("  mean GRF over the last 0.1 s %.1f N, body weight %.1f N; final contact bits %d\n", mean, weight,
-           tr.s[tr.n - 1].contact_bits);
-    CHECK_MSG(fabs(mean - weight) < 0.01 * weight, "GRF %.1f vs weight %.1f", mean, weight);
+    mean_step /= n;
+    mean_plate /= n;
+    printf("  last 1 s: mean plate GRF %.2f N, mean foot force %.2f N, final GRF %.2f N; body weight %.2f N; trunk %.2f deg\n",
+           mean_plate, mean_step, tr.s[tr.n - 1].grf_vert_n, weight, tr.s[tr.n - 1].trunk_deg);
+    CHECK_MSG(fabs(mean_plate - weight) < 0.01 * weight, "mean GRF %.1f vs weight %.1f", mean_plate, weight);
+    CHECK_MSG(fabs(tr.s[tr.n - 1].grf_vert_n - weight) < 0.01 * weight, "final GRF %.1f vs weight %.1f",
+              tr.s[tr.n - 1].grf_vert_n, weight);
     CHECK(tr.s[tr.n - 1].contact_bits != 0);
+    CHECK(fabs(tr.s[tr.n - 1].trunk_deg) < 10.0);
 }
 
 int main(void)

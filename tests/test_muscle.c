@@ -1,0 +1,269 @@
+/*
+ * test_muscle.c — the torque-generator elements against hand values: the
+ * quintic ramp, the nine-parameter function (torque–velocity, differential
+ * activation, torque–angle), and the contractile-component solve of the
+ * CC + SEC models, including a simulated isometric and isovelocity test.
+ * Fixed-point build (the product), with tolerances stated per check.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "../core/muscle.h"
+#include "check.h"
+
+/* knee extension, Table 4.9 */
+static gm_ninep knee_ext(void)
+{
+    num_status st = { 0u, 0u };
+    gm_ninep f;
+    memset(&f, 0, sizeof f);
+    f.t0_nm = r_from_double(242.2);
+    f.wmax_dps = r_from_double(2000.0);
+    f.wc_dps = r_from_double(664.8);
+    f.amin = r_from_double(0.9);
+    f.m_dps = r_from_double(15.5);
+    f.w1_dps = r_from_double(-130.9);
+    f.r_per_deg2 = r_from_double(0.00036);
+    f.r_long_per_deg2 = r_from_double(0.0002);
+    f.opt_deg = r_from_double(127.3);
+    f.long_above = 0;
+    muscle_ninep_derive(&st, &f);
+    return f;
+}
+
+static double vt(const gm_ninep *f, double w, double *slope)
+{
+    num_status st = { 0u, 0u };
+    real_t s;
+    double t = r_to_double(muscle_velocity_torque(&st, f, r_from_double(w), &s));
+    if (slope != NULL) {
+        *slope = r_to_double(s);
+    }
+    return t;
+}
+
+static void test_ramp(void)
+{
+    num_status st = { 0u, 0u };
+    gm_ramp r;
+    TEST_CASE("quintic ramp q(x) = x^3 (6x^2 - 15x + 10): hand values, flat ends, clamped");
+    r.start = r_from_double(0.4);
+    r.end = r_from_double(1.6);
+    r.duration_s = r_from_double(0.1);
+    r.inv_duration_per_s = r_from_double(10.0);
+    CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &r, r_from_double(0.0))), 0.4, 1e-9);
+    /* x = 0.5: q = 0.125 (1.5 - 7.5 + 10) = 0.5 -> 0.4 + 1.2 * 0.5 = 1.0 */
+    CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &r, r_from_double(0.05))), 1.0, 1e-8);
+    /* x = 0.25: q = 0.015625 (0.375 - 3.75 + 10) = 0.103515625 */
+    CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &r, r_from_double(0.025))), 0.4 + 1.2 * 0.103515625, 1e-8);
+    CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &r, r_from_double(0.1))), 1.6, 1e-8);
+    CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &r, r_from_double(0.3))), 1.6, 1e-8);
+    /* a ramp down (flexors) */
+    r.start = r_from_double(1.4);
+    r.end = r_from_double(0.5);
+    CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &r, r_from_double(0.05))), 0.95, 1e-8);
+    CHECK(st.flags == 0u);
+}
+
+static void test_velocity(void)
+{
+    gm_ninep f = knee_ext();
+    double slope_c;
+    double slope_e;
+    TEST_CASE("torque-velocity: T(0) = T0, T(wmax) = 0, hand values, eccentric -> 1.5 T0, slope ratio 4.3");
+    /* Tc = 242.2 * 664.8 / 2000 = 80.5073; C = Tc * 2664.8 = 214536.7 */
+    CHECK_NEAR(r_to_double(f.tc_nm), 242.2 * 664.8 / 2000.0, 1e-6);
+    /* tolerance: the branch divides once (1/den) and multiplies, so C x
+     * one ulp of 1/den = 214537 x 2^-32 = 5e-5 N m is the resolution */
+    CHECK_NEAR(vt(&f, 0.0, &slope_c), 242.2, 1e-4);
+    CHECK_NEAR(vt(&f, 2000.0, NULL), 0.0, 1e-4);
+    /* 214536.7 / 864.8 - 80.5073 = 167.5694 */
+    CHECK_NEAR(vt(&f, 200.0, NULL), (242.2 * 664.8 / 2000.0) * 2664.8 / 864.8 - 242.2 * 664.8 / 2000.0, 1e-4);
+    CHECK_NEAR(vt(&f, -1e6, NULL), 1.5 * 242.2, 0.1);
+    (void)vt(&f, -1e-6, &slope_e);
+    CHECK_NEAR(slope_e / slope_c, 4.3, 1e-3);
+    /* eccentric hand value: we = (0.5/4.3) * 2000 * 664.8 / 2664.8 = 58.018;
+     * T(-100) = 363.3 - 121.1 * 58.018 / 158.018 = 318.837 */
+    CHECK_NEAR(vt(&f, -100.0, NULL), 363.3 - 121.1 * 58.01797 / 158.01797, 1e-3);
+}
+
+static void test_diff_activation(void)
+{
+    num_status st = { 0u, 0u };
+    gm_ninep f = knee_ext();
+    double w;
+    TEST_CASE("differential activation: a(w1) = (1+amin)/2, amin < a < 1, satisfies its relation");
+    CHECK_NEAR(r_to_double(muscle_diff_activation(&st, &f, f.w1_dps, f.amid)), 0.95, 1e-6);
+    for (w = -1500.0; w <= 1500.0; w += 100.0) {
+        /* cold start: iterate as the model's set-up does */
+        real_t a = f.amid;
+        int i;
+        double ad;
+        double lhs;
+        double rhs;
+        for (i = 0; i < 40; ++i) {
+            a = muscle_diff_activation(&st, &f, r_from_double(w), a);
+        }
+        ad = r_to_double(a);
+        /* (w - w1)(1 - a)(a - amin) = m (a - amid) */
+        lhs = (w + 130.9) * (1.0 - ad) * (ad - 0.9);
+        rhs = 15.5 * (ad - 0.95);
+        CHECK_MSG(ad > 0.9 && ad < 1.0, "a(%g) = %g", w, ad);
+        CHECK_MSG(fabs(lhs - rhs) < 1e-6, "relation off at w = %g: %g vs %g", w, lhs, rhs);
+    }
+    /* monotone: faster shortening, more activation */
+    {
+        real_t a1 = muscle_diff_activation(&st, &f, RC(-500.0), f.amid);
+        real_t a2 = muscle_diff_activation(&st, &f, RC(500.0), f.amid);
+        int i;
+        for (i = 0; i < 40; ++i) {
+            a1 = muscle_diff_activation(&st, &f, RC(-500.0), a1);
+            a2 = muscle_diff_activation(&st, &f, RC(500.0), a2);
+        }
+        CHECK(a1 < a2);
+    }
+    TEST_CASE("omega(a) inverts a(omega)");
+    {
+        real_t a = RC(0.97);
+        real_t dw;
+        real_t w_at = muscle_omega_of_a(&st, &f, a, &dw);
+        real_t back = f.amid;
+        int i;
+        for (i = 0; i < 40; ++i) {
+            back = muscle_diff_activation(&st, &f, w_at, back);
+        }
+        CHECK_NEAR(r_to_double(back), 0.97, 1e-7);
+        /* dω/da by finite difference */
+        {
+            real_t dw2;
+            double w1v = r_to_double(muscle_omega_of_a(&st, &f, RC(0.9701), &dw2));
+            double w0v = r_to_double(muscle_omega_of_a(&st, &f, RC(0.9699), &dw2));
+            CHECK_NEAR((w1v - w0v) / 0.0002, r_to_double(dw), 0.01 * fabs(r_to_double(dw)));
+        }
+    }
+}
+
+static void test_angle_factor(void)
+{
+    num_status st = { 0u, 0u };
+    gm_ninep f = knee_ext();
+    TEST_CASE("torque-angle factor: 1 at the optimum, r or r_long by side, floored");
+    CHECK_NEAR(r_to_double(muscle_angle_factor(&st, &f, RC(127.3), RC(0.1))), 1.0, 1e-9);
+    /* 157.3 deg (extended: the extensor is short): 1 - 0.00036 * 900 = 0.676 */
+    CHECK_NEAR(r_to_double(muscle_angle_factor(&st, &f, RC(157.3), RC(0.1))), 0.676, 1e-6);
+    /* 97.3 deg (flexed: long side): 1 - 0.0002 * 900 = 0.82 */
+    CHECK_NEAR(r_to_double(muscle_angle_factor(&st, &f, RC(97.3), RC(0.1))), 0.82, 1e-6);
+    /* far out: floored */
+    CHECK_NEAR(r_to_double(muscle_angle_factor(&st, &f, RC(227.3), RC(0.1))), 0.1, 1e-9);
+}
+
+/* A single CC + SEC unit on a joint driven at a set rate: integrate the CC
+ * angle with the solved CC velocity and return the SEC torque at the end. */
+static double drive(const gm_ninep *f, double act, double k, double r, double joint0, double joint_rate, double t_end,
+                    double *residual_max)
+{
+    num_status st = { 0u, 0u };
+    real_t a_lo;
+    real_t a_hi;
+    real_t a_zero;
+    real_t a_state = f->amid;
+    double cc = 360.0 - joint0 - 10.0; /* extensor: 360 = θ + θcc + θsec */
+    double dt = 0.0005;
+    double t;
+    double tsec = 0.0;
+    muscle_a_bounds(&st, f, RC(3000.0), &a_lo, &a_hi, &a_zero);
+    *residual_max = 0.0;
+    for (t = 0.0; t < t_end; t += dt) {
+        muscle_cc_in in;
+        real_t ts;
+        real_t res;
+        double joint = joint0 + joint_rate * t;
+        double w;
+        in.activation = r_from_double(act);
+        in.cc_angle_deg = r_from_double(cc);
+        in.sec_angle_deg = r_from_double(360.0 - joint - cc);
+        in.sec_rate_joint_dps = r_from_double(-joint_rate);
+        in.sec_k_nm_per_deg = r_from_double(k);
+        in.sec_r_nms_per_deg = r_from_double(r);
+        in.floor = RC(0.1);
+        in.a_lo = a_lo;
+        in.a_hi = a_hi;
+        in.a_zero = a_zero;
+        w = r_to_double(muscle_cc_solve(&st, f, &in, &a_state, &ts, &res));
+        tsec = r_to_double(ts);
+        if (t > 0.05 && r_to_double(res) > *residual_max) {
+            *residual_max = r_to_double(res);
+        }
+        cc -= w * dt; /* concentric velocity shortens the CC angle */
+    }
+    return tsec;
+}
+
+static void test_cc_solve(void)
+{
+    gm_ninep f = knee_ext();
+    double res;
+    double t;
+    double expect;
+    double f_ang;
+    TEST_CASE("CC+SEC, isometric: the SEC settles at A f(θcc) a(0) T0");
+    f.r_per_deg2 = 0;
+    f.r_long_per_deg2 = 0; /* no angle dependence: a clean hand value */
+    t = drive(&f, 0.8, 22.3, 0.0, 120.0, 0.0, 0.5, &res);
+    /* a(0) for knee extension: root of 130.9 (1-a)(a-0.9) = 15.5 (a - 0.95) */
+    {
+        double lo = 0.9;
+        double hi = 1.0;
+        int i;
+        for (i = 0; i < 200; ++i) {
+            double mid = 0.5 * (lo + hi);
+            double g = 130.9 * (1 - mid) * (mid - 0.9) - 15.5 * (mid - 0.95);
+            if (g > 0) lo = mid; else hi = mid;
+        }
+        expect = 0.8 * lo * 242.2;
+    }
+    printf("  isometric SEC torque %.3f N m, expected %.3f; residual %.2e\n", t, expect, res);
+    CHECK_NEAR(t, expect, 0.002 * expect);
+    CHECK(res < 0.01);
+    TEST_CASE("CC+SEC, isovelocity: after the transient the SEC carries A f a(w) T(w) (concentric and eccentric)");
+    {
+        double w;
+        for (w = -300.0; w <= 300.0; w += 150.0) {
+            num_status st = { 0u, 0u };
+            real_t a = f.amid;
+            int i;
+            /* extending joint = the extensor shortens: concentric velocity = joint rate */
+            t = drive(&f, 1.0, 22.3, 0.0, 60.0, w, 0.3, &res);
+            for (i = 0; i < 60; ++i) {
+                a = muscle_diff_activation(&st, &f, r_from_double(w), a);
+            }
+            expect = r_to_double(a) * vt(&f, w, NULL);
+            printf("  joint %+5.0f deg/s: SEC %.2f N m, A a(w) T(w) = %.2f\n", w, t, expect);
+            CHECK_NEAR(t, expect, 0.005 * expect + 0.05);
+        }
+    }
+    TEST_CASE("CC+SEC with an SEC damper (model 3): same steady state, residual small");
+    t = drive(&f, 1.0, 20.2, 0.0202, 60.0, 100.0, 0.3, &res);
+    {
+        num_status st = { 0u, 0u };
+        real_t a = f.amid;
+        int i;
+        for (i = 0; i < 60; ++i) {
+            a = muscle_diff_activation(&st, &f, RC(100.0), a);
+        }
+        expect = r_to_double(a) * vt(&f, 100.0, NULL);
+    }
+    CHECK_NEAR(t, expect, 0.005 * expect);
+    CHECK_MSG(res < 0.25, "residual %.3g N m", res);
+    (void)f_ang;
+}
+
+int main(void)
+{
+    test_ramp();
+    test_velocity();
+    test_diff_activation();
+    test_angle_factor();
+    test_cc_solve();
+    return test_summary("test_muscle");
+}
