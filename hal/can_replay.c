@@ -1,0 +1,203 @@
+/*
+ * can_replay.c — a `candump -l` log as a receive-only CAN interface.
+ *
+ * Each log line becomes one event: a frame (with the log's timestamp and
+ * its line number), a drop note (DROPCOUNT / RECORDER-OVERFLOW lines), or
+ * HAL_EV_BAD_INPUT naming the line and what is wrong with it — a malformed
+ * line is reported, never skipped silently. HAL_EV_END ends the log.
+ *
+ * Timed mode releases each frame when as much time has passed since the
+ * first frame (CLOCK_MONOTONIC) as the log says; a log whose time goes
+ * backwards releases at once.
+ */
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "can_if.h"
+#include "candump_log.h"
+
+typedef struct replay {
+    FILE *fp;
+    int owns_fp;
+    candump_reader rd;
+    hal_replay_timing timing;
+    int have_pending;       /* an event read but not yet released (timed mode) */
+    hal_can_event pending;
+    int started;
+    int64_t log_t0_us;
+    int64_t mono_t0_us;
+    int ended;
+} replay;
+
+static int64_t mono_now_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+}
+
+/* read the next line into rp->pending */
+static int rp_read(hal_can *c, replay *rp)
+{
+    candump_entry e;
+    int r = candump_reader_next(&rp->rd, &e);
+    hal_can_event *ev = &rp->pending;
+    memset(ev, 0, sizeof *ev);
+    if (r < 0) {
+        return -errno;
+    }
+    if (r == 0) {
+        ev->kind = HAL_EV_END;
+        ev->line = rp->rd.line_no;
+        rp->have_pending = 1;
+        return 1;
+    }
+    ev->line = rp->rd.line_no;
+    switch (e.kind) {
+    case CANDUMP_BLANK:
+        return 0;
+    case CANDUMP_FRAME:
+        ev->kind = HAL_EV_FRAME;
+        ev->frame = e.frame;
+        if (c->iface[0] == '\0') {
+            strcpy(c->iface, e.iface);
+        }
+        break;
+    case CANDUMP_DROPCOUNT:
+    case CANDUMP_OVERFLOW:
+        ev->kind = HAL_EV_DROPS;
+        ev->dropped = e.dropped;
+        ev->drops_total = e.drops_total;
+        break;
+    case CANDUMP_BAD:
+        ev->kind = HAL_EV_BAD_INPUT;
+        ev->what = e.error;
+        break;
+    }
+    rp->have_pending = 1;
+    return 1;
+}
+
+/* µs until the pending frame is due (<= 0: due now) */
+static int64_t rp_due_in_us(replay *rp)
+{
+    if (rp->timing != HAL_REPLAY_TIMED || rp->pending.kind != HAL_EV_FRAME) {
+        return 0;
+    }
+    if (!rp->started) {
+        rp->started = 1;
+        rp->log_t0_us = rp->pending.frame.t_us;
+        rp->mono_t0_us = mono_now_us();
+        return 0;
+    }
+    return (rp->pending.frame.t_us - rp->log_t0_us) - (mono_now_us() - rp->mono_t0_us);
+}
+
+static int rp_recv(hal_can *c, hal_can_event *ev)
+{
+    replay *rp = c->impl;
+    int guard;
+    if (rp->ended) {
+        ev->kind = HAL_EV_END;
+        ev->line = rp->rd.line_no;
+        return 1;
+    }
+    /* skip blank lines; the bound keeps a file of blank lines from looping here forever */
+    for (guard = 0; !rp->have_pending && guard < 1024; ++guard) {
+        int r = rp_read(c, rp);
+        if (r < 0) {
+            return r;
+        }
+    }
+    if (!rp->have_pending || rp_due_in_us(rp) > 0) {
+        return 0;
+    }
+    *ev = rp->pending;
+    rp->have_pending = 0;
+    if (ev->kind == HAL_EV_END) {
+        rp->ended = 1;
+    }
+    return 1;
+}
+
+static int rp_send(hal_can *c, const hal_can_frame *f)
+{
+    (void)c;
+    (void)f;
+    return 0; /* a replay has no bus; the caller's recorder still logs what it sent */
+}
+
+static int rp_wait(hal_can *c, int timeout_ms)
+{
+    replay *rp = c->impl;
+    int64_t due;
+    struct timespec ts;
+    if (rp->ended) {
+        return 1;
+    }
+    if (!rp->have_pending) {
+        int r = rp_read(c, rp);
+        if (r <= 0) {
+            return 1; /* blank line or error: let recv sort it out */
+        }
+    }
+    due = rp_due_in_us(rp);
+    if (due <= 0) {
+        return 1;
+    }
+    if (due > (int64_t)timeout_ms * 1000) {
+        due = (int64_t)timeout_ms * 1000;
+    }
+    ts.tv_sec = (time_t)(due / 1000000);
+    ts.tv_nsec = (long)(due % 1000000) * 1000;
+    nanosleep(&ts, NULL);
+    return rp_due_in_us(rp) <= 0;
+}
+
+static void rp_close(hal_can *c)
+{
+    replay *rp = c->impl;
+    if (rp->owns_fp) {
+        fclose(rp->fp);
+    }
+    free(rp);
+    free(c);
+}
+
+static const hal_can_ops replay_ops = { "replay", rp_recv, rp_send, rp_wait, rp_close };
+
+int hal_replay_open(hal_can **out, const char *path, hal_replay_timing timing)
+{
+    hal_can *c;
+    replay *rp;
+    FILE *fp;
+    *out = NULL;
+    if (strcmp(path, "-") == 0) {
+        fp = stdin;
+    } else {
+        fp = fopen(path, "r");
+        if (fp == NULL) {
+            return -errno;
+        }
+    }
+    c = calloc(1, sizeof *c);
+    rp = calloc(1, sizeof *rp);
+    if (c == NULL || rp == NULL) {
+        free(c);
+        free(rp);
+        if (fp != stdin) {
+            fclose(fp);
+        }
+        return -ENOMEM;
+    }
+    rp->fp = fp;
+    rp->owns_fp = fp != stdin;
+    rp->timing = timing;
+    candump_reader_init(&rp->rd, fp);
+    c->ops = &replay_ops;
+    c->impl = rp;
+    *out = c;
+    return 0;
+}
