@@ -46,7 +46,7 @@ typedef struct hal_can_event {
     uint32_t drops_total;  /* HAL_EV_DROPS: running total */
     int err;               /* HAL_EV_LINK_DOWN: positive errno (ENETDOWN, ENODEV) */
     long line;             /* replay: log line of this event; 0 otherwise */
-    const char *what;      /* HAL_EV_BAD_INPUT: static description */
+    const char *what;      /* HAL_EV_BAD_INPUT: static description; HAL_EV_DROPS (replay): which note */
 } hal_can_event;
 
 typedef struct hal_can_stats {

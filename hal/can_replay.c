@@ -70,6 +70,7 @@ static int rp_read(hal_can *c, replay *rp)
         ev->kind = HAL_EV_DROPS;
         ev->dropped = e.dropped;
         ev->drops_total = e.drops_total;
+        ev->what = (e.kind == CANDUMP_DROPCOUNT) ? "DROPCOUNT note" : "RECORDER-OVERFLOW note";
         break;
     case CANDUMP_BAD:
         ev->kind = HAL_EV_BAD_INPUT;

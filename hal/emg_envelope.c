@@ -38,7 +38,7 @@ double biquad_step(biquad *f, double x)
 int emg_envelope_init(emg_envelope *e, double mvc_uv, double fc_hz, double fs_hz)
 {
     memset(e, 0, sizeof *e);
-    if (!(mvc_uv > 0.0) || !biquad_butter_lowpass(&e->lp, fc_hz, fs_hz)) {
+    if (!(mvc_uv >= 0.0) || !biquad_butter_lowpass(&e->lp, fc_hz, fs_hz)) {
         return 0;
     }
     e->mvc_uv = mvc_uv;
@@ -50,5 +50,5 @@ double emg_envelope_step(emg_envelope *e, double emg_uv, int lead_off)
     if (!lead_off) {
         e->envelope_uv = biquad_step(&e->lp, fabs(emg_uv));
     }
-    return 100.0 * e->envelope_uv / e->mvc_uv;
+    return (e->mvc_uv > 0.0) ? 100.0 * e->envelope_uv / e->mvc_uv : NAN;
 }

@@ -29,13 +29,15 @@ double biquad_step(biquad *f, double x);
 
 typedef struct emg_envelope {
     biquad lp;
-    double mvc_uv;        /* MVC amplitude of this channel (envelope units), > 0 */
+    double mvc_uv;        /* MVC envelope amplitude of this channel, µV; 0 = not configured */
     double envelope_uv;   /* last envelope value, µV */
 } emg_envelope;
 
-/* Returns 0 on an invalid configuration (mvc_uv <= 0, bad frequencies). */
+/* mvc_uv 0 = not configured (the % MVC output is then NaN). Returns 0 on
+ * an invalid configuration (mvc_uv < 0 or NaN, bad frequencies). */
 int emg_envelope_init(emg_envelope *e, double mvc_uv, double fc_hz, double fs_hz);
-/* One sample: raw EMG (µV) in, envelope in % of MVC out. lead_off holds. */
+/* One sample: raw EMG (µV) in, envelope in % of MVC out (NaN without an
+ * MVC; the envelope in µV is e->envelope_uv). lead_off holds. */
 double emg_envelope_step(emg_envelope *e, double emg_uv, int lead_off);
 
 #endif

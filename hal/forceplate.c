@@ -11,17 +11,19 @@ void forceplate_init(forceplate *fp, const forceplate_config *cfg)
     fp->cfg.threshold_n = 25.0;
     fp->cfg.zero_window = 200;
     fp->cfg.pretrigger = 100;
-    if (cfg != NULL) {
-        fp->cfg = *cfg;
-    }
-    if (fp->cfg.zero_window < 1) {
-        fp->cfg.zero_window = 1;
+    if (cfg != NULL) { /* a zero field keeps its default */
+        if (cfg->threshold_n > 0.0) {
+            fp->cfg.threshold_n = cfg->threshold_n;
+        }
+        if (cfg->zero_window > 0) {
+            fp->cfg.zero_window = cfg->zero_window;
+        }
+        if (cfg->pretrigger > 0) {
+            fp->cfg.pretrigger = cfg->pretrigger;
+        }
     }
     if (fp->cfg.zero_window > FP_MAX_WINDOW) {
         fp->cfg.zero_window = FP_MAX_WINDOW;
-    }
-    if (fp->cfg.pretrigger < 0) {
-        fp->cfg.pretrigger = 0;
     }
     if (fp->cfg.pretrigger > FP_MAX_PRETRIGGER) {
         fp->cfg.pretrigger = FP_MAX_PRETRIGGER;

@@ -27,10 +27,10 @@
 #define FP_MAX_WINDOW 2000
 #define FP_MAX_PRETRIGGER 1000
 
-typedef struct forceplate_config {
+typedef struct forceplate_config { /* a zero field means its default */
     double threshold_n;   /* touchdown threshold on zeroed Fz (default 25) */
-    int zero_window;      /* samples averaged for the offset (default 200) */
-    int pretrigger;       /* samples kept before touchdown (default 100) */
+    int zero_window;      /* samples averaged for the offset (default 200, max 2000) */
+    int pretrigger;       /* samples kept before touchdown (default 100, max 1000) */
 } forceplate_config;
 
 typedef struct fp_kept {
