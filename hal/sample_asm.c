@@ -132,7 +132,7 @@ static void advance_to(sample_asm *sa, int64_t target)
         sa->stats.missing += (uint64_t)(run_end - sa->next_out);
         sa->stats.gap_events++;
         {
-            char detail[64];
+            char detail[96];
             snprintf(detail, sizeof detail, "no frames for samples %lld..%lld", (long long)sa->next_out,
                      (long long)(run_end - 1));
             report(sa, HAL_ISSUE_SEQ_GAP, 0, -1, (int)(sa->next_out % 256), sa->next_out,
