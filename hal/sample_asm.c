@@ -65,11 +65,25 @@ static int occupied(sample_asm *sa, int64_t index)
     return s->index == index && s->parts != 0;
 }
 
+static void report_gap(sample_asm *sa)
+{
+    char detail[96];
+    if (sa->gap_len == 0) {
+        return;
+    }
+    sa->stats.gap_events++;
+    snprintf(detail, sizeof detail, "no frames for samples %lld..%lld", (long long)sa->gap_start,
+             (long long)(sa->gap_start + sa->gap_len - 1));
+    report(sa, HAL_ISSUE_SEQ_GAP, 0, -1, (int)(sa->gap_start % 256), sa->gap_start, (uint64_t)sa->gap_len, detail);
+    sa->gap_len = 0;
+}
+
 static void finish(sample_asm *sa, rig_sample *s)
 {
     static const char *const part_names[N_PARTS] = { "FP_FORCE", "FP_MOMENT", "EMG_A", "EMG_B" };
     int p;
     int c;
+    report_gap(sa);
     for (c = 0; c < 3; ++c) {
         s->force_n[c] = s->raw[PART_FP_FORCE][c] * 0.5;     /* 0.5 N per count (RIG-BUS.md) */
         s->moment_nm[c] = s->raw[PART_FP_MOMENT][c] * 0.1;  /* 0.1 N·m per count */
@@ -121,7 +135,7 @@ static void advance_to(sample_asm *sa, int64_t target)
             sa->next_out++;
             continue;
         }
-        /* a run of samples with no frame: open slots only exist inside the window */
+        /* a run of samples with no frame: open samples only exist inside the window */
         run_end = sa->next_out + 1;
         while (run_end < target && run_end < sa->next_out + sa->cfg.window && !occupied(sa, run_end)) {
             run_end++;
@@ -129,15 +143,12 @@ static void advance_to(sample_asm *sa, int64_t target)
         if (run_end == sa->next_out + sa->cfg.window) {
             run_end = target; /* nothing open beyond the window: the whole stretch is missing */
         }
-        sa->stats.missing += (uint64_t)(run_end - sa->next_out);
-        sa->stats.gap_events++;
-        {
-            char detail[96];
-            snprintf(detail, sizeof detail, "no frames for samples %lld..%lld", (long long)sa->next_out,
-                     (long long)(run_end - 1));
-            report(sa, HAL_ISSUE_SEQ_GAP, 0, -1, (int)(sa->next_out % 256), sa->next_out,
-                   (uint64_t)(run_end - sa->next_out), detail);
+        /* counted now, reported once per contiguous run (when the run ends) */
+        if (sa->gap_len == 0) {
+            sa->gap_start = sa->next_out;
         }
+        sa->gap_len += run_end - sa->next_out;
+        sa->stats.missing += (uint64_t)(run_end - sa->next_out);
         sa->next_out = run_end;
     }
 }
@@ -200,6 +211,7 @@ int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, lo
     }
     if (index >= sa->next_out + sa->cfg.window) {
         advance_to(sa, index - sa->cfg.window + 1);
+        emit_ready(sa);
     }
     if (index < sa->newest) {
         sa->stats.out_of_order++;
@@ -248,5 +260,6 @@ void sample_asm_flush(sample_asm *sa)
 {
     if (sa->started) {
         advance_to(sa, sa->newest + 1);
+        report_gap(sa);
     }
 }

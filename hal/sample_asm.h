@@ -88,6 +88,8 @@ typedef struct sample_asm {
     int64_t next_out;         /* index of the next sample to emit */
     int64_t newest;           /* newest index seen */
     int64_t newest_t_us;
+    int64_t gap_start;        /* the current run of missing samples, reported when it ends */
+    int64_t gap_len;
     sample_asm_stats stats;
     hal_issues *issues;
     rig_sample_fn on_sample;
