@@ -1,0 +1,156 @@
+/*
+ * test_hal_signal.c — EMG envelope and force-plate conditioning against
+ * independent references: the Butterworth's magnitude response against
+ * the closed form of a bilinear-transformed Butterworth, the envelope of a
+ * rectified sine against its mean 2A/pi, MVC normalisation, lead-off hold;
+ * plate offset removal, touchdown at the threshold crossing, pre-trigger
+ * samples kept.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "../hal/emg_envelope.h"
+#include "../hal/forceplate.h"
+#include "check.h"
+
+static const double PI = 3.14159265358979323846;
+
+/* steady-state gain of the filter at f_hz, measured by running a sine */
+static double measured_gain(double f_hz)
+{
+    biquad b;
+    int n;
+    double peak = 0.0;
+    biquad_butter_lowpass(&b, 6.0, 1000.0);
+    for (n = 0; n < 20000; ++n) {
+        double y = biquad_step(&b, sin(2.0 * PI * f_hz * n / 1000.0));
+        if (n > 15000 && fabs(y) > peak) {
+            peak = fabs(y);
+        }
+    }
+    return peak;
+}
+
+static void test_butterworth(void)
+{
+    static const double freqs[] = { 1.0, 3.0, 6.0, 12.0, 30.0 };
+    size_t i;
+    biquad b;
+    TEST_CASE("Butterworth 6 Hz at 1 kHz: gain matches 1/sqrt(1+(tan(w/2)/tan(wc/2))^4)");
+    for (i = 0; i < sizeof freqs / sizeof freqs[0]; ++i) {
+        double r = tan(PI * freqs[i] / 1000.0) / tan(PI * 6.0 / 1000.0);
+        double expect = 1.0 / sqrt(1.0 + r * r * r * r);
+        CHECK_NEAR(measured_gain(freqs[i]), expect, 2e-3);
+    }
+    CHECK_NEAR(measured_gain(6.0), sqrt(0.5), 2e-3); /* -3 dB at the cut-off */
+    TEST_CASE("Butterworth: unit DC gain, invalid cut-offs refused");
+    CHECK(biquad_butter_lowpass(&b, 6.0, 1000.0));
+    CHECK_NEAR(b.b0 + b.b1 + b.b2, 1.0 + b.a1 + b.a2, 1e-15);
+    CHECK(!biquad_butter_lowpass(&b, 600.0, 1000.0));
+    CHECK(!biquad_butter_lowpass(&b, 0.0, 1000.0));
+}
+
+static void test_envelope(void)
+{
+    emg_envelope e;
+    int n;
+    double sum = 0.0;
+    double out = 0.0;
+    TEST_CASE("envelope of a 100 Hz sine of 400 uV: the mean of the rectified signal, % of a 500 uV MVC");
+    CHECK(emg_envelope_init(&e, 500.0, 6.0, 1000.0));
+    for (n = 0; n < 5000; ++n) {
+        out = emg_envelope_step(&e, 400.0 * sin(2.0 * PI * 100.0 * n / 1000.0 + 0.1), 0);
+        if (n >= 4000) {
+            sum += e.envelope_uv;
+        }
+    }
+    {
+        /* unit DC gain: the settled envelope is the mean of the rectified samples
+         * (2A/pi = 254.6 uV for a continuous sine; the 10 samples a period give less) */
+        double mean = 0.0;
+        for (n = 0; n < 10; ++n) {
+            mean += fabs(400.0 * sin(2.0 * PI * 100.0 * n / 1000.0 + 0.1)) / 10.0;
+        }
+        CHECK_NEAR(sum / 1000.0, mean, 0.5);
+        CHECK_NEAR(mean, 2.0 * 400.0 / PI, 5.0);
+    }
+    CHECK_NEAR(out, 100.0 * e.envelope_uv / 500.0, 1e-12);
+    TEST_CASE("lead-off holds the envelope; no MVC gives NaN % but a uV envelope");
+    {
+        double held = e.envelope_uv;
+        for (n = 0; n < 100; ++n) {
+            emg_envelope_step(&e, 30000.0, 1);
+        }
+        CHECK(e.envelope_uv == held);
+    }
+    CHECK(emg_envelope_init(&e, 0.0, 6.0, 1000.0));
+    CHECK(isnan(emg_envelope_step(&e, 100.0, 0)) && e.envelope_uv > 0.0);
+    CHECK(!emg_envelope_init(&e, -1.0, 6.0, 1000.0));
+}
+
+static rig_sample plate_sample(int64_t k, double fz_n)
+{
+    rig_sample s;
+    memset(&s, 0, sizeof s);
+    s.index = k;
+    s.t_us = k * 1000;
+    s.parts = SAMPLE_ALL_PARTS;
+    s.force_n[0] = -3.0 + 0.5 * sin(0.1 * (double)k);
+    s.force_n[1] = 2.0;
+    s.force_n[2] = fz_n;
+    s.moment_nm[1] = 1.5;
+    return s;
+}
+
+static void test_forceplate(void)
+{
+    forceplate fp;
+    forceplate_config cfg = { 25.0, 200, 100 };
+    int64_t k;
+    int td_count = 0;
+    int64_t td_at = -1;
+    double f[3];
+    double m[3];
+    TEST_CASE("plate: offset of 12.5 N removed; touchdown at the first sample 25 N above it");
+    forceplate_init(&fp, &cfg);
+    for (k = 0; k < 1000; ++k) {
+        /* unloaded plate reads 12.5 N; contact at k = 600 ramps 10 N per sample */
+        double fz = 12.5 + (k >= 600 ? 10.0 * (double)(k - 600) : 0.0);
+        rig_sample s = plate_sample(k, fz);
+        if (forceplate_step(&fp, &s, f, m)) {
+            td_count++;
+            td_at = k;
+        }
+        if (k == 599) {
+            CHECK_NEAR(f[2], 0.0, 1e-9);
+            CHECK_NEAR(f[1], 0.0, 1e-9);
+            CHECK_NEAR(m[1], 0.0, 1e-9);
+            CHECK_NEAR(f[0], 0.0, 0.5); /* sway removed to within its amplitude */
+        }
+    }
+    CHECK(td_count == 1);
+    CHECK(td_at == 603); /* 12.5 + 30 - 12.5 = 30 N >= 25 N; at 602 only 20 N */
+    CHECK_NEAR(fp.offset[2], 12.5, 1e-9);
+    TEST_CASE("plate: the 100 samples before touchdown are kept, zeroed, oldest first");
+    CHECK(fp.n_kept == 100);
+    CHECK(fp.kept[0].index == 503 && fp.kept[99].index == 602);
+    CHECK_NEAR(fp.kept[99].force_n[2], 20.0, 1e-9);
+    CHECK_NEAR(fp.kept[0].force_n[2], 0.0, 1e-9);
+    TEST_CASE("plate: no touchdown before the zeroing window is full");
+    forceplate_init(&fp, &cfg);
+    td_count = 0;
+    for (k = 0; k < 250; ++k) {
+        rig_sample s = plate_sample(k, 500.0); /* loaded from the start */
+        td_count += forceplate_step(&fp, &s, f, m);
+    }
+    CHECK(td_count == 0 && !fp.zeroed);
+}
+
+int main(void)
+{
+    (void)check_rand_uniform;
+    test_butterworth();
+    test_envelope();
+    test_forceplate();
+    return test_summary("test_hal_signal");
+}
