@@ -123,3 +123,59 @@ clean:
 	rm -rf build
 
 -include $(shell find $(BUILD)/obj $(BUILD)/tests -name '*.d' 2>/dev/null)
+
+# ---- HAL (issue 4): vcan integration tests, fuzzing, tools -------------------
+#   make vcan-test     the SocketCAN tests on a real vcan: on this host if its
+#                      kernel has CAN, else in a Debian kernel under qemu
+#                      (tools/vcan/run.sh; downloads cached in build/vcan/cache)
+#   make fuzz          libFuzzer on the log parser, the DBC parser and the frame
+#                      decoder, FUZZ_SECONDS (default 30) each; FUZZ_SECONDS=300
+#                      for the long runs
+#   make hal-asan      the HAL unit tests under ASan + UBSan
+# `make test` runs the vcan tests too (tests/sh/vcan.sh calls tools/vcan/run.sh).
+FUZZ_SECONDS ?= 30
+FUZZ_CC      ?= clang
+HAL_TOOLS    := $(BUILD)/tools/rig-synth $(BUILD)/vcan/vcan-guest $(BUILD)/vcan/trial-60s.log
+HAL_TESTS    := $(filter $(BUILD)/tests/test_hal_%,$(TEST_BIN))
+FUZZ_TARGETS := candump dbc decode
+
+.PHONY: vcan-test fuzz hal-asan hal-tools
+
+hal-tools: $(HAL_TOOLS)
+test-unit: $(HAL_TOOLS)
+
+$(BUILD)/tools/rig-synth: tools/vcan/rig-synth.c $(LIB_HOST)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) $< $(LIB_HOST) $(LDLIBS) -o $@
+
+# static: it runs inside the guest's initramfs, which has no C library
+$(BUILD)/vcan/vcan-guest: tools/vcan/vcan_guest.c tests/check.h $(HAL_SRC) $(wildcard hal/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -static tools/vcan/vcan_guest.c $(HAL_SRC) $(LDLIBS) -o $@
+
+# the SYNTHETIC 60 s, 1 kHz trial replayed by canplayer (sidecar .txt says so)
+$(BUILD)/vcan/trial-60s.log: $(BUILD)/tools/rig-synth
+	@mkdir -p $(dir $@)
+	$(BUILD)/tools/rig-synth --seconds 60 --touchdown-s 5 $@
+
+vcan-test: deps $(HAL_TOOLS)
+	@BUILD=$(BUILD) sh tools/vcan/run.sh
+
+$(BUILD)/fuzz/fuzz_%: fuzz/fuzz_%.c $(HAL_SRC) $(wildcard hal/*.h)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) -std=c99 -g -O1 -D_DEFAULT_SOURCE -fsanitize=fuzzer,address,undefined \
+	    -fno-sanitize-recover=undefined $< $(filter-out hal/can_socketcan.c,$(HAL_SRC)) -lm -lpthread -o $@
+
+fuzz:
+	@sh tools/deps.sh fuzz
+	@$(MAKE) --no-print-directory $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
+	@BUILD=$(BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) sh fuzz/run.sh $(FUZZ_TARGETS)
+
+hal-asan:
+	@mkdir -p $(BUILD)/asan
+	@for t in $(patsubst $(BUILD)/tests/%,%,$(HAL_TESTS)); do \
+	    $(FUZZ_CC) -std=c99 -g -O1 -D_DEFAULT_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=undefined \
+	        -fno-omit-frame-pointer tests/$$t.c $(HAL_SRC) -lm -lpthread -o $(BUILD)/asan/$$t || exit 1; \
+	    $(BUILD)/asan/$$t | tail -n 1 || exit 1; \
+	done
+# ---- end of the HAL block ------------------------------------------------------

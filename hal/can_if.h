@@ -88,7 +88,8 @@ void hal_can_close(hal_can *c);
 /* ---- SocketCAN ---------------------------------------------------------- */
 
 typedef struct hal_socketcan_config {
-    int rcvbuf_bytes;       /* SO_RCVBUF request; 0 = kernel default (vcan drops past ~278 unread frames) */
+    int rcvbuf_bytes;       /* receive buffer request (SO_RCVBUFFORCE, else SO_RCVBUF); 0 = kernel
+                               default, with which vcan drops past ~278 unread frames */
     int no_fd_frames;       /* 0 (default): also receive CAN FD frames, so they are reported, not ignored */
     int retry_ms;           /* while the link is down/away, how often to check it (default 100) */
 } hal_socketcan_config;

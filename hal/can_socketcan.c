@@ -97,7 +97,9 @@ static int sc_open_socket(sockcan *sc, const char *iface)
         close(fd);
         return -e;
     }
+    /* SO_RCVBUFFORCE (root) may exceed net.core.rmem_max; SO_RCVBUF is capped by it */
     if (sc->cfg.rcvbuf_bytes > 0 &&
+        setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &sc->cfg.rcvbuf_bytes, sizeof sc->cfg.rcvbuf_bytes) < 0 &&
         setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &sc->cfg.rcvbuf_bytes, sizeof sc->cfg.rcvbuf_bytes) < 0) {
         e = errno;
         close(fd);

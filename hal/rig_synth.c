@@ -129,7 +129,7 @@ void rig_synth_sample(rig_synth *g, int64_t k, hal_can_frame out[4])
     const double bw = g->cfg.mass_kg * G_MPS2;
     double fz = rig_synth_fz_n(&g->cfg, tc);
     double impact = fz - (tc >= 0.0 ? bw * (1.0 - exp(-tc / 0.004)) : 0.0);
-    double fy = -0.25 * impact + 3.0 * sin(0.7 * t);
+    double fy = -0.25 * impact + 3.0 * sin(0.7 * t) * (tc > 0.0 ? 1.0 : 0.0);
     double fx = 4.0 * sin(1.3 * t) * (tc > 0.0 ? 1.0 : 0.0);
     double x_cop = 0.03 * sin(0.5 * t) + (tc > 0.0 && tc < 0.1 ? 0.05 * (1.0 - tc / 0.1) : 0.0);
     double y_cop = 0.01 * cos(0.9 * t);
