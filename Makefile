@@ -132,11 +132,15 @@ clean:
 #                      decoder, FUZZ_SECONDS (default 30) each; FUZZ_SECONDS=300
 #                      for the long runs
 #   make hal-asan      the HAL unit tests under ASan + UBSan
-# `make test` runs the vcan tests too (tests/sh/vcan.sh calls tools/vcan/run.sh).
+# `make test` runs the vcan tests too (tests/sh/vcan.sh calls tools/vcan/run.sh)
+# and the ASan/UBSan builds of the HAL unit tests (tests/sh/vcan_asan.sh).
 FUZZ_SECONDS ?= 30
 FUZZ_CC      ?= clang
-HAL_TOOLS    := $(BUILD)/tools/rig-synth $(BUILD)/vcan/vcan-guest $(BUILD)/vcan/trial-60s.log
+SAN_FLAGS    := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 HAL_TESTS    := $(filter $(BUILD)/tests/test_hal_%,$(TEST_BIN))
+HAL_ASAN_TESTS := $(HAL_TESTS:$(BUILD)/tests/%=$(BUILD)/asan/%)
+HAL_TOOLS    := $(BUILD)/tools/rig-synth $(BUILD)/vcan/vcan-guest $(BUILD)/vcan/vcan-guest-asan \
+                $(BUILD)/vcan/trial-60s.log $(HAL_ASAN_TESTS)
 FUZZ_TARGETS := candump dbc decode
 
 .PHONY: vcan-test fuzz hal-asan hal-tools
@@ -171,11 +175,16 @@ fuzz:
 	@$(MAKE) --no-print-directory $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
 	@BUILD=$(BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) sh fuzz/run.sh $(FUZZ_TARGETS)
 
-hal-asan:
-	@mkdir -p $(BUILD)/asan
-	@for t in $(patsubst $(BUILD)/tests/%,%,$(HAL_TESTS)); do \
-	    $(FUZZ_CC) -std=c99 -g -O1 -D_DEFAULT_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=undefined \
-	        -fno-omit-frame-pointer tests/$$t.c $(HAL_SRC) -lm -lpthread -o $(BUILD)/asan/$$t || exit 1; \
-	    $(BUILD)/asan/$$t | tail -n 1 || exit 1; \
-	done
+# ASan + UBSan builds (gcc's runtimes come with gcc on Debian): the HAL unit
+# tests (run by tests/sh/vcan_asan.sh) and the vcan test binary (run in the guest)
+$(BUILD)/asan/test_hal_%: tests/test_hal_%.c tests/check.h $(HAL_SRC) $(wildcard hal/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) -g -O1 -D_DEFAULT_SOURCE $(SAN_FLAGS) $< $(HAL_SRC) $(LDLIBS) -o $@
+
+$(BUILD)/vcan/vcan-guest-asan: tools/vcan/vcan_guest.c tests/check.h $(HAL_SRC) $(wildcard hal/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) -g -O1 -D_DEFAULT_SOURCE $(SAN_FLAGS) tools/vcan/vcan_guest.c $(HAL_SRC) $(LDLIBS) -o $@
+
+hal-asan: $(HAL_ASAN_TESTS)
+	@BUILD=$(BUILD) sh tests/sh/vcan_asan.sh
 # ---- end of the HAL block ------------------------------------------------------

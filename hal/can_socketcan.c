@@ -8,7 +8,11 @@
  *   - kernel receive timestamps (SO_TIMESTAMP, µs) on every frame;
  *   - kernel drops (SO_RXQ_OVFL: the socket's running drop counter arrives
  *     as ancillary data with every frame) turned into HAL_EV_DROPS, emitted
- *     before the frame that revealed them;
+ *     before the frame that revealed them. SO_RXQ_OVFL alone misses drops
+ *     after the last frame received (the tail of a burst: no later frame
+ *     carries the counter), so whenever the queue is empty the same counter
+ *     (sk_drops) is read with getsockopt(SO_MEMINFO) as well — found by the
+ *     vcan test that replays a trial faster than the HAL reads it;
  *   - all error classes subscribed (CAN_RAW_ERR_FILTER), so error frames
  *     arrive as frames with HAL_CAN_FLAG_ERR;
  *   - link handling: ENETDOWN (ip link set down) -> HAL_EV_LINK_DOWN, then
@@ -21,6 +25,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
+#include <linux/sock_diag.h>
 #include <net/if.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -36,6 +41,9 @@
 #ifndef SO_RXQ_OVFL
 #define SO_RXQ_OVFL 40 /* asm-generic/socket.h, since Linux 2.6.33 */
 #endif
+#ifndef SO_MEMINFO
+#define SO_MEMINFO 55  /* asm-generic/socket.h, since Linux 4.12 */
+#endif
 
 typedef enum link_state { LINK_UP = 0, LINK_DOWN, LINK_GONE } link_state;
 
@@ -46,6 +54,7 @@ typedef struct sockcan {
     int64_t next_check_us;      /* CLOCK_MONOTONIC time of the next link check */
     uint32_t drops_seen;        /* the kernel's counter at the last frame */
     uint32_t drops_total;       /* our running total (survives reopening) */
+    int no_meminfo;             /* SO_MEMINFO unsupported (kernel < 4.12) */
     int have_pending;           /* a frame held back behind a HAL_EV_DROPS */
     hal_can_event pending;
 } sockcan;
@@ -174,6 +183,40 @@ static int sc_check_link(hal_can *c, sockcan *sc, hal_can_event *ev)
     return 0;
 }
 
+/* The kernel's drop counter is now `counter`: if it moved on, fill a
+ * HAL_EV_DROPS event and return 1. The counter can arrive out of date (a
+ * frame's SO_RXQ_OVFL value is the count when it was queued, possibly
+ * before a SO_MEMINFO read), so only an increase counts. */
+static int drops_advance(sockcan *sc, uint32_t counter, hal_can_event *ev)
+{
+    uint32_t new_drops = counter - sc->drops_seen; /* unsigned: wraps correctly */
+    if (new_drops == 0 || new_drops > 0x7FFFFFFFu) {
+        return 0;
+    }
+    sc->drops_seen = counter;
+    sc->drops_total += new_drops;
+    memset(ev, 0, sizeof *ev);
+    ev->kind = HAL_EV_DROPS;
+    ev->dropped = new_drops;
+    ev->drops_total = sc->drops_total;
+    return 1;
+}
+
+/* queue empty: catch drops no frame will report */
+static int sc_poll_drops(sockcan *sc, hal_can_event *ev)
+{
+    uint32_t mem[SK_MEMINFO_VARS];
+    socklen_t len = sizeof mem;
+    if (sc->no_meminfo) {
+        return 0;
+    }
+    if (getsockopt(sc->fd, SOL_SOCKET, SO_MEMINFO, mem, &len) < 0 || len < (socklen_t)sizeof(uint32_t) * (SK_MEMINFO_DROPS + 1)) {
+        sc->no_meminfo = 1;
+        return 0;
+    }
+    return drops_advance(sc, mem[SK_MEMINFO_DROPS], ev);
+}
+
 static void from_kernel(const struct canfd_frame *kf, int nbytes, hal_can_frame *f)
 {
     memset(f, 0, sizeof *f);
@@ -234,7 +277,10 @@ static int sc_recv(hal_can *c, hal_can_event *ev)
     n = recvmsg(sc->fd, &msg, MSG_DONTWAIT);
     if (n < 0) {
         int e = errno;
-        if (e == EAGAIN || e == EWOULDBLOCK || e == EINTR) {
+        if (e == EAGAIN || e == EWOULDBLOCK) {
+            return sc_poll_drops(sc, ev);
+        }
+        if (e == EINTR) {
             return 0;
         }
         if (e == ENETDOWN) {
@@ -275,16 +321,12 @@ static int sc_recv(hal_can *c, hal_can_event *ev)
     ev->kind = HAL_EV_FRAME;
     from_kernel(&kf, (int)n, &ev->frame);
     ev->frame.t_us = t_us != 0 ? t_us : real_us();
-    if (have_ovfl && ovfl != sc->drops_seen) {
-        uint32_t new_drops = ovfl - sc->drops_seen; /* unsigned: wraps correctly */
-        sc->drops_seen = ovfl;
-        sc->drops_total += new_drops;
-        sc->pending = *ev;
-        sc->have_pending = 1;
-        memset(ev, 0, sizeof *ev);
-        ev->kind = HAL_EV_DROPS;
-        ev->dropped = new_drops;
-        ev->drops_total = sc->drops_total;
+    if (have_ovfl) {
+        hal_can_event frame_ev = *ev;
+        if (drops_advance(sc, ovfl, ev)) {
+            sc->pending = frame_ev;
+            sc->have_pending = 1;
+        }
     }
     return 1;
 }

@@ -183,15 +183,18 @@ int rig_input_send(rig_input *ri, const hal_can_frame *f)
 {
     hal_can_frame tx = *f;
     int r;
-    tx.flags |= HAL_CAN_FLAG_TX;
-    if (ri->rec != NULL) {
-        /* logged before it goes out, so a send that fails is still on record */
-        (void)hal_recorder_frame(ri->rec, &tx);
-    }
     tx.flags &= (uint8_t)~HAL_CAN_FLAG_TX;
     r = hal_can_send(ri->can, &tx);
     if (r == 0) {
         ri->stats.sent++;
+        /* logged once it went out: a refused frame must not appear as sent */
+        if (ri->rec != NULL) {
+            tx.flags |= HAL_CAN_FLAG_TX;
+            if (hal_recorder_frame(ri->rec, &tx) != 0) {
+                hal_report(&ri->issues, HAL_ISSUE_RECORDER_OVERFLOW, 0, (int64_t)f->id, -1, -1, 1,
+                           "sent frame not logged: recorder queue full");
+            }
+        }
     } else {
         char detail[64];
         snprintf(detail, sizeof detail, "%s", strerror(-r));

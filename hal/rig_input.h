@@ -6,9 +6,8 @@
  *         -> EMG envelopes (% MVC) -> the caller's callback, one per sample
  *
  * Every abnormal condition is counted and reported through ri->issues with
- * its location (issues.h). rig_input_send() records a frame (marked " T")
- * and then sends it, so the log holds what went out as well as what came
- * in. This is what the live rig loop (issue 6), `landing replay` and the
+ * its location (issues.h). rig_input_send() sends a frame and records it
+ * (marked " T"), so the log holds what went out as well as what came in. This is what the live rig loop (issue 6), `landing replay` and the
  * vcan tests all use.
  */
 #ifndef HAL_RIG_INPUT_H
@@ -84,7 +83,9 @@ int rig_input_init(rig_input *ri, hal_can *can, hal_recorder *rec, const rig_inp
  * number handled (0: nothing pending), or -errno of a backend failure. */
 int rig_input_poll(rig_input *ri, int max_events);
 
-/* Record (flag TX) and send; a refused send is counted (HAL_ISSUE_TX_FAILED). */
+/* Send, then record the frame (flag TX, " T" in the log). A refused send
+ * is not recorded as sent: it is counted and reported (HAL_ISSUE_TX_FAILED,
+ * with the errno text) and its -errno returned. */
 int rig_input_send(rig_input *ri, const hal_can_frame *f);
 
 /* End of a trial: emit the samples still open; report a missing touchdown. */

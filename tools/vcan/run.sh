@@ -19,7 +19,7 @@ V=$BUILD/vcan
 C=$V/cache
 GUEST=$V/vcan-guest
 TRIAL=$V/trial-60s.log
-STEPS=6                       # summaries scenarios.sh produces
+STEPS=7                       # summaries scenarios.sh produces at least (it says VCAN-PLAN N)
 TIMEOUT_S=${VCAN_TIMEOUT_S:-900}
 mkdir -p "$C"
 start=$(date +%s)
@@ -38,6 +38,8 @@ summarise() { # summarise LOG: add up the steps' summaries
     p=0
     f=0
     n=0
+    plan=$(grep -aoE '^VCAN-PLAN [0-9]+' "$log" | head -n 1 | awk '{print $2}')
+    [ -n "$plan" ] && [ "$plan" -gt "$STEPS" ] && STEPS=$plan
     for s in $(grep -aoE '^vcan-[a-z-]+: [0-9]+ passed, [0-9]+ failed' "$log" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\1:\2/'); do
         p=$((p + ${s%%:*}))
         f=$((f + ${s##*:}))
@@ -62,6 +64,7 @@ if "$GUEST" probe 2>/dev/null && ip link add dev vcanhal0 type vcan 2>/dev/null;
     ip link set vcanhal0 up
     work=$(mktemp -d)
     cp "$GUEST" "$work/vcan-guest"
+    [ -x "$GUEST-asan" ] && cp "$GUEST-asan" "$work/vcan-guest-asan"
     cp "$TRIAL" "$work/trial.log"
     cp "$here/scenarios.sh" "$work/"
     (cd "$work" && sh ./scenarios.sh vcanhal0 "$work"; echo "VCAN-EXIT $?") 2>&1 | tee "$V/host.log"
@@ -144,6 +147,14 @@ RUN=$V/run
 rm -rf "$RUN"
 mkdir -p "$RUN/test"
 cp "$GUEST" "$RUN/test/vcan-guest"
+if [ -x "$GUEST-asan" ]; then
+    # the sanitizer build is dynamic: bring its runtimes and loader along
+    cp "$GUEST-asan" "$RUN/test/vcan-guest-asan"
+    for lib in $(ldd "$GUEST-asan" | grep -oE '/[^ ]+\.so[^ ]*' | sort -u); do
+        mkdir -p "$RUN$(dirname "$lib")"
+        cp -L "$lib" "$RUN$lib"
+    done
+fi
 cp "$here/scenarios.sh" "$RUN/test/"
 cp "$TRIAL" "$RUN/test/trial.log"
 (cd "$RUN" && find . | cpio -o -H newc --quiet) >"$V/run.cpio" || fail "cpio failed"

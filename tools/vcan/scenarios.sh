@@ -8,11 +8,16 @@
 iface=$1
 tmp=$2
 rc=0
+asan_steps=0
+[ -x ./vcan-guest-asan ] && asan_steps=5
+# the runner checks that this many summaries arrive
+echo "VCAN-PLAN $((7 + asan_steps))"
 step() {
     echo "VCAN-STEP $*"
     ./vcan-guest "$@" || rc=1
 }
 step roundtrip "$iface" 10000
+step burst "$iface" 2000
 # the rig's configuration: a 4 MB receive buffer (SO_RCVBUFFORCE)
 step replay "$iface" trial.log timed "$tmp/recorded-timed.log" 4194304
 # as fast as canplayer can send, default buffer: losses are expected and must all be counted
@@ -20,4 +25,16 @@ step replay "$iface" trial.log fast "$tmp/recorded-fast.log"
 step candump "$iface" "$tmp/sent.log" 2000
 step errors "$iface"
 step link "$iface"
+if [ "$asan_steps" -gt 0 ]; then
+    # the SocketCAN backend itself under ASan + UBSan (a dynamic build with its runtimes)
+    export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1
+    for s in "roundtrip $iface 2000" "burst $iface 2000" "candump $iface $tmp/sent-asan.log 300" "errors $iface" "link $iface"; do
+        echo "VCAN-STEP asan $s"
+        # shellcheck disable=SC2086
+        ./vcan-guest-asan $s >"$tmp/asan.out" 2>&1
+        r=$?
+        sed 's/^vcan-\([a-z-]*\): /vcan-asan-\1: /' "$tmp/asan.out"
+        [ "$r" -eq 0 ] || { echo "vcan-guest-asan $s: exit $r"; rc=1; }
+    done
+fi
 exit $rc

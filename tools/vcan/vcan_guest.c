@@ -5,6 +5,8 @@
  *
  *   vcan-guest probe                      exit 0 if this kernel has PF_CAN
  *   vcan-guest roundtrip IFACE N          N frames HAL -> HAL, in order, timestamped
+ *   vcan-guest burst IFACE N              N frames into a socket that is not read:
+ *                                         received + reported drops == N
  *   vcan-guest replay IFACE LOG timed|fast RECORD [RCVBUF]
  *                                         canplayer replays LOG onto IFACE; the HAL
  *                                         receives and records; every frame received
@@ -173,6 +175,16 @@ static unsigned long backlog_drops(void)
 
 /* ---- roundtrip --------------------------------------------------------- */
 
+static int send_frame_k(hal_can *tx, long k)
+{
+    hal_can_frame f;
+    memset(&f, 0, sizeof f);
+    f.id = (uint32_t)(k % 0x7FF);
+    f.len = 8;
+    memcpy(f.data, &k, sizeof k);
+    return hal_can_send(tx, &f);
+}
+
 static int cmd_roundtrip(const char *iface, long n)
 {
     hal_can *tx;
@@ -229,6 +241,48 @@ static int cmd_roundtrip(const char *iface, long n)
     hal_can_close(tx);
     hal_can_close(rx);
     return test_summary("vcan-roundtrip");
+}
+
+/* ---- burst into a receiver that is not reading ------------------------------- */
+
+/* Every drop here happens after the last frame that got queued, so no
+ * frame's SO_RXQ_OVFL value reveals it: the SO_MEMINFO read must. */
+static int cmd_burst(const char *iface, long n)
+{
+    hal_can *tx = NULL;
+    hal_can *rx = NULL;
+    hal_can_event ev;
+    long sent = 0;
+    long got = 0;
+    unsigned long drops = 0;
+    int64_t t0;
+    TEST_CASE("burst: two HAL sockets; the receiver reads nothing while the sender sends");
+    CHECK(hal_socketcan_open(&tx, iface, NULL) == 0 && hal_socketcan_open(&rx, iface, NULL) == 0);
+    if (tx == NULL || rx == NULL) {
+        return test_summary("vcan-burst");
+    }
+    while (sent < n && send_frame_k(tx, sent) == 0) {
+        sent++;
+    }
+    CHECK(sent == n);
+    t0 = mono_ms();
+    while (mono_ms() - t0 < 500) {
+        int r = hal_can_recv(rx, &ev);
+        if (r == 1 && ev.kind == HAL_EV_FRAME) {
+            got++;
+        } else if (r == 1 && ev.kind == HAL_EV_DROPS) {
+            drops += ev.dropped;
+        } else if (r == 0) {
+            hal_can_wait(rx, 10);
+        }
+    }
+    printf("  sent %ld into an unread socket: received %ld, drops reported %lu\n", sent, got, drops);
+    TEST_CASE("burst: frames dropped after the last queued one are counted (received + drops == sent)");
+    CHECK(got > 0 && got < n);
+    CHECK_MSG((unsigned long)got + drops == (unsigned long)sent, "%ld + %lu != %ld", got, drops, sent);
+    hal_can_close(tx);
+    hal_can_close(rx);
+    return test_summary("vcan-burst");
 }
 
 /* ---- canplayer -> HAL ------------------------------------------------------ */
@@ -558,6 +612,19 @@ static int cmd_link(const char *iface)
     r = hal_can_send(can, &f);
     CHECK_MSG(r == -ENETDOWN, "send returned %d", r);
     CHECK(can->stats.link_downs == 1 && can->stats.tx_errors == 1);
+    {
+        /* through the pipeline: counted as a failed send, and not logged as sent */
+        static rig_input ri;
+        hal_recorder *rec = NULL;
+        hal_recorder_stats rst;
+        CHECK(hal_recorder_open(&rec, "/tmp/link-sent.log", iface, 0) == 0);
+        CHECK(rec != NULL && rig_input_init(&ri, can, rec, NULL, iface, 10, hal_issue_print_file, stdout, NULL, NULL) == 0);
+        if (rec != NULL) {
+            CHECK(rig_input_send(&ri, &f) == -ENETDOWN);
+            CHECK(ri.issues.events[HAL_ISSUE_TX_FAILED] == 1 && ri.stats.sent == 0);
+            CHECK(hal_recorder_close(rec, &rst) == 0 && rst.frames_written == 0);
+        }
+    }
     TEST_CASE("link: ip link set up -> HAL_EV_LINK_UP; frames flow again");
     sh("ip link set %s up", iface);
     CHECK(await_event(can, HAL_EV_LINK_UP, 3000, NULL));
@@ -574,7 +641,7 @@ static int cmd_link(const char *iface)
     tx = NULL;
     CHECK(hal_socketcan_open(&tx, iface, NULL) == 0);
     CHECK(tx != NULL && send_one(tx, 0x104) == 0 && await_event(can, HAL_EV_FRAME, 2000, &ev) && ev.frame.id == 0x104);
-    CHECK(can->stats.link_downs == 2);
+    CHECK(can->stats.link_downs == 2 && can->stats.rx_frames == 3);
     hal_can_close(tx);
     hal_can_close(can);
     return test_summary("vcan-link");
@@ -594,6 +661,9 @@ int main(int argc, char **argv)
     if (argc == 4 && strcmp(argv[1], "roundtrip") == 0) {
         return cmd_roundtrip(argv[2], atol(argv[3]));
     }
+    if (argc == 4 && strcmp(argv[1], "burst") == 0) {
+        return cmd_burst(argv[2], atol(argv[3]));
+    }
     if ((argc == 6 || argc == 7) && strcmp(argv[1], "replay") == 0) {
         return cmd_replay(argv[2], argv[3], argv[4], argv[5], argc == 7 ? atoi(argv[6]) : 0);
     }
@@ -606,7 +676,7 @@ int main(int argc, char **argv)
     if (argc == 3 && strcmp(argv[1], "link") == 0) {
         return cmd_link(argv[2]);
     }
-    fprintf(stderr, "usage: vcan-guest probe | roundtrip IFACE N | replay IFACE LOG timed|fast RECORD [RCVBUF] |\n"
+    fprintf(stderr, "usage: vcan-guest probe | roundtrip IFACE N | burst IFACE N | replay IFACE LOG timed|fast RECORD [RCVBUF] |\n"
                     "       candump IFACE OUT N | errors IFACE | link IFACE\n");
     return 2;
 }
