@@ -32,7 +32,9 @@
 
 typedef enum hal_can_event_kind {
     HAL_EV_FRAME = 1,   /* ev.frame holds a received frame (any kind: check its flags) */
-    HAL_EV_DROPS,       /* frames were lost before we could read them: ev.dropped new, ev.drops_total */
+    HAL_EV_DROPS,       /* frames were lost before we could read them: ev.dropped new, ev.drops_total.
+                           SocketCAN: from SO_RXQ_OVFL (with a frame) or SO_MEMINFO (queue empty),
+                           so it may follow frames that were queued before those drops */
     HAL_EV_LINK_DOWN,   /* interface went down (ENETDOWN) or away (ENODEV): ev.err */
     HAL_EV_LINK_UP,     /* interface is up again (after HAL_EV_LINK_DOWN) */
     HAL_EV_BAD_INPUT,   /* replay: malformed log line ev.line, reason ev.what */

@@ -251,13 +251,12 @@ int hal_recorder_close(hal_recorder *r, hal_recorder_stats *out)
     pthread_cond_signal(&r->cv);
     pthread_mutex_unlock(&r->mu);
     pthread_join(r->thread, NULL);
-    if (r->owns_fp && fclose(r->fp) != 0) {
+    /* closing (or, for stdout, flushing) is the last write: its error counts too */
+    if ((r->owns_fp ? fclose(r->fp) : fflush(r->fp)) != 0) {
         r->st.write_errors++;
         if (r->st.first_errno == 0) {
             r->st.first_errno = errno;
         }
-    } else if (!r->owns_fp) {
-        fflush(r->fp);
     }
     rc = r->st.first_errno != 0 ? -r->st.first_errno : (r->st.write_errors ? -EIO : 0);
     if (out != NULL) {
