@@ -252,7 +252,12 @@ int hal_recorder_close(hal_recorder *r, hal_recorder_stats *out)
     pthread_mutex_unlock(&r->mu);
     pthread_join(r->thread, NULL);
     /* closing (or, for stdout, flushing) is the last write: its error counts too */
-    if ((r->owns_fp ? fclose(r->fp) : fflush(r->fp)) != 0) {
+    if (r->owns_fp) {
+        rc = fclose(r->fp);
+    } else {
+        rc = fflush(r->fp); /* stdout: not ours to close */
+    }
+    if (rc != 0) {
         r->st.write_errors++;
         if (r->st.first_errno == 0) {
             r->st.first_errno = errno;
