@@ -281,7 +281,6 @@ $(TGT_PLUGIN): tools/qemu-plugin/insn_count.c
 
 -include $(shell find $(TGT_DIR) -name '*.d' 2>/dev/null)
 # ======================================================================
-=======
 # ---- HAL (issue 4): vcan integration tests, fuzzing, tools -------------------
 #   make vcan-test     the SocketCAN tests on a real vcan: on this host if its
 #                      kernel has CAN, else in a Debian kernel under qemu
