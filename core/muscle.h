@@ -16,7 +16,7 @@
 #include "gm_model.h"
 
 /* Newton iterations per solve (warm-started from the previous step). */
-#define MUSCLE_NEWTON_ITERS 4
+#define MUSCLE_NEWTON_ITERS 3
 
 #define muscle_ramp_level LM_NS(muscle_ramp_level)
 #define muscle_ninep_derive LM_NS(muscle_ninep_derive)
