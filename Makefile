@@ -345,3 +345,6 @@ $(BUILD)/vcan/vcan-guest-asan: tools/vcan/vcan_guest.c tests/check.h $(HAL_SRC) 
 hal-asan: $(HAL_ASAN_TESTS)
 	@BUILD=$(BUILD) sh tests/sh/vcan_asan.sh
 # ---- end of the HAL block ------------------------------------------------------
+
+# Per-feature rule files (one per subsystem: rig, synth/diagnose, bench, ...).
+-include $(sort $(wildcard mk/*.mk))

@@ -5,7 +5,8 @@
  *   gm_init(&model, &data)    touchdown state (model.q0/qd0) -> data
  *   gm_step(&model, &data)    one fixed step dt: forces, accelerations and
  *                             outputs at time t (data.out), then the state
- *                             advanced to t + dt (semi-implicit Euler)
+ *                             advanced to t + dt (classical Runge–Kutta 4,
+ *                             see core/README.md)
  *
  * The model is const after gm_model_derive; all mutable state is in the
  * data. No allocation, no I/O; every loop has a fixed bound.

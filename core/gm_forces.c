@@ -144,7 +144,7 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
         for (side = 0; side < 2; ++side) {
             int32_t i = 2 * j + side;
             const gm_muscle_params *mp = &m->mus[i];
-            real_t act = muscle_ramp_level(st, &mp->act, d->time_s);
+            real_t act = d->act_ext_on ? d->act_ext[i] : muscle_ramp_level(st, &mp->act, d->time_s);
             real_t torque;
             d->out.activation[i] = act;
             if (m->actuator_model == GM_ACT_TORQUE) {

@@ -286,6 +286,12 @@ typedef struct gm_data {
     int32_t in_contact[GM_NC];
     int32_t stage;                     /* Runge–Kutta stage being evaluated (0 … 3) */
     gm_muscle_state mus[GM_NM];
+    /* inputs the caller may set between steps: when act_ext_on is non-zero
+     * each muscle's activation (0–2 scale, as the ramps) is act_ext[i]
+     * instead of its ramp — the live rig drives the model from EMG this way.
+     * Held constant over a step (all four Runge–Kutta stages). */
+    int32_t act_ext_on;
+    real_t act_ext[GM_NM];
     gm_outputs out;
     gm_work work;
 } gm_data;

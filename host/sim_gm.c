@@ -268,7 +268,7 @@ uint64_t gm_state_hash(const gm_data *d)
     return h;
 }
 
-static void to_sample(const gm_data *d, gm_sample *s)
+void gm_to_sample(const gm_data *d, gm_sample *s)
 {
     const gm_outputs *o = &d->out;
     int i;
@@ -322,7 +322,7 @@ long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, 
         gm_step(&model, &data);
         if (cb != NULL) {
             gm_sample s;
-            to_sample(&data, &s);
+            gm_to_sample(&data, &s);
             cb(ctx, &s);
         }
     }
