@@ -7,6 +7,7 @@
 #include "gm_forces.h"
 
 #include "gm_body.h"
+#include "gm_extra_forces.h"
 #include "muscle.h"
 #include "vec2.h"
 
@@ -218,7 +219,8 @@ void gm_force_contact(const gm_model *m, gm_data *d)
          * below its top layer's surface (y = -u_top) */
         z = r_sub(st, r_neg(st, pos.y), u_top);
         zd = r_sub(st, r_neg(st, vel.y), ud_top);
-        fv = m->on.contact ? mat_spring_force(st, &col->spring[top], z, zd) : R_ZERO;
+        /* (= mat_spring_force unless a series element is modelled, gm_extra.h) */
+        fv = m->on.contact ? gm_series_contact_force(st, &m->extra.series[c], &col->spring[top], z, zd) : R_ZERO;
         {
             /* a 0.20 m mat cannot compress further than its thickness: past
              * the onset the foam is fully dense and the column pushes back

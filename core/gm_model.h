@@ -38,6 +38,8 @@
 #define GM_NJ 4 /* actuated joints: ankle, knee, hip, shoulder */
 #define GM_NM (2 * GM_NJ) /* muscles / torque generators: ext + flex per joint */
 
+#include "gm_extra.h" /* optional physics (off by default), uses GM_NJ / GM_NC sizes */
+
 enum gm_body { GM_TOES = 0, GM_FOOT, GM_SHANK, GM_THIGH, GM_TRUNK, GM_ARM };
 enum gm_wobble { GM_W_SHANK = 0, GM_W_THIGH, GM_W_TRUNK };
 enum gm_contact { GM_C_HEEL = 0, GM_C_MP, GM_C_TOE };
@@ -98,6 +100,8 @@ typedef struct gm_ramp {
     real_t end;
     real_t duration_s;
     real_t inv_duration_per_s; /* derived */
+    real_t delay_s;            /* the ramp starts this long after touchdown (0 normally):
+                                  electromechanical delay, gm_extra.h */
 } gm_ramp;
 
 typedef struct gm_muscle_params {
@@ -187,6 +191,7 @@ typedef struct gm_model {
     real_t q0[GM_NQ];
     real_t qd0[GM_NQ];
     real_t travel_sign;                /* +1 travelling forward (the way it faces), -1 backward */
+    gm_extra extra;                    /* optional physics, all off (zero) normally: gm_extra.h */
 } gm_model;
 
 /* Per-step outputs (state at the start of the step, forces that act on it). */

@@ -4,6 +4,7 @@
 #include "gm.h"
 
 #include "gm_body.h"
+#include "gm_extra_forces.h"
 #include "gm_forces.h"
 #include "linsolve.h"
 #include "muscle.h"
@@ -292,6 +293,7 @@ static void evaluate(const gm_model *m, gm_data *d)
     }
     gm_force_mp(m, d);
     gm_force_limits(m, d);
+    gm_force_joint_damping(m, d); /* optional (gm_extra.h), off by default */
     gm_force_muscles(m, d);
     gm_force_contact(m, d);
     gm_mass_matrix(m, d);

@@ -99,6 +99,9 @@ real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_
         elastic = r_mul(st, r_mul(st, p, x_m), ax);
     } else if (h->law == MAT_HLAW_LINEAR) {
         elastic = r_mul(st, h->k1, x_m);
+    } else if (h->law == MAT_HLAW_LINEAR_CUBIC) {
+        /* k1 x + k2 x^3, the large k2 multiplied first (k2 x ~ 1e6 at most) */
+        elastic = r_add(st, r_mul(st, h->k1, x_m), r_mul(st, r_mul(st, r_mul(st, h->k2, x_m), x_m), x_m));
     } else {
         return R_ZERO;
     }

@@ -14,6 +14,9 @@
  * point and the ground,
  *   MAT_HLAW_LINEAR  F = −k1·x − r·v·|x|                 (§5.2.1)
  *   MAT_HLAW_POLY    F = −k1·x|x| − k2·x³ − k3·x³|x| − r·v·|x|  (§3.8.1)
+ *   MAT_HLAW_LINEAR_CUBIC  F = −k1·x − k2·x³ − r·v·|x|  (the §5.2.1 law with a
+ *                    cubic stiffening term: the missing-effect workflow's
+ *                    horizontal non-linearity, §3.8)
  * The printed laws are −k1x² − k2x³ − k3x⁴ − r·v·x, stated for x ≥ 0; the
  * |x| forms are their odd (direction-symmetric) extensions, and −r·v·|x|
  * keeps the damper dissipative when the mat springs back (−r·v·x would feed
@@ -40,7 +43,8 @@ enum mat_law {
 enum mat_hlaw {
     MAT_HLAW_NONE = 0,
     MAT_HLAW_LINEAR = 1,
-    MAT_HLAW_POLY = 2
+    MAT_HLAW_POLY = 2,
+    MAT_HLAW_LINEAR_CUBIC = 3
 };
 
 typedef struct mat_spring {
@@ -63,7 +67,7 @@ typedef struct mat_vert_state {
 typedef struct mat_horiz {
     int32_t law;        /* enum mat_hlaw */
     real_t k1;          /* LINEAR: N/m; POLY: N/m² */
-    real_t k2;          /* POLY: N/m³ */
+    real_t k2;          /* POLY, LINEAR_CUBIC: N/m³ */
     real_t k3;          /* POLY: N/m⁴ */
     real_t damping_ns_per_m2; /* r of −r·v·|x| */
 } mat_horiz;

@@ -12,7 +12,9 @@
 
 real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
 {
-    real_t x = r_clamp(r_mul(st, t_s, r->inv_duration_per_s), R_ZERO, R_ONE);
+    /* delay_s (0 unless an electromechanical delay is modelled) shifts the
+     * ramp; before it the level is the start level */
+    real_t x = r_clamp(r_mul(st, r_sub(st, t_s, r->delay_s), r->inv_duration_per_s), R_ZERO, R_ONE);
     /* q(x) = x^3 (x (6x - 15) + 10) */
     real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul_i(st, x, 6), RC(15.0))), RC(10.0));
     real_t q = r_mul(st, r_mul(st, r_mul(st, x, x), x), inner);

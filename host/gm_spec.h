@@ -73,6 +73,23 @@ typedef struct gm_spec_touchdown {
     double duration_s;
 } gm_spec_touchdown;
 
+/* Optional physics that the thesis model leaves out (core/gm_extra.h; the
+ * missing-effect workflow's effects set these, host/effect_*.c). All zero
+ * = off = the thesis model, bit for bit. */
+typedef struct gm_spec_series {
+    int on;
+    int has_pad;
+    double c1_n_per_mm, c3_n_per_mm3, c5_n_per_mm5, c7_n_per_mm7; /* pad P(x), x in mm */
+    double max_mm;
+    double compliance_mm_per_n;
+} gm_spec_series;
+
+typedef struct gm_spec_extra {
+    double joint_damping_nms_per_rad[GM_SPEC_NJ]; /* ankle, knee, hip, shoulder */
+    gm_spec_series series[3];                     /* heel, MP, toe tip */
+    double activation_delay_s;                    /* every muscle's ramp starts this late */
+} gm_spec_extra;
+
 typedef struct gm_spec {
     int actuator_model;        /* 1, 2, 3 */
     double dt_s;
@@ -101,6 +118,7 @@ typedef struct gm_spec {
     double q0[8];
     double qd0[8];
     double mp_rest_deg;
+    gm_spec_extra extra;       /* optional physics, zero = off */
 } gm_spec;
 
 /* one traced step, in doubles */

@@ -14,6 +14,7 @@
 
 #include "../core/gm.h"
 #include "sim_gm_core.h"
+#include "sim_gm_extra.h"
 
 #define gm_run LM_NS(gm_run)
 
@@ -235,6 +236,7 @@ void gm_build(const gm_spec *s, gm_model *m)
         m->qd0[i] = r_from_double(s->qd0[i]);
     }
     m->travel_sign = s->td.travel_forward ? R_ONE : RC(-1.0);
+    gm_build_extra(s, m); /* optional physics; nothing when s->extra is zero */
     gm_model_derive(m);
 }
 
