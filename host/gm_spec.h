@@ -80,6 +80,7 @@ typedef struct gm_spec_series {
     int on;
     int has_pad;
     double c1_n_per_mm, c3_n_per_mm3, c5_n_per_mm5, c7_n_per_mm7; /* pad P(x), x in mm */
+    double damping_n_s_per_mm2;                                   /* pad damper C x xdot */
     double max_mm;
     double compliance_mm_per_n;
 } gm_spec_series;

@@ -28,6 +28,7 @@ void gm_build_extra(const gm_spec *s, gm_model *m)
         o->c3_n_per_mm3 = r_from_double(e->c3_n_per_mm3);
         o->c5_n_per_mm5 = r_from_double(e->c5_n_per_mm5);
         o->c7_n_per_mm7 = r_from_double(e->c7_n_per_mm7);
+        o->damping_n_s_per_mm2 = r_from_double(s->damping_on ? e->damping_n_s_per_mm2 : 0.0);
         o->max_mm = r_from_double(e->max_mm > 0.0 ? e->max_mm : 25.0);
         o->compliance_mm_per_n = r_from_double(e->compliance_mm_per_n);
     }
