@@ -26,5 +26,6 @@ int cmd_mat_tables(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 int cmd_replay(int argc, char **argv);
 int cmd_synth(int argc, char **argv);
+int cmd_diagnose(int argc, char **argv);
 
 #endif

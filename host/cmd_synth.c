@@ -48,8 +48,6 @@ static int draw_effect(model_spec *s, const char *id, unsigned long long seed, i
     const effect_def *def;
     int variant;
     effect_use *u;
-    int k;
-    unsigned long long x = seed * 6364136223846793005ull + 1442695040888963407ull * (unsigned long long)(index + 1);
     if (!effect_parse_id(id, &def, &variant)) {
         snprintf(err, n, "unknown effect '%s'", id);
         return 0;
@@ -62,16 +60,7 @@ static int draw_effect(model_spec *s, const char *id, unsigned long long seed, i
     memset(u, 0, sizeof *u);
     u->def = def;
     u->variant = variant;
-    for (k = 0; k < def->n_params; ++k) {
-        const effect_param *p = &def->param[k];
-        double f;
-        x ^= x >> 33;
-        x *= 0xff51afd7ed558ccdull;
-        x ^= x >> 33;
-        f = (double)(x >> 11) / 9007199254740992.0;
-        u->p[k] = p->log_scale ? p->hidden_lo * pow(p->hidden_hi / p->hidden_lo, f)
-                               : p->hidden_lo + (p->hidden_hi - p->hidden_lo) * f;
-    }
+    effect_draw_hidden(def, seed * 31ull + (unsigned long long)index, u->p);
     return 1;
 }
 

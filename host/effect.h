@@ -105,6 +105,10 @@ void effect_describe_use(char *buf, size_t n, const effect_use *u, const effect_
 /* is it a candidate for a base of this kind, and applicable? (reason in *why) */
 int effect_usable(const effect_def *def, int variant, const effect_base *base, const char **why);
 
+/* Parameters drawn from the effect's self-test (hidden) ranges, uniform
+ * (in log for log-scale parameters), reproducibly from seed. */
+void effect_draw_hidden(const effect_def *def, unsigned long long seed, double *p);
+
 /* --- helpers for effect files --- */
 /* Delay every plate channel of r by delay_s (linear interpolation; the
  * plate reads 0 before the shifted onset). */

@@ -57,7 +57,7 @@ const effect_def effect_heel_pad = {
     "section 4.2.19 (eq. 4.3, Pain & Challis 2001), section 4.2.20 (removed: 0.7-6.7 % stiffness change in series with the mat)",
     EFFECT_LANDING,
     1,
-    { { "stiffness_scale", "eq. 4.3 / Pain & Challis", 0.005, 3.0, 0.015, 0.05, 0.0, 0.1, 1 } },
+    { { "stiffness_scale", "eq. 4.3 / Pain & Challis", 0.004, 3.0, 0.006, 0.018, 0.0, 0.1, 1 } },
     0, { NULL },
     not_applicable, apply_gm, NULL, NULL, 0, describe
 };

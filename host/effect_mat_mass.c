@@ -51,7 +51,7 @@ const effect_def effect_mat_mass = {
     "section 3.5.6 (effective mat mass 2.0-3.05 kg, inertial force 480-930 N), section 3.7.3 (model 2's inertia term)",
     EFFECT_LANDING | EFFECT_DROP,
     1,
-    { { "added_mass_kg", "mat mass added under the contact", 0.0, 8.0, 1.5, 4.0, 0.0, 1.0, 0 } },
+    { { "added_mass_kg", "mat mass added under the contact", 0.0, 8.0, 2.0, 4.0, 0.0, 1.0, 0 } },
     0, { NULL },
     not_applicable, apply_gm, apply_drop, NULL, 0, describe
 };

@@ -29,7 +29,7 @@ const effect_def effect_plate_lowpass = {
     "section 3.5.1 (the force plate data filtered at 20 Hz), section 3.3.6 (Fritz & Peikenkamp: mat ripple above 20 Hz needs a low-pass)",
     EFFECT_LANDING | EFFECT_DROP,
     1,
-    { { "cutoff_hz", "cut-off frequency", 8.0, 400.0, 15.0, 60.0, 1e9, 50.0, 1 } },
+    { { "cutoff_hz", "cut-off frequency", 8.0, 400.0, 10.0, 25.0, 1e9, 50.0, 1 } },
     0, { NULL },
     NULL, NULL, NULL, post, 20, describe
 };

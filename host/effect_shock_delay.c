@@ -29,7 +29,7 @@ const effect_def effect_shock_delay = {
     "section 3.5.3 (7-8 ms by accelerometer, 4-6 ms by video, Table 3.3); section 4.2.23 (plate data taken from 6 ms before detection)",
     EFFECT_LANDING | EFFECT_DROP,
     1,
-    { { "delay_ms", "delay", 0.0, 15.0, 3.0, 9.0, 0.0, 4.0, 0 } },
+    { { "delay_ms", "delay", 0.0, 15.0, 3.5, 9.0, 0.0, 4.0, 0 } },
     0, { NULL },
     NULL, NULL, NULL, post, 10, describe
 };

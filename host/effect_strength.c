@@ -29,7 +29,7 @@ const effect_def effect_strength = {
     "section 5.2.2 (ankle plantar-flexor T0 138 -> 255 N m from force-plate data), section 5.3.5 (+50 % ankle strength), Tables 4.9/4.10",
     EFFECT_LANDING,
     1,
-    { { "t0_factor", "T0 / the model's", 0.3, 3.0, 0.5, 0.75, 1.0, 1.0, 1 } },
+    { { "t0_factor", "T0 / the model's", 0.3, 3.0, 0.45, 0.7, 1.0, 1.0, 1 } },
     3, { "ankle", "knee", "hip" },
     NULL, apply_gm, NULL, NULL, 0, describe
 };

@@ -41,7 +41,7 @@ const effect_def effect_tendon = {
     "section 4.1.2 (model 1 -> 2 added the SEC), Table 4.14 and Appendix F vs Appendix J (SEC values differ several-fold)",
     EFFECT_LANDING,
     1,
-    { { "stiffness_scale", "SEC stiffness / the model's", 0.1, 1.5, 0.25, 0.6, 1.0, 0.7, 1 } },
+    { { "stiffness_scale", "SEC stiffness / the model's", 0.1, 1.5, 0.2, 0.4, 1.0, 0.7, 1 } },
     0, { NULL },
     not_applicable, apply_gm, NULL, NULL, 0, describe
 };

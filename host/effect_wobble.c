@@ -40,7 +40,7 @@ const effect_def effect_wobble = {
     "section 2.6.2, sections 4.2.9-4.2.11 (Table 4.17; soft tissue displacement 2.8 / 4.4 cm)",
     EFFECT_LANDING,
     1,
-    { { "stiffness_scale", "coupling stiffness / Table 4.17", 0.1, 10.0, 0.3, 3.0, 0.0, 1.0, 1 } },
+    { { "stiffness_scale", "coupling stiffness / Table 4.17", 0.1, 10.0, 0.2, 0.6, 0.0, 1.0, 1 } },
     0, { NULL },
     not_applicable, apply_gm, NULL, NULL, 0, describe
 };

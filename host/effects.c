@@ -134,6 +134,27 @@ int effect_usable(const effect_def *def, int variant, const effect_base *base, c
     return *why == NULL;
 }
 
+void effect_draw_hidden(const effect_def *def, unsigned long long seed, double *p)
+{
+    unsigned long long x = seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
+    int k;
+    for (k = 0; k < def->n_params; ++k) {
+        const effect_param *q = &def->param[k];
+        double f;
+        /* SplitMix64 step */
+        x += 0x9E3779B97F4A7C15ull;
+        {
+            unsigned long long z = x;
+            z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+            z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+            z ^= z >> 31;
+            f = (double)(z >> 11) / 9007199254740992.0;
+        }
+        p[k] = (q->log_scale && q->hidden_lo > 0.0) ? q->hidden_lo * pow(q->hidden_hi / q->hidden_lo, f)
+                                                    : q->hidden_lo + (q->hidden_hi - q->hidden_lo) * f;
+    }
+}
+
 /* ------------------------------------------------ post-processing --- */
 
 static void delay_series(double *y, int n, double shift_samples)

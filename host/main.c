@@ -11,6 +11,7 @@ static const cli_command commands[] = {
     { "mat-tables", cmd_mat_tables, "reproduce the Chapter 3 mat tables (3.14-3.17, model 5, FIG test)" },
     { "simulate", cmd_simulate, "simulate one vault landing with model 1, 2 or 3" },
     { "replay", cmd_replay, "summarise a recorded CAN trial (candump -l log); --csv writes its samples" },
+    { "diagnose", cmd_diagnose, "find the effect the model is missing from recorded trials; --self-test" },
     { "synth", cmd_synth, "write a SYNTHETIC recorded trial from the model with chosen effects hidden" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))

@@ -284,6 +284,10 @@ static int write_sidecar(const char *path, const char *log_path, const trial_mod
     }
     fprintf(f, "\n[recording]\n");
     fprintf(f, "kind = %s %s\n", truth->kind == EFFECT_LANDING ? "landing" : "drop", SRC);
+    if (truth->kind == EFFECT_LANDING && meta->base_name != NULL) {
+        fprintf(f, "data_trial = %s %s (data/trials: the gymnast and the activations of this landing)\n",
+                meta->base_name, SRC);
+    }
     fprintf(f, "log = %s %s (candump -l; interface name 'synthetic')\n", base_log, SRC);
     fprintf(f, "samples = %ld %s\nframes = %ld %s\nsaturated_frames = %ld %s\n", n_samples, SRC, frames, SRC,
             saturated, SRC);
