@@ -67,23 +67,37 @@ real_t gm_series_contact_force(num_status *st, const gm_series_elem *e, const ma
     inv_k = r_div(st, R_ONE, k_n_per_mm);
     compl_sum = r_add(st, inv_k, e->compliance_mm_per_n);
     if (e->has_pad) {
-        /* h(x) = x + P(x)·(1/k + c) − Z is increasing; h(0) = −Z ≤ 0.
-         * Bracket [0, min(Z, max)]: a pad pressed to its limit stays there
-         * and the rest goes to the mat and the compliance. */
-        real_t lo = R_ZERO;
-        real_t hi = r_min(z_mm, e->max_mm);
-        for (i = 0; i < GM_SERIES_BISECT_STEPS; ++i) {
-            real_t mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-            real_t dummy;
-            real_t h = r_sub(st, r_add(st, mid, r_mul(st, gm_series_pad_force(st, e, mid, &dummy), compl_sum)), z_mm);
-            int32_t above = (h > R_ZERO);
-            hi = above ? mid : hi;
-            lo = above ? lo : mid;
+        /* h(x) = x + F(x)·(1/k + c) − Z is increasing; h(0) = −Z ≤ 0, with
+         * F the pad's force. Bracket [0, min(Z, max)]: a pad pressed to its
+         * limit stays there and the rest goes to the mat and the compliance.
+         * Pass 0: elastic pad, F = P(x); its rate share gives the pad's
+         * compression rate ẋ = share·Ż. Pass 1: F = P(x) + C x ẋ. */
+        real_t xdot_mm_s = R_ZERO;
+        int32_t pass;
+        rate_share = R_ZERO;
+        for (pass = 0; pass < 2; ++pass) {
+            real_t lo = R_ZERO;
+            real_t hi = r_min(z_mm, e->max_mm);
+            real_t cx = r_mul(st, e->damping_n_s_per_mm2, xdot_mm_s); /* damper force per mm of x */
+            for (i = 0; i < GM_SERIES_BISECT_STEPS; ++i) {
+                real_t mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
+                real_t dummy;
+                real_t f = r_add(st, gm_series_pad_force(st, e, mid, &dummy), r_max(r_mul(st, cx, mid), R_ZERO));
+                real_t h = r_sub(st, r_add(st, mid, r_mul(st, f, compl_sum)), z_mm);
+                int32_t above = (h > R_ZERO);
+                hi = above ? mid : hi;
+                lo = above ? lo : mid;
+            }
+            x = r_mul(st, r_add(st, lo, hi), RC(0.5));
+            (void)gm_series_pad_force(st, e, x, &slope);
+            /* the damper stiffens the pad dynamically by C ẋ */
+            slope = r_add(st, slope, r_max(cx, R_ZERO));
+            /* rate shares follow the compliances: 1/P' (pad), c, 1/k */
+            rate_share = r_div(st, r_mul(st, inv_k, slope), r_add(st, R_ONE, r_mul(st, compl_sum, slope)));
+            /* the pad's share of Ż = 1 − (c + 1/k)·(its share per 1/k) */
+            xdot_mm_s = r_mul(st, r_mul_i(st, zd_mps, 1000),
+                              r_sub(st, R_ONE, r_mul(st, rate_share, r_div(st, compl_sum, inv_k))));
         }
-        x = r_mul(st, r_add(st, lo, hi), RC(0.5));
-        (void)gm_series_pad_force(st, e, x, &slope);
-        /* rate shares follow the compliances: 1/P' (pad), c, 1/k */
-        rate_share = r_div(st, r_mul(st, inv_k, slope), r_add(st, R_ONE, r_mul(st, compl_sum, slope)));
     } else {
         rate_share = r_div(st, inv_k, compl_sum);
     }

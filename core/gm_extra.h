@@ -47,6 +47,8 @@ typedef struct gm_series_elem {
     real_t c3_n_per_mm3;
     real_t c5_n_per_mm5;
     real_t c7_n_per_mm7;
+    real_t damping_n_s_per_mm2;   /* the pad's damper C x ẋ (N, x in mm, ẋ in mm/s);
+                                     eq. 4.3: C = 75000 N·s/m² = 0.075 N·s/mm² */
     real_t max_mm;                /* the pad's largest compression (bracket) */
     real_t compliance_mm_per_n;   /* linear element in series (0: none) */
 } gm_series_elem;

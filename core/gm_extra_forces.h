@@ -26,9 +26,9 @@ void gm_force_joint_damping(const gm_model *m, gm_data *d);
  * part carry one force (bisection on the pad's compression, fixed step
  * count), the compression rate in proportion to the compliances; the mat
  * spring's own law (with its damping) then gives the force. The pad's own
- * damping (eq. 4.3's −C ẋ x) is left out: it makes the pad stiffer under
- * load, so leaving it out overstates what the pad changes (the
- * conservative side for judging it negligible, §4.2.20). */
+ * damper (eq. 4.3's C ẋ x) is included with the compression rate the
+ * elastic split gives the pad: a first split without it gives that rate,
+ * a second split includes it. */
 real_t gm_series_contact_force(num_status *st, const gm_series_elem *e, const mat_spring *s, real_t z_m,
                                real_t zd_mps);
 

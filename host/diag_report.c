@@ -194,9 +194,9 @@ static void report_base(FILE *out, const diag_options *o, diag_trial *trials, in
     }
     fprintf(out, ".\n\n");
     if (b->kind == EFFECT_LANDING) {
-        fprintf(out, "Base model: the gymnast-mat landing, data trial `%s`'s gymnast and activations, actuator model %d, "
-                     "wobbling masses %s",
-                spec ? spec->trial : "?", b->gm.actuator_model, b->gm.wobble_on ? "on" : "locked");
+        fprintf(out, "Base model: the gymnast-mat landing (each trial with the gymnast and activations of the skill "
+                     "its sidecar names, Appendix K), actuator model %d, wobbling masses %s",
+                b->gm.actuator_model, b->gm.wobble_on ? "on" : "locked");
     } else {
         fprintf(out, "Base model: a drop test on mat `%s` (%d springs, impactor %.1f kg)", spec ? spec->mat_model : "?",
                 b->drop.n_springs, b->drop.impactor_mass_kg);
@@ -299,8 +299,9 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
     (void)by_pct_desc;
     fprintf(out, "\n");
     if (trials[0].base.kind == EFFECT_LANDING) {
-        fprintf(out, "EMG envelopes against the model's (neural) activation, RMS difference in %% MVC over the "
-                     "window (the envelope's own spread before touchdown in brackets):\n\n");
+        fprintf(out, "EMG envelopes against the model's (neural) activation: RMS difference in %% MVC over the "
+                     "window, and in brackets what the envelope's own noise explains (its relative spread before "
+                     "touchdown at the level the model predicts):\n\n");
         fprintf(out, "| trial |");
         for (k = 0; k < TRIAL_N_EMG; ++k) {
             fprintf(out, " %s |", emg_label[k]);
@@ -345,8 +346,7 @@ static void report_round(FILE *out, const diag_options *o, int r, const diag_rou
         const effect_use *u = cand_use(c);
         char params[320];
         if (c->why_not != NULL) {
-            fprintf(out, "| %s | - | - | - | - | - | %s |\n", c->id, c->verdict);
-            continue;
+            continue; /* listed below the table */
         }
         params[0] = '\0';
         if (c->is_pair && c->n_uses >= 2) {
@@ -366,7 +366,17 @@ static void report_round(FILE *out, const diag_options *o, int r, const diag_rou
         }
         fprintf(out, "%s |\n", c->verdict);
     }
-    fprintf(out, "\n");
+    {
+        int first = 1;
+        for (i = 0; i < rd->n_cand; ++i) {
+            if (rd->cand[i].why_not != NULL) {
+                fprintf(out, "%s%s (%s)", first ? "\nNot applicable to this base: " : "; ", rd->cand[i].id,
+                        rd->cand[i].why_not);
+                first = 0;
+            }
+        }
+        fprintf(out, "%s\n", first ? "" : ".\n");
+    }
     if (rd->accepted) {
         const diag_candidate *w = &rd->cand[rd->winner];
         int m;
@@ -447,8 +457,14 @@ int diag_report(FILE *out, const diag_options *o, diag_trial *trials, int n_tria
             if (u != NULL) {
                 effect_describe_use(desc, sizeof desc, u, &eb);
             }
-            fprintf(out, " The closest candidate was %s (%s): it would close %.2f %% points — %s.", w->def->title, desc,
-                    w->gain, w->verdict);
+            fprintf(out, " The candidate that explains most is %s (%s): it would close %.2f of the %.2f %% points, "
+                         "but %s — so it does not pay for itself: %s.",
+                    w->def->title, desc, w->gain, res->round[0].null_gap,
+                    w->gain < o->materiality * res->floor
+                        ? "what it changes is smaller than what the touchdown measurement's own uncertainty could "
+                          "produce"
+                        : "it fails another test",
+                    w->verdict);
         }
         fprintf(out, "\n\n");
     } else {
@@ -462,8 +478,9 @@ int diag_report(FILE *out, const diag_options *o, diag_trial *trials, int n_tria
             effect_describe_use(desc, sizeof desc, u, &eb);
             fprintf(out, "- **%s**: %s (%s)\n", u->def->title, desc, u->def->thesis_ref);
         }
-        fprintf(out, "\nTogether they close the gap from %.2f %% to %.2f %% (noise floor %.2f %%); after them %s.\n\n",
-                res->gap_before, res->gap_after, res->floor, res->round[res->n_rounds - 1].reason);
+        fprintf(out, "\n%s the gap from %.2f %% to %.2f %% (noise floor %.2f %%); after %s, %s.\n\n",
+                res->n_added > 1 ? "Together they close" : "It closes", res->gap_before, res->gap_after, res->floor,
+                res->n_added > 1 ? "them" : "it", res->round[res->n_rounds - 1].reason);
     }
     for (i = 0; i < res->n_final_uses; ++i) {
         const effect_use *u = &res->final_uses[i];

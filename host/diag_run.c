@@ -297,12 +297,30 @@ static int free_params_of(const effect_use *uses, int n)
     return k;
 }
 
+static int try_accept_inner(diag_candidate *cd, diag_round *rd, diag_trial *trials, int n_trials,
+                            const diag_options *o, double floor_set, double best_single, long *calls, double need);
+
 /* does cd pay for itself? best_single: for a pair, the better member's gain
  * (the pair must beat it by the same margin); marks the round accepted */
 static int try_accept(diag_candidate *cd, diag_round *rd, diag_trial *trials, int n_trials, const diag_options *o,
                       double floor_set, double best_single, long *calls)
 {
     double need = o->materiality * floor_set;
+    /* the round's reason names the best candidate: only the first failure writes it */
+    char keep[sizeof rd->reason];
+    int had_reason = rd->reason[0] != '\0';
+    int ok;
+    snprintf(keep, sizeof keep, "%s", rd->reason);
+    ok = try_accept_inner(cd, rd, trials, n_trials, o, floor_set, best_single, calls, need);
+    if (!ok && had_reason) {
+        snprintf(rd->reason, sizeof rd->reason, "%s", keep);
+    }
+    return ok;
+}
+
+static int try_accept_inner(diag_candidate *cd, diag_round *rd, diag_trial *trials, int n_trials,
+                            const diag_options *o, double floor_set, double best_single, long *calls, double need)
+{
     if (!(cd->dbic < 0.0)) {
         snprintf(cd->verdict, sizeof cd->verdict,
                  "does not pay: BIC %+.1f (the added parameters cost more than they explain)", cd->dbic);
@@ -619,7 +637,7 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
         }
     }
     qsort(order, (size_t)n_order, sizeof order[0], cmp_by_bic);
-    snprintf(rd->reason, sizeof rd->reason, "no candidate could be fitted");
+    rd->reason[0] = '\0';
     for (i = 0; i < n_order && i < 2 && !rd->accepted; ++i) {
         if (rd->winner < 0) {
             rd->winner = (int)(order[i] - rd->cand);
@@ -628,6 +646,9 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
     }
     if (!rd->accepted && o->pair_top >= 2 && rd->null_gap >= o->materiality * floor_set) {
         pair_search(rd, trials, n_trials, o, floor_set, k_null, bic_null, calls);
+    }
+    if (rd->reason[0] == '\0') {
+        snprintf(rd->reason, sizeof rd->reason, "no candidate could be fitted");
     }
     for (i = 0; i < rd->n_cand; ++i) {
         diag_candidate *cd = &rd->cand[i];

@@ -29,10 +29,15 @@ enum { V_CORRECT = 0, V_OTHER, V_NOTHING, V_ERROR };
 #define THESIS_T0_TRUE 255.0  /* section 5.2.2 (force plate) */
 
 static const char *const skills[4] = { "back-somersault", "front-somersault", "handspring", "tsukahara" };
+/* drops: the single spring-damper of section 3.7.1 as the base, at the
+ * vertical drop velocities of trials 1031, 1541, 2151 (Table 3.1) */
+#define DROP_BASE "model.1"
+static const double drop_v_mps[3] = { 4.30, 5.25, 6.50 };
 
 typedef struct st_row {
     char name[96];
     int kind;
+    int drop;             /* 1: drop tests on DROP_BASE instead of landings */
     int n_hidden;
     const effect_def *def[2];
     int variant[2];
@@ -135,6 +140,30 @@ static int build_rows(const diag_selftest_options *o, st_row *rows)
     for (i = 0; i < (o->full ? 5 : 2); ++i) {
         add_row(rows, &n, ROW_PAIR, pairs[i][0], pairs[i][1], o->full ? (per + 1) / 2 : 1);
     }
+    /* drop tests: the mat effects on the single-spring mat of model 1 */
+    {
+        model_spec ds;
+        trial_model dm;
+        effect_base eb;
+        model_spec_default_drop(&ds, DROP_BASE);
+        if (model_spec_build(&ds, &dm) == 0) {
+            eb = trial_model_base(&dm);
+            for (e = 0; e < effect_count; ++e) {
+                const effect_def *d = effect_table[e];
+                const char *why;
+                if ((d->kinds & EFFECT_DROP) && effect_usable(d, 0, &eb, &why)) {
+                    if (add_row(rows, &n, ROW_EFFECT, d->name, NULL, per)) {
+                        rows[n - 1].drop = 1;
+                        snprintf(rows[n - 1].name, sizeof rows[n - 1].name, "drop:%s", d->name);
+                    }
+                }
+            }
+            if (add_row(rows, &n, ROW_NONE, NULL, NULL, per)) {
+                rows[n - 1].drop = 1;
+                snprintf(rows[n - 1].name, sizeof rows[n - 1].name, "drop:none");
+            }
+        }
+    }
     add_row(rows, &n, ROW_THESIS_ANKLE, NULL, NULL, o->full ? 3 : 1);
     add_row(rows, &n, ROW_THESIS_HEEL, "heel_pad", NULL, o->full ? 3 : 1);
     if (o->only != NULL) {
@@ -150,11 +179,17 @@ static int build_rows(const diag_selftest_options *o, st_row *rows)
 }
 
 /* the case's truth and base for one skill */
-static int case_specs(const st_row *r, const st_case *c, const char *skill, model_spec *truth, model_spec *base)
+static int case_specs(const st_row *r, const st_case *c, const char *skill, int j, model_spec *truth,
+                      model_spec *base)
 {
     int h;
-    model_spec_default_landing(truth, skill, 3);
-    truth->wobble = 0;
+    if (r->drop) {
+        model_spec_default_drop(truth, DROP_BASE);
+        truth->v_down_mps = drop_v_mps[j % 3];
+    } else {
+        model_spec_default_landing(truth, skill, 3);
+        truth->wobble = 0;
+    }
     *base = *truth;
     for (h = 0; h < r->n_hidden; ++h) {
         effect_use *u = &truth->use[truth->n_uses++];
@@ -256,12 +291,12 @@ static void run_case(void *vjob, int index)
         goto done;
     }
     for (j = 0; j < ST_TRIALS; ++j) {
-        const char *skill = skills[(c->index + j) % 4];
+        const char *skill = r->drop ? DROP_BASE : skills[(c->index + j) % 4];
         trial_model tm;
         synth_sensor sens;
         synth_meta meta;
         char err[512];
-        case_specs(r, c, skill, &truth, &base);
+        case_specs(r, c, skill, j, &truth, &base);
         if (model_spec_build(&truth, &tm) != 0) {
             snprintf(c->error, sizeof c->error, "truth model for %s has errors", skill);
             goto done;
@@ -273,7 +308,11 @@ static void run_case(void *vjob, int index)
         meta.seed = c->seed * 16ull + (unsigned long long)j;
         meta.base_name = skill;
         meta.base_note = "diagnose --self-test";
-        snprintf(logs[j], sizeof logs[j], "%s/%d-%s.log", dir, j + 1, skill);
+        if (r->drop) {
+            snprintf(logs[j], sizeof logs[j], "%s/%d-drop-%.2f.log", dir, j + 1, drop_v_mps[j % 3]);
+        } else {
+            snprintf(logs[j], sizeof logs[j], "%s/%d-%s.log", dir, j + 1, skill);
+        }
         if (synth_write(&tm, &sens, &meta, logs[j], err, sizeof err) != 0) {
             snprintf(c->error, sizeof c->error, "synth: %.240s", err);
             goto done;
@@ -462,7 +501,7 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
            gap_ok == gap_n;
     if (!o->csv) {
         fprintf(out, "\n(each counted trial is one self-test case: %d synthetic recordings of different skills "
-                     "with the same hidden effect, diagnosed together)\n\n",
+                     "with the same hidden effect — landings of different skills, or drops at different velocities — diagnosed together)\n\n",
                 ST_TRIALS);
         fprintf(out, "Cases (hidden -> named):\n\n| row | case | hidden parameters | named | gap before -> after "
                      "(%%) | floor (%%) | verdict | s |\n|---|---:|---|---|---|---:|---|---:|\n");

@@ -81,8 +81,13 @@ static void describe(diag_shape *s, int ch)
         snprintf(s->words, sizeof s->words, "a time shift: the measurement is %.1f ms %s than the model", fabs(s->lag_ms),
                  s->lag_ms > 0 ? "later" : "earlier");
     } else if (s->gain_explains >= 0.5) {
-        snprintf(s->words, sizeof s->words, "a gain: the model is %.0f %% too %s", 100.0 * fabs(1.0 / s->gain - 1.0),
-                 s->gain > 1.0 ? "low" : "high");
+        double ratio = s->gain != 0.0 ? 1.0 / s->gain : 0.0; /* model / measured */
+        if (ratio > 0.0 && fabs(ratio - 1.0) < 1.0) {
+            snprintf(s->words, sizeof s->words, "a gain: the model is %.0f %% too %s", 100.0 * fabs(ratio - 1.0),
+                     ratio > 1.0 ? "high" : "low");
+        } else {
+            snprintf(s->words, sizeof s->words, "a gain: the model is %.2g x the measurement", ratio);
+        }
     } else if (s->peak_missing > 0) {
         snprintf(s->words, sizeof s->words, "a missing peak: %.0f %s at %.0f ms that the model does not have",
                  s->peak_value, unit, 1e3 * s->peak_t_s);
@@ -299,16 +304,30 @@ int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rm
         for (; j < t->n; ++j) {
             pred[j] = pred[j > 0 ? j - 1 : 0];
         }
-        /* spread of the measured envelope where the activation is steady: before touchdown */
-        for (k = 0; k < dt->i0; ++k) {
-            if (t->t_s[k] < -0.005 && !isnan(t->emg_pct[c][k])) {
-                double d = t->emg_pct[c][k] - pred[k];
-                s1 += d;
-                s2 += d * d;
-                np++;
+        /* the envelope's own noise: its relative spread where the
+         * activation is steady (before touchdown) scaled to the level the
+         * model predicts in the window (the noise grows with the EMG) */
+        {
+            double lvl = 0.0;
+            double pm = 0.0;
+            int nl = 0;
+            for (k = 0; k < dt->i0; ++k) {
+                if (t->t_s[k] < -0.005 && !isnan(t->emg_pct[c][k])) {
+                    double d = t->emg_pct[c][k] - pred[k];
+                    s1 += d;
+                    s2 += d * d;
+                    pm += pred[k];
+                    np++;
+                }
             }
+            for (k = dt->i0; k < dt->i0 + dt->n; ++k) {
+                lvl += pred[k] * pred[k];
+                nl++;
+            }
+            pm = np > 0 ? pm / np : 0.0;
+            lvl = nl > 0 ? sqrt(lvl / nl) : 0.0;
+            noise_pct[c] = (np > 1 && pm > 0.0) ? sqrt(fmax(s2 / np - (s1 / np) * (s1 / np), 0.0)) / pm * lvl : NAN;
         }
-        noise_pct[c] = np > 1 ? sqrt(fmax(s2 / np - (s1 / np) * (s1 / np), 0.0)) : NAN;
         best = INFINITY;
         for (j = -30; j <= 30; ++j) {
             double e = 0.0;
