@@ -46,7 +46,9 @@ typedef struct effect_param {
     double lo, hi;          /* fit bounds */
     double hidden_lo;       /* range drawn for hidden-effect self-tests (its */
     double hidden_hi;       /*   physically plausible AND noticeable part) */
-    double off;             /* the value at which the effect vanishes */
+    double off;             /* the value at which the effect vanishes; outside [lo, hi] when
+                               no value inside does (a pad of any stiffness is a pad: only
+                               leaving the effect out removes it) */
     double start;           /* where a fit starts (usually a mid-range value) */
     int log_scale;          /* 1: grids and draws uniform in log */
 } effect_param;

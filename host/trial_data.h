@@ -21,7 +21,7 @@
 
 #define TRIAL_MAX_SAMPLES 1024
 #define TRIAL_N_EMG 6
-#define TRIAL_PRE_S 0.05 /* samples kept before touchdown (for plots) */
+#define TRIAL_PRE_S 0.25 /* samples kept before touchdown (plots, the EMG envelope's noise) */
 
 typedef struct trial_data {
     char log_path[512];

@@ -1,0 +1,356 @@
+/*
+ * test_diag_effects.c — the missing-effect library and its core support:
+ * every effect vanishes at its "off" value (bit for bit), the optional
+ * core physics against closed forms (series element, ramp delay, cubic
+ * horizontal law), joint damping's effect on a landing, the plate
+ * post-processing, the effect table's consistency, model spec files.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../core/gm_extra_forces.h"
+#include "../core/mat.h"
+#include "../core/muscle.h"
+#include "../host/effect.h"
+#include "../host/gm_load.h"
+#include "../host/model_spec.h"
+#include "../host/trial_model.h"
+#include "check.h"
+
+static sim_record rec_a, rec_b;
+
+static trial_model base_landing(const char *trial, int model)
+{
+    trial_model tm;
+    model_spec s;
+    model_spec_default_landing(&s, trial, model);
+    s.wobble = 0;
+    model_spec_build(&s, &tm);
+    return tm;
+}
+
+static int records_equal(const sim_record *a, const sim_record *b)
+{
+    return a->n == b->n && memcmp(a->fz_n, b->fz_n, sizeof(double) * (size_t)a->n) == 0 &&
+           memcmp(a->fy_n, b->fy_n, sizeof(double) * (size_t)a->n) == 0 &&
+           memcmp(a->mfz_nm, b->mfz_nm, sizeof(double) * (size_t)a->n) == 0;
+}
+
+static void test_table(void)
+{
+    int i;
+    int k;
+    TEST_CASE("effect table: every entry named, described, referenced, bounded");
+    CHECK(effect_count >= 12);
+    for (i = 0; i < effect_count; ++i) {
+        const effect_def *d = effect_table[i];
+        CHECK_MSG(d->name && d->title && d->physics && d->evidence && d->thesis_ref, "entry %d lacks a text", i);
+        CHECK_MSG(strstr(d->thesis_ref, "section") || strstr(d->thesis_ref, "Table"), "%s: no thesis reference",
+                  d->name);
+        CHECK_MSG(d->n_params >= 1 && d->n_params <= 2, "%s: %d parameters", d->name, d->n_params);
+        CHECK_MSG(d->apply_gm || d->apply_drop || d->post, "%s changes nothing", d->name);
+        CHECK_MSG(!(d->kinds & EFFECT_KNOB), "%s is a knob in the effect table", d->name);
+        for (k = 0; k < d->n_params; ++k) {
+            const effect_param *p = &d->param[k];
+            CHECK_MSG(p->lo < p->hi, "%s.%s: lo >= hi", d->name, p->name);
+            CHECK_MSG(p->hidden_lo >= p->lo && p->hidden_hi <= p->hi && p->hidden_lo < p->hidden_hi,
+                      "%s.%s: self-test range outside the fit range", d->name, p->name);
+            CHECK_MSG(p->start >= p->lo && p->start <= p->hi, "%s.%s: start outside", d->name, p->name);
+            CHECK_MSG(!p->log_scale || p->lo > 0.0, "%s.%s: log scale with lo <= 0", d->name, p->name);
+            CHECK_MSG(strchr(p->name, '_') != NULL, "%s.%s: no unit in the name", d->name, p->name);
+        }
+    }
+    TEST_CASE("effect ids: parse(id(effect, variant)) round-trips; unknown ids refused");
+    for (i = 0; i < effect_count; ++i) {
+        const effect_def *d = effect_table[i];
+        int nv = d->n_variants ? d->n_variants : 1;
+        int v;
+        for (v = 0; v < nv; ++v) {
+            char id[64];
+            const effect_def *pd = NULL;
+            int pv = -1;
+            effect_id(id, sizeof id, d, v);
+            CHECK_MSG(effect_parse_id(id, &pd, &pv) && pd == d && pv == v, "round trip of %s", id);
+        }
+    }
+    {
+        const effect_def *pd;
+        int pv;
+        CHECK(!effect_parse_id("no_such_effect", &pd, &pv));
+        CHECK(!effect_parse_id("strength", &pd, &pv));       /* needs a variant */
+        CHECK(!effect_parse_id("strength:elbow", &pd, &pv)); /* not one */
+        CHECK(!effect_parse_id("wobble:ankle", &pd, &pv));   /* has none */
+    }
+}
+
+static void test_off_values(void)
+{
+    trial_model base = base_landing("back-somersault", 3);
+    int i;
+    TEST_CASE("every effect at its off value leaves the landing bit for bit as it was");
+    trial_model_run(&base, &rec_a);
+    CHECK(rec_a.n == 201 && rec_a.finite);
+    for (i = 0; i < effect_count; ++i) {
+        const effect_def *d = effect_table[i];
+        double p[EFFECT_MAX_PARAMS];
+        trial_model m = base;
+        int k;
+        int off_inside = 1;
+        effect_base eb = trial_model_base(&base);
+        const char *why;
+        if (!effect_usable(d, 0, &eb, &why)) {
+            continue;
+        }
+        for (k = 0; k < d->n_params; ++k) {
+            p[k] = d->param[k].off;
+            off_inside &= p[k] >= d->param[k].lo && p[k] <= d->param[k].hi;
+        }
+        if (!off_inside && strcmp(d->name, "plate_lowpass") != 0) {
+            continue; /* no parameter value removes it (documented in effect.h) */
+        }
+        trial_model_add(&m, d, 0, p);
+        trial_model_run(&m, &rec_b);
+        CHECK_MSG(records_equal(&rec_a, &rec_b), "%s at off changes the landing", d->name);
+    }
+    TEST_CASE("every effect inside its self-test range changes the landing");
+    for (i = 0; i < effect_count; ++i) {
+        const effect_def *d = effect_table[i];
+        double p[EFFECT_MAX_PARAMS];
+        trial_model m = base;
+        effect_base eb = trial_model_base(&base);
+        const char *why;
+        if (!effect_usable(d, 0, &eb, &why)) {
+            continue;
+        }
+        effect_draw_hidden(d, 3, p);
+        trial_model_add(&m, d, 0, p);
+        CHECK_MSG(trial_model_run(&m, &rec_b) == 0, "%s: run failed", d->name);
+        CHECK_MSG(!records_equal(&rec_a, &rec_b), "%s at %g changes nothing", d->name, p[0]);
+    }
+}
+
+static double series_force(const gm_series_elem *e, double k, double r, double z, double zd)
+{
+    num_status st = { 0u, 0u };
+    mat_spring s;
+    s.law = MAT_LAW_HUNT_CROSSLEY;
+    s.stiffness_n_per_m = r_from_double(k);
+    s.damping = r_from_double(r);
+    return r_to_double(gm_series_contact_force(&st, e, &s, r_from_double(z), r_from_double(zd)));
+}
+
+static void test_series(void)
+{
+    gm_series_elem e;
+    num_status st = { 0u, 0u };
+    double k = 61080.0;
+    double kb = 40000.0;
+    double z;
+    TEST_CASE("series element off: exactly the mat spring");
+    memset(&e, 0, sizeof e);
+    for (z = -0.01; z < 0.15; z += 0.0137) {
+        mat_spring s;
+        s.law = MAT_LAW_HUNT_CROSSLEY;
+        s.stiffness_n_per_m = r_from_double(k);
+        s.damping = r_from_double(350.0);
+        CHECK(series_force(&e, k, 350.0, z, 2.0) ==
+              r_to_double(mat_spring_force(&st, &s, r_from_double(z), r_from_double(2.0))));
+    }
+    TEST_CASE("series compliance: two springs in series, k kb / (k + kb)");
+    memset(&e, 0, sizeof e);
+    e.on = 1;
+    e.compliance_mm_per_n = r_from_double(1000.0 / kb);
+    for (z = 0.01; z < 0.15; z += 0.02) {
+        CHECK_NEAR(series_force(&e, k, 0.0, z, 0.0), z * k * kb / (k + kb), 0.05);
+    }
+    CHECK(series_force(&e, k, 0.0, -0.01, 0.0) == 0.0); /* out of contact */
+    TEST_CASE("heel pad in series (eq. 4.3): pad force = mat force, compressions add up");
+    memset(&e, 0, sizeof e);
+    e.on = 1;
+    e.has_pad = 1;
+    e.c1_n_per_mm = r_from_double(30.0);
+    e.c3_n_per_mm3 = r_from_double(3.0);
+    e.c5_n_per_mm5 = r_from_double(0.06);
+    e.c7_n_per_mm7 = r_from_double(3e-6);
+    e.max_mm = r_from_double(20.0);
+    for (z = 0.005; z < 0.15; z += 0.02) {
+        double f = series_force(&e, k, 0.0, z, 0.0);
+        double zm = f / k;                 /* the mat spring's share */
+        double x = (z - zm) * 1000.0;      /* the pad's, mm */
+        double p = x * (30.0 + x * x * (3.0 + x * x * (0.06 + x * x * 3e-6)));
+        CHECK_NEAR(p, f, 0.002 * f + 0.5);
+        CHECK(f < k * z);                /* softer than the mat alone */
+        CHECK(f >= k * (z - 0.020) - 1.0); /* the pad takes at most its 20 mm */
+    }
+    TEST_CASE("pad force P(x) and its slope in mm units");
+    {
+        real_t slope;
+        double f = r_to_double(gm_series_pad_force(&st, &e, r_from_double(10.0), &slope));
+        /* eq. 4.3 at 1 cm: 3e15 1e-14 + 6e13 1e-10 + 3e9 1e-6 + 3e4 1e-2 = 9330 N */
+        CHECK_NEAR(f, 9330.0, 0.01);
+        CHECK_NEAR(r_to_double(slope), 30.0 + 9.0 * 100.0 + 0.3 * 1e4 + 2.1e-5 * 1e6, 1e-3);
+    }
+}
+
+static void test_ramp_and_law(void)
+{
+    num_status st = { 0u, 0u };
+    gm_ramp r;
+    gm_ramp d;
+    double t;
+    TEST_CASE("ramp delay: level(t) = undelayed level(t - delay); the start level before it");
+    memset(&r, 0, sizeof r);
+    r.start = r_from_double(0.4);
+    r.end = r_from_double(1.6);
+    r.duration_s = r_from_double(0.06);
+    r.inv_duration_per_s = r_from_double(1.0 / 0.06);
+    d = r;
+    d.delay_s = r_from_double(0.025);
+    for (t = 0.0; t < 0.12; t += 0.0031) {
+        double want = t < 0.025 ? 0.4 : r_to_double(muscle_ramp_level(&st, &r, r_from_double(t - 0.025)));
+        CHECK_NEAR(r_to_double(muscle_ramp_level(&st, &d, r_from_double(t))), want, 1e-8);
+    }
+    TEST_CASE("horizontal law linear + cubic: F = -k1 x - k2 x^3 - r v |x|");
+    {
+        mat_horiz h;
+        double x;
+        memset(&h, 0, sizeof h);
+        h.law = MAT_HLAW_LINEAR_CUBIC;
+        h.k1 = r_from_double(15417.0);
+        h.k2 = r_from_double(1.2e7);
+        h.damping_ns_per_m2 = r_from_double(557.0);
+        for (x = -0.12; x < 0.12; x += 0.017) {
+            double f = r_to_double(mat_horiz_force(&st, &h, r_from_double(x), r_from_double(0.5)));
+            CHECK_NEAR(f, -(15417.0 * x + 1.2e7 * x * x * x) - 557.0 * 0.5 * fabs(x), 1e-3);
+        }
+    }
+    CHECK(st.flags == 0u);
+}
+
+static void test_landing_physics(void)
+{
+    trial_model base = base_landing("back-somersault", 3);
+    trial_model damped = base;
+    trial_model late = base;
+    gm_spec s;
+    double p = 20.0;
+    int k;
+    double peak_a = 0.0;
+    double peak_b = 0.0;
+    TEST_CASE("joint damping resists the flexion: the landing is stiffer (higher early force)");
+    trial_model_add(&damped, effect_find("joint_damping"), 0, &p);
+    trial_model_gm_spec(&damped, &s);
+    CHECK_NEAR(s.extra.joint_damping_nms_per_rad[0], 20.0, 0.0);
+    CHECK(s.extra.joint_damping_nms_per_rad[3] == 0.0); /* not the shoulder */
+    trial_model_run(&base, &rec_a);
+    trial_model_run(&damped, &rec_b);
+    for (k = 0; k < rec_a.n && k * rec_a.dt_s <= 0.03; ++k) {
+        peak_a = fmax(peak_a, rec_a.fz_n[k]);
+        peak_b = fmax(peak_b, rec_b.fz_n[k]);
+    }
+    CHECK_MSG(peak_b > peak_a, "peak Fz in 30 ms: damped %.0f, base %.0f", peak_b, peak_a);
+    TEST_CASE("electromechanical delay: nothing changes before the ramps would have acted");
+    p = 30.0;
+    trial_model_add(&late, effect_find("emd"), 0, &p);
+    trial_model_run(&late, &rec_b);
+    /* the ramps start at touchdown; in the first millisecond the activation
+     * has barely moved, so the plate force is the same to within 0.1 % */
+    CHECK_NEAR(rec_b.fz_n[2], rec_a.fz_n[2], 1e-3 * fabs(rec_a.fz_n[2]) + 1e-6);
+    CHECK(!records_equal(&rec_a, &rec_b));
+}
+
+static void test_post(void)
+{
+    static sim_record r;
+    int k;
+    TEST_CASE("plate delay: the record shifted later, zero before");
+    memset(&r, 0, sizeof r);
+    r.n = 400;
+    r.dt_s = 0.0005;
+    for (k = 0; k < r.n; ++k) {
+        r.fz_n[k] = 1000.0 * sin(0.01 * k) + 10.0 * k;
+    }
+    effect_delay_record(&r, 0.005); /* 10 samples */
+    CHECK(r.fz_n[5] == 0.0);
+    for (k = 20; k < r.n; ++k) {
+        CHECK_NEAR(r.fz_n[k], 1000.0 * sin(0.01 * (k - 10)) + 10.0 * (k - 10), 1e-9);
+    }
+    TEST_CASE("plate low-pass: a constant stays, 100 Hz is cut at 20 Hz, no lag on a slow wave");
+    for (k = 0; k < r.n; ++k) {
+        r.fz_n[k] = 500.0;
+        r.fy_n[k] = 100.0 * sin(2.0 * M_PI * 100.0 * k * r.dt_s);
+        r.mfz_nm[k] = 100.0 * sin(2.0 * M_PI * 2.0 * k * r.dt_s);
+    }
+    effect_lowpass_record(&r, 20.0);
+    {
+        double amp = 0.0;
+        for (k = 100; k < 300; ++k) {
+            amp = fmax(amp, fabs(r.fy_n[k]));
+        }
+        printf("  100 Hz after the 20 Hz low-pass: amplitude %.3f of 100\n", amp);
+        /* 2nd-order Butterworth twice: |H(100 Hz)|^2 = 1 / (1 + 5^4) = 0.16 of 100 in steady
+         * state; the switch-on at t = 0 adds a little: within twice that, and far below 100 */
+        CHECK(amp < 100.0 * 2.0 / 626.0);
+        CHECK_NEAR(r.fz_n[200], 500.0, 1e-6 * 500.0 + 1e-3 * 500.0);
+        /* zero phase: the 2 Hz wave keeps its zero crossing at 0.25 s (sample 500 > n); check its peak near
+         * 0.125 s (sample 250): within one sample of the original peak */
+        CHECK(r.mfz_nm[250] > r.mfz_nm[247] && r.mfz_nm[250] > r.mfz_nm[253]);
+    }
+}
+
+static void test_spec_file(void)
+{
+    model_spec s;
+    model_spec t;
+    char path[] = "/tmp/test_diag_spec_XXXXXX";
+    int fd = mkstemp(path);
+    double p = 1.85;
+    char err[256];
+    TEST_CASE("model spec: write, read back, same model");
+    model_spec_default_landing(&s, "front-somersault", 2);
+    s.wobble = 0;
+    s.n_overrides = 1;
+    snprintf(s.ov_key[0], sizeof s.ov_key[0], "muscle.ankle_ext.t0_nm");
+    s.ov_value[0] = 138.0;
+    snprintf(s.ov_source[0], sizeof s.ov_source[0], "Table 4.10");
+    CHECK(model_spec_add_arg(&s, "strength:ankle=1.85", err, sizeof err));
+    CHECK(model_spec_add_arg(&s, "mat_layer=1.2,250000", err, sizeof err));
+    CHECK(!model_spec_add_arg(&s, "mat_layer=1.2", err, sizeof err));         /* two values needed */
+    CHECK(!model_spec_add_arg(&s, "shock_delay=99", err, sizeof err));        /* outside the bounds */
+    CHECK(fd >= 0);
+    close(fd);
+    CHECK(model_spec_write(path, &s, "# test\n") == 0);
+    CHECK(model_spec_read(path, &t) == 0);
+    CHECK(t.kind == EFFECT_LANDING && t.model == 2 && t.wobble == 0 && strcmp(t.trial, "front-somersault") == 0);
+    CHECK(t.n_overrides == 1 && t.ov_value[0] == 138.0 && strcmp(t.ov_key[0], "muscle.ankle_ext.t0_nm") == 0);
+    CHECK(t.n_uses == 2 && t.use[0].def == effect_find("strength") && t.use[0].variant == 0 &&
+          t.use[0].p[0] == 1.85);
+    CHECK(t.use[1].def == effect_find("mat_layer") && t.use[1].p[1] == 250000.0);
+    {
+        trial_model a;
+        trial_model b;
+        CHECK(model_spec_build(&s, &a) == 0 && model_spec_build(&t, &b) == 0);
+        a.duration_s = b.duration_s = 0.03;
+        trial_model_run(&a, &rec_a);
+        trial_model_run(&b, &rec_b);
+        CHECK(records_equal(&rec_a, &rec_b));
+        CHECK(a.gm.mus[0].fn.t0_nm == 138.0);
+    }
+    (void)p;
+    remove(path);
+}
+
+int main(void)
+{
+    test_table();
+    test_off_values();
+    test_series();
+    test_ramp_and_law();
+    test_landing_physics();
+    test_post();
+    test_spec_file();
+    return test_summary("test_diag_effects");
+}
