@@ -4,6 +4,7 @@
 #include "gm_load.h"
 
 #include <stdio.h>
+#include <math.h>
 #include <string.h>
 
 #include "data_src.h"
@@ -165,7 +166,7 @@ static void read_model(ini_doc *d, gm_spec *s)
     ini_report_unused(d, NULL);
 }
 
-static void read_refs(ini_doc *d, const char *sec, gm_ref *r, double *score)
+static void read_refs(ini_doc *d, const char *sec, gm_ref *r, double *score, double bone_def_cm[2])
 {
     int q;
     memset(r, 0, sizeof *r);
@@ -179,10 +180,14 @@ static void read_refs(ini_doc *d, const char *sec, gm_ref *r, double *score)
         ini_get_number(d, sec, "score_pct", 0, 0.0, 1000.0, score);
     }
     {
-        /* bone deformations (Table 5.8) are read for the report only */
-        double dummy;
-        ini_get_number(d, sec, "max_shank_deformation_cm", 0, 0.0, 100.0, &dummy);
-        ini_get_number(d, sec, "max_thigh_deformation_cm", 0, 0.0, 100.0, &dummy);
+        /* bone deformations (Table 5.8): for the report (NaN = not given) */
+        double v[2] = { NAN, NAN };
+        ini_get_number(d, sec, "max_shank_deformation_cm", 0, 0.0, 100.0, &v[0]);
+        ini_get_number(d, sec, "max_thigh_deformation_cm", 0, 0.0, 100.0, &v[1]);
+        if (bone_def_cm != NULL) {
+            bone_def_cm[0] = v[0];
+            bone_def_cm[1] = v[1];
+        }
     }
 }
 
@@ -240,10 +245,10 @@ static void read_trial(ini_doc *d, int model, gm_spec *s, gm_trial_refs *refs)
             }
         }
     }
-    read_refs(d, "measured", &refs->measured, NULL);
+    read_refs(d, "measured", &refs->measured, NULL, NULL);
     for (mi = 1; mi <= 3; ++mi) {
         snprintf(sec, sizeof sec, "thesis.model%d", mi);
-        read_refs(d, sec, &refs->thesis[mi], &refs->thesis_score_pct[mi]);
+        read_refs(d, sec, &refs->thesis[mi], &refs->thesis_score_pct[mi], refs->thesis_bone_def_cm[mi]);
     }
     ini_report_unused(d, NULL);
 }

@@ -15,6 +15,7 @@ typedef struct gm_trial_refs {
     gm_ref measured;        /* [measured]: Table 4.21, Table 5.4, Appendix K actual */
     gm_ref thesis[4];       /* [thesis.modelN], N = 1..3 */
     double thesis_score_pct[4];
+    double thesis_bone_def_cm[4][2]; /* Table 5.8: [model][shank, thigh], NaN = not given */
 } gm_trial_refs;
 
 /* Load the model for actuator model 1..3 and trial `trial` (a name such
