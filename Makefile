@@ -113,10 +113,9 @@ test: deps
 deps:
 	@sh tools/deps.sh test
 
-# the main job (until `landing reproduce` exists it runs the Chapter 3 tables)
+# the main job: report in reproduce-out/ (REPRO_ARGS for more, e.g. --evals 9000)
 reproduce: all
-	@if $(BUILD)/landing reproduce --help >/dev/null 2>&1; then $(BUILD)/landing reproduce; \
-	else $(BUILD)/landing mat-tables; fi
+	$(BUILD)/landing reproduce $(REPRO_ARGS)
 
 check: deps
 	@sh tools/check.sh

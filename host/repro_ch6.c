@@ -136,7 +136,7 @@ static void pen_list(char *buf, size_t n, const double pen[8], int upto)
     buf[0] = '\0';
     for (i = 0; i < upto; ++i) {
         if (pen[i] > 0.0 && used < n) {
-            used += (size_t)snprintf(buf + used, n - used, "%spen%d %.0f", used ? ", " : "", i + 1, pen[i]);
+            used += (size_t)snprintf(buf + used, n - used, "%spen%d %.3g", used ? ", " : "", i + 1, pen[i]);
         }
     }
     if (used == 0) {
@@ -192,25 +192,36 @@ static void write_mat(FILE *md, ini_doc *doc, const char *table, const char *eva
                 "|---|---:|---:|---|---:|---:|\n");
     pen_list(pe, sizeof pe, f->start.pen, 8);
     pen_list(po, sizeof po, f->best.pen, 8);
-    fprintf(md, "| score S1 with pen1-8 (N) | %.0f | %.0f | | %.0f | %.0f |\n", th(doc, table, "optimised", "score_n"),
-            f->best.s1_mat_n, th(doc, table, "evaluation", "score_n"), f->start.s1_mat_n);
-    fprintf(md, "| penalties | %.0f | %s | | %.0f | %s |\n", th(doc, table, "optimised", "penalties"), po,
-            th(doc, table, "evaluation", "penalties"), pe);
+    {
+        char a[32], b[32];
+        repro_fmt(a, sizeof a, th(doc, table, "optimised", "score_n"));
+        repro_fmt(b, sizeof b, th(doc, table, "evaluation", "score_n"));
+        fprintf(md, "| score S1 with pen1-8 (N) | %s | %.0f | | %s | %.0f |\n", a, f->best.s1_mat_n, b, f->start.s1_mat_n);
+        repro_fmt(a, sizeof a, th(doc, table, "optimised", "penalties"));
+        repro_fmt(b, sizeof b, th(doc, table, "evaluation", "penalties"));
+        fprintf(md, "| penalties | %s | %s | | %s | %s |\n", a, po, b, pe);
+    }
     for (i = 0; i < 6; ++i) {
         const fit_param *p = &f->space.p[i];
-        char key[64];
+        char key[64], a[32], b[32];
         int at_bound = fabs(f->x[i] - p->upper) <= 1e-3 * fabs(p->upper) || fabs(f->x[i] - p->lower) <= 1e-3 * fabs(p->lower);
         snprintf(key, sizeof key, "%s_%s", layer_key[i / 2], i % 2 ? "c" : "k_n_per_m");
-        fprintf(md, "| %s layer %s | %.0f | %.0f%s | %.0f … %.0f | %.0f | %.0f |\n", layer_key[i / 2],
-                i % 2 ? "damping" : "stiffness (N/m)", th(doc, table, "optimised", key), f->x[i], at_bound ? " *" : "",
-                p->lower, p->upper, th(doc, table, "evaluation", key), p->x0);
+        repro_fmt(a, sizeof a, th(doc, table, "optimised", key));
+        repro_fmt(b, sizeof b, th(doc, table, "evaluation", key));
+        fprintf(md, "| %s layer %s | %s | %.0f%s | %.0f … %.0f | %s | %.0f |\n", layer_key[i / 2],
+                i % 2 ? "damping" : "stiffness (N/m)", a, f->x[i], at_bound ? " *" : "", p->lower, p->upper, b, p->x0);
     }
-    fprintf(md, "| peak VGRF (N) | %.0f | %.0f | | %.0f | %.0f |\n", th(doc, table, "optimised", "vgrf_n"),
-            f->best.sum.v[GQ_PEAK_VGRF], th(doc, eval_table, "evaluation", "vgrf_n"),
-            f->start.sum.v[GQ_PEAK_VGRF]);
-    fprintf(md, "| peak vertical mat deformation (m) | %.2f | %.3f | | %.2f | %.3f |\n",
-            th(doc, table, "optimised", "max_mat_def_vert_m"), f->best.sum.v[GQ_MAX_DEF_V],
-            th(doc, table, "evaluation", "max_mat_def_vert_m"), f->start.sum.v[GQ_MAX_DEF_V]);
+    {
+        char a[32], b[32], c[32], d[32];
+        repro_fmt(a, sizeof a, th(doc, table, "optimised", "vgrf_n"));
+        repro_fmt(b, sizeof b, th(doc, eval_table, "evaluation", "vgrf_n"));
+        fprintf(md, "| peak VGRF (N) | %s | %.0f | | %s | %.0f |\n", a, f->best.sum.v[GQ_PEAK_VGRF], b,
+                f->start.sum.v[GQ_PEAK_VGRF]);
+        repro_fmt(c, sizeof c, th(doc, table, "optimised", "max_mat_def_vert_m"));
+        repro_fmt(d, sizeof d, th(doc, table, "evaluation", "max_mat_def_vert_m"));
+        fprintf(md, "| peak vertical mat deformation (m) | %s | %.3f | | %s | %.3f |\n", c, f->best.sum.v[GQ_MAX_DEF_V], d,
+                f->start.sum.v[GQ_MAX_DEF_V]);
+    }
     fprintf(md, "| initial foot–mat force, first %.0f ms (N) | - | %.0f | | - | %.0f |\n", 1000.0 * LE_INITIAL_WINDOW_S,
             f->best.initial_foot_mat_n, f->start.initial_foot_mat_n);
     fprintf(md, "| peak shank / thigh torque (N m) | - | %.0f / %.0f | | - | %.0f / %.0f |\n\n",

@@ -1,0 +1,47 @@
+#!/bin/sh
+# tests/sh/reproduce.sh — `landing reproduce --quick` (the whole pipeline with
+# small optimisation budgets): exit codes, every table heading, findings.csv,
+# figures; usage and output errors.
+. "$(dirname "$0")/lib.inc"
+
+out="$T_TMP/r"
+expect_status "reproduce --quick exits 0" 0 "$LANDING" reproduce --quick --out "$out"
+cp "$T_TMP/out" "$T_TMP/summary"
+expect_grep "one-screen summary names the report" "$T_TMP/summary" "Report: .*report.md"
+expect_grep "summary lists the findings" "$T_TMP/summary" "\(e\) joint reaction forces"
+
+for t in 5.1 5.2 5.3 5.4 5.5 5.6 5.7 5.8 6.1 6.2 6.3 6.4 6.5; do
+    expect_grep "report has Table $t" "$out/report.md" "^### Table $t "
+done
+if grep -q "^### Table 3\." "$out/report.md"; then
+    for n in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19; do
+        expect_grep "report has Table 3.$n" "$out/report.md" "^### Table 3\.$n "
+    done
+fi
+expect_grep "report says the quick fits are not converged" "$out/report.md" "NOT converged"
+if grep -qi "nan\|inf " "$out/report.md"; then fail "report has no nan/inf" "$(grep -in 'nan\|inf ' "$out/report.md" | head -3)"; else pass "report has no nan/inf"; fi
+
+csv="$out/findings.csv"
+if [ "$(head -n 1 "$csv")" = "finding,thesis,ours,reproduced" ]; then pass "findings.csv header"; else fail "findings.csv header" "$(head -n 1 "$csv")"; fi
+rows=$(tail -n +2 "$csv" | grep -c ',\(yes\|no\|partly\)$')
+if [ "$rows" -eq 5 ]; then pass "findings.csv has 5 verdict rows"; else fail "findings.csv has 5 verdict rows" "got $rows"; fi
+
+nsvg=0
+for f in "$out"/*.svg; do
+    [ -f "$f" ] || continue
+    nsvg=$((nsvg + 1))
+    if head -c 200 "$f" | grep -q "<svg" && tail -c 20 "$f" | grep -q "</svg>"; then :; else fail "svg $f well formed"; fi
+    if grep -qi "nan\|inf\"" "$f"; then fail "svg $f has no nan"; fi
+done
+if [ "$nsvg" -ge 10 ]; then pass "at least 10 figures ($nsvg)"; else fail "at least 10 figures" "got $nsvg"; fi
+n_linked=$(grep -c '^!\[.*\](.*\.svg)' "$out/report.md")
+if [ "$n_linked" -eq "$nsvg" ]; then pass "every figure is linked from the report"; else fail "figures linked" "$n_linked of $nsvg"; fi
+
+expect_status "reproduce: unknown option -> 2" 2 "$LANDING" reproduce --bogus
+expect_status "reproduce: bad --evals -> 2" 2 "$LANDING" reproduce --evals 3
+expect_status "reproduce: stray argument -> 2" 2 "$LANDING" reproduce extra
+: > "$T_TMP/file"
+expect_status "reproduce: output path is a file -> 1" 1 "$LANDING" reproduce --quick --out "$T_TMP/file"
+expect_grep "reproduce: says why" "$T_TMP/err" "cannot create directory"
+expect_status "reproduce --help -> 0" 0 "$LANDING" reproduce --help
+finish
