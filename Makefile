@@ -311,7 +311,7 @@ $(BUILD)/tools/rig-synth: tools/vcan/rig-synth.c $(LIB_HOST)
 # static: it runs inside the guest's initramfs, which has no C library
 $(BUILD)/vcan/vcan-guest: tools/vcan/vcan_guest.c tests/check.h $(HAL_SRC) $(wildcard hal/*.h)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_BASE) -static tools/vcan/vcan_guest.c $(HAL_SRC) $(LDLIBS) -o $@
+	$(CC) $(filter-out -fsanitize%,$(CFLAGS_BASE)) -static tools/vcan/vcan_guest.c $(HAL_SRC) $(LDLIBS) -o $@
 
 # the SYNTHETIC 60 s, 1 kHz trial replayed by canplayer (sidecar .txt says so)
 $(BUILD)/vcan/trial-60s.log: $(BUILD)/tools/rig-synth

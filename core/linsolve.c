@@ -11,6 +11,12 @@ int linsolve_ldl(num_status *st, int n, real_t a[GM_NQ][GM_NQ], const real_t b[G
     int j;
     int k;
     int ok = 1;
+    /* cleared so that no path can read an unset element (the loops below
+     * only read y[k], inv_d[k] for k already written; this states it) */
+    for (i = 0; i < GM_NQ; ++i) {
+        y[i] = R_ZERO;
+        inv_d[i] = R_ZERO;
+    }
     /* factor: a[j][j] <- D_j, a[i][j] (i > j) <- L_ij */
     for (j = 0; j < n; ++j) {
         real_t dj = a[j][j];

@@ -174,6 +174,7 @@ int hal_replay_open(hal_can **out, const char *path, hal_replay_timing timing)
     hal_can *c;
     replay *rp;
     FILE *fp;
+    int owns = 0;
     *out = NULL;
     if (strcmp(path, "-") == 0) {
         fp = stdin;
@@ -182,19 +183,20 @@ int hal_replay_open(hal_can **out, const char *path, hal_replay_timing timing)
         if (fp == NULL) {
             return -errno;
         }
+        owns = 1;
     }
     c = calloc(1, sizeof *c);
     rp = calloc(1, sizeof *rp);
     if (c == NULL || rp == NULL) {
         free(c);
         free(rp);
-        if (fp != stdin) {
+        if (owns) {
             fclose(fp);
         }
         return -ENOMEM;
     }
     rp->fp = fp;
-    rp->owns_fp = fp != stdin;
+    rp->owns_fp = owns;
     rp->timing = timing;
     candump_reader_init(&rp->rd, fp);
     c->ops = &replay_ops;
