@@ -250,7 +250,7 @@ static void fnv(uint64_t *h, const void *p, size_t n)
 
 uint64_t gm_state_hash(const gm_data *d)
 {
-    uint64_t h = 1469598103934665603ull;
+    uint64_t h = 14695981039346656037ull; /* FNV-1a 64 offset basis 0xcbf29ce484222325 */
     int i;
     fnv(&h, d->q, sizeof d->q);
     fnv(&h, d->qd, sizeof d->qd);

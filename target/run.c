@@ -43,6 +43,8 @@ void lm_run(const lm_scenario *s, lm_run_result *r)
     r->steps = k;
     r->num_flags = (s->status != 0) ? s->status->flags : 0u;
     r->num_events = (s->status != 0) ? s->status->events : 0u;
+    r->has_final = (s->final_hash != 0);
+    r->final_hash = r->has_final ? s->final_hash() : 0u;
 }
 
 int lm_format_result(char *buf, uint32_t size, const lm_scenario *s, const lm_run_result *r)
@@ -59,6 +61,10 @@ int lm_format_result(char *buf, uint32_t size, const lm_scenario *s, const lm_ru
     lm_fmt_hex(&f, r->num_flags, 8u);
     lm_fmt_str(&f, " events ");
     lm_fmt_u64(&f, r->num_events);
+    if (r->has_final) {
+        lm_fmt_str(&f, " final ");
+        lm_fmt_hex(&f, r->final_hash, 16u);
+    }
     lm_fmt_char(&f, '\n');
     return f.truncated ? 0 : 1;
 }

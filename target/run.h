@@ -19,12 +19,14 @@ typedef struct lm_run_result {
     uint32_t steps;
     uint32_t num_flags;
     uint32_t num_events;
+    int has_final;             /* the scenario has a final_hash */
+    uint64_t final_hash;
 } lm_run_result;
 
 void lm_run(const lm_scenario *s, lm_run_result *r);
 
 /* The result line, identical on host and target:
- * "scenario NAME steps N hash 0x%016x flags 0x%08x events N\n" */
+ * "scenario NAME steps N hash 0x%016x flags 0x%08x events N[ final 0x%016x]\n" */
 /* Returns 1, or 0 if the line was truncated to fit size. */
 int lm_format_result(char *buf, uint32_t size, const lm_scenario *s, const lm_run_result *r);
 

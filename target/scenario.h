@@ -49,6 +49,10 @@ typedef struct lm_scenario {
     const lm_field *model_fields;
     uint32_t n_model_fields;
     const fx_status *status;   /* numeric flags of the run, printed (may be NULL) */
+    /* the product's own hash of the final state (the gymnast landings:
+     * host/sim_gm.c gm_state_hash), printed as "final 0x..." so it can be
+     * compared with the harness; NULL if the scenario has none */
+    uint64_t (*final_hash)(void);
 } lm_scenario;
 
 #define LM_SCENARIO(id) lm_scn_##id

@@ -37,7 +37,7 @@ const lm_scenario LM_SCENARIO(drop_m4) = {
     "drop_m4", DROP_STEPS, drop_m4_init, drop_m4_step,
     &drop_m4_data, (uint32_t)sizeof drop_m4_data, drop_data_fields, LM_N_FIELDS(drop_data_fields),
     &gen_drop_m4_model, (uint32_t)sizeof gen_drop_m4_model, drop_model_fields, LM_N_FIELDS(drop_model_fields),
-    &drop_m4_data.num,
+    &drop_m4_data.num, 0,
 };
 
 /* ---- drop_m5_oblique ------------------------------------------------------ */
@@ -60,5 +60,5 @@ const lm_scenario LM_SCENARIO(drop_m5_oblique) = {
     &drop_m5_data, (uint32_t)sizeof drop_m5_data, drop_data_fields, LM_N_FIELDS(drop_data_fields),
     &gen_drop_m5_oblique_model, (uint32_t)sizeof gen_drop_m5_oblique_model, drop_model_fields,
     LM_N_FIELDS(drop_model_fields),
-    &drop_m5_data.num,
+    &drop_m5_data.num, 0,
 };

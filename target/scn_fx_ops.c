@@ -100,5 +100,5 @@ const lm_scenario LM_SCENARIO(fx_ops) = {
     "fx_ops", 2000u, fx_ops_init, fx_ops_step,
     &fx_ops, (uint32_t)sizeof fx_ops, fx_ops_fields, LM_N_FIELDS(fx_ops_fields),
     0, 0u, 0, 0u,
-    &fx_ops.num,
+    &fx_ops.num, 0,
 };
