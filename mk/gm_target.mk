@@ -18,3 +18,4 @@ TGT_HCC_clang-O3  := $(TGT_CLANG)
 TGT_HOPT_clang-O3 := -O3
 $(eval $(call TGT_HOST_RULES,clang-O3))
 target-build: $(TGT_DIR)/host/clang-O3/host_run
+target-build: $(BUILD)/landing

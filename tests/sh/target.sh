@@ -9,6 +9,9 @@
 #      (gcc -O0/-O2/-O3, -DFX_PORTABLE_128, clang, ASan+UBSan)
 #   3. the Cortex-M4F ELF under qemu mps2-an386 and the Cortex-M3 soft-float
 #      ELF under mps2-an385 print exactly the host's lines and exit 0
+#   3b. the twelve gymnast landings (4 trials x models 1-3): the final state
+#      hash each target prints equals the "State hash" `landing simulate`
+#      computes for the same landing with the product's host build
 #   4. footprint (.text .rodata .data .bss .stack) and the RAM budget
 #   5. no floating-point instruction, no soft-float helper, no heap, no
 #      undefined symbol in the ELFs — and the scans and linker assertions
@@ -22,7 +25,7 @@ PREFIX=${TGT_PREFIX:-arm-none-eabi-}
 QEMU=${QEMU:-qemu-system-arm}
 QEMU_TIMEOUT=${QEMU_TIMEOUT:-60}
 TMP=$T/test-tmp
-VARIANTS="gcc-O0 gcc-O2 gcc-O3 gcc-O2-portable clang-O2 clang-O3-portable gcc-O1-ubsan"
+VARIANTS="gcc-O0 gcc-O2 gcc-O3 gcc-O2-portable clang-O2 clang-O3 clang-O3-portable gcc-O1-ubsan"
 REF_VARIANT=gcc-O2
 CPUS="m4 m3"
 
@@ -170,6 +173,47 @@ if [ "$rc" -eq 0 ] && cmp -s "$TMP/host-first.txt" "$TMP/qemu-one.scn"; then
     ok "target runs just the scenario named on its command line ($first)"
 else
     bad "target runs just the scenario named on its command line ($first)" "exit $rc: $(cat "$TMP/qemu-one.txt")"
+fi
+
+# ---- 3b. gymnast landings: target final hash == the harness's ---------------
+# scenario gm_<trial with _ for ->_m<model>; the harness is build/landing
+LANDING=${LANDING:-$BUILD/landing}
+grep '^scenario gm_' "$TMP/host-ref.txt" >"$TMP/gm-ref.txt"
+n_gm=$(wc -l <"$TMP/gm-ref.txt")
+n_gm_want=0
+for tr in back_somersault front_somersault handspring tsukahara; do
+    for m in 1 2 3; do
+        grep -q "^scenario gm_${tr}_m$m steps [1-9][0-9]* .* final 0x[0-9a-f]\{16\}\$" "$TMP/gm-ref.txt" &&
+            n_gm_want=$((n_gm_want + 1))
+    done
+done
+if [ "$n_gm" -eq 12 ] && [ "$n_gm_want" -eq 12 ]; then
+    ok "all twelve landings (4 trials x models 1-3) are target scenarios with a final hash"
+else
+    bad "all twelve landings (4 trials x models 1-3) are target scenarios with a final hash" \
+        "$n_gm gm scenario lines, $n_gm_want of the expected names:" "$(cat "$TMP/gm-ref.txt")"
+fi
+if [ ! -x "$LANDING" ]; then
+    bad "harness $LANDING present (make all)"
+else
+    while read -r _ name _ steps _ _ _ _ _ _ _ final; do
+        tr=$(echo "$name" | sed 's/^gm_\(.*\)_m[0-9]$/\1/' | tr _ -)
+        m=$(echo "$name" | sed 's/^.*_m\([0-9]\)$/\1/')
+        "$LANDING" simulate --trial "$tr" --model "$m" >"$TMP/sim-$name.txt" 2>&1
+        rc=$?
+        h_sim=$(sed -n 's/.*State hash \([0-9a-f]\{16\}\)\..*/0x\1/p' "$TMP/sim-$name.txt")
+        n_sim=$(sed -n 's/.* \([0-9][0-9]*\) steps\..*/\1/p' "$TMP/sim-$name.txt")
+        f_m4=$(sed -n "s/^scenario $name .* final \(0x[0-9a-f]*\)\$/\1/p" "$TMP/qemu-m4.scn")
+        f_m3=$(sed -n "s/^scenario $name .* final \(0x[0-9a-f]*\)\$/\1/p" "$TMP/qemu-m3.scn")
+        if [ "$rc" -eq 0 ] && [ -n "$h_sim" ] && [ "$h_sim" = "$final" ] && [ "$f_m4" = "$h_sim" ] &&
+            [ "$f_m3" = "$h_sim" ] && [ "$n_sim" = "$steps" ]; then
+            ok "landing $tr model $m: M4 and M3 final state hash $f_m4 == landing simulate's ($steps steps)"
+        else
+            bad "landing $tr model $m: target final state hash == landing simulate's" \
+                "landing simulate (exit $rc): hash '$h_sim', $n_sim steps" \
+                "host_run: $final, $steps steps; M4: '$f_m4'; M3: '$f_m3'"
+        fi
+    done <"$TMP/gm-ref.txt"
 fi
 
 # ---- 4. footprint and budget ------------------------------------------------
