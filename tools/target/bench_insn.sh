@@ -7,7 +7,10 @@
 #           Cortex-M3 (mps2-an385). These are instruction counts, not cycles.
 #   host:   valgrind --tool=callgrind --toggle-collect='lm_run_step*': total Ir
 #           of all steps / steps, for the native __int128 build (gcc -O2) and
-#           the portable 128-bit build (gcc -O2 -DFX_PORTABLE_128).
+#           the portable 128-bit build (gcc -O2 -DFX_PORTABLE_128). (Per-step
+#           host counts and their max/min for the landings: `landing bench`.)
+# The gymnast landings (scenarios gm_*) are also summarised per actuator model
+# over all four landings (tools/target/insn_gm_table.sh).
 # Per-step files are kept in build/target/bench/.
 BUILD=${BUILD:-build}
 T=$BUILD/target
@@ -60,6 +63,8 @@ done
 
 echo "(max/min <= 1.10 is the deterministic-time claim for model scenarios; fx_ops is a"
 echo " micro-benchmark of single operations on random operands, expected to exceed it)"
+echo "== gymnast landings: instructions per gm_step over all steps of the four landings, per model =="
+sh tools/target/insn_gm_table.sh "$OUT" || status=1
 echo "== host instructions per step (callgrind Ir, x86-64) =="
 if ! command -v valgrind >/dev/null 2>&1; then
     echo "bench: valgrind not installed (tools/deps.sh installs it)" >&2
