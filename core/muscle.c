@@ -69,6 +69,21 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
     return r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
 }
 
+/* The next iterate of a safeguarded Newton solve: a - g/dg where the
+ * function decreases (dg < 0), else the bisection midpoint. The division is
+ * done either way — on a harmless denominator, -1, when its quotient is not
+ * used — so an iteration costs the same instructions whichever way it goes:
+ * on the Cortex-M a division is ~2200 instructions, the largest
+ * data-dependent cost a step would otherwise have (target/README.md,
+ * "Deterministic time"). g / -1 can neither overflow nor divide by zero, so
+ * no flag is set and the result is exactly that of the branching form. */
+static real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)
+{
+    int newton = (dg < R_ZERO);
+    real_t q = r_div(st, g, newton ? dg : RC(-1.0));
+    return newton ? r_sub(st, a, q) : mid;
+}
+
 /* a(ω) as the root of g(a) = u (1-a)(a-amin) - m (a - amid), u = ω - ω1:
  * a smooth quadratic with g(amin) > 0 > g(1), so exactly one root lies in
  * (amin, 1). Safeguarded Newton: keep the bracket, bisect when a Newton
@@ -96,7 +111,7 @@ static real_t diff_activation_iters(num_status *st, const gm_ninep *fn, real_t w
             hi = a;
         }
         mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-        next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
+        next = newton_or_mid(st, a, g, dg, mid);
         a = ((next >= lo) && (next <= hi)) ? next : mid;
     }
     return a;
@@ -188,7 +203,7 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
             hi = a;
         }
         mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-        next = (dg < R_ZERO) ? r_sub(st, a, r_div(st, g, dg)) : mid;
+        next = newton_or_mid(st, a, g, dg, mid);
         a = ((next >= lo) && (next <= hi)) ? next : mid;
     }
     *a_state = a;
