@@ -16,11 +16,9 @@
  *   insn_step_max_over_min  max/min of those per-step counts
  *
  * The instruction counts come from running this command once more, as a
- * child, under `valgrind --tool=callgrind --toggle-collect=gm_step_X
- * --dump-before=gm_step_X --combine-dumps=yes`: collection is on only
- * inside the step function and a profile part is dumped at the entry of
- * every step, so each part holds exactly one step (the first part, before
- * any step, is empty). Without valgrind the columns are NA (stderr says
+ * child (--callgrind-child), under callgrind with collection inside
+ * gm_step_q / gm_step_d only and one profile part per step
+ * (bench_callgrind.h). Without valgrind the columns are NA (stderr says
  * why). Exact Cortex-M4 counts are `make bench-insn` (qemu plugin).
  */
 #include <errno.h>
@@ -28,11 +26,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "bench_callgrind.h"
 #include "cli.h"
 #include "gm_load.h"
 #include "sim_gm.h"
@@ -141,187 +138,49 @@ static int callgrind_child(const char *data_root, int model, int use_double)
     return CLI_OK;
 }
 
-/* the path of an executable named name on $PATH, or 0 */
-static int find_in_path(const char *name, char *out, size_t size)
-{
-    const char *path = getenv("PATH");
-    const char *p = path;
-    while (p != NULL && *p != '\0') {
-        const char *colon = strchr(p, ':');
-        size_t n = colon ? (size_t)(colon - p) : strlen(p);
-        if (n > 0 && (size_t)snprintf(out, size, "%.*s/%s", (int)n, p, name) < size &&
-            access(out, X_OK) == 0) {
-            return 1;
-        }
-        p = colon ? colon + 1 : NULL;
-    }
-    return 0;
-}
-
-/* run argv with stdout to out_path; returns the exit status, -1 if it could not run */
-static int run_child(char *const argv[], const char *out_path)
-{
-    pid_t pid;
-    int status;
-    fflush(NULL);
-    pid = fork();
-    if (pid < 0) {
-        return -1;
-    }
-    if (pid == 0) {
-        if (freopen(out_path, "w", stdout) == NULL) {
-            _exit(127);
-        }
-        execv(argv[0], argv);
-        _exit(127);
-    }
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            return -1;
-        }
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-/* Per-step Ir of one row under callgrind. Returns 1 with the row's insn
- * fields filled, or 0 (why on stderr). */
+/* Per-step Ir of one row: this program re-run as a callgrind child (see
+ * bench_callgrind.h). Returns 1 with the row's insn fields filled, or 0
+ * (why on stderr). */
 static int measure_insn(const char *valgrind, const char *data_root, bench_row *row)
 {
-    char dir[] = "/tmp/landing-bench-XXXXXX";
-    char cg[64], log[64], out[64];
-    char tog[48], dump[48], self[4096], model_s[8];
-    char *argv[20];
-    int argc = 0;
-    int rc;
-    long child_steps[N_TRIALS];
-    long expect = 0;
-    int ok = 0;
+    char self[4096];
+    char model_s[8];
+    char what[64];
+    char *argv[12];
+    int n = 0;
+    bench_cg_result r;
     ssize_t n_self = readlink("/proc/self/exe", self, sizeof self - 1);
-    const char *fn = row->use_double ? "gm_step_d" : "gm_step_q";
     if (n_self <= 0) {
         fprintf(stderr, "landing bench: cannot find this program (/proc/self/exe): %s\n", strerror(errno));
         return 0;
     }
     self[n_self] = '\0';
-    if (mkdtemp(dir) == NULL) {
-        fprintf(stderr, "landing bench: cannot create a temporary directory: %s\n", strerror(errno));
+    snprintf(model_s, sizeof model_s, "%d", row->model);
+    snprintf(what, sizeof what, "landing bench: model %d %s", row->model, row->use_double ? "double" : "fixed");
+    argv[n++] = self;
+    argv[n++] = "bench";
+    argv[n++] = "--callgrind-child";
+    argv[n++] = "--model";
+    argv[n++] = model_s;
+    argv[n++] = "--number";
+    argv[n++] = row->use_double ? "double" : "fixed";
+    if (data_root != NULL) {
+        argv[n++] = "--data";
+        argv[n++] = (char *)data_root;
+    }
+    argv[n] = NULL;
+    if (!bench_cg_measure(valgrind, row->use_double ? "gm_step_d" : "gm_step_q", argv, what, &r)) {
         return 0;
     }
-    snprintf(cg, sizeof cg, "%s/callgrind.out", dir);
-    snprintf(log, sizeof log, "%s/valgrind.log", dir);
-    snprintf(out, sizeof out, "%s/child.out", dir);
-    snprintf(model_s, sizeof model_s, "%d", row->model);
-    {
-        static char a_cg[96], a_log[96];
-        snprintf(a_cg, sizeof a_cg, "--callgrind-out-file=%s", cg);
-        snprintf(a_log, sizeof a_log, "--log-file=%s", log);
-        snprintf(tog, sizeof tog, "--toggle-collect=%s", fn);
-        snprintf(dump, sizeof dump, "--dump-before=%s", fn);
-        argv[argc++] = (char *)valgrind;
-        argv[argc++] = "--tool=callgrind";
-        argv[argc++] = a_cg;
-        argv[argc++] = a_log;
-        argv[argc++] = tog;
-        argv[argc++] = dump;
-        argv[argc++] = "--combine-dumps=yes";
-        argv[argc++] = "--dump-line=no";
-        argv[argc++] = "--dump-instr=no";
-        argv[argc++] = self;
-        argv[argc++] = "bench";
-        argv[argc++] = "--callgrind-child";
-        argv[argc++] = "--model";
-        argv[argc++] = model_s;
-        argv[argc++] = "--number";
-        argv[argc++] = row->use_double ? "double" : "fixed";
-        if (data_root != NULL) {
-            argv[argc++] = "--data";
-            argv[argc++] = (char *)data_root;
-        }
-        argv[argc] = NULL;
-    }
-    rc = run_child(argv, out);
-    if (rc != 0) {
-        fprintf(stderr, "landing bench: model %d %s: valgrind exit %d (log %s)\n", row->model,
-                row->use_double ? "double" : "fixed", rc, log);
-        return 0; /* keep the directory for the log */
-    }
-    {
-        FILE *f = fopen(out, "r");
-        int t;
-        for (t = 0; t < N_TRIALS; ++t) {
-            if (f == NULL || fscanf(f, " steps %ld", &child_steps[t]) != 1) {
-                break;
-            }
-            expect += child_steps[t];
-        }
-        if (f != NULL) {
-            fclose(f);
-        }
-        if (t != N_TRIALS) {
-            fprintf(stderr, "landing bench: unexpected output of the callgrind child (%s)\n", out);
-            return 0;
-        }
-    }
-    {
-        FILE *f = fopen(cg, "r");
-        char line[256];
-        long part = 0;   /* profile parts seen */
-        long step = 0;   /* steps seen (parts after the first) */
-        int t = 0;
-        long t_step = 0; /* step index within landing t */
-        double sum = 0.0;
-        if (f == NULL) {
-            fprintf(stderr, "landing bench: no callgrind output %s\n", cg);
-            return 0;
-        }
-        while (fgets(line, sizeof line, f) != NULL) {
-            unsigned long long ir;
-            if (strncmp(line, "totals:", 7) != 0 || sscanf(line + 7, "%llu", &ir) != 1) {
-                continue;
-            }
-            part++;
-            if (part == 1) {
-                if (ir != 0u) {
-                    fprintf(stderr, "landing bench: callgrind collected %llu Ir before the first step\n", ir);
-                    break;
-                }
-                continue;
-            }
-            while (t < N_TRIALS && t_step >= child_steps[t]) {
-                t++;
-                t_step = 0;
-            }
-            if (step == 0 || ir < row->insn_min) {
-                row->insn_min = ir;
-                row->min_trial = t;
-                row->min_step = t_step;
-            }
-            if (step == 0 || ir > row->insn_max) {
-                row->insn_max = ir;
-                row->max_trial = t;
-                row->max_step = t_step;
-            }
-            sum += (double)ir;
-            step++;
-            t_step++;
-        }
-        fclose(f);
-        if (step != expect || expect == 0 || row->insn_min == 0u) {
-            fprintf(stderr, "landing bench: model %d %s: %ld per-step records in %s for %ld steps\n", row->model,
-                    row->use_double ? "double" : "fixed", step, cg, expect);
-        } else {
-            row->insn_mean = sum / (double)step;
-            row->have_insn = 1;
-            ok = 1;
-        }
-    }
-    if (ok) {
-        remove(cg);
-        remove(log);
-        remove(out);
-        rmdir(dir);
-    }
-    return ok;
+    row->have_insn = 1;
+    row->insn_mean = r.mean;
+    row->insn_min = r.min;
+    row->insn_max = r.max;
+    row->min_trial = r.min_run;
+    row->max_trial = r.max_run;
+    row->min_step = r.min_call;
+    row->max_step = r.max_call;
+    return 1;
 }
 
 /* v with `decimals` decimals, or NA */
@@ -403,7 +262,7 @@ int cmd_bench(int argc, char **argv)
         }
         return callgrind_child(data_root, only_model, only_number);
     }
-    have_valgrind = !no_callgrind && find_in_path("valgrind", valgrind, sizeof valgrind);
+    have_valgrind = !no_callgrind && bench_cg_find_valgrind(valgrind, sizeof valgrind);
     if (no_callgrind) {
         fprintf(stderr, "landing bench: --no-callgrind: instruction counts not measured (NA)\n");
     } else if (!have_valgrind) {
