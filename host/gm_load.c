@@ -234,7 +234,9 @@ static void read_trial(ini_doc *d, int model, gm_spec *s, gm_trial_refs *refs)
             int side;
             for (side = 0; side < 2; ++side) {
                 gm_spec_muscle tmp;
-                gm_spec_muscle *m = (mi == model) ? &s->mus[2 * j + side] : &tmp;
+                gm_spec_muscle *m;
+                memset(&tmp, 0, sizeof tmp); /* the other models' ramps are read (and checked) into it */
+                m = (mi == model) ? &s->mus[2 * j + side] : &tmp;
                 const char *sd = side ? "flex" : "ext";
                 snprintf(key, sizeof key, "%s.%s.start", joint_names[j], sd);
                 num(d, sec, key, 0.0, 2.0, &m->act_start);

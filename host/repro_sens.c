@@ -86,12 +86,15 @@ static void sens_job(void *vctx, int job)
         const double base_bone = peak_bone(&ev->best);
         for (sgn = 0; sgn < 2; ++sgn) {
             gm_spec s = ev->best_spec;
-            double *v = (double *)((char *)&s + p->offset);
+            unsigned char *field = (unsigned char *)&s + p->offset;
+            double v;
             landing_eval le;
+            memcpy(&v, field, sizeof v); /* the double at that offset, without a pointer cast */
             if (k == 0 && sgn == 0) {
-                row->base_value = *v;
+                row->base_value = v;
             }
-            *v *= sgn ? 1.1 : 0.9;
+            v *= sgn ? 1.1 : 0.9;
+            memcpy(field, &v, sizeof v);
             gm_touchdown_d(&s);
             landing_run(&s, 0, &ev->refs, &le, NULL);
             if (le.info.num_flags != 0u) {
