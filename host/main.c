@@ -10,6 +10,7 @@
 static const cli_command commands[] = {
     { "mat-tables", cmd_mat_tables, "reproduce the Chapter 3 mat tables (3.14-3.17, model 5, FIG test)" },
     { "simulate", cmd_simulate, "simulate one vault landing with model 1, 2 or 3" },
+    { "report-ch3", cmd_report_ch3, "write every Chapter 3 table (3.1-3.19), thesis | ours | difference" },
     { "replay", cmd_replay, "summarise a recorded CAN trial (candump -l log); --csv writes its samples" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))

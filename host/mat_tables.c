@@ -83,6 +83,7 @@ static int vertical_tables(mt_set *c, ini_doc *models, ini_doc *tables)
             }
             spec.v_horiz_mps = 0.0;
             mt_run_both(c->who, &spec, &q, &d, &c->fixed_flags);
+            c->n_runs++;
             snprintf(tsec, sizeof tsec, "table.%s.%s", info.table, trial);
             r = add_row(c, info.table, trial, "peak_force_n", "peak force (N)");
             r->fixed = q.peak_vert_n;
@@ -127,6 +128,7 @@ static int oblique_60lb(mt_set *c, ini_doc *models, ini_doc *tables)
         return 0;
     }
     mt_run_both(c->who, &spec, &q, &d, &c->fixed_flags);
+    c->n_runs++;
     r = add_row(c, "3.9", "60lb", "peak_force_n", "model 5: peak vertical force (N)");
     r->fixed = q.peak_vert_n;
     r->dbl = d.peak_vert_n;
@@ -190,6 +192,7 @@ static int fig_tests(mt_set *c, ini_doc *models, ini_doc *tables, mt_fig out[MT_
         out[i].model = secs[i];
         snprintf(out[i].title, sizeof out[i].title, "%s", info.title);
         mt_run_both(c->who, &spec, &out[i].q, &out[i].d, &c->fixed_flags);
+        c->n_runs++;
         snprintf(trial, sizeof trial, "FIG-%s", secs[i] + strlen("model."));
         r = add_row(c, "2.1.2", trial, "peak_force_n", "FIG test: peak force (N)");
         r->fixed = out[i].q.peak_top_n;

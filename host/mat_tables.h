@@ -48,6 +48,7 @@ typedef struct mt_set {
     mt_fig fig[MT_N_FIG];
     double fig_limits[3];   /* deflection_m, rebound_m, peak_force_n */
     uint32_t fixed_flags;   /* OR of the fixed-point runs' sticky flags */
+    int n_runs;             /* set-ups run (each in both builds) */
     const char *who;        /* prefix of messages, e.g. "landing mat-tables" */
 } mt_set;
 
