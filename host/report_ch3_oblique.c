@@ -153,13 +153,13 @@ static void table_3_12(rc3_ctx *c)
         v.has_ours = 1;
         v.fixed = mr->fixed;
         v.dbl = mr->dbl;
-        /* the thesis prints two decimals: allow its rounding, and at least the 3 % of the vertical tables */
+        /* allow the rounding of the printed value, and at least the 3 % of the vertical tables */
         v.tol = fmax(3.0, 100.0 * 0.5 * pow(10.0, -v.thesis_decimals) / mr->thesis);
         rc3_row(c, "60lb", what[k], &v);
     }
     rc3_table_end(c, "Tolerance of the two simulation rows: the larger of 3 % and the rounding of the printed "
-                     "two decimals. The thesis notes its horizontal fit kept the force within 25 % of the "
-                     "measured one at the cost of twice the measured deformation (§3.8.2).");
+                     "value. The thesis's horizontal fit aimed to keep the simulated deformation within twice "
+                     "the measured one and the force within 25 % of the measured force (§3.8.2).");
 }
 
 static void table_3_13(rc3_ctx *c)
