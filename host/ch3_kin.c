@@ -35,18 +35,30 @@ static void trace_cb(void *ctx, double t_s, double plate_vert_n, double plate_ho
 #define KIN_FC_HZ 20.0       /* its filter cut-off, §3.5.1 */
 #define KIN_PAD 200          /* 200 ms of padding each side */
 
+/* The impactor's downward velocity during step n (n >= 2): the travel
+ * over the step / dt. Semi-implicit Euler moves the impactor by exactly
+ * v_n dt in step n, so this is v_n up to the rounding of the travel
+ * (Q32.32: 2.3e-10 m against ~5e-5 m per step). Trace index i holds the
+ * state after step i + 1. (Step 1 is not used: the travel before it is
+ * the mat's static sag under gravity, not in the trace.) */
+static double step_velocity(const trace_buf *b, const drop_spec *s, long n)
+{
+    return (b->def_m[n - 1] - b->def_m[n - 2]) / s->dt_s;
+}
+
 /* The model's plate force and impactor acceleration as the thesis would
- * have measured them: 1 ms block means of the run (fs = 1 kHz), the
- * impactor's upward acceleration from a central second difference of its
- * travel (Q32.32 resolves the travel to 2.3e-10 m; the 1 ms second
- * difference is ~1e-4 m), both low-pass filtered at 20 Hz. Fills the
- * filtered peaks; returns 0 if the run is too short or out of memory. */
+ * have measured them: 1 ms means (fs = 1 kHz), both low-pass filtered at
+ * 20 Hz. The forces recorded after steps k·per+2 … (k+1)·per+1 drive the
+ * velocity changes of the following steps, so the block's mean upward
+ * acceleration is −(v((k+1)·per + 2) − v(k·per + 2)) / (per·dt), exactly
+ * the mean of the accelerations those forces gave: a mat with no mass
+ * then yields R1 = M_i (g + a) sample by sample, and an effective mass of
+ * 0. Fills the filtered peaks; returns 0 if the run is too short or out
+ * of memory. */
 static int filtered_peaks(const trace_buf *b, const drop_spec *s, double *peak_plate_n, double *peak_acc_mps2)
 {
     long per = (long)(1.0 / (KIN_FS_HZ * s->dt_s) + 0.5);
-    int n = (per > 0) ? (int)(b->n / per) : 0;
-    double h = per * s->dt_s;
-    double *x;
+    int n = (per > 0) ? (int)((b->n - 2) / per) : 0;
     double *f;
     double *a;
     int k;
@@ -54,26 +66,18 @@ static int filtered_peaks(const trace_buf *b, const drop_spec *s, double *peak_p
     if (n < 3) {
         return 0;
     }
-    x = malloc((size_t)n * sizeof *x);
     f = malloc((size_t)n * sizeof *f);
     a = malloc((size_t)n * sizeof *a);
-    if (x != NULL && f != NULL && a != NULL) {
+    if (f != NULL && a != NULL) {
         for (k = 0; k < n; ++k) {
-            double sx = 0.0;
             double sf = 0.0;
             long j;
             for (j = 0; j < per; ++j) {
-                sx += b->def_m[k * per + j];
-                sf += b->plate_n[k * per + j];
+                sf += b->plate_n[k * per + 1 + j];
             }
-            x[k] = sx / per;
             f[k] = sf / per;
+            a[k] = -(step_velocity(b, s, (k + 1) * per + 2) - step_velocity(b, s, k * per + 2)) / (per * s->dt_s);
         }
-        for (k = 1; k < n - 1; ++k) {
-            a[k] = -(x[k + 1] - 2.0 * x[k] + x[k - 1]) / (h * h); /* travel is downward */
-        }
-        a[0] = a[1];
-        a[n - 1] = a[n - 2];
         if (lowpass2_filtfilt(f, n, KIN_FS_HZ, KIN_FC_HZ, KIN_PAD) == 0 &&
             lowpass2_filtfilt(a, n, KIN_FS_HZ, KIN_FC_HZ, KIN_PAD) == 0) {
             *peak_plate_n = f[0];
@@ -85,7 +89,6 @@ static int filtered_peaks(const trace_buf *b, const drop_spec *s, double *peak_p
             ok = 1;
         }
     }
-    free(x);
     free(f);
     free(a);
     return ok;
