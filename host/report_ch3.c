@@ -57,11 +57,13 @@ static int total_errors(const rc3_ctx *c)
 int report_ch3_write(FILE *md, const char *data_root, report_ch3_result *res_out)
 {
     report_ch3_result local;
-    report_ch3_result *res = res_out != NULL ? res_out : &local;
+    report_ch3_result *res;
     rc3_ctx *c = calloc(1, sizeof *c);
     FILE *tmp = NULL;
     int rc = 0;
     int ok = 0;
+    memset(&local, 0, sizeof local);
+    res = res_out != NULL ? res_out : &local;
     memset(res, 0, sizeof *res);
     if (c == NULL || (c->mt = calloc(1, sizeof *c->mt)) == NULL) {
         fprintf(stderr, "landing report-ch3: out of memory\n");

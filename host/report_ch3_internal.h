@@ -44,6 +44,8 @@ typedef struct rc3_grid {
 int rc3_grid_read(ini_doc *doc, const char *id, const rc3_col *cols, int n_cols, rc3_grid *g);
 /* Row index of `row` (e.g. a trial), or -1. */
 int rc3_grid_find(const rc3_grid *g, const char *row);
+/* Smallest and largest |value| of column col (for notes quoting a range). */
+void rc3_grid_abs_range(const rc3_grid *g, int col, double *lo, double *hi);
 /* Digits after the decimal point of a key's printed value (0 if none). */
 int rc3_printed_decimals(const ini_doc *doc, const char *section, const char *key);
 

@@ -88,9 +88,19 @@ static void table_3_10(rc3_ctx *c)
             rc3_row(c, g->row[r], g->cols[k].head, &v);
         }
     }
-    rc3_table_end(c, "Times: ours from first contact; the thesis's origin for these is not stated (its force "
-                     "plate triggered 3–5 ms after contact, Table 3.11). The impactor of the thesis landed "
-                     "edge-first in four of the five trials (§3.6.2); our point-mass impactor lands flat.");
+    {
+        char notes[512];
+        double lo;
+        double hi;
+        rc3_grid_abs_range(&c->g[11], C11_PROP, &lo, &hi);
+        rc3_table_end(c, "");
+        snprintf(notes, sizeof notes,
+                 "Times: ours from first contact; the thesis does not state the origin of its times (contact "
+                 "preceded the force plate trigger by %.0f–%.0f ms, Table 3.11). By the high-speed video the "
+                 "impactor landed front edge first in 45max, flat in 50nb and 50b, and back edge first in 60lb "
+                 "and 65b (§3.6.2); our point-mass impactor lands flat.", lo, hi);
+        fprintf(c->out, "\n%s\n", notes);
+    }
 }
 
 static void table_3_11(rc3_ctx *c)
@@ -99,7 +109,8 @@ static void table_3_11(rc3_ctx *c)
     const rc3_grid *g = &c->g[11];
     int r;
     rc3_table_begin(c, "3.11", rc3_title(c, &c->measured, "3.11", title, sizeof title),
-                    "— (measurement; no model counterpart: the lumped models have no wave-propagation delay).");
+                    "— (measurement; no model counterpart: the lumped models have no travelling compression wave, "
+                    "and the detection thresholds behind these times are not given).");
     for (r = 0; r < g->n_rows; ++r) {
         rc3_val v;
         rc3_val_init(&v, RC3_NONE);

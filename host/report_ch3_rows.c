@@ -70,6 +70,17 @@ int rc3_grid_find(const rc3_grid *g, const char *row)
     return -1;
 }
 
+void rc3_grid_abs_range(const rc3_grid *g, int col, double *lo, double *hi)
+{
+    int r;
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (r = 0; r < g->n_rows; ++r) {
+        *lo = fmin(*lo, fabs(g->v[r][col]));
+        *hi = fmax(*hi, fabs(g->v[r][col]));
+    }
+}
+
 const mt_row *rc3_mt_find(const mt_set *mt, const char *table, const char *trial, const char *quantity)
 {
     int i;

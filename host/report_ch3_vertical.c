@@ -84,13 +84,24 @@ static void table_3_1_to_3_4(rc3_ctx *c)
         model_gap_rows(c, g, r, C2_PEAK, "peak_force_n");
         model_gap_rows(c, g, r, C2_TIME, "time_to_peak_s");
     }
-    rc3_table_end(c, "Our peak is the largest plate force after contact; time is from first contact (the "
-                     "thesis's time origin for the measured peak is not stated: the plate triggered 7–8 ms "
-                     "after contact, Table 3.3). Models 3 and 4 print no time to peak in the thesis.");
+    {
+        char notes[512];
+        double lo;
+        double hi;
+        rc3_grid_abs_range(&c->g[3], C3_ACC, &lo, &hi);
+        rc3_table_end(c, "");
+        snprintf(notes, sizeof notes,
+                 "Our peak is the largest plate force after contact; time is from first contact. The thesis does "
+                 "not state the time origin of its measured times (its accelerometer detected the impact %.0f–%.0f "
+                 "ms before the force plate triggered, Table 3.3). Tables 3.16 and 3.17 print no time to peak.",
+                 lo, hi);
+        fprintf(c->out, "\n%s\n", notes);
+    }
 
     rc3_table_begin(c, "3.3", rc3_title(c, &c->measured, "3.3", title, sizeof title),
-                    "— (measurement; no model counterpart: the lumped spring-damper models carry force to the "
-                    "plate from the first instant of contact, with no wave-propagation delay).");
+                    "— (measurement; no model counterpart: the lumped models have no travelling compression wave, "
+                    "and the detection thresholds behind these times are not given, so no delay can be defined "
+                    "for them).");
     measurement_rows(c, &c->g[3], "— (measurement)");
     rc3_table_end(c, "");
 
