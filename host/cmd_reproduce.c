@@ -16,6 +16,7 @@
 
 #include "cli.h"
 #include "repro.h"
+#include "report_ch3.h"
 
 static void help(void)
 {
@@ -58,10 +59,12 @@ static int make_dir(const char *path)
     return -1;
 }
 
-static void summary(const repro_state *st, const char *report, int plots, double total_s)
+static void summary(const repro_state *st, const report_ch3_result *r3, const char *report, int plots, double total_s)
 {
     int ti, mi, i;
     printf("landing reproduce — Mills (2005) Chapters 3, 5, 6 on our model (fixed point)\n\n");
+    report_ch3_print_summary(stdout, r3);
+    printf("\n");
     printf("Chapter 5 evaluation score, %% (thesis eq. 5.1 | ours, peak-and-timing; not the same measure):\n");
     printf("  %-17s %-15s %-15s %-15s\n", "", "model 1", "model 2", "model 3");
     for (ti = 0; ti < REPRO_N_TRIALS; ++ti) {
@@ -116,6 +119,8 @@ int cmd_reproduce(int argc, char **argv)
     double t0 = now_s(), t1;
     char report[1100], csv[1100];
     FILE *md;
+    report_ch3_result r3;
+    memset(&r3, 0, sizeof r3);
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
@@ -192,10 +197,23 @@ int cmd_reproduce(int argc, char **argv)
                     "says double. Differences are (ours − thesis)/|thesis|.\n\n",
                 quick ? " --quick (small optimisation budgets: the fits are NOT converged)" : "");
         repro_write_findings_md(md, st);
+        memset(&r3, 0, sizeof r3);
+        if (report_ch3_write(md, data_root, &r3) != 0) {
+            fprintf(stderr, "landing reproduce: chapter 3 not written (data or write errors above)\n");
+            rc = CLI_FAIL;
+        } else {
+            char svg[1100];
+            snprintf(svg, sizeof svg, "%s/ch3_drop.svg", out_dir);
+            if (report_ch3_plot_drop(svg, data_root, NULL) == 0) {
+                fprintf(md, "![Chapter 3 drop test](ch3_drop.svg)\n\n*Drop test: models 1-4 on trial 2151 beside the "
+                            "measured peak and the thesis's model peaks.*\n\n");
+                plots++;
+            }
+        }
         repro_write_ch5(md, st);
         repro_write_ch6(md, st);
         repro_write_sens(md, st);
-        plots = repro_write_plots(st, md);
+        plots += repro_write_plots(st, md);
         if (fclose(md) != 0) {
             fprintf(stderr, "landing reproduce: error writing %s\n", report);
             rc = CLI_FAIL;
@@ -205,7 +223,7 @@ int cmd_reproduce(int argc, char **argv)
         fprintf(stderr, "landing reproduce: cannot write %s\n", csv);
         rc = CLI_FAIL;
     }
-    summary(st, report, plots, now_s() - t0);
+    summary(st, &r3, report, plots, now_s() - t0);
     {
         int mi, ti;
         for (mi = 0; mi < REPRO_N_MODELS; ++mi) {
