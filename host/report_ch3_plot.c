@@ -21,10 +21,11 @@
 #define N_MODELS 4
 #define DECIMATE 10           /* keep every 10th step: 0.1 ms at dt = 1e-5 s */
 #define PLOT_T_MAX_S 0.08
+#define CURVE_CAP 4096          /* points kept per curve: 0.08 s at 0.1 ms is 801 */
 
 typedef struct curve {
-    double *t_s;
-    double *force_n;
+    double t_s[CURVE_CAP];
+    double force_n[CURVE_CAP];
     int n;
     int cap;
     long step;
@@ -54,15 +55,9 @@ static int run_curve(ini_doc *models, const char *section, double v_mps, curve *
     }
     spec.v_down_mps = v_mps;
     spec.v_horiz_mps = 0.0;
-    cv->cap = (int)(PLOT_T_MAX_S / spec.dt_s / DECIMATE) + 2;
-    cv->t_s = malloc((size_t)cv->cap * sizeof *cv->t_s);
-    cv->force_n = malloc((size_t)cv->cap * sizeof *cv->force_n);
+    cv->cap = CURVE_CAP;
     cv->n = 0;
     cv->step = 0;
-    if (cv->t_s == NULL || cv->force_n == NULL) {
-        fprintf(stderr, "landing report-ch3: out of memory\n");
-        return 0;
-    }
     drop_run_q(&spec, &res, trace_cb, cv);
     if (res.num_flags != 0u) {
         fprintf(stderr, "landing report-ch3: %s: fixed-point overflow flags 0x%x\n", section, res.num_flags);
@@ -77,7 +72,7 @@ int report_ch3_plot_drop(const char *svg_path, const char *data_root, const char
     static const char *const thesis_tables[2] = { "3.14", "3.15" };
     ini_doc models;
     ini_doc tables;
-    curve cv[N_MODELS];
+    static curve cv[N_MODELS]; /* 130 kB: not on the stack (so not reentrant; called once per report) */
     svg_series series[N_MODELS];
     svg_markers marks[2];
     double meas_t = 0.0;
@@ -114,7 +109,7 @@ int report_ch3_plot_drop(const char *svg_path, const char *data_root, const char
             ok &= ini_get_number(&tables, s, "time_to_peak_s", 1, 0.0, 1.0, &th_t[i]);
         }
         for (i = 0; ok && i < N_MODELS; ++i) {
-            char sec[16];
+            char sec[32];
             snprintf(sec, sizeof sec, "model.%d", i + 1);
             ok &= run_curve(&models, sec, v, &cv[i]);
         }
@@ -169,10 +164,6 @@ int report_ch3_plot_drop(const char *svg_path, const char *data_root, const char
                 fprintf(stderr, "landing report-ch3: writing %s failed\n", svg_path);
             }
         }
-    }
-    for (i = 0; i < N_MODELS; ++i) {
-        free(cv[i].t_s);
-        free(cv[i].force_n);
     }
     ini_free(&models);
     ini_free(&tables);
