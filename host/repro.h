@@ -64,7 +64,7 @@ typedef struct repro_finding {
     char id[8];
     char text[160];
     char thesis[160];
-    char ours[320];
+    char ours[640];
     const char *reproduced; /* "yes", "no", "partly" */
 } repro_finding;
 

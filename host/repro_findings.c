@@ -63,10 +63,11 @@ void repro_findings(repro_state *st)
         double b0 = bone_sum(ev), b1 = bone_sum(&c->s1[k].best);
         n += b1 > b0;
         used += (size_t)snprintf(f[0].ours + used, sizeof f[0].ours - used,
-                                 "%sshank+thigh %.0f -> %.0f N m, VGRF+HGRF %.0f -> %.0f N (%s)", k ? "; " : "", b0, b1,
-                                 fabs(ev->sum.v[GQ_PEAK_VGRF]) + fabs(ev->sum.v[GQ_PEAK_HGRF]),
+                                 "%sshank+thigh %.0f -> %.0f N m, VGRF+HGRF %.0f -> %.0f N, S1 with penalties %.0f -> "
+                                 "%.0f N (%s)",
+                                 k ? "; " : "", b0, b1, fabs(ev->sum.v[GQ_PEAK_VGRF]) + fabs(ev->sum.v[GQ_PEAK_HGRF]),
                                  fabs(c->s1[k].best.sum.v[GQ_PEAK_VGRF]) + fabs(c->s1[k].best.sum.v[GQ_PEAK_HGRF]),
-                                 k == 0 ? "front" : "back");
+                                 ev->s1_n, c->s1[k].best.s1_n, k == 0 ? "front" : "back");
     }
     f[0].reproduced = count_verdict(n, REPRO_CH6_SKILLS);
 
@@ -79,8 +80,10 @@ void repro_findings(repro_state *st)
         double v0 = ev->sum.v[GQ_PEAK_VGRF], v1 = c->s2[k].best.sum.v[GQ_PEAK_VGRF];
         n += v1 < v0;
         used += (size_t)snprintf(f[1].ours + used, sizeof f[1].ours - used,
-                                 "%speak VGRF %.0f -> %.0f N, shank+thigh %.0f -> %.0f N m (%s)", k ? "; " : "", v0, v1,
-                                 bone_sum(ev), bone_sum(&c->s2[k].best), k == 0 ? "front" : "back");
+                                 "%speak VGRF %.0f -> %.0f N, shank+thigh %.0f -> %.0f N m, S2 with penalties %.0f -> "
+                                 "%.0f N m (%s)",
+                                 k ? "; " : "", v0, v1, bone_sum(ev), bone_sum(&c->s2[k].best), ev->s2_nm,
+                                 c->s2[k].best.s2_nm, k == 0 ? "front" : "back");
     }
     f[1].reproduced = count_verdict(n, REPRO_CH6_SKILLS);
 
@@ -109,7 +112,8 @@ void repro_findings(repro_state *st)
         double d = repro_pct_diff(i1, i0);
         snprintf(f[3].ours, sizeof f[3].ours,
                  "peak foot-mat force over the first %.0f ms: %.0f -> %.0f N (%+.1f %%) at the +1000 %% optimum; "
-                 "%.0f N with every damping x11",
+                 "%.0f N with every damping x11 (the damping term r z dz/dt of the mat law is zero at first contact, "
+                 "so damping can raise only the later part of the initial force)",
                  1000.0 * LE_INITIAL_WINDOW_S, i0, i1, d, c->damp1000_front.initial_foot_mat_n);
         f[3].reproduced = d >= 20.0 ? "yes" : d > 0.0 ? "partly" : "no";
     }
