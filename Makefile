@@ -113,10 +113,9 @@ test: deps
 deps:
 	@sh tools/deps.sh test
 
-# the main job (until `landing reproduce` exists it runs the Chapter 3 tables)
+# the main job: report in reproduce-out/ (REPRO_ARGS for more, e.g. --evals 9000)
 reproduce: all
-	@if $(BUILD)/landing reproduce --help >/dev/null 2>&1; then $(BUILD)/landing reproduce; \
-	else $(BUILD)/landing mat-tables; fi
+	$(BUILD)/landing reproduce $(REPRO_ARGS)
 
 check: deps
 	@sh tools/check.sh
@@ -312,7 +311,7 @@ $(BUILD)/tools/rig-synth: tools/vcan/rig-synth.c $(LIB_HOST)
 # static: it runs inside the guest's initramfs, which has no C library
 $(BUILD)/vcan/vcan-guest: tools/vcan/vcan_guest.c tests/check.h $(HAL_SRC) $(wildcard hal/*.h)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_BASE) -static tools/vcan/vcan_guest.c $(HAL_SRC) $(LDLIBS) -o $@
+	$(CC) $(filter-out -fsanitize%,$(CFLAGS_BASE)) -static tools/vcan/vcan_guest.c $(HAL_SRC) $(LDLIBS) -o $@
 
 # the SYNTHETIC 60 s, 1 kHz trial replayed by canplayer (sidecar .txt says so)
 $(BUILD)/vcan/trial-60s.log: $(BUILD)/tools/rig-synth
