@@ -96,6 +96,7 @@ static const lm_field gm_model_fields[] = {
     GMF_MUS(act.end),
     GMF_MUS(act.duration_s),
     GMF_MUS(act.inv_duration_per_s),
+    GMF_MUS(act.delay_s),
     GMF_MUS(sec_nm_per_deg),
     GMF_MUS(sec_nms_per_deg),
     GMF_MUS(moment_arm_m),
@@ -155,6 +156,18 @@ static const lm_field gm_model_fields[] = {
     GMF_RA(q0),
     GMF_RA(qd0),
     GMF_R(travel_sign),
+    /* optional physics (core/gm_extra.h), all zero in the thesis model */
+    GMF_I(extra.joint_damping_on),
+    GMF_RA(extra.joint_damping_nms_per_deg),
+    GMF_IR(extra.series[0].on, GM_NC, gm_series_elem),
+    GMF_IR(extra.series[0].has_pad, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].c1_n_per_mm, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].c3_n_per_mm3, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].c5_n_per_mm5, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].c7_n_per_mm7, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].damping_n_s_per_mm2, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].max_mm, GM_NC, gm_series_elem),
+    GMF_RR(extra.series[0].compliance_mm_per_n, GM_NC, gm_series_elem),
 };
 
 #define GDF_U(m) LM_FIELD(gm_data, m, LM_F_U32)
