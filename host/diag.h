@@ -28,6 +28,7 @@
 #ifndef LM_DIAG_H
 #define LM_DIAG_H
 
+#include <pthread.h>
 #include <stdio.h>
 
 #include "effect.h"
@@ -61,8 +62,15 @@ typedef struct diag_options {
 
 void diag_options_defaults(diag_options *o);
 
+/* model runs of one diagnosis (its threads share it) */
+typedef struct diag_counter {
+    pthread_mutex_t lock;
+    long runs;
+} diag_counter;
+
 /* one trial prepared for the comparison */
 typedef struct diag_trial {
+    diag_counter *counter;     /* set by diag_run: counts this diagnosis's runs (may be NULL) */
     const trial_data *data;
     trial_model base;          /* the base model with this trial's touchdown */
     int i0;                    /* first compared sample (t >= 0) */
@@ -89,6 +97,7 @@ typedef struct diag_candidate {
     int n_uses;
     effect_use uses[TM_MAX_USES]; /* the fitted model's uses (accepted, knobs, this one) */
     int k_params;              /* free parameters of the fit */
+    double fit_value;          /* the fitted objective (mean log gap^2, diag_run.c) */
     double screen_gap;         /* after the grid screen */
     double gap;                /* after refinement (or the screen's if not refined) */
     int refined;

@@ -139,6 +139,11 @@ int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, dia
     }
     rc = trial_model_run(&tm, rec);
     diag_count_sims(1);
+    if (dt->counter != NULL) {
+        pthread_mutex_lock(&dt->counter->lock);
+        dt->counter->runs++;
+        pthread_mutex_unlock(&dt->counter->lock);
+    }
     diag_compare(dt, rec, g, NULL);
     return rc;
 }

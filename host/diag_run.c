@@ -41,6 +41,7 @@ typedef struct fit_ctx {
     int fp[OPT_MAX_DIM];            /* its parameter index */
     int logx[OPT_MAX_DIM];          /* x is the log of the parameter */
     double lo[OPT_MAX_DIM], hi[OPT_MAX_DIM];
+    int grid_per;                   /* screening: grid points per free parameter */
 } fit_ctx;
 
 static void fit_to_uses(const fit_ctx *c, const double *x, effect_use *uses)
@@ -62,7 +63,14 @@ static void uses_to_x(const fit_ctx *c, const effect_use *uses, double *x)
     }
 }
 
-/* mean over the fitted trials of the combined gap squared; NaN if a run fails */
+/* What the fits minimise: the mean over the fitted trials of
+ * log(gap^2 + eps^2) — the profile likelihood of trials that each have their
+ * own error level. Against the plain mean of gap^2 it keeps one trial whose
+ * landing reacts abruptly to a parameter (a collapse that comes a little
+ * earlier or later) from hiding the valley the other trials show. NaN if a
+ * run fails. */
+#define FIT_EPS_PCT 0.02
+
 static double fit_objective(const double *x, void *vctx)
 {
     const fit_ctx *c = vctx;
@@ -84,11 +92,38 @@ static double fit_objective(const double *x, void *vctx)
             free(rec);
             return NAN;
         }
-        sum += g.combined * g.combined;
+        sum += log(g.combined * g.combined + FIT_EPS_PCT * FIT_EPS_PCT);
         n++;
     }
     free(rec);
     return n > 0 ? sum / n : NAN;
+}
+
+/* the set-level gap (RMS over the fitted trials of the combined gaps) of
+ * the context's current uses; INFINITY if a run fails */
+static double fit_gap(const fit_ctx *c)
+{
+    sim_record *rec = malloc(sizeof *rec);
+    double sum = 0.0;
+    int n = 0;
+    int i;
+    if (rec == NULL) {
+        return INFINITY;
+    }
+    for (i = 0; i < c->n_trials; ++i) {
+        diag_gap g;
+        if (!((c->mask >> i) & 1u)) {
+            continue;
+        }
+        if (diag_eval_uses(&c->trials[i], c->uses, c->n_uses, &g, rec) != 0 || !isfinite(g.combined)) {
+            free(rec);
+            return INFINITY;
+        }
+        sum += g.combined * g.combined;
+        n++;
+    }
+    free(rec);
+    return n > 0 ? sqrt(sum / n) : INFINITY;
 }
 
 /* make every parameter of uses[from..] free */
@@ -170,20 +205,56 @@ static void screen_one(void *vjob, int i)
 }
 
 typedef struct polish_job {
-    fit_ctx *ctx;
+    fit_ctx *ctx;          /* one per start */
     const diag_options *o;
-    double *obj;
-    const int *which;
+    double *obj;           /* fitted objective */
+    double *gap;           /* its set gap */
 } polish_job;
+
+/* at least two grid steps apart along some axis */
+static int grid_far(const screen_point *a, const screen_point *b, const fit_ctx *c)
+{
+    int k;
+    for (k = 0; k < c->n_free; ++k) {
+        double step = 1.0 / (double)c->grid_per;
+        double d = fabs(a->x[k] - b->x[k]) / (c->hi[k] - c->lo[k]);
+        if (d > 1.5 * step) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* no neighbouring grid point of the same candidate is lower */
+static int grid_local_min(const screen_point *pts, int n, int k, const fit_ctx *c)
+{
+    int j;
+    for (j = 0; j < n; ++j) {
+        int m;
+        int near = 1;
+        if (j == k || pts[j].cand != pts[k].cand) {
+            continue;
+        }
+        for (m = 0; m < c->n_free; ++m) {
+            double step = 1.0 / (double)c->grid_per;
+            near &= fabs(pts[j].x[m] - pts[k].x[m]) / (c->hi[m] - c->lo[m]) < 1.5 * step;
+        }
+        if (near && isfinite(pts[j].obj) && pts[j].obj < pts[k].obj) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 static void polish_one(void *vjob, int i)
 {
     polish_job *j = vjob;
-    fit_ctx *c = &j->ctx[j->which[i]];
+    fit_ctx *c = &j->ctx[i];
     diag_options single = *j->o;
     long calls = 0;
     single.threads = 1; /* the candidates run in parallel instead */
     j->obj[i] = fit_refine(c, &single, 6L + 5L * c->n_free, &calls);
+    j->gap[i] = isfinite(j->obj[i]) ? fit_gap(c) : INFINITY;
 }
 
 static double bic(double obj, int k, double neff)
@@ -382,7 +453,8 @@ static void pair_one(void *vjob, int i)
     fit_free_from(&c, j->rd->n_null_uses); /* the two effects' parameters */
     obj = fit_refine(&c, &single, 12L * c.n_free, &calls);
     memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
-    cd->gap = isfinite(obj) ? sqrt(obj) : INFINITY;
+    cd->fit_value = isfinite(obj) ? obj : INFINITY;
+    cd->gap = isfinite(obj) ? fit_gap(&c) : INFINITY;
 }
 
 /* no single effect paid: fit pairs of the best singles together */
@@ -459,8 +531,9 @@ static void pair_search(diag_round *rd, diag_trial *trials, int n_trials, const 
         fit_init(&c, trials, n_trials, cd->uses, cd->n_uses);
         fit_free_from(&c, 0);
         obj = fit_refine(&c, o, (long)o->refine_evals_per_dim * c.n_free, calls);
-        if (isfinite(obj) && sqrt(obj) <= cd->gap) {
-            cd->gap = sqrt(obj);
+        if (isfinite(obj) && obj <= cd->fit_value) {
+            cd->fit_value = obj;
+            cd->gap = fit_gap(&c);
             memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
         }
         cd->refined = 1;
@@ -488,17 +561,20 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
     int i;
     int k;
     int n_order = 0;
-    int polish[DIAG_MAX_CAND];
-    double polish_obj[DIAG_MAX_CAND];
+    fit_ctx *pol_ctx = calloc(2 * DIAG_MAX_CAND, sizeof *pol_ctx);
+    int pol_cand[2 * DIAG_MAX_CAND];
+    double polish_obj[2 * DIAG_MAX_CAND];
+    double polish_gap[2 * DIAG_MAX_CAND];
     int n_polish = 0;
     int k_null;
     double bic_null;
     rd->winner = -1;
     rd->accepted = 0;
     rd->n_cand = 0;
-    if (ctx == NULL || pts == NULL) {
+    if (ctx == NULL || pts == NULL || pol_ctx == NULL) {
         free(ctx);
         free(pts);
+        free(pol_ctx);
         snprintf(rd->reason, sizeof rd->reason, "out of memory");
         return;
     }
@@ -547,6 +623,7 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
                 }
                 fit_init(c, trials, n_trials, uses, rd->n_null_uses + 1);
                 fit_free_from(c, rd->n_null_uses);
+                c->grid_per = per;
                 for (i = 0; i < total && n_pts < DIAG_MAX_CAND * 64; ++i) {
                     screen_point *p = &pts[n_pts++];
                     int rem = i;
@@ -568,7 +645,9 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
     for (i = 0; i < rd->n_cand; ++i) {
         diag_candidate *cd = &rd->cand[i];
         double best = INFINITY;
+        double second = INFINITY;
         int bi = -1;
+        int si = -1;
         if (cd->why_not != NULL) {
             continue;
         }
@@ -583,32 +662,55 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
             cd->screen_gap = INFINITY;
             continue;
         }
-        cd->screen_gap = sqrt(best);
-        fit_to_uses(&ctx[i], pts[bi].x, ctx[i].uses); /* start of the local polish */
-        polish[n_polish++] = i;
+        /* a second start: the best grid point that is a local minimum of
+         * the grid and at least two grid steps from the best one (a
+         * landing's response to a parameter can have two valleys) */
+        for (k = 0; k < n_pts; ++k) {
+            if (pts[k].cand == i && k != bi && isfinite(pts[k].obj) && pts[k].obj < second &&
+                grid_far(&pts[bi], &pts[k], &ctx[i]) && grid_local_min(pts, n_pts, k, &ctx[i])) {
+                second = pts[k].obj;
+                si = k;
+            }
+        }
+        cd->screen_gap = INFINITY; /* set by the polish (the grid ranks by the fit objective) */
+        cd->fit_value = best;
+        pol_ctx[n_polish] = ctx[i];
+        fit_to_uses(&pol_ctx[n_polish], pts[bi].x, pol_ctx[n_polish].uses);
+        pol_cand[n_polish++] = i;
+        if (si >= 0) {
+            pol_ctx[n_polish] = ctx[i];
+            fit_to_uses(&pol_ctx[n_polish], pts[si].x, pol_ctx[n_polish].uses);
+            pol_cand[n_polish++] = i;
+        }
     }
-    /* polish each candidate's best grid point with a short Nelder-Mead on
-     * its own parameters: a grid alone can straddle a narrow minimum */
+    /* polish each start with a short Nelder-Mead on the candidate's own
+     * parameters (a grid alone can straddle a narrow minimum); keep the
+     * better of a candidate's starts */
     {
         polish_job pj;
-        pj.ctx = ctx;
+        pj.ctx = pol_ctx;
         pj.o = o;
         pj.obj = polish_obj;
-        pj.which = polish;
+        pj.gap = polish_gap;
         diag_parallel(polish_one, &pj, n_polish, o->threads);
+        *calls += n_polish;
         for (k = 0; k < n_polish; ++k) {
-            diag_candidate *cd = &rd->cand[polish[k]];
-            *calls += 1;
-            if (isfinite(polish_obj[k]) && sqrt(polish_obj[k]) < cd->screen_gap) {
-                cd->screen_gap = sqrt(polish_obj[k]);
+            diag_candidate *cd = &rd->cand[pol_cand[k]];
+            int first = (k == 0 || pol_cand[k - 1] != pol_cand[k]);
+            if (!first && !(isfinite(polish_obj[k]) && polish_obj[k] < cd->fit_value)) {
+                continue; /* the first start did better */
             }
-            cd->n_uses = ctx[polish[k]].n_uses;
-            memcpy(cd->uses, ctx[polish[k]].uses, sizeof(effect_use) * (size_t)cd->n_uses);
+            cd->fit_value = isfinite(polish_obj[k]) ? polish_obj[k] : INFINITY;
+            cd->screen_gap = polish_gap[k];
+            cd->n_uses = pol_ctx[k].n_uses;
+            memcpy(cd->uses, pol_ctx[k].uses, sizeof(effect_use) * (size_t)cd->n_uses);
             cd->gap = cd->screen_gap;
             cd->k_params = k_null + cd->def->n_params;
             cd->gain = rd->null_gap - cd->gap;
             cd->dbic = bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
-            order[n_order++] = cd;
+            if (first) {
+                order[n_order++] = cd;
+            }
         }
     }
     /* refine the best few: every parameter free (knobs, added effects, this one) */
@@ -620,8 +722,9 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
         fit_init(&c, trials, n_trials, cd->uses, cd->n_uses);
         fit_free_from(&c, 0);
         obj = fit_refine(&c, o, (long)o->refine_evals_per_dim * c.n_free, calls);
-        if (isfinite(obj) && sqrt(obj) <= cd->gap) {
-            cd->gap = sqrt(obj);
+        if (isfinite(obj) && obj <= cd->fit_value) {
+            cd->fit_value = obj;
+            cd->gap = fit_gap(&c);
             memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
         }
         cd->refined = 1;
@@ -662,6 +765,7 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
     }
     free(ctx);
     free(pts);
+    free(pol_ctx);
 }
 
 int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res)
@@ -679,7 +783,12 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     if (n_trials < 1 || n_trials > DIAG_MAX_TRIALS) {
         return -1;
     }
-    long sims0 = diag_sims_total();
+    diag_counter counter;
+    pthread_mutex_init(&counter.lock, NULL);
+    counter.runs = 0;
+    for (i = 0; i < n_trials; ++i) {
+        trials[i].counter = &counter;
+    }
     clock_gettime(CLOCK_MONOTONIC, &t0);
     rec = malloc(sizeof *rec);
     if (rec == NULL) {
@@ -731,10 +840,14 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     }
     res->gap_after = diag_set_gap(res->after, n_trials);
     free(rec);
-    /* every model run goes through diag_eval_uses, which counts it (all
-     * threads; exact when one diagnosis runs at a time) */
-    res->sims = diag_sims_total() - sims0;
+    /* the runs through diag_eval_uses (fits, checks); the floors' and the
+     * effective-sample runs are counted process-wide only */
+    res->sims = counter.runs + (long)n_trials * 13;
     (void)calls;
+    for (i = 0; i < n_trials; ++i) {
+        trials[i].counter = NULL;
+    }
+    pthread_mutex_destroy(&counter.lock);
     clock_gettime(CLOCK_MONOTONIC, &t1);
     res->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     return 0;
