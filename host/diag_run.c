@@ -163,8 +163,9 @@ static double fit_refine(fit_ctx *c, const diag_options *o, long max_evals, long
     opt_result r;
     double x0[OPT_MAX_DIM];
     if (c->n_free == 0) {
+        double none[1] = { 0.0 }; /* nothing free: the objective reads no x */
         *calls += 1;
-        return fit_objective(NULL, c);
+        return fit_objective(none, c);
     }
     uses_to_x(c, c->uses, x0);
     b.n = c->n_free;
@@ -474,6 +475,9 @@ static void pair_search(diag_round *rd, diag_trial *trials, int n_trials, const 
         if (rd->cand[i].why_not == NULL && isfinite(rd->cand[i].gap) && rd->cand[i].n_uses > 0) {
             top[n_top++] = &rd->cand[i];
         }
+    }
+    if (n_top < 2) {
+        return;
     }
     qsort(top, (size_t)n_top, sizeof top[0], cmp_by_screen);
     if (n_top > o->pair_top) {

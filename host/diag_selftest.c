@@ -400,6 +400,7 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
     int r;
     int i;
     int single_total = 0, single_ok = 0, none_total = 0, none_alarm = 0, gap_ok = 0, gap_n = 0;
+    int thesis_total = 0, thesis_ok = 0;
     int errors = 0;
     double seconds = 0.0;
     long sims = 0;
@@ -481,6 +482,9 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
             } else if (rows[r].kind == ROW_NONE || rows[r].kind == ROW_NONE_KIN) {
                 none_total++;
                 none_alarm += c->verdict == V_OTHER;
+            } else if (rows[r].kind == ROW_THESIS_ANKLE || rows[r].kind == ROW_THESIS_HEEL) {
+                thesis_total++;
+                thesis_ok += c->verdict == V_CORRECT;
             }
         }
         /* one "trial" of the table = one case: a diagnosis of ST_TRIALS
@@ -497,8 +501,10 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
             fprintf(out, "\n");
         }
     }
-    pass = errors == 0 && single_total > 0 && single_ok * 10 >= single_total * 9 && none_alarm * 10 <= none_total &&
-           gap_ok == gap_n;
+    /* the criteria of the rows that ran (--only may leave some out) */
+    pass = errors == 0 && (single_total + none_total + thesis_total) > 0 &&
+           single_ok * 10 >= single_total * 9 && none_alarm * 10 <= none_total && gap_ok == gap_n &&
+           thesis_ok == thesis_total;
     if (!o->csv) {
         fprintf(out, "\n(each counted trial is one self-test case: %d synthetic recordings of different skills "
                      "with the same hidden effect — landings of different skills, or drops at different velocities — diagnosed together)\n\n",
@@ -576,6 +582,8 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
         fprintf(out, "- false alarms on no-effect cases: %d of %d (%.0f %%, need <= 10 %%)\n", none_alarm, none_total,
                 none_total ? 100.0 * none_alarm / none_total : 0.0);
         fprintf(out, "- correctly named cases whose gap left is <= 50 %% of the gap before: %d of %d\n", gap_ok, gap_n);
+        fprintf(out, "- the thesis's cases (ankle strength found and sized; heel pad negligible): %d of %d\n",
+                thesis_ok, thesis_total);
         fprintf(out, "- errors: %d\n", errors);
         fprintf(out, "- %s\n", pass ? "PASS" : "FAIL");
         fprintf(out, "\nRun time: %.1f s wall for %d cases (%ld model runs).\n", seconds, n_cases, sims);

@@ -269,6 +269,9 @@ int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rm
     if (t->kind != EFFECT_LANDING) {
         return 0;
     }
+    for (k = 0; k < TRIAL_MAX_SAMPLES; ++k) {
+        pred[k] = 0.0;
+    }
     for (k = 0; k < n_uses; ++k) {
         trial_model_add(&tm, uses[k].def, uses[k].variant, uses[k].p);
     }

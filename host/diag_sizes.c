@@ -71,7 +71,7 @@ int diag_effect_sizes(FILE *out, double materiality, int threads)
         for (v = 0; v < nv; ++v) {
             int lvl;
             for (lvl = 0; lvl < 3; ++lvl) {
-                double p[EFFECT_MAX_PARAMS];
+                double p[EFFECT_MAX_PARAMS] = { 0.0, 0.0, 0.0 };
                 char id[64];
                 int k;
                 for (k = 0; k < d->n_params; ++k) {
