@@ -1,0 +1,47 @@
+# ---- live rig mode (issue 6; rig/README.md) -----------------------------------
+#   make rig-tools      build/tools/rig-trial (SYNTHETIC trial logs with TD frames,
+#                       commands and injected faults), build/tools/rig-check
+#                       (compares prediction frames of two logs), the static
+#                       build/vcan/landing-static for the qemu guest
+#   make bench-rig      build/landing bench-rig on the host loopback, 60 s
+#   make bench-rig-vcan the same on vcan inside the qemu guest (tools/rig/vm.sh)
+#   make rig-vm-test    the rig's vcan tests in the guest (also in make test:
+#                       tests/sh/vcan_rig.sh)
+# rig/*.c go into build/libhost.a with host/ and hal/.
+RIG_SRC      := $(wildcard rig/*.c)
+RIG_OBJ      := $(RIG_SRC:%.c=$(BUILD)/obj/host/%.o)
+RIG_TOOLS    := $(BUILD)/tools/rig-trial $(BUILD)/tools/rig-check $(BUILD)/vcan/landing-static \
+                $(BUILD)/vcan/rig-check-static
+BENCH_SECONDS ?= 60
+
+$(LIB_HOST): $(RIG_OBJ)
+
+.PHONY: rig-tools bench-rig bench-rig-vcan rig-vm-test
+rig-tools: $(RIG_TOOLS)
+test-unit: $(RIG_TOOLS)
+
+$(BUILD)/tools/rig-trial: tools/rig/rig-trial.c $(LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) $< $(LIBS) $(LDLIBS) -o $@
+
+$(BUILD)/tools/rig-check: tools/rig/rig-check.c $(LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) $< $(LIBS) $(LDLIBS) -o $@
+
+# static: the qemu guest's initramfs has no C library of its own
+$(BUILD)/vcan/landing-static: $(MAIN_OBJ) $(LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -static $(MAIN_OBJ) $(LIBS) $(LDLIBS) -o $@
+
+$(BUILD)/vcan/rig-check-static: tools/rig/rig-check.c $(LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -static $< $(LIBS) $(LDLIBS) -o $@
+
+bench-rig: all
+	$(BUILD)/landing bench-rig --backend loopback --seconds $(BENCH_SECONDS) --format csv
+
+bench-rig-vcan: deps all $(RIG_TOOLS) $(HAL_TOOLS)
+	@BUILD=$(BUILD) BENCH_SECONDS=$(BENCH_SECONDS) sh tools/rig/vm.sh bench
+
+rig-vm-test: deps all $(RIG_TOOLS) $(HAL_TOOLS)
+	@BUILD=$(BUILD) sh tools/rig/vm.sh test
