@@ -25,5 +25,7 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 int cmd_mat_tables(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 int cmd_replay(int argc, char **argv);
+int cmd_rig(int argc, char **argv);
+int cmd_bench_rig(int argc, char **argv);
 
 #endif

@@ -11,6 +11,8 @@ static const cli_command commands[] = {
     { "mat-tables", cmd_mat_tables, "reproduce the Chapter 3 mat tables (3.14-3.17, model 5, FIG test)" },
     { "simulate", cmd_simulate, "simulate one vault landing with model 1, 2 or 3" },
     { "replay", cmd_replay, "summarise a recorded CAN trial (candump -l log); --csv writes its samples" },
+    { "rig", cmd_rig, "live rig mode: stream GRF predictions over CAN from touchdown on (or --offline)" },
+    { "bench-rig", cmd_bench_rig, "latency of the rig loop at 1 kHz (loopback or vcan), CPU time per sample" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
 

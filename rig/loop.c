@@ -4,6 +4,8 @@
 #include "loop.h"
 
 #include <errno.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -336,11 +338,22 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
     int period_us = p->status_period_ms * 1000;
     int r;
     int k;
+    sigset_t block;
+    sigset_t old;
+    rig_latency *lat = s->lat;
     memset(s, 0, sizeof *s);
+    s->lat = lat;
     if (L == NULL) {
         return -ENOMEM;
     }
+    /* the helper threads (recorder, event log, forecast) must not take
+     * SIGINT/SIGTERM: only this thread's poll() is interrupted by them */
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
     r = open_all(L, p, ms, o);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
     if (r != 0) {
         if (L->rec != NULL) {
             hal_recorder_close(L->rec, NULL);
@@ -440,7 +453,14 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
             hal_can_wait(&L->tap.can, 10);
         }
     }
-    rig_input_finish(&L->ri);
+    /* the samples still open, then whether any landing was seen at all (the
+     * plate re-zeroes after each landing, so its own "no touchdown" at the
+     * end would be wrong) */
+    sample_asm_flush(&L->ri.assembly);
+    if (L->eng.n.landings == 0) {
+        hal_report(&L->ri.issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1,
+                   L->ri.plate.zeroed ? "Fz never reached the threshold" : "fewer samples than the zeroing window");
+    }
     if (o->live) {
         send_status(L, real_us());
     }
