@@ -139,10 +139,13 @@ static void print_extra(FILE *out, const char *backend, const producer *prod, co
             lat->count ? lat->sum_us / (double)lat->count : 0.0);
     fprintf(out,
             "# cpu: loop thread %.3f s = %.1f us per sample; %.1f us per landing sample (%llu), %.1f us per other "
-            "sample (%llu); forecast worker %.3f s\n",
+            "sample (%llu); forecast: %.3f s in the loop's idle time (%.1f us per landing sample), worker %.3f s; "
+            "forecast steps %llu in idle time, %llu at publishing\n",
             st->cpu_s, st->engine.samples ? st->cpu_s * 1e6 / (double)st->engine.samples : 0.0, st->cpu_us_landing,
             (unsigned long long)st->samples_landing, st->cpu_us_other, (unsigned long long)st->samples_other,
-            st->worker_cpu_s);
+            st->cpu_idle_s, st->samples_landing ? st->cpu_idle_s * 1e6 / (double)st->samples_landing : 0.0,
+            st->worker_cpu_s, (unsigned long long)st->engine.forecast_idle_steps,
+            (unsigned long long)st->engine.forecast_forced_steps);
     fprintf(out,
             "# deadline misses (PRED_GRF > 1000 us) %llu; forecasts %llu, late %llu; kernel drops %llu, missing "
             "samples %llu, incomplete %llu; producer woke > 500 us late %llu times (max %lld us); memory %s, %s\n",

@@ -217,11 +217,12 @@ int cmd_rig(int argc, char **argv)
         }
         o.source = path;
         o.live = replay != NULL;
-        o.restamp = timed;
+        o.arrival_now = 1;
         if (offline != NULL) {
             o.forecast_mode = RIG_FC_SYNC;
         }
     }
+    o.can = can;
     o.eval_bases = bases;
     o.n_eval = n_bases;
     o.stop = &stop_flag;

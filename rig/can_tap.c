@@ -4,6 +4,7 @@
 #include "can_tap.h"
 
 #include <string.h>
+#include <time.h>
 
 static int tap_recv(hal_can *c, hal_can_event *ev)
 {
@@ -15,6 +16,12 @@ static int tap_recv(hal_can *c, hal_can_event *ev)
             t->last_id = ev->frame.id;
             t->last_flags = ev->frame.flags;
             t->last_t_us = ev->frame.t_us;
+            t->last_arrival_us = ev->frame.t_us;
+            if (t->arrival_now) {
+                struct timespec ts;
+                clock_gettime(CLOCK_REALTIME, &ts);
+                t->last_arrival_us = (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+            }
         }
     }
     return r;

@@ -41,7 +41,6 @@ static void note(rig_engine *e, const char *fmt, ...)
 void rig_engine_init(rig_engine *e, const rig_profile *p, const rig_models *ms, int fc_mode, rig_fc_worker *worker,
                      rig_emit_fn emit, rig_note_fn note_fn, void *ctx)
 {
-    long total;
     memset(e, 0, sizeof *e);
     e->prof = p;
     e->models = ms;
@@ -57,9 +56,6 @@ void rig_engine_init(rig_engine *e, const rig_profile *p, const rig_models *ms, 
     e->next_index = -1;
     e->td_index = -1;
     rig_act_init(&e->act, &p->act, 0.001);
-    /* inline: spread the longest forecast (from sample 0) over forecast_every samples */
-    total = rig_fc_steps(ms->n_sub, 0, p->landing_samples);
-    e->fc_budget = p->forecast_every > 0 ? (total + p->forecast_every - 1) / p->forecast_every : 0;
 }
 
 /* ---- output frames ------------------------------------------------------ */
@@ -247,7 +243,15 @@ static void forecast_publish(rig_engine *e, int64_t index, int held)
     memset(&r, 0, sizeof r);
     if (e->fc_mode == RIG_FC_THREAD) {
         got = rig_fc_worker_result(e->worker, e->fc_epoch, &r);
-    } else if (!e->fc.running && e->fc.r.valid) {
+    } else {
+        if (e->fc.running) {
+            /* inline: the idle time before this sample did not suffice; finish
+             * now (PRED_GRF of this sample is already out) */
+            e->n.forecast_forced_steps += (uint64_t)rig_fc_remaining(&e->fc);
+            rig_fc_run(&e->fc, 1L << 30);
+        }
+    }
+    if (e->fc_mode != RIG_FC_THREAD && !e->fc.running && e->fc.r.valid) {
         r = e->fc.r;
         got = 1;
     }
@@ -290,9 +294,16 @@ static void forecast_background(rig_engine *e)
             }
         }
     }
-    if (e->fc_mode == RIG_FC_INLINE && e->fc.running) {
-        rig_fc_run(&e->fc, e->fc_budget);
+}
+
+int rig_engine_idle(rig_engine *e, long max_steps)
+{
+    if (e->fc_mode != RIG_FC_INLINE || !e->fc.running) {
+        return 0;
     }
+    e->n.forecast_idle_steps += (uint64_t)(max_steps < rig_fc_remaining(&e->fc) ? max_steps : rig_fc_remaining(&e->fc));
+    rig_fc_run(&e->fc, max_steps);
+    return e->fc.running;
 }
 
 /* ---- one landing sample ------------------------------------------------- */
@@ -356,7 +367,8 @@ static void landing_sample(rig_engine *e, int64_t index, int held, int saturated
     if (p->forecast_every > 0 && e->j > 0 && e->j % p->forecast_every == 0 && e->fc_pending) {
         forecast_publish(e, index, held);
     }
-    /* after the frames went out: the forecast's share of work for this sample */
+    /* after the frames went out: begin the next forecast (its steps run in
+     * the loop's idle time, or on the worker) */
     forecast_background(e);
     if (e->n_eval > 0 && e->landing_id >= 1 && e->landing_id <= RIG_EVAL_LANDINGS) {
         int b;

@@ -75,6 +75,8 @@ typedef struct rig_engine_counts {
     uint64_t forecasts_late;    /* worker not done at the publishing sample */
     uint64_t forecasts_skipped; /* worker still busy at the next base */
     uint64_t forecast_overflow; /* forecast runs that saturated */
+    uint64_t forecast_idle_steps;   /* inline: forecast steps run in the loop's idle time */
+    uint64_t forecast_forced_steps; /* inline: steps left at the publishing sample, run then */
     uint64_t bursts;            /* runs of >= burst_samples samples < 1/4 period apart */
     uint64_t commands;
     uint64_t commands_refused;
@@ -124,7 +126,6 @@ typedef struct rig_engine {
     rig_fc_worker *worker;      /* thread mode (owned by the caller) */
     uint32_t fc_epoch;
     int fc_pending;             /* a forecast begun and not yet published */
-    long fc_budget;             /* inline: model steps per sample */
     rig_fc_result published;    /* latest published forecast (for the risk flag) */
 
     /* forecast evaluation (offline accuracy report): extra forecasts from
@@ -147,6 +148,11 @@ void rig_engine_init(rig_engine *e, const rig_profile *p, const rig_models *ms, 
 
 /* One sample from the HAL (in index order). Handles any gap before it. */
 void rig_engine_sample(rig_engine *e, const rig_processed *p);
+/* Inline forecast: run up to max_steps of the pending forecast (the loop
+ * calls this when no input is waiting). Returns 1 while work remains.
+ * Whatever is left at the publishing sample is run then, after that
+ * sample's PRED_GRF went out, so the result never depends on timing. */
+int rig_engine_idle(rig_engine *e, long max_steps);
 /* A decoded TD_* frame / RIG_CMD frame, in bus order with the samples. */
 void rig_engine_td(rig_engine *e, const rig_msg *m);
 void rig_engine_cmd(rig_engine *e, const rig_msg *m);

@@ -29,8 +29,8 @@ static void *worker_main(void *arg)
         }
         __atomic_add_fetch(&w->cpu_ns, thread_cpu_ns() - c0, __ATOMIC_RELAXED);
         w->jobs++;
+        /* last: from here the loop may post the next job */
         __atomic_store_n(&w->epoch_done, w->epoch_posted, __ATOMIC_RELEASE);
-        __atomic_store_n(&w->busy, 0, __ATOMIC_RELEASE);
     }
     return NULL;
 }
@@ -61,8 +61,8 @@ int rig_fc_worker_post(rig_fc_worker *w, uint32_t epoch, const gm_model *m, uint
                        const int from_ramp[GM_NM], int n_sub, int32_t base, int32_t end_sample,
                        const rig_fc_result *so_far)
 {
-    if (__atomic_load_n(&w->busy, __ATOMIC_ACQUIRE)) {
-        return -EBUSY;
+    if (w->jobs_posted > 0 && __atomic_load_n(&w->epoch_done, __ATOMIC_ACQUIRE) != w->epoch_posted) {
+        return -EBUSY; /* the previous job is still running */
     }
     /* the worker is idle: everything below is ours until sem_post */
     if (model_id != w->model_id) {
@@ -72,8 +72,8 @@ int rig_fc_worker_post(rig_fc_worker *w, uint32_t epoch, const gm_model *m, uint
     memcpy(w->from_ramp, from_ramp, sizeof w->from_ramp);
     rig_fc_begin(&w->job, &w->model, snap, w->from_ramp, n_sub, base, end_sample, so_far);
     w->epoch_posted = epoch;
-    __atomic_store_n(&w->busy, 1, __ATOMIC_RELEASE);
-    sem_post(&w->go);
+    w->jobs_posted++;
+    sem_post(&w->go); /* a release: the worker sees everything written above */
     return 0;
 }
 

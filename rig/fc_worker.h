@@ -8,7 +8,7 @@
  * job still running then is "late": counted, published as not valid, and
  * its result dropped, so what is published never depends on timing except
  * through that counted fault. Handshake: a POSIX semaphore to wake the
- * worker, and acquire/release atomics for busy/done (no lock on the loop's
+ * worker, and an acquire/release atomic "done" epoch (no lock on the loop's
  * side).
  */
 #ifndef RIG_FC_WORKER_H
@@ -25,9 +25,9 @@ typedef struct rig_fc_worker {
     sem_t go;
     int started;
     int quit;                /* set before the final sem_post */
-    int busy;                /* atomic: 1 from post until the job is done */
     uint32_t epoch_posted;   /* written by the loop before posting */
-    uint32_t epoch_done;     /* atomic: epoch of the last finished job */
+    uint32_t epoch_done;     /* atomic: epoch of the last finished job (== epoch_posted: idle) */
+    uint64_t jobs_posted;    /* loop side */
     gm_model model;          /* the worker's copy of the landing model */
     uint32_t model_id;       /* which landing's model is in `model` */
     int from_ramp[GM_NM];

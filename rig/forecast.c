@@ -20,6 +20,14 @@ void rig_fc_track(rig_fc_result *r, real_t fz_n, real_t torque_nm, int32_t j)
     }
 }
 
+long rig_fc_remaining(const rig_forecast *f)
+{
+    if (!f->running) {
+        return 0;
+    }
+    return (long)(f->end_sample - f->sample) * f->n_sub - f->sub;
+}
+
 long rig_fc_steps(int n_sub, int32_t base, int32_t end_sample)
 {
     long n = (long)(end_sample - base - 1) * n_sub;

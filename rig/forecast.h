@@ -12,9 +12,10 @@
  * value; ramp activations follow their ramps (which are known).
  *
  * The work can be done at once (rig_fc_run with a large budget: offline),
- * a fixed number of steps per sample (inline, the default: deterministic
- * by construction), or on a worker thread (fc_worker.h). All three give
- * the same numbers: the same steps on the same copy.
+ * in the loop's idle time and finished at the publishing sample if need be
+ * (inline, the default: deterministic by construction), or on a worker
+ * thread (fc_worker.h). All give the same numbers: the same steps on the
+ * same copy.
  *
  * Comparisons are on the fixed-point values (integers): no rounding
  * differences between runs.
@@ -53,6 +54,8 @@ void rig_fc_begin(rig_forecast *f, const gm_model *m, const gm_data *snap, const
                   int32_t base, int32_t end_sample, const rig_fc_result *so_far);
 /* Do at most max_steps model steps. Returns 1 when the forecast is complete. */
 int rig_fc_run(rig_forecast *f, long max_steps);
+/* Model steps still to run. */
+long rig_fc_remaining(const rig_forecast *f);
 /* Model steps a forecast from base needs. */
 long rig_fc_steps(int n_sub, int32_t base, int32_t end_sample);
 

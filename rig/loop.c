@@ -20,6 +20,7 @@
 
 #define EVENTS_PER_WAKE 20000 /* bound on events handled between two status checks */
 #define DEADLINE_US 1000      /* one sample period */
+#define IDLE_CHUNK_STEPS 4    /* forecast steps between two looks at the input (~70 us on the bench host) */
 
 typedef struct rig_loop {
     const rig_profile *prof;
@@ -38,6 +39,7 @@ typedef struct rig_loop {
     uint64_t last_cmd_frames;
     uint64_t deadline_misses;
     rig_latency *lat;            /* PRED_GRF latency histogram (caller's), or NULL */
+    int64_t cpu_idle_ns;         /* inline forecast work in idle time */
     int64_t cpu_landing_ns;
     int64_t cpu_other_ns;
     uint64_t n_landing;
@@ -139,7 +141,7 @@ static void emit(void *ctx, const hal_can_frame *f, int64_t sample_index, int he
     tx.t_us = L->o->live ? real_us() : L->cur_t_us;
     r = rig_input_send(&L->ri, &tx);
     if (r == 0 && L->o->live && tx.id == RIG_ID_PRED_GRF && !held) {
-        int64_t lat = real_us() - L->tap.last_t_us;
+        int64_t lat = real_us() - L->tap.last_arrival_us;
         if (lat > DEADLINE_US) {
             if (L->deadline_misses < 20) {
                 char line[160];
@@ -252,6 +254,7 @@ static int open_all(rig_loop *L, const rig_profile *p, const rig_models *ms, con
         }
     }
     rig_tap_init(&L->tap, o->can);
+    L->tap.arrival_now = o->arrival_now;
     memset(&cfg, 0, sizeof cfg);
     cfg.assembly.window = p->assembly_window;
     cfg.plate.threshold_n = p->plate_threshold_n;
@@ -307,11 +310,12 @@ static void summary(rig_loop *L, rig_loop_stats *s)
     log_line(L, line);
     snprintf(line, sizeof line,
              "summary: model: %llu landing samples saturated, %llu outputs clamped; forecasts %llu begun, %llu late, "
-             "%llu skipped (worker busy), %llu saturated; TD frames %llu (%llu stale, %llu late, %llu rejected); "
-             "commands %llu (%llu refused); deadline misses %llu",
+             "%llu skipped (worker busy), %llu saturated, steps %llu in idle time, %llu at publishing; TD frames %llu "
+             "(%llu stale, %llu late, %llu rejected); commands %llu (%llu refused); deadline misses %llu",
              (unsigned long long)n->overflow_samples, (unsigned long long)n->encode_clamped,
              (unsigned long long)n->forecasts, (unsigned long long)n->forecasts_late,
              (unsigned long long)n->forecasts_skipped, (unsigned long long)n->forecast_overflow,
+             (unsigned long long)n->forecast_idle_steps, (unsigned long long)n->forecast_forced_steps,
              (unsigned long long)n->td_frames, (unsigned long long)n->td_stale, (unsigned long long)n->td_late,
              (unsigned long long)n->td_rejected, (unsigned long long)n->commands,
              (unsigned long long)n->commands_refused, (unsigned long long)s->deadline_misses);
@@ -438,15 +442,25 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
             if (r == 0) {
                 break;
             }
-            if (o->restamp && L->tap.last_kind == HAL_EV_FRAME) {
-                /* already decoded: only the latency clock uses the release time */
-                L->tap.last_t_us = real_us();
-            }
             handled++;
             after_event(L);
         }
         if (L->ri.ended) {
             break;
+        }
+        if (o->live && L->eng.fc_mode == RIG_FC_INLINE) {
+            /* idle: forecast steps in small chunks while no input waits */
+            int64_t c0 = cpu_ns(CLOCK_THREAD_CPUTIME_ID);
+            int worked = 0;
+            while (rig_engine_idle(&L->eng, IDLE_CHUNK_STEPS)) {
+                worked = 1;
+                if (hal_can_wait(&L->tap.can, 0)) {
+                    break;
+                }
+            }
+            if (worked) {
+                L->cpu_idle_ns += cpu_ns(CLOCK_THREAD_CPUTIME_ID) - c0;
+            }
         }
         if (!o->live && handled == 0) {
             /* offline on a backend with nothing pending and no end: wait a little */
@@ -487,6 +501,7 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
     s->deadline_misses = L->deadline_misses;
     s->cpu_us_landing = L->n_landing ? (double)L->cpu_landing_ns / 1e3 / (double)L->n_landing : 0.0;
     s->cpu_us_other = L->n_other ? (double)L->cpu_other_ns / 1e3 / (double)L->n_other : 0.0;
+    s->cpu_idle_s = (double)L->cpu_idle_ns / 1e9;
     s->samples_landing = L->n_landing;
     s->samples_other = L->n_other;
     s->n_eval = L->eng.n_eval;

@@ -34,7 +34,8 @@ typedef struct rig_loop_opts {
     hal_can *can;                 /* opened by the caller; not closed here */
     const char *source;           /* interface or log, for messages */
     int live;                     /* 1 real time, 0 offline */
-    int restamp;                  /* live replay: stamp frames with their release time */
+    int arrival_now;              /* live replay: a frame's arrival is when it is read (the log's
+                                     times are the recording's) */
     const char *record_path;      /* candump -l of every frame in and out (NULL: none) */
     const char *record_iface;     /* interface name in that log (default "can0") */
     const char *events_path;      /* event log (NULL: stderr) */
@@ -67,6 +68,7 @@ typedef struct rig_loop_stats {
     double wall_s;
     double cpu_s;                 /* loop thread */
     double worker_cpu_s;          /* forecast worker thread */
+    double cpu_idle_s;            /* loop thread: inline forecast steps in idle time */
     double cpu_us_landing;        /* per landing sample (measure) */
     double cpu_us_other;          /* per other sample (measure) */
     uint64_t samples_landing;

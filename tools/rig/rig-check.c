@@ -1,0 +1,226 @@
+/*
+ * rig-check.c — read the rig's output frames back from candump -l logs
+ * (candump's own, the rig's recorder, or `landing rig --pred-out`) for the
+ * shell tests.
+ *
+ *   rig-check compare A.log B.log
+ *       the PRED_GRF / PRED_FORECAST / PRED_INTERNAL frames of A and B, in
+ *       order: same count, same id, length and bytes, and the same decoded
+ *       raw values (rig_decode); exit 0 if all equal, 1 otherwise
+ *   rig-check stats LOG
+ *       key=value lines: frame counts, landings (runs of PRED_GRF with
+ *       consecutive seq), each landing's length and peak predicted Fz, the
+ *       OR of the PRED_GRF flags, frames flagged held / overflow, the
+ *       RIG_STATUS error bits (OR), states seen and the largest counters,
+ *       and the forecasts published in each landing
+ *
+ * Other frames (the sensor frames candump also saw) are ignored.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../../hal/candump_log.h"
+#include "../../hal/rig_bus.h"
+
+#define MAX_LANDINGS 64
+
+typedef struct out_frames {
+    hal_can_frame *f;
+    long n;
+    long cap;
+    long bad_lines;
+} out_frames;
+
+static int is_pred(uint32_t id)
+{
+    return id == RIG_ID_PRED_GRF || id == RIG_ID_PRED_FORECAST || id == RIG_ID_PRED_INTERNAL;
+}
+
+static int read_log(const char *path, out_frames *o, int status_too)
+{
+    FILE *fp = fopen(path, "r");
+    candump_reader rd;
+    candump_entry e;
+    memset(o, 0, sizeof *o);
+    if (fp == NULL) {
+        perror(path);
+        return 0;
+    }
+    candump_reader_init(&rd, fp);
+    while (candump_reader_next(&rd, &e) == 1) {
+        if (e.kind == CANDUMP_BAD) {
+            o->bad_lines++;
+            fprintf(stderr, "%s:%ld: %s\n", path, rd.line_no, e.error);
+            continue;
+        }
+        if (e.kind != CANDUMP_FRAME || (e.frame.flags & (HAL_CAN_FLAG_ERR | HAL_CAN_FLAG_EFF))) {
+            continue;
+        }
+        if (!is_pred(e.frame.id) && !(status_too && e.frame.id == RIG_ID_RIG_STATUS)) {
+            continue;
+        }
+        if (o->n == o->cap) {
+            long cap = o->cap ? 2 * o->cap : 4096;
+            hal_can_frame *p = realloc(o->f, (size_t)cap * sizeof *p);
+            if (p == NULL) {
+                fclose(fp);
+                return 0;
+            }
+            o->f = p;
+            o->cap = cap;
+        }
+        o->f[o->n++] = e.frame;
+    }
+    fclose(fp);
+    return 1;
+}
+
+static int compare(const char *a_path, const char *b_path)
+{
+    out_frames a;
+    out_frames b;
+    long i;
+    long diffs = 0;
+    long n;
+    if (!read_log(a_path, &a, 0) || !read_log(b_path, &b, 0)) {
+        return 2;
+    }
+    n = a.n < b.n ? a.n : b.n;
+    for (i = 0; i < n; ++i) {
+        rig_msg ma;
+        rig_msg mb;
+        int same = a.f[i].id == b.f[i].id && a.f[i].len == b.f[i].len &&
+                   memcmp(a.f[i].data, b.f[i].data, a.f[i].len) == 0;
+        if (same && (rig_decode(&a.f[i], &ma) != RIG_OK || rig_decode(&b.f[i], &mb) != RIG_OK ||
+                     memcmp(ma.raw, mb.raw, sizeof ma.raw) != 0)) {
+            same = 0;
+        }
+        if (!same) {
+            if (diffs < 5) {
+                char ta[64];
+                char tb[64];
+                candump_format_frame(ta, sizeof ta, &a.f[i]);
+                candump_format_frame(tb, sizeof tb, &b.f[i]);
+                printf("  prediction frame %ld differs: %s vs %s\n", i + 1, ta, tb);
+            }
+            diffs++;
+        }
+    }
+    printf("compare: %ld prediction frames in %s, %ld in %s; %ld of the first %ld differ; %ld unreadable lines\n",
+           a.n, a_path, b.n, b_path, diffs, n, a.bad_lines + b.bad_lines);
+    free(a.f);
+    free(b.f);
+    return (a.n == b.n && diffs == 0 && a.n > 0 && a.bad_lines + b.bad_lines == 0) ? 0 : 1;
+}
+
+static int stats(const char *path)
+{
+    out_frames o;
+    long i;
+    long n_grf = 0;
+    long n_fc = 0;
+    long n_int = 0;
+    long n_status = 0;
+    long held = 0;
+    long ovf = 0;
+    unsigned flags_or = 0;
+    unsigned status_bits = 0;
+    unsigned states = 0;
+    long max_dropped = 0;
+    long max_gaps = 0;
+    long max_arith = 0;
+    int landings = 0;
+    long len[MAX_LANDINGS];
+    double peak[MAX_LANDINGS];
+    int last_seq = -1;
+    int l;
+    if (!read_log(path, &o, 1)) {
+        return 2;
+    }
+    memset(len, 0, sizeof len);
+    for (i = 0; i < o.n; ++i) {
+        rig_msg m;
+        if (rig_decode(&o.f[i], &m) != RIG_OK) {
+            printf("undecodable=%ld\n", i + 1);
+            continue;
+        }
+        if (m.msg->id == RIG_ID_RIG_STATUS) {
+            n_status++;
+            states |= 1u << (unsigned)(m.raw[0] & 7);
+            status_bits |= (unsigned)m.raw[1];
+            if (m.raw[2] > max_dropped) {
+                max_dropped = (long)m.raw[2];
+            }
+            if (m.raw[3] > max_gaps) {
+                max_gaps = (long)m.raw[3];
+            }
+            if (m.raw[4] > max_arith) {
+                max_arith = (long)m.raw[4];
+            }
+            continue;
+        }
+        if (m.msg->id == RIG_ID_PRED_GRF) {
+            int seq = (int)m.raw[RIG_SIG_OUT_SEQ];
+            unsigned fl = 0;
+            double fz = rig_phys(&m, RIG_SIG_OUT0);
+            int b;
+            for (b = 0; b < 5; ++b) {
+                fl |= (unsigned)m.raw[RIG_SIG_FLAG_RUNNING + b] << b;
+            }
+            flags_or |= fl;
+            held += (fl & 4u) != 0;
+            ovf += (fl & 2u) != 0;
+            n_grf++;
+            if (last_seq < 0 || seq != (last_seq + 1) % 256) {
+                if (landings < MAX_LANDINGS) {
+                    peak[landings] = fz;
+                }
+                landings++;
+            }
+            if (landings <= MAX_LANDINGS) {
+                len[landings - 1]++;
+                if (fz > peak[landings - 1]) {
+                    peak[landings - 1] = fz;
+                }
+            }
+            last_seq = seq;
+        } else if (m.msg->id == RIG_ID_PRED_FORECAST) {
+            n_fc++;
+            if (landings >= 1 && landings <= MAX_LANDINGS) {
+                printf("forecast.%d=%.1f@%.1fms,%.1fNm,valid=%d,risk=%d\n", landings, rig_phys(&m, RIG_SIG_OUT0),
+                       rig_phys(&m, RIG_SIG_OUT1), rig_phys(&m, RIG_SIG_OUT2), (int)m.raw[RIG_SIG_FLAG_FORECAST_VALID],
+                       (int)m.raw[RIG_SIG_FLAG_RISK]);
+            }
+        } else {
+            n_int++;
+        }
+    }
+    printf("pred_grf=%ld\npred_internal=%ld\npred_forecast=%ld\nrig_status=%ld\n", n_grf, n_int, n_fc, n_status);
+    printf("landings=%d\nlanding_lengths=", landings);
+    for (l = 0; l < landings && l < MAX_LANDINGS; ++l) {
+        printf("%s%ld", l ? "," : "", len[l]);
+    }
+    printf("\npeak_fz=");
+    for (l = 0; l < landings && l < MAX_LANDINGS; ++l) {
+        printf("%s%.1f", l ? "," : "", peak[l]);
+    }
+    printf("\ngrf_flags_or=0x%02x\nheld_frames=%ld\noverflow_frames=%ld\n", flags_or, held, ovf);
+    printf("status_bits_or=0x%02x\nstatus_states=0x%02x\nstatus_max_dropped=%ld\nstatus_max_gaps=%ld\n"
+           "status_max_arith=%ld\nbad_lines=%ld\n",
+           status_bits, states, max_dropped, max_gaps, max_arith, o.bad_lines);
+    free(o.f);
+    return o.bad_lines == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 4 && strcmp(argv[1], "compare") == 0) {
+        return compare(argv[2], argv[3]);
+    }
+    if (argc == 3 && strcmp(argv[1], "stats") == 0) {
+        return stats(argv[2]);
+    }
+    fprintf(stderr, "usage: rig-check compare A.log B.log | rig-check stats LOG\n");
+    return 2;
+}
