@@ -433,6 +433,7 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     const rig_sample *s = p->sample;
     int64_t index = s->index;
     int have_fz = (s->parts & (1u << PART_FP_FORCE)) != 0;
+    int complete = s->parts == SAMPLE_ALL_PARTS;
     int saturated = s->saturated != 0;
     if (e->next_index >= 0 && index > e->next_index) {
         handle_gap(e, e->next_index, index - e->next_index);
@@ -445,8 +446,9 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     burst_check(e, s->t_us, index);
     if (have_fz) {
         e->last_fz_n = p->force_n[2];
-    } else {
-        e->n.incomplete++;
+    }
+    if (!complete) {
+        e->n.incomplete++; /* the HAL held what is missing (EMG envelope; the force here) */
     }
     if (saturated) {
         e->n.saturated++;
@@ -456,11 +458,11 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     case RIG_ARMED:
         if (p->touchdown) {
             landing_start(e, index);
-            landing_sample(e, index, !have_fz, saturated);
+            landing_sample(e, index, !complete, saturated);
         }
         break;
     case RIG_LANDING:
-        landing_sample(e, index, !have_fz, saturated);
+        landing_sample(e, index, !complete, saturated);
         break;
     case RIG_DONE:
     case RIG_FAULT:

@@ -22,7 +22,7 @@
  * 5 for model 1); the prediction of landing sample j is the model's output
  * at j ms after touchdown (the first of those steps).
  *
- * A missing sample (seq gap, or the plate's frame missing) is held: the
+ * A missing sample (seq gap) or one with a frame missing is held: the
  * model still steps, the EMG excitation and the measured force are the
  * last ones, and the frame says so (flag bit 2).
  */
@@ -57,7 +57,7 @@ typedef struct rig_engine_counts {
     uint64_t samples;           /* samples processed (received) */
     uint64_t held;              /* missing samples held during a landing */
     uint64_t gaps_seen;         /* missing samples seen in any state */
-    uint64_t incomplete;        /* received samples with the plate frame missing */
+    uint64_t incomplete;        /* received samples with a frame missing (held, flagged) */
     uint64_t saturated;         /* received samples with a saturated channel */
     uint64_t landings;
     uint64_t landings_aborted;  /* gap longer than max_gap, or RIG_CMD disarm */

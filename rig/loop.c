@@ -18,7 +18,7 @@
 #include "fc_worker.h"
 #include "status.h"
 
-#define EVENTS_PER_WAKE 20000 /* bound on events handled between two status checks */
+#define EVENTS_PER_WAKE 256 /* events handled between two looks at the RIG_STATUS clock (~64 samples) */
 #define DEADLINE_US 1000      /* one sample period */
 #define IDLE_CHUNK_STEPS 4    /* forecast steps between two looks at the input (~70 us on the bench host) */
 

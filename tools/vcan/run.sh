@@ -12,6 +12,8 @@
 # (make vcan-test builds them), qemu-system-x86, busybox(-static),
 # can-utils, cpio, xz-utils (tools/deps.sh installs them).
 # Prints the guest's output and ends with "vcan: N passed, N failed".
+# VCAN_PREPARE_ONLY=1: only download/extract the kernel and build the base
+# initramfs (steps 1-2), for other guest users (tools/rig/vm.sh), and exit 0.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 BUILD=${BUILD:-build}
@@ -59,7 +61,7 @@ summarise() { # summarise LOG: add up the steps' summaries
 }
 
 # ---- host kernel with CAN ---------------------------------------------------
-if "$GUEST" probe 2>/dev/null && ip link add dev vcanhal0 type vcan 2>/dev/null; then
+if [ "${VCAN_PREPARE_ONLY:-0}" != 1 ] && "$GUEST" probe 2>/dev/null && ip link add dev vcanhal0 type vcan 2>/dev/null; then
     echo "vcan: host kernel has CAN; running on vcanhal0"
     ip link set vcanhal0 up
     work=$(mktemp -d)
@@ -141,6 +143,8 @@ if [ ! -s "$V/base.cpio" ] || [ "$here/init.sh" -nt "$V/base.cpio" ]; then
     chmod +x "$R/init"
     (cd "$R" && find . | cpio -o -H newc --quiet) >"$V/base.cpio" || fail "cpio failed"
 fi
+
+[ "${VCAN_PREPARE_ONLY:-0}" = 1 ] && exit 0
 
 # 3. this run's archive: the test binary, the scenarios, the trial
 RUN=$V/run
