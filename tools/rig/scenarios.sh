@@ -70,12 +70,17 @@ stop() { # stop PID SIGNAL
 
 if [ "${mode%% *}" = bench ]; then
     secs=${mode#bench }
-    echo "VCAN-PLAN 1"
-    ./landing bench-rig --backend vcan --iface "$iface" --seconds "$secs" --format md --events "$tmp/bench-ev.log"
-    r=$?
-    tail -n 4 "$tmp/bench-ev.log"
-    if [ $r -eq 0 ]; then ok "bench-rig ran"; else bad "bench-rig exit $r"; fi
-    summary bench
+    echo "VCAN-PLAN 2"
+    echo "VCAN-NOTE: $(nproc) CPU(s) in the guest"
+    for prof in bench profiles/bench-no-forecast.ini; do
+        echo "== bench-rig on vcan, profile $prof, $secs s"
+        ./landing bench-rig --backend vcan --iface "$iface" --seconds "$secs" --profile "$prof" --format md \
+            --events "$tmp/bench-ev.log"
+        r=$?
+        grep "summary: input" "$tmp/bench-ev.log"
+        if [ $r -eq 0 ]; then ok "bench-rig ran ($prof)"; else bad "bench-rig exit $r ($prof)"; fi
+        summary bench
+    done
     exit $rc
 fi
 echo "VCAN-PLAN 5"

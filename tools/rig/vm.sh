@@ -21,7 +21,7 @@ V=$BUILD/vcan
 C=$V/cache
 W=$BUILD/rig-vm
 LANDING=$BUILD/landing
-TIMEOUT_S=${RIG_VM_TIMEOUT_S:-$((BENCH_SECONDS + 300))}
+TIMEOUT_S=${RIG_VM_TIMEOUT_S:-$((2 * BENCH_SECONDS + 300))}
 start=$(date +%s)
 P=0
 F=0
@@ -50,6 +50,8 @@ T=$W/test
 "$BUILD/tools/rig-trial" --landings 1 --burst 450:8 "$T/burst.log" || die "rig-trial burst"
 sed 's/^rcvbuf_bytes = .*/rcvbuf_bytes = 0 ; test: the kernel default buffer, so a full-speed canplayer overflows it/' \
     "$root/data/rig/handspring-emg.ini" >"$T/profiles/small-rcvbuf.ini"
+sed 's/^forecast_every = .*/forecast_every = 0 ; bench: the loop and the live model only/' \
+    "$root/data/rig/bench.ini" >"$T/profiles/bench-no-forecast.ini"
 cp "$V/landing-static" "$T/landing"
 cp "$V/rig-check-static" "$T/rig-check"
 cp "$here/scenarios.sh" "$T/scenarios.sh"
@@ -101,7 +103,10 @@ VCAN_PREPARE_ONLY=1 BUILD=$BUILD sh "$root/tools/vcan/run.sh" >"$W/prepare.log" 
 (cd "$W" && find test | cpio -o -H newc --quiet) >"$W/run.cpio" || die "cpio failed"
 cat "$V/base.cpio" "$W/run.cpio" >"$W/initrd.cpio"
 echo "vcan-rig: booting the guest (qemu TCG) for '$MODE'"
-timeout "$TIMEOUT_S" qemu-system-x86_64 -M pc -accel tcg -cpu max -m 1024 -smp 1 -no-reboot \
+# the bench gets two virtual CPUs (multi-threaded TCG): the producer thread stands for the bus
+SMP=1
+[ "$MODE" = bench ] && SMP=2
+timeout "$TIMEOUT_S" qemu-system-x86_64 -M pc -accel tcg -cpu max -m 1024 -smp $SMP -no-reboot \
     -display none -vga none -serial stdio -monitor none -nic none \
     -kernel "$C/vmlinux" -initrd "$W/initrd.cpio" \
     -append "console=ttyS0 panic=-1 quiet" </dev/null 2>&1 | tee -p "$W/serial.log" |
