@@ -13,6 +13,10 @@ RIG_OBJ      := $(RIG_SRC:%.c=$(BUILD)/obj/host/%.o)
 RIG_TOOLS    := $(BUILD)/tools/rig-trial $(BUILD)/tools/rig-check $(BUILD)/vcan/landing-static \
                 $(BUILD)/vcan/rig-check-static
 BENCH_SECONDS ?= 60
+# the guest's binaries are static (its initramfs has no C library) except in
+# sanitizer builds (make check), which cannot link statically: tools/rig/vm.sh
+# then copies the libraries ldd names into the guest
+RIG_STATIC   := $(if $(findstring -fsanitize,$(OPT) $(EXTRA_CFLAGS)),,-static)
 
 $(LIB_HOST): $(RIG_OBJ)
 
@@ -31,11 +35,11 @@ $(BUILD)/tools/rig-check: tools/rig/rig-check.c $(LIBS)
 # static: the qemu guest's initramfs has no C library of its own
 $(BUILD)/vcan/landing-static: $(MAIN_OBJ) $(LIBS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_BASE) -static $(MAIN_OBJ) $(LIBS) $(LDLIBS) -o $@
+	$(CC) $(CFLAGS_BASE) $(RIG_STATIC) $(MAIN_OBJ) $(LIBS) $(LDLIBS) -o $@
 
 $(BUILD)/vcan/rig-check-static: tools/rig/rig-check.c $(LIBS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_BASE) -static $< $(LIBS) $(LDLIBS) -o $@
+	$(CC) $(CFLAGS_BASE) $(RIG_STATIC) $< $(LIBS) $(LDLIBS) -o $@
 
 bench-rig: all
 	$(BUILD)/landing bench-rig --backend loopback --seconds $(BENCH_SECONDS) --format csv

@@ -101,8 +101,8 @@ int rig_pair_open(hal_can **rig_side, int *producer_fd, int buf_bytes)
     c->ops = &pair_ops;
     c->impl = p;
     strcpy(c->iface, "loop0");
-    *rig_side = c;
     *producer_fd = sv[1];
+    *rig_side = c;
     return 0;
 }
 

@@ -22,6 +22,14 @@ void rig_rt_prefault_stack(unsigned stack_bytes)
 void rig_rt_setup(int lock, int fifo_priority, rig_rt_result *out)
 {
     memset(out, 0, sizeof *out);
+#if defined(__SANITIZE_ADDRESS__)
+    /* AddressSanitizer maps terabytes of shadow memory: locking it all is
+     * not possible (nor wanted in a test build) */
+    if (lock) {
+        lock = 0;
+        out->lock_errno = ENOTSUP;
+    }
+#endif
     if (lock) {
         if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
             out->locked = 1;

@@ -114,7 +114,12 @@ else fail "recorder overflow: event-log lines $lost, notes $notes, frames $logge
 # SIGTERM in the middle of a landing (replayed at the log's pace)
 "$LANDING" rig --replay "$D/one.log" --timed --profile handspring-emg --record "$D/term-rec.log" --events "$D/term.ev" &
 pid=$!
-sleep 0.45
+n=0
+while ! grep -q "landing 1: touchdown" "$D/term.ev" 2>/dev/null && [ $n -lt 100 ]; do
+    sleep 0.05
+    n=$((n + 1))
+done
+sleep 0.03 # into the landing
 kill -TERM $pid
 wait $pid
 rc=$?

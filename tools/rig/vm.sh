@@ -100,7 +100,12 @@ fi
 VCAN_PREPARE_ONLY=1 BUILD=$BUILD sh "$root/tools/vcan/run.sh" >"$W/prepare.log" 2>&1 ||
     { cat "$W/prepare.log"; die "tools/vcan/run.sh could not prepare the guest"; }
 [ -s "$C/vmlinux" ] && [ -s "$V/base.cpio" ] || die "no guest kernel / base initramfs after preparing"
-(cd "$W" && find test | cpio -o -H newc --quiet) >"$W/run.cpio" || die "cpio failed"
+# a sanitizer build is dynamic: bring its libraries and loader along
+for lib in $(ldd "$T/landing" "$T/rig-check" 2>/dev/null | grep -oE '/[^ ]+\.so[^ ]*' | sort -u); do
+    mkdir -p "$W$(dirname "$lib")"
+    cp -L "$lib" "$W$lib"
+done
+(cd "$W" && find test $(ls -d lib lib64 usr 2>/dev/null) | cpio -o -H newc --quiet) >"$W/run.cpio" || die "cpio failed"
 cat "$V/base.cpio" "$W/run.cpio" >"$W/initrd.cpio"
 echo "vcan-rig: booting the guest (qemu TCG) for '$MODE'"
 # the bench gets two virtual CPUs (multi-threaded TCG): the producer thread stands for the bus
