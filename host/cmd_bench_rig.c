@@ -148,12 +148,14 @@ static void print_extra(FILE *out, const char *backend, const producer *prod, co
             (unsigned long long)st->engine.forecast_forced_steps);
     fprintf(out,
             "# deadline misses (PRED_GRF > 1000 us) %llu; forecasts %llu, late %llu; kernel drops %llu, missing "
-            "samples %llu, incomplete %llu; producer woke > 500 us late %llu times (max %lld us); memory %s, %s\n",
+            "samples %llu, incomplete %llu; producer woke > 500 us late %llu times (max %lld us); memory %s, %s; "
+            "page faults while running %ld minor, %ld major\n",
             (unsigned long long)st->deadline_misses, (unsigned long long)st->engine.forecasts,
             (unsigned long long)st->engine.forecasts_late, (unsigned long long)st->kernel_drops,
             (unsigned long long)st->samples_missing, (unsigned long long)st->samples_incomplete,
             (unsigned long long)prod->late_ticks, (long long)prod->max_wake_late_us,
-            st->rt.locked ? "locked" : "not locked", st->rt.fifo ? "SCHED_FIFO" : "normal scheduling");
+            st->rt.locked ? "locked" : "not locked", st->rt.fifo ? "SCHED_FIFO" : "normal scheduling",
+            st->minor_faults, st->major_faults);
 }
 
 int cmd_bench_rig(int argc, char **argv)

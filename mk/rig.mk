@@ -49,3 +49,8 @@ bench-rig-vcan: deps all $(RIG_TOOLS) $(HAL_TOOLS)
 
 rig-vm-test: deps all $(RIG_TOOLS) $(HAL_TOOLS)
 	@BUILD=$(BUILD) sh tools/rig/vm.sh test
+
+# callgrind instruction counts of the engine per landing sample (tools/rig/insn.sh)
+.PHONY: bench-rig-insn
+bench-rig-insn: deps all $(BUILD)/tools/rig-trial
+	@BUILD=$(BUILD) sh tools/rig/insn.sh

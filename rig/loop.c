@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "../hal/candump_log.h"
@@ -402,6 +403,12 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
                  s->rt.fifo ? "SCHED_FIFO" : "normal scheduling");
         log_line(L, line);
     }
+    {
+        struct rusage ru;
+        getrusage(RUSAGE_SELF, &ru);
+        s->minor_faults = -(long)ru.ru_minflt;
+        s->major_faults = -(long)ru.ru_majflt;
+    }
     t_start = mono_us();
     next_status = t_start;
     cpu0 = cpu_ns(CLOCK_THREAD_CPUTIME_ID);
@@ -479,6 +486,12 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
         send_status(L, real_us());
     }
     s->cpu_s = (double)(cpu_ns(CLOCK_THREAD_CPUTIME_ID) - cpu0) / 1e9;
+    {
+        struct rusage ru;
+        getrusage(RUSAGE_SELF, &ru);
+        s->minor_faults += (long)ru.ru_minflt;
+        s->major_faults += (long)ru.ru_majflt;
+    }
     s->wall_s = (double)(mono_us() - t_start) / 1e6;
     if (L->eng.fc_mode == RIG_FC_THREAD) {
         rig_fc_worker_stop(&L->worker);

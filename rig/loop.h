@@ -74,6 +74,8 @@ typedef struct rig_loop_stats {
     uint64_t samples_landing;
     uint64_t samples_other;
     rig_rt_result rt;
+    long minor_faults;            /* page faults while running (whole process) */
+    long major_faults;
     int stopped_by_signal;
     int backend_error;            /* -errno of a fatal backend failure, 0 none */
     int io_error;                 /* recorder / event log / pred-out write failed */

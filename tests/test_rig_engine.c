@@ -22,6 +22,28 @@
 #include "check.h"
 #include "rig_harness.h"
 
+/* count heap allocations while `counting` (glibc: forward to its allocator) */
+extern void *__libc_malloc(size_t n);
+extern void *__libc_calloc(size_t n, size_t m);
+extern void *__libc_realloc(void *p, size_t n);
+static int counting;
+static long n_alloc;
+void *malloc(size_t n)
+{
+    n_alloc += counting;
+    return __libc_malloc(n);
+}
+void *calloc(size_t n, size_t m)
+{
+    n_alloc += counting;
+    return __libc_calloc(n, m);
+}
+void *realloc(void *p, size_t n)
+{
+    n_alloc += counting;
+    return __libc_realloc(p, n);
+}
+
 static rig_profile prof_ramps;
 static rig_models ms_ramps;
 static rig_profile prof_emg;
@@ -365,6 +387,28 @@ static void test_faults(void)
     h_free(&h);
 }
 
+static void test_no_allocation(void)
+{
+    rig_cycle c;
+    TEST_CASE("step path: no heap allocation from frame to prediction (decode, assembly, plate, EMG, model, "
+              "forecast, TD frames, commands, faults)");
+    cycle(&c, 5);
+    h_init(&h, &prof_emg, &ms_emg, RIG_FC_INLINE);
+    h.idle_steps = 4;
+    h_samples(&h, &c, 0, 299);
+    n_alloc = 0;
+    counting = 1;
+    td_frames_at(&h, &ms_emg.spec[0], 5.0, c.cfg.t0_us + 349600, 7);
+    h_samples(&h, &c, 300, 419);
+    h_samples(&h, &c, 425, 1399); /* a gap, two landings, re-arming */
+    h_cmd(&h, 4, 2, c.cfg.t0_us + 1399500);
+    h_samples(&h, &c, 1400, 1999);
+    counting = 0;
+    CHECK(h.e.n.landings == 2 && h.e.n.landings_from_td == 1 && h.e.n.held == 5);
+    CHECK_MSG(n_alloc == 0, "%ld allocations", n_alloc);
+    h_free(&h);
+}
+
 static void test_overflow(void)
 {
     static rig_profile p;
@@ -406,6 +450,7 @@ int main(void)
     test_states_and_commands();
     test_td_frames();
     test_faults();
+    test_no_allocation();
     test_overflow();
     return test_summary("test_rig_engine");
 }
