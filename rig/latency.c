@@ -17,7 +17,13 @@ void rig_lat_add(rig_latency *h, int64_t us)
         h->negative++;
         us = 0;
     }
-    h->bin[us < LAT_MAX_US ? us : LAT_MAX_US]++;
+    if (us < LAT_FINE_US) {
+        h->bin[us]++;
+    } else if (us < LAT_MAX_US) {
+        h->coarse[(us - LAT_FINE_US) / 1000]++;
+    } else {
+        h->coarse[LAT_COARSE_BINS]++;
+    }
     h->count++;
     h->sum_us += (double)us;
     if (us > h->max_us) {
@@ -40,10 +46,16 @@ int64_t rig_lat_quantile(const rig_latency *h, double q)
     if (need < 1) {
         need = 1;
     }
-    for (v = 0; v <= LAT_MAX_US; ++v) {
+    for (v = 0; v < LAT_FINE_US; ++v) {
         acc += h->bin[v];
         if (acc >= need) {
-            return v < LAT_MAX_US ? v : h->max_us;
+            return v;
+        }
+    }
+    for (v = 0; v < LAT_COARSE_BINS; ++v) {
+        acc += h->coarse[v];
+        if (acc >= need) {
+            return LAT_FINE_US + v * 1000;
         }
     }
     return h->max_us;

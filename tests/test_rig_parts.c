@@ -221,6 +221,14 @@ static void test_latency(void)
     rig_lat_add(&h, 5000000);
     rig_lat_add(&h, -3);
     CHECK(h.max_us == 5000000 && h.negative == 1 && rig_lat_quantile(&h, 1.0) == 5000000);
+    TEST_CASE("latency: above 100 ms, 1 ms bins: quantiles keep their order instead of all reading the maximum");
+    rig_lat_reset(&h);
+    for (i = 0; i < 100; ++i) {
+        rig_lat_add(&h, 200000 + 10000 * i); /* 200 .. 1190 ms */
+    }
+    rig_lat_add(&h, 20000000);
+    CHECK(rig_lat_quantile(&h, 0.5) == 200000 + 10000 * 50 && /* the 51st of 101 */ rig_lat_quantile(&h, 0.99) == 200000 + 10000 * 99);
+    CHECK(rig_lat_quantile(&h, 1.0) == 20000000);
 }
 
 static void test_evlog(void)
