@@ -45,16 +45,25 @@ else fail "live timed: RIG_STATUS count $n in 3 s"; fi
 expect_grep "live timed: memory locked (or why not) in the event log" "$D/live-timed.ev" "memory (locked|not locked)"
 
 # ---- forecast accuracy (acceptance: 10 ms within 10 %) ---------------------------------
-"$TRIAL" --landings 4 --cmd 900:4:2 --cmd 1900:4:3 --cmd 2900:4:4 --seed 7 "$D/four.log" >/dev/null 2>&1
-"$LANDING" rig --offline "$D/four.log" --profile handspring-emg --forecast-eval 5,10,20 --events /dev/null >"$D/eval.csv"
-echo "forecast accuracy (EMG-driven, SYNTHETIC trials; error of the peak VGRF forecast vs the model's final peak):"
+# four vaults (RIG_CMD 4 selects them in turn) x three EMG noise seeds = 12 landings
+: >"$D/eval.csv"
+for seed in 7 11 23; do
+    "$TRIAL" --landings 4 --cmd 900:4:2 --cmd 1900:4:3 --cmd 2900:4:4 --seed $seed "$D/four-$seed.log" >/dev/null 2>&1
+    "$LANDING" rig --offline "$D/four-$seed.log" --profile handspring-emg --forecast-eval 5,10,20 --events /dev/null |
+        awk -F, -v s=$seed 'NR > 1 { print s "," $0 }' >>"$D/eval.csv"
+done
+echo "forecast accuracy (EMG-driven, SYNTHETIC trials; seed,landing,base_ms,forecast,at,final,at,error_pct,...):"
 sed 's/^/  /' "$D/eval.csv"
-rows=$(awk -F, 'NR > 1 && $2 == 10' "$D/eval.csv" | wc -l)
-worst=$(awk -F, 'NR > 1 && $2 == 10 { e = $7 < 0 ? -$7 : $7; if (e > w) w = e } END { printf "%.2f", w + 0 }' "$D/eval.csv")
-if [ "$rows" -eq 4 ] && awk -v w="$worst" 'BEGIN { exit !(w <= 10.0) }'; then
-    pass "forecast: peak VGRF 10 ms after touchdown within 10 % on all four vaults (worst $worst %)"
+awk -F, '{ e = $8 < 0 ? -$8 : $8; if (e > w[$3]) w[$3] = e; s[$3] += e; n[$3]++ }
+     END { for (b in w) printf "  base %s ms: worst |error| %.2f %%, mean %.2f %% over %d landings\n", b, w[b], s[b] / n[b], n[b] }' \
+    "$D/eval.csv" | sort -n -k2
+rows=$(awk -F, '$3 == 10' "$D/eval.csv" | wc -l)
+worst=$(awk -F, '$3 == 10 { e = $8 < 0 ? -$8 : $8; if (e > w) w = e } END { printf "%.2f", w + 0 }' "$D/eval.csv")
+if [ "$rows" -eq 12 ] && awk -v w="$worst" 'BEGIN { exit !(w <= 10.0) }'; then
+    pass "forecast: peak VGRF 10 ms after touchdown within 10 % in all 12 landings (worst $worst %)"
 else fail "forecast: 10 ms rows $rows, worst error $worst %"; fi
-expect_grep "forecast: the four landings are the four vaults" "$D/eval.csv" "^4,20,"
+if grep -q "^7,4,20," "$D/eval.csv" && grep -q "^23,3,5," "$D/eval.csv"; then pass "forecast: all four vaults evaluated"
+else fail "forecast: landings missing from the evaluation"; fi
 
 # ---- faults on a replayed log ----------------------------------------------------------
 "$TRIAL" --landings 2 --gap 420:5 --drop 430 --drop 431:110 --dup 440 --late 450:111:20 --error-frame 460 \
