@@ -25,6 +25,9 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 int cmd_mat_tables(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 int cmd_replay(int argc, char **argv);
+int cmd_report_ch3(int argc, char **argv);
+int cmd_reproduce(int argc, char **argv);
+int cmd_bench(int argc, char **argv);
 int cmd_rig(int argc, char **argv);
 int cmd_bench_rig(int argc, char **argv);
 
