@@ -4,6 +4,8 @@
  */
 #include "fx.h"
 
+#include <limits.h>
+
 #if defined(__SIZEOF_INT128__) && !defined(FX_PORTABLE_128)
 #define FX_HAVE_INT128 1
 __extension__ typedef unsigned __int128 fx_native_u128;
@@ -134,9 +136,262 @@ fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k)
     return neg ? -(fx_t)p.lo : (fx_t)p.lo;
 }
 
-/* ---- divide ---------------------------------------------------------- */
+/* ---- divide ---------------------------------------------------------- *
+ *
+ * Every path computes the same integer: for ua = |a|, ub = |b| (ub >= 1),
+ *     q = floor(n / ub),  n = ua * 2^32 + floor(ub / 2)  (< 2^96),
+ * i.e. |a| / |b| in Q32.32 rounded to nearest, ties away from zero; q must be
+ * < 2^63 or the result saturates. Three ways to get it:
+ *   - native: one 128/64 hardware divide (x86-64 divq) or the compiler's
+ *     __int128 division, where the host has them;
+ *   - recip: what a 32-bit target runs (fx_div_recip_q, below), about 40×
+ *     cheaper on a Cortex-M4 than
+ *   - ref: the original 64-pass shift-subtract loop (fx_udiv128_portable),
+ *     kept as the reference the other two are tested against.
+ */
 
-static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
+/* Leading zeros of a nonzero 32-bit value. */
+static unsigned fx_clz32(uint32_t x)
+{
+#if defined(__GNUC__) && (UINT_MAX == 0xFFFFFFFFu)
+    return (unsigned)__builtin_clz(x); /* one CLZ on ARMv7-M / LZCNT-BSR on x86 */
+#else
+    unsigned n = 0u;
+    unsigned k;
+    for (k = 16u; k != 0u; k >>= 1) { /* constant five passes */
+        uint32_t up = (x >> (32u - k)) == 0u;
+        n += k & (0u - up);
+        x <<= k & (0u - up);
+    }
+    return n;
+#endif
+}
+
+/* Leading zeros of a nonzero 64-bit value. */
+static unsigned fx_clz64(uint64_t x)
+{
+    uint32_t hi = (uint32_t)(x >> 32);
+    return (hi != 0u) ? fx_clz32(hi) : 32u + fx_clz32((uint32_t)x);
+}
+
+/* The reciprocal of a normalised 32-bit word d1 (2^31 <= d1 < 2^32):
+ * returns x = floor((2^64 - 1) / d1) - 2^32 (< 2^32) and sets
+ * *rem = (2^64 - 1) - (2^32 + x) * d1, so 0 <= *rem < d1.
+ *
+ * Long division of 2^64 - 1 by d1 in three digits, each a 32/32 hardware
+ * divide (UDIV on Cortex-M3/M4) of the leading bits of the remainder by the
+ * leading bits of d1 rounded UP, so every digit is an underestimate and the
+ * remainder r = (2^64 - 1) - q * d1 stays exact and >= 0:
+ *   digit 1: q = floor((2^32-1) / (floor(d1/2^16) + 1)) * 2^16; then
+ *            r < 327683 d1 < 2^50.4 (divisor relative error < 2^-15)
+ *   digit 2: c = floor(floor(r/2^19) / (floor(d1/2^19) + 1)) leaves r < 81 d1
+ *            (the quotient r/d1 < 327683 is found to within 2^19 (r/d1 + 1) / d1 + 1 < 81)
+ *   digit 3: the same with 2^7 leaves r < (1 + 2^-17) d1 < 2 d1
+ *   one conditional subtraction then gives r < d1.
+ * Every floor(r / 2^k) above fits 32 bits (2^50.4 / 2^19, 81 * 2^32 / 2^7).
+ * tests/test_fx_fast.c checks it against exact division for every d1
+ * (FX_EXHAUSTIVE=1) or a stride through all of them (default). */
+static uint32_t fx_recip_word_i(uint32_t d1, uint32_t *rem)
+{
+    uint64_t q;
+    uint64_t r;
+    uint32_t c;
+    uint32_t ge;
+    q = (uint64_t)(0xFFFFFFFFu / ((d1 >> 16) + 1u)) << 16;
+    r = ~(q * d1); /* (2^64 - 1) - q d1; q d1 < 2^64 */
+    c = (uint32_t)(r >> 19) / ((d1 >> 19) + 1u);
+    q += c;
+    r -= (uint64_t)c * d1;
+    c = (uint32_t)(r >> 7) / ((d1 >> 7) + 1u);
+    q += c;
+    r -= (uint64_t)c * d1;
+    ge = (uint32_t)(r >= d1);
+    q += ge;
+    r -= (uint64_t)d1 & (0u - (uint64_t)ge);
+    *rem = (uint32_t)r;
+    return (uint32_t)q; /* q - 2^32: 2^32 < q < 2^33 */
+}
+
+/* The reciprocal of a normalised 64-bit divisor d (2^63 <= d < 2^64):
+ * v = floor((2^96 - 1) / d) - 2^32, which is < 2^32.
+ *
+ * From the word reciprocal X = 2^32 + x of d1 = floor(d / 2^32) (d0 the low
+ * word): X d1 = 2^64 - 1 - r, so
+ *     rho = (2^96 - 1) - X d = (r 2^32 + 2^32 - 1) - X d0,
+ * exactly, and V = X + floor(rho / d). Since 0 <= r < d1 and X d0 < 2^65 <= 4d,
+ * -4d < rho < d: V = X - k with k in 0..4, found by adding d to rho (kept
+ * exactly, as a 96-bit two's-complement number) while it is negative —
+ * four fixed, branch-free passes. */
+static uint32_t fx_recip_3by2_i(uint64_t d)
+{
+    uint32_t r;
+    uint32_t x = fx_recip_word_i((uint32_t)(d >> 32), &r);
+    uint32_t d0 = (uint32_t)d;
+    uint64_t b_lo;
+    uint32_t b_hi;
+    uint64_t a;
+    uint64_t rho_lo;
+    uint32_t rho_hi;
+    int i;
+    /* B = X d0 = d0 2^32 + x d0 (65 bits: b_hi:b_lo) */
+    b_lo = (uint64_t)x * d0;
+    b_hi = 0u;
+    {
+        uint64_t t = b_lo + ((uint64_t)d0 << 32);
+        b_hi = (uint32_t)(t < b_lo);
+        b_lo = t;
+    }
+    a = ((uint64_t)r << 32) | 0xFFFFFFFFu;
+    rho_lo = a - b_lo;
+    rho_hi = 0u - b_hi - (uint32_t)(a < b_lo);
+    for (i = 0; i < 4; ++i) {
+        uint32_t neg = rho_hi >> 31;
+        uint64_t add = d & (0u - (uint64_t)neg);
+        uint64_t t = rho_lo + add;
+        rho_hi += (uint32_t)(t < add);
+        rho_lo = t;
+        x -= neg;
+    }
+    return x;
+}
+
+/* (top:r) >= d ? subtract d from it and count one more in *q : leave both.
+ * The remainder of a quotient-digit estimate, top < 4. */
+static void fx_div_fix(uint32_t *top, uint64_t *r, uint32_t *q, uint64_t d)
+{
+    uint64_t t = *r - d;
+    uint32_t borrow = (uint32_t)(*r < d);
+    uint32_t ge = (uint32_t)(*top != 0u) | (borrow ^ 1u);
+    uint64_t m = 0u - (uint64_t)ge;
+    *r = (t & m) | (*r & ~m);
+    *top -= borrow & ge;
+    *q += ge;
+}
+
+/* One 32-bit quotient digit: floor(N / d) for N = n2:n1:n0 (32-bit words)
+ * with N < d 2^32, d normalised and V = 2^32 + v = floor((2^96 - 1) / d).
+ * Sets *rem = N - q d (< d).
+ *
+ * Estimate qe = floor(U V / 2^64) with U = n2:n1 (the top 64 bits of N).
+ * Write delta = 2^96/d - V, 0 < delta <= 1. Then
+ *   qe <= U V / 2^64 < U 2^32 / d <= N / d, so qe <= q, and
+ *   q - qe < (U + 1) 2^32/d - (U 2^32/d - U delta/2^64 - 1)
+ *          = 1 + 2^32/d + U delta / 2^64  <  2 + 2^-31 + (U / 2^64 - 1).
+ * So q - qe <= 1 when U < 2^63 and <= 2 always: `fixes` (1 or 2, a
+ * constant at each call) conditional subtractions of d from the exactly
+ * computed remainder N - qe d (< 3d < 2^66, held as top:r) make it exact. */
+static uint32_t fx_div_digit(uint32_t n2, uint32_t n1, uint32_t n0, uint64_t d, uint32_t v, int fixes,
+                             uint64_t *rem)
+{
+    uint32_t d1 = (uint32_t)(d >> 32);
+    uint32_t d0 = (uint32_t)d;
+    uint64_t t = (uint64_t)n1 * v;
+    uint64_t s = (uint64_t)n2 * v + (t >> 32); /* U v = s 2^32 + (t mod 2^32) */
+    /* U V = U v + U 2^32 = n2 2^64 + (s + n1) 2^32 + (t mod 2^32); the last
+     * term cannot carry into the 2^64 place, and s + n1 < 2^64 */
+    uint32_t q = n2 + (uint32_t)((s + n1) >> 32);
+    uint64_t p0 = (uint64_t)q * d0;
+    uint64_t p1 = (uint64_t)q * d1 + (p0 >> 32); /* q d = p1 2^32 + (p0 mod 2^32) */
+    uint64_t n_lo = ((uint64_t)n1 << 32) | n0;
+    uint64_t p_lo = (p1 << 32) | (p0 & 0xFFFFFFFFu);
+    uint64_t r = n_lo - p_lo;
+    uint32_t top = n2 - (uint32_t)(p1 >> 32) - (uint32_t)(n_lo < p_lo); /* N - q d mod 2^96 */
+    fx_div_fix(&top, &r, &q, d);
+    if (fixes > 1) {
+        fx_div_fix(&top, &r, &q, d);
+    }
+    *rem = r;
+    return q;
+}
+
+/* q = floor((ua 2^32 + floor(ub/2)) / ub) for ub >= 1 without a 128-bit
+ * type or a 64-bit divide: normalise the divisor (d = ub 2^s, top bit set),
+ * take its reciprocal V (fx_recip_3by2_i), and get the quotient as two
+ * 32-bit digits of n 2^s / d (fx_div_digit), each corrected exactly. *fits
+ * = 0 when q >= 2^63. Straight-line code: no loop depends on the data (the
+ * only data-dependent branch is the early return on overflow; UDIV's own
+ * cycle count does vary, 2-12 cycles on a Cortex-M4, three of them). */
+static uint64_t fx_div_recip_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    uint64_t half = ub >> 1;
+    uint64_t mid = (ua & 0xFFFFFFFFu) + (half >> 32);
+    uint32_t n0 = (uint32_t)half;
+    uint32_t n1 = (uint32_t)mid;
+    uint32_t n2 = (uint32_t)(ua >> 32) + (uint32_t)(mid >> 32); /* n = n2:n1:n0, n2 <= 2^31 */
+    unsigned sh;
+    uint64_t d;
+    uint64_t nl;
+    uint64_t uh;
+    uint64_t ul;
+    uint32_t v;
+    uint32_t q1;
+    uint32_t q0;
+    uint64_t r1;
+    uint64_t r0;
+    /* q >= 2^63  <=>  n >= ub 2^63  <=>  floor(n / 2^63) >= ub */
+    if ((((uint64_t)n2 << 1) | (n1 >> 31)) >= ub) {
+        *fits = 0;
+        return UINT64_MAX;
+    }
+    sh = fx_clz64(ub);
+    d = ub << sh;
+    nl = ((uint64_t)n1 << 32) | n0;
+    /* n 2^sh < 2^63 d < 2^127, so its top 64 bits uh < 2^63 lose nothing */
+    uh = ((uint64_t)n2 << sh) | ((nl >> 1) >> (63u - sh));
+    ul = nl << sh;
+    v = fx_recip_3by2_i(d);
+    q1 = fx_div_digit((uint32_t)(uh >> 32), (uint32_t)uh, (uint32_t)(ul >> 32), d, v, 1, &r1);
+    q0 = fx_div_digit((uint32_t)(r1 >> 32), (uint32_t)r1, (uint32_t)ul, d, v, 2, &r0);
+    (void)r0;
+    *fits = 1;
+    return ((uint64_t)q1 << 32) | q0;
+}
+
+/* the original: 128-bit numerator through the 64-pass loop */
+static uint64_t fx_div_ref_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    fx_u128 n;
+    uint64_t q;
+    n.hi = ua >> 32;
+    n.lo = ua << 32;
+    n = fx_u128_add64(n, ub >> 1); /* round half away from zero */
+    q = fx_udiv128_portable(n, ub, fits);
+    if (q > (uint64_t)FX_MAX) {
+        *fits = 0;
+    }
+    return q;
+}
+
+#if FX_HAVE_INT128
+static uint64_t fx_div_native_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    fx_native_u128 n = ((fx_native_u128)ua << 32) + (ub >> 1);
+    uint64_t n_hi = (uint64_t)(n >> 64);
+    uint64_t q;
+    if (n_hi >= ub) { /* quotient >= 2^64 */
+        *fits = 0;
+        return UINT64_MAX;
+    }
+#if defined(__x86_64__) && defined(__GNUC__)
+    {
+        /* one 128/64 hardware divide (exact, so the same result as the
+         * other paths); safe because n_hi < ub, so it cannot trap */
+        uint64_t rem;
+        __asm__("divq %4" : "=a"(q), "=d"(rem) : "a"((uint64_t)n), "d"(n_hi), "rm"(ub) : "cc");
+        (void)rem;
+    }
+#else
+    q = (uint64_t)(n / ub);
+#endif
+    *fits = (q <= (uint64_t)FX_MAX);
+    return q;
+}
+#endif
+
+enum { FX_DIV_NATIVE, FX_DIV_RECIP, FX_DIV_REF };
+
+/* signs, division by zero and saturation around one of the quotient paths */
+static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int path)
 {
     uint64_t ua;
     uint64_t ub;
@@ -151,38 +406,14 @@ static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
     ub = fx_mag(b);
     neg = ((a < 0) != (b < 0));
 #if FX_HAVE_INT128
-    if (!portable) {
-        fx_native_u128 n = ((fx_native_u128)ua << 32) + (ub >> 1);
-        uint64_t n_hi = (uint64_t)(n >> 64);
-        if (n_hi >= ub) { /* quotient >= 2^64 */
-            fits = 0;
-            q = 0u;
-        } else {
-#if defined(__x86_64__) && defined(__GNUC__)
-            /* one 128/64 hardware divide (exact, so the same result as the
-             * portable path); safe because n_hi < ub, so it cannot trap */
-            uint64_t rem;
-            __asm__("divq %4" : "=a"(q), "=d"(rem) : "a"((uint64_t)n), "d"(n_hi), "rm"(ub) : "cc");
-            (void)rem;
-#else
-            q = (uint64_t)(n / ub);
-#endif
-        }
-        if (fits && (q > (uint64_t)FX_MAX)) {
-            fits = 0;
-        }
+    if (path == FX_DIV_NATIVE) {
+        q = fx_div_native_q(ua, ub, &fits);
     } else
 #endif
-    {
-        fx_u128 n;
-        (void)portable;
-        n.hi = ua >> 32;
-        n.lo = ua << 32;
-        n = fx_u128_add64(n, ub >> 1); /* round half away from zero */
-        q = fx_udiv128_portable(n, ub, &fits);
-        if (q > (uint64_t)FX_MAX) {
-            fits = 0;
-        }
+    if (path == FX_DIV_REF) {
+        q = fx_div_ref_q(ua, ub, &fits);
+    } else {
+        q = fx_div_recip_q(ua, ub, &fits);
     }
     if (!fits) {
         fx_flag(st, FX_F_DIV_OVF);
@@ -193,17 +424,149 @@ static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
 
 fx_t fx_div(fx_status *st, fx_t a, fx_t b)
 {
-    return fx_div_impl(st, a, b, 0);
+#if FX_HAVE_INT128
+    return fx_div_impl(st, a, b, FX_DIV_NATIVE);
+#else
+    return fx_div_impl(st, a, b, FX_DIV_RECIP);
+#endif
 }
 
 fx_t fx_div_portable(fx_status *st, fx_t a, fx_t b)
 {
-    return fx_div_impl(st, a, b, 1);
+    return fx_div_impl(st, a, b, FX_DIV_RECIP);
 }
 
-/* ---- square root ----------------------------------------------------- */
+fx_t fx_div_ref(fx_status *st, fx_t a, fx_t b)
+{
+    return fx_div_impl(st, a, b, FX_DIV_REF);
+}
 
+uint32_t fx_recip_word(uint32_t d1, uint32_t *rem)
+{
+    return fx_recip_word_i(d1, rem);
+}
+
+uint32_t fx_recip_3by2(uint64_t d)
+{
+    return fx_recip_3by2_i(d);
+}
+
+/* ---- square root ----------------------------------------------------- *
+ *
+ * Both paths return round(sqrt(N)) for N = a * 2^32 (a >= 0, N < 2^95): the
+ * integer root s = floor(sqrt(N)) plus one if N - s^2 > s, i.e. if
+ * sqrt(N) > s + 1/2 (never equal: N is an integer). */
+
+/* 2^19 / sqrt(i + 64.5), rounded: 1/sqrt(x) in Q1.15 at the middle of the
+ * cell [(i+64)/256, (i+65)/256) of x in [1/4, 1); relative error over the
+ * cell < 2^-8 (tests/test_fx_fast.c recomputes every entry). */
+static const uint16_t fx_rsqrt_seed[192] = {
+    65281, 64781, 64292, 63814, 63347, 62889, 62442, 62004, 61575, 61154, 60742, 60339,
+    59943, 59555, 59175, 58801, 58435, 58075, 57722, 57376, 57035, 56700, 56372, 56049,
+    55731, 55419, 55112, 54810, 54513, 54221, 53933, 53650, 53371, 53097, 52826, 52560,
+    52298, 52040, 51785, 51535, 51288, 51044, 50804, 50567, 50333, 50103, 49876, 49652,
+    49430, 49212, 48997, 48784, 48574, 48367, 48163, 47961, 47761, 47564, 47370, 47178,
+    46988, 46800, 46615, 46432, 46251, 46072, 45895, 45720, 45547, 45376, 45207, 45040,
+    44875, 44711, 44550, 44390, 44232, 44075, 43920, 43767, 43615, 43465, 43316, 43169,
+    43024, 42879, 42737, 42595, 42456, 42317, 42180, 42044, 41910, 41776, 41644, 41514,
+    41384, 41256, 41129, 41003, 40878, 40754, 40631, 40510, 40390, 40270, 40152, 40035,
+    39919, 39803, 39689, 39576, 39464, 39352, 39242, 39133, 39024, 38916, 38810, 38704,
+    38599, 38494, 38391, 38289, 38187, 38086, 37986, 37887, 37788, 37690, 37593, 37497,
+    37401, 37307, 37213, 37119, 37027, 36935, 36843, 36753, 36663, 36573, 36485, 36397,
+    36309, 36222, 36136, 36051, 35966, 35882, 35798, 35715, 35632, 35550, 35469, 35388,
+    35307, 35228, 35148, 35070, 34991, 34914, 34837, 34760, 34684, 34608, 34533, 34458,
+    34384, 34310, 34237, 34164, 34092, 34020, 33949, 33878, 33807, 33737, 33668, 33599,
+    33530, 33461, 33393, 33326, 33259, 33192, 33126, 33060, 32994, 32929, 32864, 32800,
+};
+
+/* y = 2^62 / sqrt(m) for 2^62 <= m < 2^64, from below: Y <= y < Y (1 + 2^-28).
+ * (y is in (2^30, 2^31]: 1/sqrt(m / 2^64), which is in (1, 2], in Q2.30.)
+ *
+ * Newton's step for 1/sqrt(x), y' = y (3 - x y^2) / 2, never overshoots in
+ * exact arithmetic (y' = y*(1 - 3/2 e^2 + 1/2 e^3) for y = y*(1 - e)), and
+ * squares the relative error (times 3/2). With x_h = floor(m / 2^32) / 2^32:
+ *   seed:   error < 2^-8 (table)
+ *   step 1: Q2.30 with 32-bit products: error < 3/2 2^-16 + 2 2^-30; one
+ *           unit is subtracted so that y1 <= 2^30 / sqrt(x_h) (the rounding
+ *           of x y0^2 down can put the result up to one unit above), which
+ *           keeps 1 - x_h y1^2 >= 0 for the unsigned residual in step 2
+ *   step 2: residual 1 - x_h y1^2 to 2^-60, error < 3/2 (2^-15.4)^2 + 2 2^-30;
+ *           two units are subtracted: one for a rounding up, one because
+ *           2^30 / sqrt(x_h) exceeds 2^62 / sqrt(m) by up to 2^-31 relative.
+ * Result error < 2^-30.2 + 4 2^-30 < 2^-27.5 relative, and never above y. */
+static uint32_t fx_rsqrt_q30_i(uint64_t m)
+{
+    uint32_t mh = (uint32_t)(m >> 32);
+    uint32_t t = fx_rsqrt_seed[(uint32_t)(m >> 56) - 64u]; /* y0 in Q1.15 */
+    uint32_t w = (uint32_t)(((uint64_t)mh * (t * t)) >> 32); /* x y0^2 in Q2.30 */
+    uint32_t y1 = (uint32_t)(((uint64_t)t * (3u * 0x40000000u - w)) >> 16) - 1u;
+    uint64_t yy = (uint64_t)y1 * y1;                                              /* y1^2, Q4.60 */
+    uint64_t z = (uint64_t)mh * (yy >> 32) + (((uint64_t)mh * (uint32_t)yy) >> 32); /* x y1^2, Q4.60 */
+    uint64_t res = ((uint64_t)1 << 60) - z;                                        /* 1 - x y1^2 >= 0, < 2^46 */
+    return y1 + (uint32_t)(((uint64_t)y1 * (uint32_t)(res >> 16)) >> 45) - 2u;
+}
+
+/* floor(sqrt(a 2^32)) for 1 <= a < 2^63, or one less; never more.
+ *
+ * m = a 4^k in [2^62, 2^64); y = fx_rsqrt_q30_i(m); s0 = floor(m y / 2^62) <= sqrt(m)
+ * (error < 2^32 2^-27.5 + 1 < 24); then one Heron step at the 48-bit scale with
+ * the reciprocal taken from y: with M = m 2^32, S = s0 2^16 and
+ * e = m - s0^2 (>= 0, < 48 2^32),
+ *     S1 = S + floor(e y / 2^47)   (~ S + (M - S^2) / (2 sqrt(M))).
+ * Since y <= 2^62/sqrt(m) and S <= sqrt(M), S1 <= S + (M - S^2)/(2 sqrt M) <= sqrt(M);
+ * it falls short of sqrt(M) by (sqrt M - S)^2 / (2 sqrt M) (< 24^2 2^32 / 2^48 < 0.01)
+ * + e 2^15/sqrt(m) 2^-27.5 (< 0.01) + the truncations (floor(e/64): < 2^-10; the
+ * final floor: < 1), i.e. by less than 1.03: S1 is floor(sqrt(M)) or one less,
+ * and so is S1 / 2^k for floor(sqrt(a 2^32)) = floor(floor(sqrt(M)) / 2^k). */
+static uint64_t fx_sqrt_estimate(uint64_t a)
+{
+    unsigned sh = fx_clz64(a) & ~1u; /* even; a < 2^63, so the top bit lands at 62 or 63 */
+    uint64_t m = a << sh;
+    uint32_t y = fx_rsqrt_q30_i(m);
+    uint64_t p = (uint64_t)(uint32_t)(m >> 32) * y + (((uint64_t)(uint32_t)m * y) >> 32); /* floor(m y / 2^32) */
+    uint32_t s0 = (uint32_t)(p >> 30);
+    uint64_t e = m - (uint64_t)s0 * s0;
+    uint64_t s1 = ((uint64_t)s0 << 16) + (((uint64_t)(uint32_t)(e >> 6) * y) >> 41); /* e/64 < 2^32 */
+    return s1 >> (sh >> 1);
+}
+
+/* round(sqrt(a 2^32)) from the estimate: one exact correction (the
+ * remainder is < 4 s < 2^50, so it is exact in 64 bits), then the rounding
+ * rule. Straight-line except the a < 0 exit; a = 0 runs the same code on
+ * a = 1 and masks the result. */
 fx_t fx_sqrt(fx_status *st, fx_t a)
+{
+    uint64_t ua;
+    uint64_t s;
+    uint64_t rem;
+    uint64_t up;
+    uint64_t keep;
+    if (a < 0) {
+        fx_flag(st, FX_F_DOMAIN);
+        return 0;
+    }
+    keep = 0u - (uint64_t)(a != 0);
+    ua = (uint64_t)a | (keep + 1u); /* a, or 1 for a = 0 */
+    s = fx_sqrt_estimate(ua);
+    rem = (ua << 32) - s * s; /* N - s^2 mod 2^64, exact: 0 <= . < 4 s + 4 */
+    up = (uint64_t)(rem > 2u * s); /* (s + 1)^2 <= N */
+    rem -= (2u * s + 1u) & (0u - up);
+    s += up;
+    s += (uint64_t)(rem > s); /* round to nearest */
+    return (fx_t)(s & keep);
+}
+
+uint32_t fx_rsqrt_q30(uint64_t m)
+{
+    return fx_rsqrt_q30_i(m);
+}
+
+uint64_t fx_sqrt_floor_est(uint64_t a)
+{
+    return fx_sqrt_estimate(a);
+}
+
+fx_t fx_sqrt_ref(fx_status *st, fx_t a)
 {
     /* result_raw = round(sqrt(a_raw * 2^32)); the radicand is < 2^95, so
      * the root has at most 48 bits: 48 digit-by-digit passes. */

@@ -72,9 +72,18 @@ static inline fx_t fx_mul(fx_status *st, fx_t a, fx_t b);
 /* a * k for an integer k (exact, saturating). */
 fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k);
 /* a / b in Q32.32, rounded to nearest (ties away from zero). b == 0 sets
- * FX_F_DIV_ZERO and returns +FX_MAX, FX_MIN_SAT or 0 by the sign of a. */
+ * FX_F_DIV_ZERO and returns +FX_MAX, FX_MIN_SAT or 0 by the sign of a; a
+ * quotient beyond the range sets FX_F_DIV_OVF and saturates by sign.
+ * Correctly rounded, so every path gives the same bits: x86-64 one divq;
+ * 32-bit targets (and FX_PORTABLE_128) a reciprocal of the normalised
+ * divisor from three 32-bit hardware divides, two 32-bit quotient digits
+ * from 32x32->64 multiplies, each corrected with its exact remainder (about
+ * 190 Cortex-M4 instructions; see fx.c and core/README.md). */
 fx_t fx_div(fx_status *st, fx_t a, fx_t b);
-/* sqrt(a), rounded to nearest. a < 0 sets FX_F_DOMAIN and returns 0. */
+/* sqrt(a) = round(sqrt(a_raw * 2^32)) in Q32.32, to nearest (never a tie).
+ * a < 0 sets FX_F_DOMAIN and returns 0. Table-seeded 1/sqrt, two Newton
+ * steps, one Heron step and one exact correction (about 105 Cortex-M4
+ * instructions). */
 fx_t fx_sqrt(fx_status *st, fx_t a);
 /* sin and cos of an angle in radians (any angle in range); both at once
  * share the range reduction. Max abs error ≤ 3e-10 (tested over a grid and
@@ -100,10 +109,29 @@ fx_u128 fx_umul64_portable(uint64_t a, uint64_t b);
  * not fit; constant-time shift-subtract. *fits = 0 on saturation. */
 uint64_t fx_udiv128_portable(fx_u128 n, uint64_t d, int *fits);
 
-/* Whole-operation variants pinned to the portable 128-bit paths (used by
- * the equivalence tests; identical results to fx_mul / fx_div by design). */
+/* Whole-operation variants pinned to the portable paths, i.e. what a
+ * 32-bit target runs (used by the equivalence tests; identical results to
+ * fx_mul / fx_div by design). */
 fx_t fx_mul_portable(fx_status *st, fx_t a, fx_t b);
 fx_t fx_div_portable(fx_status *st, fx_t a, fx_t b);
+/* The original bit-serial implementations (64-pass shift-subtract
+ * division, 48-pass digit-by-digit root), kept as the references that
+ * fx_div / fx_sqrt are tested against bit for bit. Same contract, flags and
+ * events; ~2200 / ~2375 Cortex-M4 instructions per call. */
+fx_t fx_div_ref(fx_status *st, fx_t a, fx_t b);
+fx_t fx_sqrt_ref(fx_status *st, fx_t a);
+
+/* Internals of fx_div / fx_sqrt, exported for tests/test_fx_fast.c:
+ *   fx_recip_word(d1, &r): floor((2^64-1)/d1) - 2^32 for 2^31 <= d1 < 2^32,
+ *                          r = the remainder (< d1)
+ *   fx_recip_3by2(d):      floor((2^96-1)/d) - 2^32 for 2^63 <= d < 2^64
+ *   fx_rsqrt_q30(m):       Y with Y <= 2^62/sqrt(m) < Y (1 + 2^-27.5),
+ *                          2^62 <= m < 2^64
+ *   fx_sqrt_floor_est(a):  floor(sqrt(a 2^32)) or one less, 1 <= a < 2^63 */
+uint32_t fx_recip_word(uint32_t d1, uint32_t *rem);
+uint32_t fx_recip_3by2(uint64_t d);
+uint32_t fx_rsqrt_q30(uint64_t m);
+uint64_t fx_sqrt_floor_est(uint64_t a);
 
 /* ---- inline hot path: add, sub, neg, abs, mul ------------------------ */
 
