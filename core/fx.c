@@ -150,16 +150,25 @@ fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k)
  *     kept as the reference the other two are tested against.
  */
 
+/* Force inlining of the small steps below (each has one or two callers);
+ * the call and argument-passing overhead would otherwise be a fifth of a
+ * Cortex-M4 division. */
+#if defined(__GNUC__)
+#define FX_STEP static inline __attribute__((always_inline))
+#else
+#define FX_STEP static inline
+#endif
+
 /* Leading zeros of a nonzero 32-bit value. */
-static unsigned fx_clz32(uint32_t x)
+FX_STEP unsigned fx_clz32(uint32_t x)
 {
 #if defined(__GNUC__) && (UINT_MAX == 0xFFFFFFFFu)
-    return (unsigned)__builtin_clz(x); /* one CLZ on ARMv7-M / LZCNT-BSR on x86 */
+    return (unsigned)__builtin_clz(x); /* CLZ on ARMv7-M, BSR/LZCNT on x86 */
 #else
     unsigned n = 0u;
     unsigned k;
-    for (k = 16u; k != 0u; k >>= 1) { /* constant five passes */
-        uint32_t up = (x >> (32u - k)) == 0u;
+    for (k = 16u; k != 0u; k >>= 1) { /* five passes */
+        uint32_t up = (uint32_t)((x >> (32u - k)) == 0u);
         n += k & (0u - up);
         x <<= k & (0u - up);
     }
@@ -167,182 +176,162 @@ static unsigned fx_clz32(uint32_t x)
 #endif
 }
 
-/* Leading zeros of a nonzero 64-bit value. */
-static unsigned fx_clz64(uint64_t x)
+/* Leading zeros of a nonzero 64-bit value; both halves are counted (the
+ * "| 1" keeps each argument nonzero) and one is selected, no branch. */
+FX_STEP unsigned fx_clz64(uint64_t x)
 {
     uint32_t hi = (uint32_t)(x >> 32);
-    return (hi != 0u) ? fx_clz32(hi) : 32u + fx_clz32((uint32_t)x);
+    unsigned c_hi = fx_clz32(hi | 1u);
+    unsigned c_lo = 32u + fx_clz32((uint32_t)x | 1u);
+    return (hi != 0u) ? c_hi : c_lo;
 }
 
-/* The reciprocal of a normalised 32-bit word d1 (2^31 <= d1 < 2^32):
- * returns x = floor((2^64 - 1) / d1) - 2^32 (< 2^32) and sets
- * *rem = (2^64 - 1) - (2^32 + x) * d1, so 0 <= *rem < d1.
+/* r -= c d for the 96-bit r = r_hi:r_lo, c < 2^32, c d <= r */
+FX_STEP void fx_sub_cd(uint32_t *r_hi, uint64_t *r_lo, uint32_t c, uint64_t d)
+{
+    uint64_t a = (uint64_t)c * (uint32_t)d;
+    uint64_t b = (uint64_t)c * (uint32_t)(d >> 32) + (a >> 32); /* c d = b 2^32 + (a mod 2^32) */
+    uint64_t lo = (b << 32) | (a & 0xFFFFFFFFu);
+    *r_hi -= (uint32_t)(b >> 32) + (uint32_t)(*r_lo < lo);
+    *r_lo -= lo;
+}
+
+/* The reciprocal of a normalised divisor (2^63 <= d < 2^64):
+ * returns v = V - 2^32 with V = floor((2^96 - 1) / d), 2^32 < V < 2^33.
  *
- * Long division of 2^64 - 1 by d1 in three digits, each a 32/32 hardware
+ * Long division of 2^96 - 1 by d in three digits, each one 32/32 hardware
  * divide (UDIV on Cortex-M3/M4) of the leading bits of the remainder by the
- * leading bits of d1 rounded UP, so every digit is an underestimate and the
- * remainder r = (2^64 - 1) - q * d1 stays exact and >= 0:
- *   digit 1: q = floor((2^32-1) / (floor(d1/2^16) + 1)) * 2^16; then
- *            r < 327683 d1 < 2^50.4 (divisor relative error < 2^-15)
- *   digit 2: c = floor(floor(r/2^19) / (floor(d1/2^19) + 1)) leaves r < 81 d1
- *            (the quotient r/d1 < 327683 is found to within 2^19 (r/d1 + 1) / d1 + 1 < 81)
- *   digit 3: the same with 2^7 leaves r < (1 + 2^-17) d1 < 2 d1
- *   one conditional subtraction then gives r < d1.
- * Every floor(r / 2^k) above fits 32 bits (2^50.4 / 2^19, 81 * 2^32 / 2^7).
- * tests/test_fx_fast.c checks it against exact division for every d1
- * (FX_EXHAUSTIVE=1) or a stride through all of them (default). */
-static uint32_t fx_recip_word_i(uint32_t d1, uint32_t *rem)
-{
-    uint64_t q;
-    uint64_t r;
-    uint32_t c;
-    uint32_t ge;
-    q = (uint64_t)(0xFFFFFFFFu / ((d1 >> 16) + 1u)) << 16;
-    r = ~(q * d1); /* (2^64 - 1) - q d1; q d1 < 2^64 */
-    c = (uint32_t)(r >> 19) / ((d1 >> 19) + 1u);
-    q += c;
-    r -= (uint64_t)c * d1;
-    c = (uint32_t)(r >> 7) / ((d1 >> 7) + 1u);
-    q += c;
-    r -= (uint64_t)c * d1;
-    ge = (uint32_t)(r >= d1);
-    q += ge;
-    r -= (uint64_t)d1 & (0u - (uint64_t)ge);
-    *rem = (uint32_t)r;
-    return (uint32_t)q; /* q - 2^32: 2^32 < q < 2^33 */
-}
-
-/* The reciprocal of a normalised 64-bit divisor d (2^63 <= d < 2^64):
- * v = floor((2^96 - 1) / d) - 2^32, which is < 2^32.
- *
- * From the word reciprocal X = 2^32 + x of d1 = floor(d / 2^32) (d0 the low
- * word): X d1 = 2^64 - 1 - r, so
- *     rho = (2^96 - 1) - X d = (r 2^32 + 2^32 - 1) - X d0,
- * exactly, and V = X + floor(rho / d). Since 0 <= r < d1 and X d0 < 2^65 <= 4d,
- * -4d < rho < d: V = X - k with k in 0..4, found by adding d to rho (kept
- * exactly, as a 96-bit two's-complement number) while it is negative —
- * four fixed, branch-free passes. */
-static uint32_t fx_recip_3by2_i(uint64_t d)
-{
-    uint32_t r;
-    uint32_t x = fx_recip_word_i((uint32_t)(d >> 32), &r);
-    uint32_t d0 = (uint32_t)d;
-    uint64_t b_lo;
-    uint32_t b_hi;
-    uint64_t a;
-    uint64_t rho_lo;
-    uint32_t rho_hi;
-    int i;
-    /* B = X d0 = d0 2^32 + x d0 (65 bits: b_hi:b_lo) */
-    b_lo = (uint64_t)x * d0;
-    b_hi = 0u;
-    {
-        uint64_t t = b_lo + ((uint64_t)d0 << 32);
-        b_hi = (uint32_t)(t < b_lo);
-        b_lo = t;
-    }
-    a = ((uint64_t)r << 32) | 0xFFFFFFFFu;
-    rho_lo = a - b_lo;
-    rho_hi = 0u - b_hi - (uint32_t)(a < b_lo);
-    for (i = 0; i < 4; ++i) {
-        uint32_t neg = rho_hi >> 31;
-        uint64_t add = d & (0u - (uint64_t)neg);
-        uint64_t t = rho_lo + add;
-        rho_hi += (uint32_t)(t < add);
-        rho_lo = t;
-        x -= neg;
-    }
-    return x;
-}
-
-/* (top:r) >= d ? subtract d from it and count one more in *q : leave both.
- * The remainder of a quotient-digit estimate, top < 4. */
-static void fx_div_fix(uint32_t *top, uint64_t *r, uint32_t *q, uint64_t d)
-{
-    uint64_t t = *r - d;
-    uint32_t borrow = (uint32_t)(*r < d);
-    uint32_t ge = (uint32_t)(*top != 0u) | (borrow ^ 1u);
-    uint64_t m = 0u - (uint64_t)ge;
-    *r = (t & m) | (*r & ~m);
-    *top -= borrow & ge;
-    *q += ge;
-}
-
-/* One 32-bit quotient digit: floor(N / d) for N = n2:n1:n0 (32-bit words)
- * with N < d 2^32, d normalised and V = 2^32 + v = floor((2^96 - 1) / d).
- * Sets *rem = N - q d (< d).
- *
- * Estimate qe = floor(U V / 2^64) with U = n2:n1 (the top 64 bits of N).
- * Write delta = 2^96/d - V, 0 < delta <= 1. Then
- *   qe <= U V / 2^64 < U 2^32 / d <= N / d, so qe <= q, and
- *   q - qe < (U + 1) 2^32/d - (U 2^32/d - U delta/2^64 - 1)
- *          = 1 + 2^32/d + U delta / 2^64  <  2 + 2^-31 + (U / 2^64 - 1).
- * So q - qe <= 1 when U < 2^63 and <= 2 always: `fixes` (1 or 2, a
- * constant at each call) conditional subtractions of d from the exactly
- * computed remainder N - qe d (< 3d < 2^66, held as top:r) make it exact. */
-static uint32_t fx_div_digit(uint32_t n2, uint32_t n1, uint32_t n0, uint64_t d, uint32_t v, int fixes,
-                             uint64_t *rem)
+ * leading bits of d rounded UP, so that every digit is an underestimate and
+ * the remainder r = (2^96 - 1) - q d stays exact and >= 0 (96 bits, r_hi:r_lo):
+ *   digit 1: q = floor((2^32 - 1) / (floor(d/2^48) + 1)) 2^16; the divisor
+ *            is d/2^48 to within 2^-15, which leaves r / d < 2^144/d^2 + 2^16 + 2
+ *            < 327683, r < 2^82.4
+ *   digit 2: c = floor(floor(r/2^51) / (floor(d/2^51) + 1)) finds r/d to
+ *            within 1 + 2^51 (r/d + 1)/d < 81, so then r < 81 d < 2^70.4
+ *   digit 3: the same with 2^39 leaves r < (1 + 2^-17) d < 2 d
+ *   and one comparison adds the last unit.
+ * The digits' numerators floor(r / 2^51) < 2^31.4 and floor(r / 2^39) < 2^31.4
+ * fit 32 bits. Straight-line: no data-dependent branch or loop. */
+FX_STEP uint32_t fx_recip64(uint64_t d)
 {
     uint32_t d1 = (uint32_t)(d >> 32);
-    uint32_t d0 = (uint32_t)d;
-    uint64_t t = (uint64_t)n1 * v;
-    uint64_t s = (uint64_t)n2 * v + (t >> 32); /* U v = s 2^32 + (t mod 2^32) */
-    /* U V = U v + U 2^32 = n2 2^64 + (s + n1) 2^32 + (t mod 2^32); the last
-     * term cannot carry into the 2^64 place, and s + n1 < 2^64 */
-    uint32_t q = n2 + (uint32_t)((s + n1) >> 32);
-    uint64_t p0 = (uint64_t)q * d0;
-    uint64_t p1 = (uint64_t)q * d1 + (p0 >> 32); /* q d = p1 2^32 + (p0 mod 2^32) */
-    uint64_t n_lo = ((uint64_t)n1 << 32) | n0;
-    uint64_t p_lo = (p1 << 32) | (p0 & 0xFFFFFFFFu);
-    uint64_t r = n_lo - p_lo;
-    uint32_t top = n2 - (uint32_t)(p1 >> 32) - (uint32_t)(n_lo < p_lo); /* N - q d mod 2^96 */
-    fx_div_fix(&top, &r, &q, d);
-    if (fixes > 1) {
-        fx_div_fix(&top, &r, &q, d);
-    }
-    *rem = r;
-    return q;
+    uint32_t z = 0xFFFFFFFFu / ((d1 >> 16) + 1u);
+    uint64_t q = (uint64_t)z << 16;
+    uint64_t a = (uint64_t)z * (uint32_t)d;
+    uint64_t b = (uint64_t)z * d1 + (a >> 32); /* z d = b 2^32 + (a mod 2^32) < 2^81 */
+    /* r = (2^96 - 1) - z d 2^16 (z d 2^16 < 2^96): the words of z d 2^16 are
+     * b / 2^16, (b mod 2^16) 2^16 + a_lo / 2^16, (a_lo mod 2^16) 2^16 */
+    uint32_t r_hi = ~(uint32_t)(b >> 16);
+    uint64_t r_lo = ~((b << 48) | ((a & 0xFFFFFFFFu) << 16));
+    uint32_t c;
+    c = ((r_hi << 13) | (uint32_t)(r_lo >> 51)) / ((d1 >> 19) + 1u);
+    fx_sub_cd(&r_hi, &r_lo, c, d);
+    q += c;
+    c = ((r_hi << 25) | (uint32_t)(r_lo >> 39)) / ((d1 >> 7) + 1u);
+    fx_sub_cd(&r_hi, &r_lo, c, d);
+    q += c;
+    q += (uint64_t)((r_hi != 0u) | (r_lo >= d));
+    return (uint32_t)q; /* V - 2^32 */
 }
 
-/* q = floor((ua 2^32 + floor(ub/2)) / ub) for ub >= 1 without a 128-bit
- * type or a 64-bit divide: normalise the divisor (d = ub 2^s, top bit set),
- * take its reciprocal V (fx_recip_3by2_i), and get the quotient as two
- * 32-bit digits of n 2^s / d (fx_div_digit), each corrected exactly. *fits
- * = 0 when q >= 2^63. Straight-line code: no loop depends on the data (the
- * only data-dependent branch is the early return on overflow; UDIV's own
- * cycle count does vary, 2-12 cycles on a Cortex-M4, three of them). */
-static uint64_t fx_div_recip_q(uint64_t ua, uint64_t ub, int *fits)
+/* Estimate of one 32-bit quotient digit and its exact remainder.
+ * For N = n2:n1:n0 (32-bit words) with N < d 2^32, d normalised and
+ * V = 2^32 + v = floor((2^96 - 1) / d): returns qe = floor(U V / 2^64),
+ * U = n2:n1 (the top 64 bits of N), and sets top:r = N - qe d.
+ *
+ * Why qe is q = floor(N/d) or q - 1. Let rho = 2^96 - V d, 1 <= rho <= d
+ * (rho = ((2^96 - 1) mod d) + 1), so U V / 2^64 = U 2^32/d - U rho/(d 2^64):
+ *   qe <= U V / 2^64 < U 2^32 / d <= N / d, so qe <= q, and
+ *   N/d - U V/2^64 = eps := (n0 2^64 + U rho) / (d 2^64);
+ * q - qe >= 2 would need eps > 1 (floor(X + eps) - floor(X) >= 2).
+ *  - U < 2^63 (the upper digit): eps < 2^-31 + 1/2.
+ *  - any U <= d - 1 (the lower digit, U = the upper digit's remainder):
+ *    with n0 <= 2^32 - 1 and rho <= d, eps > 1 needs
+ *    (d - 1) rho > (d - 2^32 + 1) 2^64, so d (2^64 - d + 1) < (2^32 - 1) 2^64,
+ *    i.e. c = 2^64 - d <= 2^32 - 2. For those d, 2^96 = 2^32 d + c 2^32 with
+ *    c 2^32 < d, so rho = c 2^32 exactly, and with k = 2^32 - c >= 2,
+ *    (d - 1) c 2^32 - (d - 2^32 + 1) 2^64 = 2^32 ((1 - k) 2^64 + (k - 2) 2^32 - k^2 + k) < 0.
+ * So eps <= 1 and one correction suffices for either digit. N - qe d < 2d
+ * < 2^65: top <= 1, and the arithmetic mod 2^96 is exact. */
+FX_STEP uint32_t fx_digit_estimate(uint32_t n2, uint32_t n1, uint32_t n0, uint64_t d, uint32_t v, uint32_t *top,
+                                   uint64_t *r)
 {
-    uint64_t half = ub >> 1;
-    uint64_t mid = (ua & 0xFFFFFFFFu) + (half >> 32);
-    uint32_t n0 = (uint32_t)half;
-    uint32_t n1 = (uint32_t)mid;
-    uint32_t n2 = (uint32_t)(ua >> 32) + (uint32_t)(mid >> 32); /* n = n2:n1:n0, n2 <= 2^31 */
+    uint64_t t = (uint64_t)n1 * v;
+    uint64_t s = (uint64_t)n2 * v + (t >> 32); /* U v = s 2^32 + (t mod 2^32) */
+    /* U V = U v + U 2^32 = n2 2^64 + (s + n1) 2^32 + (t mod 2^32): the last
+     * term cannot carry into the 2^64 place, and s + n1 < 2^64 */
+    uint32_t qe = n2 + (uint32_t)((s + n1) >> 32);
+    uint64_t p0 = (uint64_t)qe * (uint32_t)d;
+    uint64_t p1 = (uint64_t)qe * (uint32_t)(d >> 32) + (p0 >> 32); /* qe d = p1 2^32 + (p0 mod 2^32) */
+    uint64_t n_lo = ((uint64_t)n1 << 32) | n0;
+    uint64_t p_lo = (p1 << 32) | (p0 & 0xFFFFFFFFu);
+    *r = n_lo - p_lo;
+    *top = n2 - (uint32_t)(p1 >> 32) - (uint32_t)(n_lo < p_lo);
+    return qe;
+}
+
+/* top:r >= d ? (the comparison as 0/1) */
+FX_STEP uint32_t fx_ge_d(uint32_t top, uint64_t r, uint64_t d)
+{
+    return (uint32_t)(top != 0u) | (uint32_t)(r >= d);
+}
+
+/* q = floor((ua 2^32 + floor(ub/2)) / ub) for ub >= 1 without a 128-bit type
+ * or a 64-bit divide; *fits = 0 (and no q) when q >= 2^63.
+ *
+ * Normalise: s = clz(ub), d = ub 2^s. For s >= 1 (ub < 2^63),
+ *     q = floor((ua 2^33 + ub) / (2 ub)) = floor(n / d),  n = (ua 2^s) 2^32 + d/2
+ * (the same floor: for odd ub, ub/2 exceeds floor(ub/2) by 1/2, and the
+ * quotient's fraction (j + 1/2)/ub with integer j < ub stays below 1); for
+ * s = 0 (ub = 2^63) n is the original numerator. n < 2^63 d < 2^127 when q
+ * fits. Then V = fx_recip64(d) and two 32-bit digits of n / d, each from
+ * fx_digit_estimate and corrected once with its exact remainder.
+ * Straight-line code except the early exit on overflow (the UDIVs' own
+ * cycle counts vary, 2-12 cycles each on a Cortex-M4; instruction counts
+ * do not). */
+FX_STEP uint64_t fx_div_recip_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    uint64_t mid = (ua & 0xFFFFFFFFu) + (ub >> 33);
+    uint32_t n2 = (uint32_t)(ua >> 32) + (uint32_t)(mid >> 32);
     unsigned sh;
     uint64_t d;
-    uint64_t nl;
-    uint64_t uh;
-    uint64_t ul;
+    uint64_t a_lo;
+    uint32_t a_hi;
+    uint64_t e;
+    uint64_t hi;
+    uint32_t u0;
+    uint32_t u1;
     uint32_t v;
     uint32_t q1;
     uint32_t q0;
-    uint64_t r1;
-    uint64_t r0;
-    /* q >= 2^63  <=>  n >= ub 2^63  <=>  floor(n / 2^63) >= ub */
-    if ((((uint64_t)n2 << 1) | (n1 >> 31)) >= ub) {
+    uint32_t top;
+    uint64_t r;
+    /* q >= 2^63 <=> ua 2^32 + floor(ub/2) >= ub 2^63 <=> its floor(/2^63),
+     * 2 n2 + bit 31 of (ua + floor(ub/2) / 2^32) mod 2^32, is >= ub */
+    if ((((uint64_t)n2 << 1) | ((uint32_t)mid >> 31)) >= ub) {
         *fits = 0;
         return UINT64_MAX;
     }
     sh = fx_clz64(ub);
     d = ub << sh;
-    nl = ((uint64_t)n1 << 32) | n0;
-    /* n 2^sh < 2^63 d < 2^127, so its top 64 bits uh < 2^63 lose nothing */
-    uh = ((uint64_t)n2 << sh) | ((nl >> 1) >> (63u - sh));
-    ul = nl << sh;
-    v = fx_recip_3by2_i(d);
-    q1 = fx_div_digit((uint32_t)(uh >> 32), (uint32_t)uh, (uint32_t)(ul >> 32), d, v, 1, &r1);
-    q0 = fx_div_digit((uint32_t)(r1 >> 32), (uint32_t)r1, (uint32_t)ul, d, v, 2, &r0);
-    (void)r0;
+    a_lo = ua << sh; /* ua 2^sh = a_hi:a_lo; a_hi < 2^31 */
+    a_hi = (uint32_t)((ua >> 1) >> (63u - sh));
+    e = d >> 1;
+    /* n = a_hi:a_lo:0 + e = u3:u2:u1:u0 */
+    u0 = (uint32_t)e;
+    mid = (a_lo & 0xFFFFFFFFu) + (e >> 32);
+    u1 = (uint32_t)mid;
+    hi = (((uint64_t)a_hi << 32) | (a_lo >> 32)) + (mid >> 32); /* u3:u2 */
+    v = fx_recip64(d);
+    q1 = fx_digit_estimate((uint32_t)(hi >> 32), (uint32_t)hi, u1, d, v, &top, &r);
+    {
+        /* one correction, remainder kept: top:r < 2d before, r < d after */
+        uint32_t ge = fx_ge_d(top, r, d);
+        r -= d & (0u - (uint64_t)ge);
+        q1 += ge;
+    }
+    q0 = fx_digit_estimate((uint32_t)(r >> 32), (uint32_t)r, u0, d, v, &top, &r);
+    q0 += fx_ge_d(top, r, d); /* one correction; this remainder is not needed */
     *fits = 1;
     return ((uint64_t)q1 << 32) | q0;
 }
@@ -391,7 +380,7 @@ static uint64_t fx_div_native_q(uint64_t ua, uint64_t ub, int *fits)
 enum { FX_DIV_NATIVE, FX_DIV_RECIP, FX_DIV_REF };
 
 /* signs, division by zero and saturation around one of the quotient paths */
-static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int path)
+FX_STEP fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int path)
 {
     uint64_t ua;
     uint64_t ub;
@@ -441,14 +430,9 @@ fx_t fx_div_ref(fx_status *st, fx_t a, fx_t b)
     return fx_div_impl(st, a, b, FX_DIV_REF);
 }
 
-uint32_t fx_recip_word(uint32_t d1, uint32_t *rem)
+uint32_t fx_recip_q96(uint64_t d)
 {
-    return fx_recip_word_i(d1, rem);
-}
-
-uint32_t fx_recip_3by2(uint64_t d)
-{
-    return fx_recip_3by2_i(d);
+    return fx_recip64(d);
 }
 
 /* ---- square root ----------------------------------------------------- *
@@ -494,7 +478,7 @@ static const uint16_t fx_rsqrt_seed[192] = {
  *           two units are subtracted: one for a rounding up, one because
  *           2^30 / sqrt(x_h) exceeds 2^62 / sqrt(m) by up to 2^-31 relative.
  * Result error < 2^-30.2 + 4 2^-30 < 2^-27.5 relative, and never above y. */
-static uint32_t fx_rsqrt_q30_i(uint64_t m)
+FX_STEP uint32_t fx_rsqrt_q30_i(uint64_t m)
 {
     uint32_t mh = (uint32_t)(m >> 32);
     uint32_t t = fx_rsqrt_seed[(uint32_t)(m >> 56) - 64u]; /* y0 in Q1.15 */
@@ -518,7 +502,7 @@ static uint32_t fx_rsqrt_q30_i(uint64_t m)
  * + e 2^15/sqrt(m) 2^-27.5 (< 0.01) + the truncations (floor(e/64): < 2^-10; the
  * final floor: < 1), i.e. by less than 1.03: S1 is floor(sqrt(M)) or one less,
  * and so is S1 / 2^k for floor(sqrt(a 2^32)) = floor(floor(sqrt(M)) / 2^k). */
-static uint64_t fx_sqrt_estimate(uint64_t a)
+FX_STEP uint64_t fx_sqrt_estimate(uint64_t a)
 {
     unsigned sh = fx_clz64(a) & ~1u; /* even; a < 2^63, so the top bit lands at 62 or 63 */
     uint64_t m = a << sh;

@@ -122,14 +122,11 @@ fx_t fx_div_ref(fx_status *st, fx_t a, fx_t b);
 fx_t fx_sqrt_ref(fx_status *st, fx_t a);
 
 /* Internals of fx_div / fx_sqrt, exported for tests/test_fx_fast.c:
- *   fx_recip_word(d1, &r): floor((2^64-1)/d1) - 2^32 for 2^31 <= d1 < 2^32,
- *                          r = the remainder (< d1)
- *   fx_recip_3by2(d):      floor((2^96-1)/d) - 2^32 for 2^63 <= d < 2^64
+ *   fx_recip_q96(d):       floor((2^96-1)/d) - 2^32 for 2^63 <= d < 2^64
  *   fx_rsqrt_q30(m):       Y with Y <= 2^62/sqrt(m) < Y (1 + 2^-27.5),
  *                          2^62 <= m < 2^64
  *   fx_sqrt_floor_est(a):  floor(sqrt(a 2^32)) or one less, 1 <= a < 2^63 */
-uint32_t fx_recip_word(uint32_t d1, uint32_t *rem);
-uint32_t fx_recip_3by2(uint64_t d);
+uint32_t fx_recip_q96(uint64_t d);
 uint32_t fx_rsqrt_q30(uint64_t m);
 uint64_t fx_sqrt_floor_est(uint64_t a);
 
