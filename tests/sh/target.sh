@@ -12,6 +12,8 @@
 #   3b. the twelve gymnast landings (4 trials x models 1-3): the final state
 #      hash each target prints equals the "State hash" `landing simulate`
 #      computes for the same landing with the product's host build
+#   3c. fx_exact: on host, M4 and M3, fx_div / fx_sqrt equal the bit-serial
+#      references fx_div_ref / fx_sqrt_ref on 64000 random operand pairs
 #   4. footprint (.text .rodata .data .bss .stack) and the RAM budget
 #   5. no floating-point instruction, no soft-float helper, no heap, no
 #      undefined symbol in the ELFs — and the scans and linker assertions
@@ -215,6 +217,22 @@ else
         fi
     done <"$TMP/gm-ref.txt"
 fi
+
+# ---- 3c. fx_div / fx_sqrt == their bit-serial references on each CPU ---------
+# scenario fx_exact (target/scn_fx_exact.c) prints its mismatch count against
+# fx_div_ref / fx_sqrt_ref as "final"; its hash (the fast results) is already
+# compared host vs target above
+for src in host-ref.txt qemu-m4.scn qemu-m3.scn; do
+    line=$(grep '^scenario fx_exact ' "$TMP/$src")
+    steps=$(echo "$line" | sed -n 's/^scenario fx_exact steps \([0-9]*\) .*/\1/p')
+    final=$(echo "$line" | sed -n 's/.* final \(0x[0-9a-f]*\)$/\1/p')
+    if [ -n "$steps" ] && [ "$steps" -gt 0 ] && [ "$final" = "0x0000000000000000" ]; then
+        ok "fx_exact ($src): fx_div, fx_div_portable, fx_sqrt == the references on $((steps * 64)) operand pairs"
+    else
+        bad "fx_exact ($src): fx_div, fx_div_portable, fx_sqrt == the references" \
+            "line: '$line' (final = (div mismatches << 32) | sqrt mismatches)"
+    fi
+done
 
 # ---- 4. footprint and budget ------------------------------------------------
 for c in $CPUS; do
