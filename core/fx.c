@@ -144,8 +144,8 @@ fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k)
  * < 2^63 or the result saturates. Three ways to get it:
  *   - native: one 128/64 hardware divide (x86-64 divq) or the compiler's
  *     __int128 division, where the host has them;
- *   - recip: what a 32-bit target runs (fx_div_recip_q, below), about 40×
- *     cheaper on a Cortex-M4 than
+ *   - recip: what a 32-bit target runs (fx_div_recip_q, below): 191-195
+ *     Cortex-M4 instructions per call against 2216 for
  *   - ref: the original 64-pass shift-subtract loop (fx_udiv128_portable),
  *     kept as the reference the other two are tested against.
  */
@@ -177,7 +177,8 @@ FX_STEP unsigned fx_clz32(uint32_t x)
 }
 
 /* Leading zeros of a nonzero 64-bit value; both halves are counted (the
- * "| 1" keeps each argument nonzero) and one is selected, no branch. */
+ * "| 1" keeps each argument nonzero) and one is selected (GCC for the M4
+ * still branches on hi == 0: one instruction's difference). */
 FX_STEP unsigned fx_clz64(uint64_t x)
 {
     uint32_t hi = (uint32_t)(x >> 32);
@@ -443,7 +444,9 @@ uint32_t fx_recip_q96(uint64_t d)
 
 /* 2^19 / sqrt(i + 64.5), rounded: 1/sqrt(x) in Q1.15 at the middle of the
  * cell [(i+64)/256, (i+65)/256) of x in [1/4, 1); relative error over the
- * cell < 2^-8 (tests/test_fx_fast.c recomputes every entry). */
+ * cell < 2^-8 (1/(4 (i + 64)) from the half-cell, plus the rounding).
+ * tests/test_fx_fast.c checks the resulting fx_rsqrt_q30 bound at both ends
+ * of every cell, where the seed is furthest off. */
 static const uint16_t fx_rsqrt_seed[192] = {
     65281, 64781, 64292, 63814, 63347, 62889, 62442, 62004, 61575, 61154, 60742, 60339,
     59943, 59555, 59175, 58801, 58435, 58075, 57722, 57376, 57035, 56700, 56372, 56049,
@@ -463,7 +466,7 @@ static const uint16_t fx_rsqrt_seed[192] = {
     33530, 33461, 33393, 33326, 33259, 33192, 33126, 33060, 32994, 32929, 32864, 32800,
 };
 
-/* y = 2^62 / sqrt(m) for 2^62 <= m < 2^64, from below: Y <= y < Y (1 + 2^-28).
+/* y = 2^62 / sqrt(m) for 2^62 <= m < 2^64, from below: Y <= y < Y (1 + 2^-27.5).
  * (y is in (2^30, 2^31]: 1/sqrt(m / 2^64), which is in (1, 2], in Q2.30.)
  *
  * Newton's step for 1/sqrt(x), y' = y (3 - x y^2) / 2, never overshoots in

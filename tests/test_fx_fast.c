@@ -8,7 +8,7 @@
  * bounds the exactness proofs in core/fx.c rest on.
  *
  * FX_EXHAUSTIVE=1 in the environment multiplies the random counts by 50
- * (about 3 minutes instead of a few seconds).
+ * (about 65 s instead of 2-3 s: 200 M division pairs, 150 M roots).
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -514,15 +514,15 @@ static void test_sqrt(void)
             }
         }
         for (n = 0; n < 1000000L * scale; ++n) {
-            uint64_t m = (n < 256) ? ((n < 128) ? ((uint64_t)(n + 64) << 56) : ((uint64_t)(n - 64) << 56) - 1u)
-                                   : (check_rand64() | ((uint64_t)1 << 62)) >> (check_rand64() & 1u);
+            /* first both ends of each of the 192 seed cells idx 2^56 ..
+             * (idx + 1) 2^56 - 1, idx = 64..255, then random m */
+            uint64_t m = (n < 192) ? ((uint64_t)(n + 64) << 56)
+                         : (n < 384) ? (((uint64_t)(n - 192 + 65) << 56) - 1u)
+                                     : ((check_rand64() | ((uint64_t)1 << 62)) >> (check_rand64() & 1u)) |
+                                           ((uint64_t)1 << 62);
             long double y = 4611686018427387904.0L / sqrtl((long double)m); /* 2^62 / sqrt(m) */
             uint32_t got;
             double rel;
-            if (m < ((uint64_t)1 << 62)) {
-                m |= (uint64_t)1 << 62;
-                y = 4611686018427387904.0L / sqrtl((long double)m);
-            }
             got = fx_rsqrt_q30(m);
             rel = (double)((y - (long double)got) / y);
             if ((long double)got > y) {
