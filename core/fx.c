@@ -4,6 +4,8 @@
  */
 #include "fx.h"
 
+#include <limits.h>
+
 #if defined(__SIZEOF_INT128__) && !defined(FX_PORTABLE_128)
 #define FX_HAVE_INT128 1
 __extension__ typedef unsigned __int128 fx_native_u128;
@@ -134,9 +136,252 @@ fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k)
     return neg ? -(fx_t)p.lo : (fx_t)p.lo;
 }
 
-/* ---- divide ---------------------------------------------------------- */
+/* ---- divide ---------------------------------------------------------- *
+ *
+ * Every path computes the same integer: for ua = |a|, ub = |b| (ub >= 1),
+ *     q = floor(n / ub),  n = ua * 2^32 + floor(ub / 2)  (< 2^96),
+ * i.e. |a| / |b| in Q32.32 rounded to nearest, ties away from zero; q must be
+ * < 2^63 or the result saturates. Three ways to get it:
+ *   - native: one 128/64 hardware divide (x86-64 divq) or the compiler's
+ *     __int128 division, where the host has them;
+ *   - recip: what a 32-bit target runs (fx_div_recip_q, below): 191-195
+ *     Cortex-M4 instructions per call against 2216 for
+ *   - ref: the original 64-pass shift-subtract loop (fx_udiv128_portable),
+ *     kept as the reference the other two are tested against.
+ */
 
-static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
+/* Force inlining of the small steps below (each has one or two callers);
+ * the call and argument-passing overhead would otherwise be a fifth of a
+ * Cortex-M4 division. */
+#if defined(__GNUC__)
+#define FX_STEP static inline __attribute__((always_inline))
+#else
+#define FX_STEP static inline
+#endif
+
+/* Leading zeros of a nonzero 32-bit value. */
+FX_STEP unsigned fx_clz32(uint32_t x)
+{
+#if defined(__GNUC__) && (UINT_MAX == 0xFFFFFFFFu)
+    return (unsigned)__builtin_clz(x); /* CLZ on ARMv7-M, BSR/LZCNT on x86 */
+#else
+    unsigned n = 0u;
+    unsigned k;
+    for (k = 16u; k != 0u; k >>= 1) { /* five passes */
+        uint32_t up = (uint32_t)((x >> (32u - k)) == 0u);
+        n += k & (0u - up);
+        x <<= k & (0u - up);
+    }
+    return n;
+#endif
+}
+
+/* Leading zeros of a nonzero 64-bit value; both halves are counted (the
+ * "| 1" keeps each argument nonzero) and one is selected (GCC for the M4
+ * still branches on hi == 0: one instruction's difference). */
+FX_STEP unsigned fx_clz64(uint64_t x)
+{
+    uint32_t hi = (uint32_t)(x >> 32);
+    unsigned c_hi = fx_clz32(hi | 1u);
+    unsigned c_lo = 32u + fx_clz32((uint32_t)x | 1u);
+    return (hi != 0u) ? c_hi : c_lo;
+}
+
+/* r -= c d for the 96-bit r = r_hi:r_lo, c < 2^32, c d <= r */
+FX_STEP void fx_sub_cd(uint32_t *r_hi, uint64_t *r_lo, uint32_t c, uint64_t d)
+{
+    uint64_t a = (uint64_t)c * (uint32_t)d;
+    uint64_t b = (uint64_t)c * (uint32_t)(d >> 32) + (a >> 32); /* c d = b 2^32 + (a mod 2^32) */
+    uint64_t lo = (b << 32) | (a & 0xFFFFFFFFu);
+    *r_hi -= (uint32_t)(b >> 32) + (uint32_t)(*r_lo < lo);
+    *r_lo -= lo;
+}
+
+/* The reciprocal of a normalised divisor (2^63 <= d < 2^64):
+ * returns v = V - 2^32 with V = floor((2^96 - 1) / d), 2^32 < V < 2^33.
+ *
+ * Long division of 2^96 - 1 by d in three digits, each one 32/32 hardware
+ * divide (UDIV on Cortex-M3/M4) of the leading bits of the remainder by the
+ * leading bits of d rounded UP, so that every digit is an underestimate and
+ * the remainder r = (2^96 - 1) - q d stays exact and >= 0 (96 bits, r_hi:r_lo):
+ *   digit 1: q = floor((2^32 - 1) / (floor(d/2^48) + 1)) 2^16; the divisor
+ *            is d/2^48 to within 2^-15, which leaves r / d < 2^144/d^2 + 2^16 + 2
+ *            < 327683, r < 2^82.4
+ *   digit 2: c = floor(floor(r/2^51) / (floor(d/2^51) + 1)) finds r/d to
+ *            within 1 + 2^51 (r/d + 1)/d < 81, so then r < 81 d < 2^70.4
+ *   digit 3: the same with 2^39 leaves r < (1 + 2^-17) d < 2 d
+ *   and one comparison adds the last unit.
+ * The digits' numerators floor(r / 2^51) < 2^31.4 and floor(r / 2^39) < 2^31.4
+ * fit 32 bits. Straight-line: no data-dependent branch or loop. */
+FX_STEP uint32_t fx_recip64(uint64_t d)
+{
+    uint32_t d1 = (uint32_t)(d >> 32);
+    uint32_t z = 0xFFFFFFFFu / ((d1 >> 16) + 1u);
+    uint64_t q = (uint64_t)z << 16;
+    uint64_t a = (uint64_t)z * (uint32_t)d;
+    uint64_t b = (uint64_t)z * d1 + (a >> 32); /* z d = b 2^32 + (a mod 2^32) < 2^81 */
+    /* r = (2^96 - 1) - z d 2^16 (z d 2^16 < 2^96): the words of z d 2^16 are
+     * b / 2^16, (b mod 2^16) 2^16 + a_lo / 2^16, (a_lo mod 2^16) 2^16 */
+    uint32_t r_hi = ~(uint32_t)(b >> 16);
+    uint64_t r_lo = ~((b << 48) | ((a & 0xFFFFFFFFu) << 16));
+    uint32_t c;
+    c = ((r_hi << 13) | (uint32_t)(r_lo >> 51)) / ((d1 >> 19) + 1u);
+    fx_sub_cd(&r_hi, &r_lo, c, d);
+    q += c;
+    c = ((r_hi << 25) | (uint32_t)(r_lo >> 39)) / ((d1 >> 7) + 1u);
+    fx_sub_cd(&r_hi, &r_lo, c, d);
+    q += c;
+    q += (uint64_t)((r_hi != 0u) | (r_lo >= d));
+    return (uint32_t)q; /* V - 2^32 */
+}
+
+/* Estimate of one 32-bit quotient digit and its exact remainder.
+ * For N = n2:n1:n0 (32-bit words) with N < d 2^32, d normalised and
+ * V = 2^32 + v = floor((2^96 - 1) / d): returns qe = floor(U V / 2^64),
+ * U = n2:n1 (the top 64 bits of N), and sets top:r = N - qe d.
+ *
+ * Why qe is q = floor(N/d) or q - 1. Let rho = 2^96 - V d, 1 <= rho <= d
+ * (rho = ((2^96 - 1) mod d) + 1), so U V / 2^64 = U 2^32/d - U rho/(d 2^64):
+ *   qe <= U V / 2^64 < U 2^32 / d <= N / d, so qe <= q, and
+ *   N/d - U V/2^64 = eps := (n0 2^64 + U rho) / (d 2^64);
+ * q - qe >= 2 would need eps > 1 (floor(X + eps) - floor(X) >= 2).
+ *  - U < 2^63 (the upper digit): eps < 2^-31 + 1/2.
+ *  - any U <= d - 1 (the lower digit, U = the upper digit's remainder):
+ *    with n0 <= 2^32 - 1 and rho <= d, eps > 1 needs
+ *    (d - 1) rho > (d - 2^32 + 1) 2^64, so d (2^64 - d + 1) < (2^32 - 1) 2^64,
+ *    i.e. c = 2^64 - d <= 2^32 - 2. For those d, 2^96 = 2^32 d + c 2^32 with
+ *    c 2^32 < d, so rho = c 2^32 exactly, and with k = 2^32 - c >= 2,
+ *    (d - 1) c 2^32 - (d - 2^32 + 1) 2^64 = 2^32 ((1 - k) 2^64 + (k - 2) 2^32 - k^2 + k) < 0.
+ * So eps <= 1 and one correction suffices for either digit. N - qe d < 2d
+ * < 2^65: top <= 1, and the arithmetic mod 2^96 is exact. */
+FX_STEP uint32_t fx_digit_estimate(uint32_t n2, uint32_t n1, uint32_t n0, uint64_t d, uint32_t v, uint32_t *top,
+                                   uint64_t *r)
+{
+    uint64_t t = (uint64_t)n1 * v;
+    uint64_t s = (uint64_t)n2 * v + (t >> 32); /* U v = s 2^32 + (t mod 2^32) */
+    /* U V = U v + U 2^32 = n2 2^64 + (s + n1) 2^32 + (t mod 2^32): the last
+     * term cannot carry into the 2^64 place, and s + n1 < 2^64 */
+    uint32_t qe = n2 + (uint32_t)((s + n1) >> 32);
+    uint64_t p0 = (uint64_t)qe * (uint32_t)d;
+    uint64_t p1 = (uint64_t)qe * (uint32_t)(d >> 32) + (p0 >> 32); /* qe d = p1 2^32 + (p0 mod 2^32) */
+    uint64_t n_lo = ((uint64_t)n1 << 32) | n0;
+    uint64_t p_lo = (p1 << 32) | (p0 & 0xFFFFFFFFu);
+    *r = n_lo - p_lo;
+    *top = n2 - (uint32_t)(p1 >> 32) - (uint32_t)(n_lo < p_lo);
+    return qe;
+}
+
+/* top:r >= d ? (the comparison as 0/1) */
+FX_STEP uint32_t fx_ge_d(uint32_t top, uint64_t r, uint64_t d)
+{
+    return (uint32_t)(top != 0u) | (uint32_t)(r >= d);
+}
+
+/* q = floor((ua 2^32 + floor(ub/2)) / ub) for ub >= 1 without a 128-bit type
+ * or a 64-bit divide; *fits = 0 (and no q) when q >= 2^63.
+ *
+ * Normalise: s = clz(ub), d = ub 2^s. For s >= 1 (ub < 2^63),
+ *     q = floor((ua 2^33 + ub) / (2 ub)) = floor(n / d),  n = (ua 2^s) 2^32 + d/2
+ * (the same floor: for odd ub, ub/2 exceeds floor(ub/2) by 1/2, and the
+ * quotient's fraction (j + 1/2)/ub with integer j < ub stays below 1); for
+ * s = 0 (ub = 2^63) n is the original numerator. n < 2^63 d < 2^127 when q
+ * fits. Then V = fx_recip64(d) and two 32-bit digits of n / d, each from
+ * fx_digit_estimate and corrected once with its exact remainder.
+ * Straight-line code except the early exit on overflow (the UDIVs' own
+ * cycle counts vary, 2-12 cycles each on a Cortex-M4; instruction counts
+ * do not). */
+FX_STEP uint64_t fx_div_recip_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    uint64_t mid = (ua & 0xFFFFFFFFu) + (ub >> 33);
+    uint32_t n2 = (uint32_t)(ua >> 32) + (uint32_t)(mid >> 32);
+    unsigned sh;
+    uint64_t d;
+    uint64_t a_lo;
+    uint32_t a_hi;
+    uint64_t e;
+    uint64_t hi;
+    uint32_t u0;
+    uint32_t u1;
+    uint32_t v;
+    uint32_t q1;
+    uint32_t q0;
+    uint32_t top;
+    uint64_t r;
+    /* q >= 2^63 <=> ua 2^32 + floor(ub/2) >= ub 2^63 <=> its floor(/2^63),
+     * 2 n2 + bit 31 of (ua + floor(ub/2) / 2^32) mod 2^32, is >= ub */
+    if ((((uint64_t)n2 << 1) | ((uint32_t)mid >> 31)) >= ub) {
+        *fits = 0;
+        return UINT64_MAX;
+    }
+    sh = fx_clz64(ub);
+    d = ub << sh;
+    a_lo = ua << sh; /* ua 2^sh = a_hi:a_lo; a_hi < 2^31 */
+    a_hi = (uint32_t)((ua >> 1) >> (63u - sh));
+    e = d >> 1;
+    /* n = a_hi:a_lo:0 + e = u3:u2:u1:u0 */
+    u0 = (uint32_t)e;
+    mid = (a_lo & 0xFFFFFFFFu) + (e >> 32);
+    u1 = (uint32_t)mid;
+    hi = (((uint64_t)a_hi << 32) | (a_lo >> 32)) + (mid >> 32); /* u3:u2 */
+    v = fx_recip64(d);
+    q1 = fx_digit_estimate((uint32_t)(hi >> 32), (uint32_t)hi, u1, d, v, &top, &r);
+    {
+        /* one correction, remainder kept: top:r < 2d before, r < d after */
+        uint32_t ge = fx_ge_d(top, r, d);
+        r -= d & (0u - (uint64_t)ge);
+        q1 += ge;
+    }
+    q0 = fx_digit_estimate((uint32_t)(r >> 32), (uint32_t)r, u0, d, v, &top, &r);
+    q0 += fx_ge_d(top, r, d); /* one correction; this remainder is not needed */
+    *fits = 1;
+    return ((uint64_t)q1 << 32) | q0;
+}
+
+/* the original: 128-bit numerator through the 64-pass loop */
+static uint64_t fx_div_ref_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    fx_u128 n;
+    uint64_t q;
+    n.hi = ua >> 32;
+    n.lo = ua << 32;
+    n = fx_u128_add64(n, ub >> 1); /* round half away from zero */
+    q = fx_udiv128_portable(n, ub, fits);
+    if (q > (uint64_t)FX_MAX) {
+        *fits = 0;
+    }
+    return q;
+}
+
+#if FX_HAVE_INT128
+static uint64_t fx_div_native_q(uint64_t ua, uint64_t ub, int *fits)
+{
+    fx_native_u128 n = ((fx_native_u128)ua << 32) + (ub >> 1);
+    uint64_t n_hi = (uint64_t)(n >> 64);
+    uint64_t q;
+    if (n_hi >= ub) { /* quotient >= 2^64 */
+        *fits = 0;
+        return UINT64_MAX;
+    }
+#if defined(__x86_64__) && defined(__GNUC__)
+    {
+        /* one 128/64 hardware divide (exact, so the same result as the
+         * other paths); safe because n_hi < ub, so it cannot trap */
+        uint64_t rem;
+        __asm__("divq %4" : "=a"(q), "=d"(rem) : "a"((uint64_t)n), "d"(n_hi), "rm"(ub) : "cc");
+        (void)rem;
+    }
+#else
+    q = (uint64_t)(n / ub);
+#endif
+    *fits = (q <= (uint64_t)FX_MAX);
+    return q;
+}
+#endif
+
+enum { FX_DIV_NATIVE, FX_DIV_RECIP, FX_DIV_REF };
+
+/* signs, division by zero and saturation around one of the quotient paths */
+FX_STEP fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int path)
 {
     uint64_t ua;
     uint64_t ub;
@@ -151,38 +396,14 @@ static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
     ub = fx_mag(b);
     neg = ((a < 0) != (b < 0));
 #if FX_HAVE_INT128
-    if (!portable) {
-        fx_native_u128 n = ((fx_native_u128)ua << 32) + (ub >> 1);
-        uint64_t n_hi = (uint64_t)(n >> 64);
-        if (n_hi >= ub) { /* quotient >= 2^64 */
-            fits = 0;
-            q = 0u;
-        } else {
-#if defined(__x86_64__) && defined(__GNUC__)
-            /* one 128/64 hardware divide (exact, so the same result as the
-             * portable path); safe because n_hi < ub, so it cannot trap */
-            uint64_t rem;
-            __asm__("divq %4" : "=a"(q), "=d"(rem) : "a"((uint64_t)n), "d"(n_hi), "rm"(ub) : "cc");
-            (void)rem;
-#else
-            q = (uint64_t)(n / ub);
-#endif
-        }
-        if (fits && (q > (uint64_t)FX_MAX)) {
-            fits = 0;
-        }
+    if (path == FX_DIV_NATIVE) {
+        q = fx_div_native_q(ua, ub, &fits);
     } else
 #endif
-    {
-        fx_u128 n;
-        (void)portable;
-        n.hi = ua >> 32;
-        n.lo = ua << 32;
-        n = fx_u128_add64(n, ub >> 1); /* round half away from zero */
-        q = fx_udiv128_portable(n, ub, &fits);
-        if (q > (uint64_t)FX_MAX) {
-            fits = 0;
-        }
+    if (path == FX_DIV_REF) {
+        q = fx_div_ref_q(ua, ub, &fits);
+    } else {
+        q = fx_div_recip_q(ua, ub, &fits);
     }
     if (!fits) {
         fx_flag(st, FX_F_DIV_OVF);
@@ -193,17 +414,146 @@ static fx_t fx_div_impl(fx_status *st, fx_t a, fx_t b, int portable)
 
 fx_t fx_div(fx_status *st, fx_t a, fx_t b)
 {
-    return fx_div_impl(st, a, b, 0);
+#if FX_HAVE_INT128
+    return fx_div_impl(st, a, b, FX_DIV_NATIVE);
+#else
+    return fx_div_impl(st, a, b, FX_DIV_RECIP);
+#endif
 }
 
 fx_t fx_div_portable(fx_status *st, fx_t a, fx_t b)
 {
-    return fx_div_impl(st, a, b, 1);
+    return fx_div_impl(st, a, b, FX_DIV_RECIP);
 }
 
-/* ---- square root ----------------------------------------------------- */
+fx_t fx_div_ref(fx_status *st, fx_t a, fx_t b)
+{
+    return fx_div_impl(st, a, b, FX_DIV_REF);
+}
 
+uint32_t fx_recip_q96(uint64_t d)
+{
+    return fx_recip64(d);
+}
+
+/* ---- square root ----------------------------------------------------- *
+ *
+ * Both paths return round(sqrt(N)) for N = a * 2^32 (a >= 0, N < 2^95): the
+ * integer root s = floor(sqrt(N)) plus one if N - s^2 > s, i.e. if
+ * sqrt(N) > s + 1/2 (never equal: N is an integer). */
+
+/* 2^19 / sqrt(i + 64.5), rounded: 1/sqrt(x) in Q1.15 at the middle of the
+ * cell [(i+64)/256, (i+65)/256) of x in [1/4, 1); relative error over the
+ * cell < 2^-8 (1/(4 (i + 64)) from the half-cell, plus the rounding).
+ * tests/test_fx_fast.c checks the resulting fx_rsqrt_q30 bound at both ends
+ * of every cell, where the seed is furthest off. */
+static const uint16_t fx_rsqrt_seed[192] = {
+    65281, 64781, 64292, 63814, 63347, 62889, 62442, 62004, 61575, 61154, 60742, 60339,
+    59943, 59555, 59175, 58801, 58435, 58075, 57722, 57376, 57035, 56700, 56372, 56049,
+    55731, 55419, 55112, 54810, 54513, 54221, 53933, 53650, 53371, 53097, 52826, 52560,
+    52298, 52040, 51785, 51535, 51288, 51044, 50804, 50567, 50333, 50103, 49876, 49652,
+    49430, 49212, 48997, 48784, 48574, 48367, 48163, 47961, 47761, 47564, 47370, 47178,
+    46988, 46800, 46615, 46432, 46251, 46072, 45895, 45720, 45547, 45376, 45207, 45040,
+    44875, 44711, 44550, 44390, 44232, 44075, 43920, 43767, 43615, 43465, 43316, 43169,
+    43024, 42879, 42737, 42595, 42456, 42317, 42180, 42044, 41910, 41776, 41644, 41514,
+    41384, 41256, 41129, 41003, 40878, 40754, 40631, 40510, 40390, 40270, 40152, 40035,
+    39919, 39803, 39689, 39576, 39464, 39352, 39242, 39133, 39024, 38916, 38810, 38704,
+    38599, 38494, 38391, 38289, 38187, 38086, 37986, 37887, 37788, 37690, 37593, 37497,
+    37401, 37307, 37213, 37119, 37027, 36935, 36843, 36753, 36663, 36573, 36485, 36397,
+    36309, 36222, 36136, 36051, 35966, 35882, 35798, 35715, 35632, 35550, 35469, 35388,
+    35307, 35228, 35148, 35070, 34991, 34914, 34837, 34760, 34684, 34608, 34533, 34458,
+    34384, 34310, 34237, 34164, 34092, 34020, 33949, 33878, 33807, 33737, 33668, 33599,
+    33530, 33461, 33393, 33326, 33259, 33192, 33126, 33060, 32994, 32929, 32864, 32800,
+};
+
+/* y = 2^62 / sqrt(m) for 2^62 <= m < 2^64, from below: Y <= y < Y (1 + 2^-27.5).
+ * (y is in (2^30, 2^31]: 1/sqrt(m / 2^64), which is in (1, 2], in Q2.30.)
+ *
+ * Newton's step for 1/sqrt(x), y' = y (3 - x y^2) / 2, never overshoots in
+ * exact arithmetic (y' = y*(1 - 3/2 e^2 + 1/2 e^3) for y = y*(1 - e)), and
+ * squares the relative error (times 3/2). With x_h = floor(m / 2^32) / 2^32:
+ *   seed:   error < 2^-8 (table)
+ *   step 1: Q2.30 with 32-bit products: error < 3/2 2^-16 + 2 2^-30; one
+ *           unit is subtracted so that y1 <= 2^30 / sqrt(x_h) (the rounding
+ *           of x y0^2 down can put the result up to one unit above), which
+ *           keeps 1 - x_h y1^2 >= 0 for the unsigned residual in step 2
+ *   step 2: residual 1 - x_h y1^2 to 2^-60, error < 3/2 (2^-15.4)^2 + 2 2^-30;
+ *           two units are subtracted: one for a rounding up, one because
+ *           2^30 / sqrt(x_h) exceeds 2^62 / sqrt(m) by up to 2^-31 relative.
+ * Result error < 2^-30.2 + 4 2^-30 < 2^-27.5 relative, and never above y. */
+FX_STEP uint32_t fx_rsqrt_q30_i(uint64_t m)
+{
+    uint32_t mh = (uint32_t)(m >> 32);
+    uint32_t t = fx_rsqrt_seed[(uint32_t)(m >> 56) - 64u]; /* y0 in Q1.15 */
+    uint32_t w = (uint32_t)(((uint64_t)mh * (t * t)) >> 32); /* x y0^2 in Q2.30 */
+    uint32_t y1 = (uint32_t)(((uint64_t)t * (3u * 0x40000000u - w)) >> 16) - 1u;
+    uint64_t yy = (uint64_t)y1 * y1;                                              /* y1^2, Q4.60 */
+    uint64_t z = (uint64_t)mh * (yy >> 32) + (((uint64_t)mh * (uint32_t)yy) >> 32); /* x y1^2, Q4.60 */
+    uint64_t res = ((uint64_t)1 << 60) - z;                                        /* 1 - x y1^2 >= 0, < 2^46 */
+    return y1 + (uint32_t)(((uint64_t)y1 * (uint32_t)(res >> 16)) >> 45) - 2u;
+}
+
+/* floor(sqrt(a 2^32)) for 1 <= a < 2^63, or one less; never more.
+ *
+ * m = a 4^k in [2^62, 2^64); y = fx_rsqrt_q30_i(m); s0 = floor(m y / 2^62) <= sqrt(m)
+ * (error < 2^32 2^-27.5 + 1 < 24); then one Heron step at the 48-bit scale with
+ * the reciprocal taken from y: with M = m 2^32, S = s0 2^16 and
+ * e = m - s0^2 (>= 0, < 48 2^32),
+ *     S1 = S + floor(e y / 2^47)   (~ S + (M - S^2) / (2 sqrt(M))).
+ * Since y <= 2^62/sqrt(m) and S <= sqrt(M), S1 <= S + (M - S^2)/(2 sqrt M) <= sqrt(M);
+ * it falls short of sqrt(M) by (sqrt M - S)^2 / (2 sqrt M) (< 24^2 2^32 / 2^48 < 0.01)
+ * + e 2^15/sqrt(m) 2^-27.5 (< 0.01) + the truncations (floor(e/64): < 2^-10; the
+ * final floor: < 1), i.e. by less than 1.03: S1 is floor(sqrt(M)) or one less,
+ * and so is S1 / 2^k for floor(sqrt(a 2^32)) = floor(floor(sqrt(M)) / 2^k). */
+FX_STEP uint64_t fx_sqrt_estimate(uint64_t a)
+{
+    unsigned sh = fx_clz64(a) & ~1u; /* even; a < 2^63, so the top bit lands at 62 or 63 */
+    uint64_t m = a << sh;
+    uint32_t y = fx_rsqrt_q30_i(m);
+    uint64_t p = (uint64_t)(uint32_t)(m >> 32) * y + (((uint64_t)(uint32_t)m * y) >> 32); /* floor(m y / 2^32) */
+    uint32_t s0 = (uint32_t)(p >> 30);
+    uint64_t e = m - (uint64_t)s0 * s0;
+    uint64_t s1 = ((uint64_t)s0 << 16) + (((uint64_t)(uint32_t)(e >> 6) * y) >> 41); /* e/64 < 2^32 */
+    return s1 >> (sh >> 1);
+}
+
+/* round(sqrt(a 2^32)) from the estimate: one exact correction (the
+ * remainder is < 4 s < 2^50, so it is exact in 64 bits), then the rounding
+ * rule. Straight-line except the a < 0 exit; a = 0 runs the same code on
+ * a = 1 and masks the result. */
 fx_t fx_sqrt(fx_status *st, fx_t a)
+{
+    uint64_t ua;
+    uint64_t s;
+    uint64_t rem;
+    uint64_t up;
+    uint64_t keep;
+    if (a < 0) {
+        fx_flag(st, FX_F_DOMAIN);
+        return 0;
+    }
+    keep = 0u - (uint64_t)(a != 0);
+    ua = (uint64_t)a | (keep + 1u); /* a, or 1 for a = 0 */
+    s = fx_sqrt_estimate(ua);
+    rem = (ua << 32) - s * s; /* N - s^2 mod 2^64, exact: 0 <= . < 4 s + 4 */
+    up = (uint64_t)(rem > 2u * s); /* (s + 1)^2 <= N */
+    rem -= (2u * s + 1u) & (0u - up);
+    s += up;
+    s += (uint64_t)(rem > s); /* round to nearest */
+    return (fx_t)(s & keep);
+}
+
+uint32_t fx_rsqrt_q30(uint64_t m)
+{
+    return fx_rsqrt_q30_i(m);
+}
+
+uint64_t fx_sqrt_floor_est(uint64_t a)
+{
+    return fx_sqrt_estimate(a);
+}
+
+fx_t fx_sqrt_ref(fx_status *st, fx_t a)
 {
     /* result_raw = round(sqrt(a_raw * 2^32)); the radicand is < 2^95, so
      * the root has at most 48 bits: 48 digit-by-digit passes. */
