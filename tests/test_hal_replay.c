@@ -117,7 +117,11 @@ static void test_trial(void)
     CHECK(rig_synth_write_log(&sc, f, "can0") == 40000);
     fclose(f);
     CHECK(hal_replay_open(&can, path_log, HAL_REPLAY_FAST) == 0);
-    CHECK(hal_recorder_open(&rec, path_rec, "can0", 0) == 0);
+    /* the whole trial fits in the queue: replayed as fast as possible, the
+     * 40000 frames arrive faster than the writer thread drains them on a
+     * loaded machine, and a loss there (counted, as designed) is not what
+     * this case tests; test_recorder_overflow covers the loss path */
+    CHECK(hal_recorder_open(&rec, path_rec, "can0", 65536) == 0);
     memset(&c, 0, sizeof c);
     CHECK(rig_input_init(&ri, can, rec, NULL, path_log, 5, hal_issue_print_file, stdout, on_sample, &c) == 0);
     while (!ri.ended) {
