@@ -28,6 +28,8 @@ int cmd_replay(int argc, char **argv);
 int cmd_report_ch3(int argc, char **argv);
 int cmd_reproduce(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
+int cmd_rig(int argc, char **argv);
+int cmd_bench_rig(int argc, char **argv);
 int cmd_synth(int argc, char **argv);
 int cmd_diagnose(int argc, char **argv);
 

@@ -14,6 +14,8 @@ static const cli_command commands[] = {
     { "reproduce", cmd_reproduce, "the main job: Chapters 3, 5 and 6 of the thesis rerun, report.md beside the thesis's tables" },
     { "bench", cmd_bench, "speed and per-step instruction counts of the landing model (fixed, double)" },
     { "replay", cmd_replay, "summarise a recorded CAN trial (candump -l log); --csv writes its samples" },
+    { "rig", cmd_rig, "live rig mode: stream GRF predictions over CAN from touchdown on (or --offline)" },
+    { "bench-rig", cmd_bench_rig, "latency of the rig loop at 1 kHz (loopback or vcan), CPU time per sample" },
     { "diagnose", cmd_diagnose, "find the effect the model is missing from recorded trials; --self-test" },
     { "synth", cmd_synth, "write a SYNTHETIC recorded trial from the model with chosen effects hidden" },
 };
