@@ -176,6 +176,9 @@ int hal_replay_open(hal_can **out, const char *path, hal_replay_timing timing)
     FILE *fp;
     int owns = 0;
     *out = NULL;
+    if (path == NULL) {
+        return -EINVAL;
+    }
     if (strcmp(path, "-") == 0) {
         fp = stdin;
     } else {

@@ -46,6 +46,7 @@ static void test_ramp(void)
 {
     num_status st = { 0u, 0u };
     gm_ramp r;
+    memset(&r, 0, sizeof r); /* delay_s and any later field: 0 */
     TEST_CASE("quintic ramp q(x) = x^3 (6x^2 - 15x + 10): hand values, flat ends, clamped");
     r.start = r_from_double(0.4);
     r.end = r_from_double(1.6);

@@ -16,18 +16,40 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../host/sim_gm.h"
 #include "check.h"
 #include "rig_harness.h"
 
-/* count heap allocations while `counting` (glibc: forward to its allocator) */
+/* count heap allocations while `counting`. Normally by interposing malloc,
+ * calloc and realloc (glibc: forward to its allocator); under AddressSanitizer
+ * (make check) that would bypass ASan's allocator, so its allocation hook
+ * counts instead — the no-allocation check stays real in both builds. */
+static volatile int counting; /* volatile: the compiler may assume malloc reads no program state */
+static volatile long n_alloc;
+#if defined(__SANITIZE_ADDRESS__)
+int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *, size_t),
+                                               void (*free_hook)(const volatile void *));
+static void on_malloc(const volatile void *p, size_t n)
+{
+    (void)p;
+    (void)n;
+    n_alloc += counting;
+}
+static void on_free(const volatile void *p)
+{
+    (void)p;
+}
+static void install_alloc_counter(void)
+{
+    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}
+#else
 extern void *__libc_malloc(size_t n);
 extern void *__libc_calloc(size_t n, size_t m);
 extern void *__libc_realloc(void *p, size_t n);
-static int counting;
-static long n_alloc;
 void *malloc(size_t n)
 {
     n_alloc += counting;
@@ -43,6 +65,10 @@ void *realloc(void *p, size_t n)
     n_alloc += counting;
     return __libc_realloc(p, n);
 }
+static void install_alloc_counter(void)
+{
+}
+#endif
 
 static rig_profile prof_ramps;
 static rig_models ms_ramps;
@@ -407,6 +433,16 @@ static void test_no_allocation(void)
     CHECK(h.e.n.landings == 2 && h.e.n.landings_from_td == 1 && h.e.n.held == 5);
     CHECK_MSG(n_alloc == 0, "%ld allocations", n_alloc);
     h_free(&h);
+    {
+        /* the counter itself counts (else the check above could not fail) */
+        void *volatile p;
+        counting = 1;
+        p = malloc(64);
+        counting = 0;
+        CHECK_MSG(n_alloc == 1, "the allocation counter saw %ld of 1 allocation", n_alloc);
+        free(p);
+        n_alloc = 0;
+    }
 }
 
 static void test_overflow(void)
@@ -439,6 +475,7 @@ static void test_overflow(void)
 
 int main(void)
 {
+    install_alloc_counter();
     (void)check_rand_uniform;
     if (rig_profile_load("handspring-ramps", NULL, &prof_ramps, &ms_ramps) != 0 ||
         rig_profile_load("handspring-emg", NULL, &prof_emg, &ms_emg) != 0) {
