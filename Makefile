@@ -28,7 +28,7 @@ CORE_SRC  := $(filter-out $(FX_SRC),$(wildcard core/*.c))
 BRIDGE_SRC:= $(wildcard host/sim_*.c)
 HOST_SRC  := $(filter-out $(BRIDGE_SRC) host/main.c,$(wildcard host/*.c))
 HAL_SRC   := $(wildcard hal/*.c)
-DATA_FILES:= $(sort $(wildcard data/*/*.ini data/*/*/*.ini))
+DATA_FILES:= $(sort $(filter-out data/trials/recorded/%,$(wildcard data/*/*.ini data/*/*/*.ini)))
 
 FX_OBJ      := $(BUILD)/obj/fx/core/fx.o
 CORE_Q_OBJ  := $(CORE_SRC:%.c=$(BUILD)/obj/q/%.o) $(BRIDGE_SRC:%.c=$(BUILD)/obj/q/%.o)

@@ -27,7 +27,9 @@ static void help(void)
            "  DIR/findings.csv  finding,thesis,ours,reproduced (yes/no/partly)\n"
            "  DIR/*.svg         GRF, joint angles, activations, joint reaction forces,\n"
            "                    bone torques, mat optimisation\n"
-           "and prints a one-screen summary. Chapter 5: models 1-3 x four skills, activations\n"
+           "and prints a one-screen summary. Chapter 3: the tables from the thesis's mat\n"
+           "parameters, and mat model 1 refitted from scratch by simulated annealing (section\n"
+           "3.7.1). Chapter 5: models 1-3 x four skills, activations\n"
            "(and the two touchdown estimates) fitted by Nelder-Mead from Appendix K's values.\n"
            "Chapter 6: landing strategy with S1 and S2, mat with S1 (+-20 %%, then +1000 %%\n"
            "damping), front and back somersault, model 3. Sensitivity: +-10 %% of each mat and\n"
@@ -64,6 +66,8 @@ static void summary(const repro_state *st, const report_ch3_result *r3, const ch
     int ti, mi, i;
     printf("landing reproduce — Mills (2005) Chapters 3, 5, 6 on our model (fixed point)\n\n");
     report_ch3_print_summary(stdout, r3);
+    printf("  model 1 refitted by simulated annealing: ");
+    repro_ch3fit_verdict(stdout, &st->ch3fit);
     printf("\n");
     printf("Chapter 5 evaluation score, %% (thesis eq. 5.1 | ours, peak-and-timing; not the same measure):\n");
     printf("  %-17s %-15s %-15s %-15s\n", "", "model 1", "model 2", "model 3");
@@ -166,6 +170,11 @@ int cmd_reproduce(int argc, char **argv)
     snprintf(report, sizeof report, "%s/report.md", out_dir);
     snprintf(csv, sizeof csv, "%s/findings.csv", out_dir);
 
+    fprintf(stderr, "landing reproduce: chapter 3, mat model 1 refitted by simulated annealing\n");
+    if (repro_ch3fit_run(st) != 0) {
+        fprintf(stderr, "landing reproduce: the chapter 3 refit failed (data errors above)\n");
+        rc = CLI_FAIL;
+    }
     fprintf(stderr, "landing reproduce: chapter 5, 12 evaluation fits (%ld evaluations each)\n", st->o.evals_eval);
     t1 = now_s();
     if (repro_ch5_run(st) != 0) {
@@ -210,6 +219,7 @@ int cmd_reproduce(int argc, char **argv)
                 plots++;
             }
         }
+        repro_write_ch3fit(md, st);
         repro_write_ch5(md, st);
         repro_write_ch6(md, st);
         repro_write_sens(md, st);

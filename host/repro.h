@@ -70,8 +70,43 @@ typedef struct repro_finding {
 
 #define REPRO_N_FINDINGS 5
 
+/* Section 3.7.1 redone: model 1 of the mat fitted by simulated annealing
+ * (repro_ch3fit.c). Quantities: peak force (N), time to peak (s), maximum
+ * deformation (m). */
+#define RC3_NQ 3
+#define RC3_MAX_TRIALS 8
+
+#define RC3_NFITS 2 /* 0: all three quantities; 1: peak force and time only */
+
+typedef struct repro_ch3sa {
+    double weight[RC3_NQ];           /* objective weights */
+    double k_n_per_m, r;             /* ours, by SA */
+    double f_fit, f_thesis;          /* objective on trial 1541 at ours and at the thesis's k, r */
+    long evaluations, calls, temperatures;
+    int converged;
+    double wall_s;
+    double refit[RC3_MAX_TRIALS][RC3_NQ];       /* the fit on every trial, double */
+    double refit_fixed[RC3_MAX_TRIALS][RC3_NQ]; /* … fixed point */
+} repro_ch3sa;
+
+typedef struct repro_ch3fit {
+    int done;
+    double thesis_k, thesis_r;       /* section 3.7.1: N/m, N s/m^2 */
+    repro_ch3sa fit[RC3_NFITS];
+    int n_trials;
+    int fit_trial;                   /* index of 1541, the trial fitted */
+    char trial[RC3_MAX_TRIALS][16];
+    double measured[RC3_MAX_TRIALS][RC3_NQ];    /* Tables 3.2, 3.4 */
+    double thesis_fit[RC3_MAX_TRIALS][RC3_NQ];  /* our run of the thesis's k, r (double) */
+    unsigned flags;                  /* FX_F_* of the refit runs */
+} repro_ch3fit;
+
+/* Weighted sum of the squared relative errors of the RC3_NQ quantities (the fits' objective). */
+double repro_ch3fit_objective(const double sim[RC3_NQ], const double measured[RC3_NQ], const double weight[RC3_NQ]);
+
 typedef struct repro_state {
     repro_opts o;
+    repro_ch3fit ch3fit;
     repro_fit eval[REPRO_N_MODELS][REPRO_N_TRIALS];
     double eval_wall_s;
     repro_ch6 ch6;
@@ -85,11 +120,15 @@ typedef struct repro_state {
     int data_errors;
 } repro_state;
 
+int repro_ch3fit_run(repro_state *st);
 int repro_ch5_run(repro_state *st);
 int repro_ch6_run(repro_state *st);
 int repro_sens_run(repro_state *st);
 void repro_findings(repro_state *st);
 
+void repro_write_ch3fit(FILE *md, const repro_state *st);
+/* One paragraph: does the SA refit recover the thesis's k, r? (report and summary) */
+void repro_ch3fit_verdict(FILE *out, const repro_ch3fit *f);
 void repro_write_ch5(FILE *md, const repro_state *st);
 void repro_write_ch6(FILE *md, const repro_state *st);
 void repro_write_sens(FILE *md, const repro_state *st);

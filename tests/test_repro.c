@@ -220,8 +220,22 @@ static void jobs(void)
     }
 }
 
+static void ch3fit_objective(void)
+{
+    const double measured[RC3_NQ] = { 7054.0, 0.020, 0.107 };
+    const double sim[RC3_NQ] = { 7054.0 * 1.10, 0.020 * 0.95, 0.107 * 0.80 };
+    const double all[RC3_NQ] = { 1.0, 1.0, 1.0 };
+    const double ft[RC3_NQ] = { 1.0, 1.0, 0.0 };
+    TEST_CASE("ch3 SA refit objective: weighted squared relative errors (hand values)");
+    /* 0.1^2 + 0.05^2 + 0.2^2 = 0.0525; without the deformation 0.0125 */
+    CHECK_NEAR(repro_ch3fit_objective(sim, measured, all), 0.0525, 1e-12);
+    CHECK_NEAR(repro_ch3fit_objective(sim, measured, ft), 0.0125, 1e-12);
+    CHECK_NEAR(repro_ch3fit_objective(measured, measured, all), 0.0, 0.0);
+}
+
 int main(void)
 {
+    ch3fit_objective();
     bounds_from_tables();
     apply_point();
     scores_compose();

@@ -3,7 +3,7 @@
 # sanitizers. Fails on any cppcheck warning, any gcc -fanalyzer finding or any
 # sanitizer report. The MISRA C:2012 addon runs as a REPORT (rule counts in
 # build/check/misra-summary.txt): the core is not claimed MISRA-compliant,
-# see docs/CHECK.md for the deviations we accept and why.
+# see docs/CHECK.md for the rule counts and the deviations we accept and why.
 set -u
 OUT=build/check
 mkdir -p "$OUT"

@@ -18,6 +18,21 @@ if grep -q "^### Table 3\." "$out/report.md"; then
         expect_grep "report has Table 3.$n" "$out/report.md" "^### Table 3\.$n "
     done
 fi
+# section 3.7.1 redone by simulated annealing: the force-and-time fit must land on
+# the thesis's k, r (a fit from the middle of wide bounds, so it can fail), and the
+# all-three fit must beat the thesis's values on its own objective
+expect_grep "report has the model 1 SA refit" "$out/report.md" "^### Model 1 refitted by simulated annealing"
+row=$(grep '^| ours: force and time only |' "$out/report.md")
+k=$(echo "$row" | cut -d'|' -f3 | tr -d ' ')
+r=$(echo "$row" | cut -d'|' -f4 | tr -d ' ')
+if [ -n "$k" ] && awk -v k="$k" -v r="$r" 'BEGIN { exit !(k / 84183.6 > 0.98 && k / 84183.6 < 1.02 && r / 5700 > 0.98 && r / 5700 < 1.02) }'; then
+    pass "SA force-and-time refit recovers the thesis's k, r within 2 % (k $k, r $r)"
+else fail "SA force-and-time refit recovers the thesis's k, r" "row: $row"; fi
+row=$(grep '^| ours: force, time and deformation |' "$out/report.md")
+fo=$(echo "$row" | cut -d'|' -f7 | tr -d ' ')
+ft=$(echo "$row" | cut -d'|' -f8 | tr -d ' ')
+if [ -n "$fo" ] && awk -v a="$fo" -v b="$ft" 'BEGIN { exit !(a < b) }'; then pass "SA all-three refit beats the thesis's k, r on its objective ($fo < $ft)"
+else fail "SA all-three refit objective" "row: $row"; fi
 expect_grep "report says the quick fits are not converged" "$out/report.md" "NOT converged"
 if grep -qi "nan\|inf " "$out/report.md"; then fail "report has no nan/inf" "$(grep -in 'nan\|inf ' "$out/report.md" | head -3)"; else pass "report has no nan/inf"; fi
 
