@@ -218,10 +218,10 @@ $(TGT_REGISTRY): $(TGT_SCN_SRC) Makefile
 	  echo '    0'; echo '};'; } > $@.tmp && mv $@.tmp $@
 
 # model-constant generators: tools/target/gen_X.c -> build/gen/target/gen_X.inc
-$(TGT_DIR)/tools/gen_%: tools/target/gen_%.c tools/target/modelgen.c target/fields.c $(TGT_HDRS) $(LIB_HOST) $(LIB_FX)
+$(TGT_DIR)/tools/gen_%: tools/target/gen_%.c tools/target/modelgen.c target/fields.c $(TGT_HDRS) $(LIB_HOST) $(LIB_CORE_Q) $(LIB_FX)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_BASE) $(TGT_INC) tools/target/gen_$*.c tools/target/modelgen.c target/fields.c \
-	    $(LIB_HOST) $(LIB_FX) $(LDLIBS) -o $@
+	    $(LIB_HOST) $(LIB_CORE_Q) $(LIB_FX) $(LDLIBS) -o $@
 $(TGT_GEN)/gen_%.inc: $(TGT_DIR)/tools/gen_% $(DATA_FILES)
 	@mkdir -p $(dir $@)
 	$(TGT_DIR)/tools/gen_$* $@ .

@@ -8,10 +8,11 @@
 #include <string.h>
 
 #include "../core/drop.h"
+#include "drop_model_conv.h"
 
 #define drop_run LM_NS(drop_run)
 
-static void to_model(const drop_spec *s, drop_model *m)
+void drop_spec_to_model(const drop_spec *s, drop_model *m)
 {
     int i;
     memset(m, 0, sizeof *m);
@@ -53,7 +54,7 @@ void drop_run(const drop_spec *spec, drop_result *res, drop_trace_fn trace, void
     double f_last = 0.0;
     int awaiting_after = 0;
     memset(res, 0, sizeof *res);
-    to_model(spec, &m);
+    drop_spec_to_model(spec, &m);
     drop_init(&m, &d, r_from_double(spec->v_down_mps), r_from_double(spec->v_horiz_mps));
     for (k = 0; k < max_steps; ++k) {
         double t;

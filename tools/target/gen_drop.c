@@ -4,15 +4,16 @@
  *
  * usage: gen_drop OUT.inc [DATA_ROOT]   (DATA_ROOT holds data/, default ".")
  *
- * The spec -> drop_model conversion mirrors to_model() in host/sim_drop.c
- * (which is static there); both use r_from_double, so a model generated here
- * has exactly the bits the host harness runs with.
+ * The spec -> drop_model conversion is the host runner's own
+ * (drop_spec_to_model, host/sim_drop.c, linked from libcore_q), so a model
+ * generated here has exactly the bits the host harness runs with.
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "../../core/drop.h"
 #include "../../host/data_src.h"
+#include "../../host/drop_model_conv.h"
 #include "../../host/mat_data.h"
 #include "../../target/drop_fields.h"
 #include "modelgen.h"
@@ -32,33 +33,6 @@ static const drop_job jobs[] = {
     { "drop_m4", "model.4", "trial.1541", "velocity_mps", NULL },
     { "drop_m5_oblique", "model.5", "oblique.60lb", "vertical_velocity_mps", "horizontal_velocity_mps" },
 };
-
-static void to_model(const drop_spec *s, drop_model *m)
-{
-    int i;
-    memset(m, 0, sizeof *m);
-    m->vert.n_springs = s->n_springs;
-    for (i = 0; i < s->n_springs && i < MAT_MAX_SPRINGS; ++i) {
-        m->vert.spring[i].law = s->law[i];
-        m->vert.spring[i].stiffness_n_per_m = r_from_double(s->stiffness_n_per_m[i]);
-        m->vert.spring[i].damping = r_from_double(s->damping[i]);
-    }
-    for (i = 0; i < s->n_springs - 1 && i < MAT_MAX_MASSES; ++i) {
-        m->vert.layer_mass_kg[i] = r_from_double(s->layer_mass_kg[i]);
-    }
-    m->horiz.law = s->horiz_law;
-    m->horiz.k1 = r_from_double(s->horiz_k1);
-    m->horiz.k2 = r_from_double(s->horiz_k2);
-    m->horiz.k3 = r_from_double(s->horiz_k3);
-    m->horiz.damping_ns_per_m2 = r_from_double(s->horiz_damping);
-    m->impactor_mass_kg = r_from_double(s->impactor_mass_kg);
-    m->horiz_mass_kg = r_from_double(s->horiz_mass_kg > 0.0 ? s->horiz_mass_kg : s->impactor_mass_kg);
-    m->effective_mat_mass_kg = r_from_double(s->effective_mat_mass_kg);
-    m->reported_offset_n = r_from_double(s->reported_offset_n);
-    m->zero_plate = s->plate_zeroed ? 1 : 0;
-    m->gravity_mps2 = r_from_double(s->gravity_mps2);
-    m->dt_s = r_from_double(s->dt_s);
-}
 
 static void upper(char *dst, size_t size, const char *src)
 {
@@ -108,7 +82,7 @@ int main(int argc, char **argv)
             errors++;
             continue;
         }
-        to_model(&spec, &m);
+        drop_spec_to_model(&spec, &m);
         upper(id_uc, sizeof id_uc, jb->id);
         fprintf(out, "\n/* %s: [%s] \"%s\"; velocities from [%s] */\n", jb->id, jb->model, info.title,
                 jb->trial);
