@@ -134,7 +134,7 @@ typedef struct gm_switches {
     int32_t damping;   /* MP, wobble, SEC, mat dampers */
     int32_t muscles;
     int32_t contact;
-    int32_t wobble;    /* wobbling masses free (1) or locked to their bone (0) */
+    int32_t wobble;    /* wobbling masses move on their springs (1) or are rigid with their bone (0) */
 } gm_switches;
 
 typedef struct gm_model {
