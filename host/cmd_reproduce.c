@@ -33,7 +33,7 @@ static void help(void)
            "(and the two touchdown estimates) fitted by Nelder-Mead from Appendix K's values.\n"
            "Chapter 6: landing strategy with S1 and S2, mat with S1 (+-20 %%, then +1000 %%\n"
            "damping), front and back somersault, model 3. Sensitivity: +-10 %% of each mat and\n"
-           "gymnast parameter. About 5 minutes on 2 cores with the defaults.\n\n"
+           "gymnast parameter. About 3 minutes on 2 cores with the defaults.\n\n"
            "  --out DIR     output directory (default: reproduce-out; created)\n"
            "  --threads N   optimisations run at once (default: online processors)\n"
            "  --evals N     simplex evaluations per evaluation fit (default 4500; strategy\n"
