@@ -23,6 +23,7 @@
 #include "../rig/loop.h"
 #include "../rig/profile.h"
 #include "cli.h"
+#include "cli_rig_opts.h"
 
 typedef struct producer {
     int use_pair;
@@ -206,18 +207,14 @@ int cmd_bench_rig(int argc, char **argv)
             break;
         case 'p': profile = optarg; break;
         case 'f':
-            if (strcmp(optarg, "inline") == 0) {
-                o.forecast_mode = RIG_FC_INLINE;
-            } else if (strcmp(optarg, "thread") == 0) {
-                o.forecast_mode = RIG_FC_THREAD;
-            } else {
-                return cli_usage_error("bench-rig", "--forecast must be inline or thread, not '%s'", optarg);
+            if (cli_rig_forecast_mode("bench-rig", optarg, &o.forecast_mode) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'q':
-            o.fifo_priority = (int)strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || o.fifo_priority < 0 || o.fifo_priority > 98) {
-                return cli_usage_error("bench-rig", "--rt-priority must be 0..98, not '%s'", optarg);
+            /* 98 at most: the producer thread runs one priority above the loop */
+            if (cli_rig_priority("bench-rig", optarg, 98, &o.fifo_priority) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'F':

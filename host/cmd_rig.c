@@ -14,6 +14,7 @@
 #include "../rig/loop.h"
 #include "../rig/profile.h"
 #include "cli.h"
+#include "cli_rig_opts.h"
 
 static volatile sig_atomic_t stop_flag;
 
@@ -142,18 +143,13 @@ int cmd_rig(int argc, char **argv)
         case 'e': o.events_path = optarg; break;
         case 'P': o.pred_out = optarg; break;
         case 'f':
-            if (strcmp(optarg, "inline") == 0) {
-                o.forecast_mode = RIG_FC_INLINE;
-            } else if (strcmp(optarg, "thread") == 0) {
-                o.forecast_mode = RIG_FC_THREAD;
-            } else {
-                return cli_usage_error("rig", "--forecast must be inline or thread, not '%s'", optarg);
+            if (cli_rig_forecast_mode("rig", optarg, &o.forecast_mode) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'q':
-            o.fifo_priority = (int)strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || o.fifo_priority < 0 || o.fifo_priority > 99) {
-                return cli_usage_error("rig", "--rt-priority must be 0..99, not '%s'", optarg);
+            if (cli_rig_priority("rig", optarg, 99, &o.fifo_priority) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'n': o.lock_memory = RIG_LOCK_NO; break;

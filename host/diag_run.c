@@ -321,6 +321,27 @@ static void heldout_check(diag_candidate *cd, const diag_round *rd, diag_trial *
     cd->heldout_in_gain = cd->heldout_folds ? sum_in / cd->heldout_folds : 0.0;
 }
 
+/* Refit a candidate with every parameter free (knobs, effects added in
+ * earlier rounds, its own), keep the result if it is no worse than the
+ * candidate's current fit, and update its gap, gain and BIC. */
+static void refine_all_free(diag_candidate *cd, const diag_round *rd, diag_trial *trials, int n_trials,
+                            const diag_options *o, double bic_null, long *calls)
+{
+    fit_ctx c;
+    double obj;
+    fit_init(&c, trials, n_trials, cd->uses, cd->n_uses);
+    fit_free_from(&c, 0);
+    obj = fit_refine(&c, o, (long)o->refine_evals_per_dim * c.n_free, calls);
+    if (isfinite(obj) && obj <= cd->fit_value) {
+        cd->fit_value = obj;
+        cd->gap = fit_gap(&c);
+        memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
+    }
+    cd->refined = 1;
+    cd->gain = rd->null_gap - cd->gap;
+    cd->dbic = bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
+}
+
 static int cmp_by_screen(const void *a, const void *b)
 {
     const diag_candidate *x = *(const diag_candidate *const *)a;
@@ -529,20 +550,8 @@ static void pair_search(diag_round *rd, diag_trial *trials, int n_trials, const 
     for (i = 0; i < n_pairs && i < 2 && !rd->accepted; ++i) {
         diag_candidate *cd = order[i];
         double best_single = fmax(rd->cand[cd->member[0]].gain, rd->cand[cd->member[1]].gain);
-        fit_ctx c;
-        double obj;
         /* every parameter free for the pair's final fit (knobs too) */
-        fit_init(&c, trials, n_trials, cd->uses, cd->n_uses);
-        fit_free_from(&c, 0);
-        obj = fit_refine(&c, o, (long)o->refine_evals_per_dim * c.n_free, calls);
-        if (isfinite(obj) && obj <= cd->fit_value) {
-            cd->fit_value = obj;
-            cd->gap = fit_gap(&c);
-            memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
-        }
-        cd->refined = 1;
-        cd->gain = rd->null_gap - cd->gap;
-        cd->dbic = bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
+        refine_all_free(cd, rd, trials, n_trials, o, bic_null, calls);
         if (rd->winner < 0 || cd->dbic < rd->cand[rd->winner].dbic) {
             rd->winner = (int)(cd - rd->cand);
         }
@@ -721,19 +730,7 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
     qsort(order, (size_t)n_order, sizeof order[0], cmp_by_screen);
     for (i = 0; i < n_order && i < o->refine_top; ++i) {
         diag_candidate *cd = order[i];
-        fit_ctx c;
-        double obj;
-        fit_init(&c, trials, n_trials, cd->uses, cd->n_uses);
-        fit_free_from(&c, 0);
-        obj = fit_refine(&c, o, (long)o->refine_evals_per_dim * c.n_free, calls);
-        if (isfinite(obj) && obj <= cd->fit_value) {
-            cd->fit_value = obj;
-            cd->gap = fit_gap(&c);
-            memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
-        }
-        cd->refined = 1;
-        cd->gain = rd->null_gap - cd->gap;
-        cd->dbic = bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
+        refine_all_free(cd, rd, trials, n_trials, o, bic_null, calls);
         progress(o, "  refined %-18s gap %.2f %% (null %.2f %%)\n", cd->id, cd->gap, rd->null_gap);
     }
     /* rank the refined ones by BIC; add the first that pays */
