@@ -76,7 +76,7 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
  * done either way — on a harmless denominator, -1, when its quotient is not
  * used — so an iteration costs the same instructions whichever way it goes:
  * on the Cortex-M a division is ~2200 instructions, the largest
- * data-dependent cost a step would otherwise have (target/README.md,
+ * data-dependent cost a step would otherwise have (tests/target/README.md,
  * "Deterministic time"). g / -1 can neither overflow nor divide by zero, so
  * no flag is set and the result is exactly that of the branching form. */
 static real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)

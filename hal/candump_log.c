@@ -1,7 +1,7 @@
 /*
  * candump_log.c — read and write `candump -l` lines. See candump_log.h.
  * Every index is checked against the given length: this parser is fuzzed
- * (fuzz/fuzz_candump.c).
+ * (tests/fuzz/fuzz_candump.c).
  */
 #include "candump_log.h"
 

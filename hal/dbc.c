@@ -1,5 +1,5 @@
 /*
- * dbc.c — see dbc.h. Fuzzed by fuzz/fuzz_dbc.c: every read is bounded by
+ * dbc.c — see dbc.h. Fuzzed by tests/fuzz/fuzz_dbc.c: every read is bounded by
  * the given length and every stored string by its array.
  */
 #include "dbc.h"

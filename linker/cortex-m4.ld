@@ -13,7 +13,7 @@
  *   code  vectors + .text + .rodata + .data image <= LM_CODE_BUDGET = 256 KiB
  *   heap  none: linking malloc/free/calloc/realloc/_sbrk is an error
  *
- * Symbols used by target/startup.c: _sidata (load address of .data),
+ * Symbols used by tests/target/startup.c: _sidata (load address of .data),
  * _sdata/_edata, _sbss/_ebss, _sstack/_estack (the initial SP).
  */
 OUTPUT_FORMAT("elf32-littlearm")
@@ -91,7 +91,7 @@ SECTIONS
 }
 
 ASSERT(ADDR(.vectors) == 0, "cortex-m4.ld: the vector table must be at address 0")
-ASSERT(SIZEOF(.vectors) >= 16 * 4, "cortex-m4.ld: vector table missing (target/startup.c not linked?)")
+ASSERT(SIZEOF(.vectors) >= 16 * 4, "cortex-m4.ld: vector table missing (tests/target/startup.c not linked?)")
 ASSERT(_estack - _sdata <= LM_RAM_BUDGET,
        "cortex-m4.ld: RAM budget exceeded (.data + .bss + .stack > LM_RAM_BUDGET)")
 ASSERT(SIZEOF(.vectors) + SIZEOF(.text) + SIZEOF(.rodata) + SIZEOF(.ARM.exidx) + SIZEOF(.data) <= LM_CODE_BUDGET,

@@ -1,6 +1,6 @@
 /*
  * rig_harness.h — drive the rig engine from synthetic frames in a test,
- * the way rig/loop.c does, without threads or clocks: frames go into the
+ * the way host/rig/loop.c does, without threads or clocks: frames go into the
  * HAL's loopback backend, rig_input assembles samples, the engine's frames
  * are collected in memory. Included by tests/test_rig_*.c (not a test itself).
  */
@@ -11,12 +11,12 @@
 #include <string.h>
 #include <time.h>
 
-#include "../hal/can_if.h"
-#include "../hal/rig_input.h"
-#include "../rig/cycle.h"
-#include "../rig/engine.h"
-#include "../rig/fc_worker.h"
-#include "../rig/profile.h"
+#include "hal/can_if.h"
+#include "hal/rig_input.h"
+#include "host/rig/cycle.h"
+#include "host/rig/engine.h"
+#include "host/rig/fc_worker.h"
+#include "host/rig/profile.h"
 
 #define H_MAX_OUT 20000
 
@@ -139,7 +139,7 @@ static void h_finish(harness *h)
     sample_asm_flush(&h->ri.assembly);
 }
 
-/* samples first..last of a landing stream (rig/cycle.h) */
+/* samples first..last of a landing stream (host/rig/cycle.h) */
 static void h_samples(harness *h, rig_cycle *cyc, int64_t first, int64_t last)
 {
     int64_t k;

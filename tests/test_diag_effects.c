@@ -11,13 +11,13 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "../core/gm_extra_forces.h"
-#include "../core/mat.h"
-#include "../core/muscle.h"
-#include "../host/effect.h"
-#include "../host/gm_load.h"
-#include "../host/model_spec.h"
-#include "../host/trial_model.h"
+#include "core/gm_extra_forces.h"
+#include "core/mat.h"
+#include "core/muscle.h"
+#include "host/diagnose/effect.h"
+#include "host/model/gm_load.h"
+#include "host/diagnose/model_spec.h"
+#include "host/diagnose/trial_model.h"
 #include "check.h"
 
 static sim_record rec_a, rec_b;

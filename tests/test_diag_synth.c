@@ -9,10 +9,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "../host/diag.h"
-#include "../host/diag_setup.h"
-#include "../host/model_spec.h"
-#include "../host/synth.h"
+#include "host/diagnose/diag.h"
+#include "host/diagnose/setup.h"
+#include "host/diagnose/model_spec.h"
+#include "host/diagnose/synth.h"
 #include "check.h"
 
 static sim_record rec;

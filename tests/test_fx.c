@@ -5,7 +5,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "../core/fx.h"
+#include "core/fx.h"
 #include "check.h"
 
 __extension__ typedef __int128 i128;

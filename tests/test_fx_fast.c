@@ -13,7 +13,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "../core/fx.h"
+#include "core/fx.h"
 #include "check.h"
 
 __extension__ typedef unsigned __int128 u128;

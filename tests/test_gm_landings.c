@@ -15,9 +15,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../host/gm_load.h"
-#include "../host/sim_gm.h"
-#include "../host/sim_touchdown.h"
+#include "host/model/gm_load.h"
+#include "host/model/gm_run.h"
+#include "host/model/touchdown.h"
 #include "check.h"
 
 #define MAX_STEPS 6000

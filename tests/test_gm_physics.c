@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../host/gm_load.h"
-#include "../host/sim_gm.h"
-#include "../host/sim_touchdown.h"
+#include "host/model/gm_load.h"
+#include "host/model/gm_run.h"
+#include "host/model/touchdown.h"
 #include "check.h"
 
 #define MAX_SAMPLES 25000

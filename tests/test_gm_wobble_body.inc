@@ -10,12 +10,12 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "../core/gm.h"
-#include "../core/gm_body.h"
-#include "../core/gm_forces.h"
-#include "../host/gm_load.h"
-#include "../host/sim_gm_core.h"
-#include "../host/sim_touchdown.h"
+#include "core/gm.h"
+#include "core/gm_body.h"
+#include "core/gm_forces.h"
+#include "host/model/gm_load.h"
+#include "host/model/gm_build.h"
+#include "host/model/touchdown.h"
 #include "check.h"
 
 static gm_model model;

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../hal/can_if.h"
-#include "../hal/rig_input.h"
+#include "hal/can_if.h"
+#include "hal/rig_input.h"
 #include "check.h"
 
 #define MAX_SAMPLES 20000

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../hal/candump_log.h"
+#include "hal/candump_log.h"
 #include "check.h"
 
 static candump_kind parse(const char *s, candump_entry *e)

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../hal/dbc.h"
-#include "../hal/rig_bus.h"
+#include "hal/dbc.h"
+#include "hal/rig_bus.h"
 #include "check.h"
 
 static char *slurp(const char *path, size_t *len)

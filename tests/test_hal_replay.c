@@ -14,11 +14,11 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../hal/can_if.h"
-#include "../hal/candump_log.h"
-#include "../hal/recorder.h"
-#include "../hal/rig_input.h"
-#include "../hal/rig_synth.h"
+#include "hal/can_if.h"
+#include "hal/candump_log.h"
+#include "hal/recorder.h"
+#include "hal/rig_input.h"
+#include "hal/rig_synth.h"
 #include "check.h"
 
 static char dir[] = "/tmp/test_hal_replay.XXXXXX";

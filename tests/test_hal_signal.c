@@ -9,8 +9,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "../hal/emg_envelope.h"
-#include "../hal/forceplate.h"
+#include "hal/emg_envelope.h"
+#include "hal/forceplate.h"
 #include "check.h"
 
 static const double PI = 3.14159265358979323846;

@@ -5,8 +5,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "../core/mat.h"
-#include "../host/drop_run.h"
+#include "core/mat.h"
+#include "host/model/drop_run.h"
 #include "check.h"
 
 static mat_spring spring(int law, double k, double r)

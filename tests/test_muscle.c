@@ -8,7 +8,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "../core/muscle.h"
+#include "core/muscle.h"
 #include "check.h"
 
 /* knee extension, Table 4.9 */

@@ -12,7 +12,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../host/opt.h"
+#include "host/opt/opt.h"
 #include "check.h"
 
 #define PI 3.14159265358979323846

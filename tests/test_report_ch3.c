@@ -10,12 +10,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../host/ch3_kin.h"
-#include "../host/ch3_sens.h"
-#include "../host/data_src.h"
-#include "../host/lowpass.h"
-#include "../host/mat_data.h"
-#include "../host/report_ch3.h"
+#include "host/ch3/kin.h"
+#include "host/ch3/sens.h"
+#include "host/model/data_src.h"
+#include "host/ch3/lowpass.h"
+#include "host/model/mat_data.h"
+#include "host/ch3/report.h"
 #include "check.h"
 
 #define PI 3.14159265358979323846

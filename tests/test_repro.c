@@ -9,11 +9,11 @@
 #include <pthread.h>
 #include <string.h>
 
-#include "../host/fit_space.h"
-#include "../host/jobs.h"
-#include "../host/landing_eval.h"
-#include "../host/repro.h"
-#include "../host/sim_touchdown.h"
+#include "host/reproduce/fit_space.h"
+#include "host/opt/jobs.h"
+#include "host/reproduce/landing_eval.h"
+#include "host/reproduce/repro.h"
+#include "host/model/touchdown.h"
 #include "check.h"
 
 static gm_spec spec;

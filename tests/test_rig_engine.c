@@ -1,6 +1,6 @@
 /*
- * test_rig_engine.c — the live rig's engine (rig/engine.h) on SYNTHETIC
- * landing streams (rig/cycle.h):
+ * test_rig_engine.c — the live rig's engine (host/rig/engine.h) on SYNTHETIC
+ * landing streams (host/rig/cycle.h):
  *   - with the trial's ramps, PRED_GRF / PRED_INTERNAL equal the model run of
  *     `landing simulate` (gm_run_q) at each sample's time, value for value;
  *   - the forecast done at once, inline (any split of idle work) and on the
@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../host/sim_gm.h"
+#include "host/model/gm_run.h"
 #include "check.h"
 #include "rig_harness.h"
 

@@ -11,13 +11,13 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "../hal/rig_bus.h"
-#include "../rig/activation.h"
-#include "../rig/cycle.h"
-#include "../rig/evlog.h"
-#include "../rig/latency.h"
-#include "../rig/profile.h"
-#include "../rig/status.h"
+#include "hal/rig_bus.h"
+#include "host/rig/activation.h"
+#include "host/rig/cycle.h"
+#include "host/rig/evlog.h"
+#include "host/rig/latency.h"
+#include "host/rig/profile.h"
+#include "host/rig/status.h"
 #include "check.h"
 
 static rig_profile prof;

@@ -7,7 +7,7 @@
 #include <errno.h>
 #include <math.h>
 
-#include "../host/score.h"
+#include "host/reproduce/score.h"
 #include "check.h"
 
 

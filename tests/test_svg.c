@@ -13,8 +13,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../host/svg.h"
-#include "../host/svg_internal.h" /* svg_fmt_value, svg_fmt_tick */
+#include "host/plot/svg.h"
+#include "host/plot/internal.h" /* svg_fmt_value, svg_fmt_tick */
 #include "check.h"
 
 #define PI 3.14159265358979323846

@@ -8,13 +8,13 @@ set -u
 OUT=build/check
 mkdir -p "$OUT"
 status=0
-SRC_DIRS="core host hal rig"
+SRC_DIRS="core hal host"
 
 echo "== cppcheck (warnings are errors)"
 # shellcheck disable=SC2086
 cppcheck --quiet --std=c99 --enable=warning,portability,performance --inline-suppr \
     --error-exitcode=1 --suppressions-list=tools/cppcheck-suppressions.txt \
-    -D__GNUC__ -I core -I host -I hal -I rig $SRC_DIRS 2>"$OUT/cppcheck.txt"
+    -D__GNUC__ -I . $SRC_DIRS 2>"$OUT/cppcheck.txt"
 if [ $? -ne 0 ] || [ -s "$OUT/cppcheck.txt" ]; then
     echo "cppcheck findings:"; cat "$OUT/cppcheck.txt"; status=1
 else
@@ -29,9 +29,9 @@ sed 's/^/   /' "$OUT/misra-summary.txt"
 
 echo "== gcc -fanalyzer"
 : >"$OUT/analyzer.txt"
-for f in $(ls core/*.c host/*.c hal/*.c rig/*.c 2>/dev/null); do
+for f in $(find core hal host -name '*.c' | sort); do
     for mode in "" "-DLM_REAL_DOUBLE"; do
-        gcc -std=c99 -D_DEFAULT_SOURCE $mode -fanalyzer -Wall -Wextra -O1 -c "$f" -o /dev/null 2>>"$OUT/analyzer.txt"
+        gcc -std=c99 -D_DEFAULT_SOURCE -I. $mode -fanalyzer -Wall -Wextra -O1 -c "$f" -o /dev/null 2>>"$OUT/analyzer.txt"
     done
 done
 if grep -q 'warning:' "$OUT/analyzer.txt"; then

@@ -219,7 +219,7 @@ else
 fi
 
 # ---- 3c. fx_div / fx_sqrt == their bit-serial references on each CPU ---------
-# scenario fx_exact (target/scn_fx_exact.c) prints its mismatch count against
+# scenario fx_exact (tests/target/scn_fx_exact.c) prints its mismatch count against
 # fx_div_ref / fx_sqrt_ref as "final"; its hash (the fast results) is already
 # compared host vs target above
 for src in host-ref.txt qemu-m4.scn qemu-m3.scn; do
@@ -315,7 +315,7 @@ fi
 m4_cflags=$(sed 's/^[^ ]*gcc //; s/ -nostdlib.*//' "$T/m4/cflags")
 # shellcheck disable=SC2086 # word splitting of the flags is intended
 if grep -q -- '-mgeneral-regs-only' "$T/m4/cflags" &&
-    ! "${PREFIX}gcc" $m4_cflags -c tools/target/neg_float.c \
+    ! "${PREFIX}gcc" $m4_cflags -c tests/target/tools/neg_float.c \
         -o "$TMP/neg_float_nofp.o" >"$TMP/neg_float_nofp.log" 2>&1; then
     ok "the M4 target flags make floating-point code a compile error (-mgeneral-regs-only)"
 else

@@ -6,10 +6,10 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
-#include "host/gm_load.h"
-#include "host/sim_gm.h"
-#include "host/sim_touchdown.h"
-#include "host/gm_summary.h"
+#include "host/model/gm_load.h"
+#include "host/model/gm_run.h"
+#include "host/model/touchdown.h"
+#include "host/model/gm_summary.h"
 static void cb(void *c, const gm_sample *s) { gm_summary_add(c, s); }
 int main(int argc, char **argv)
 {

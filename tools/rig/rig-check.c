@@ -20,8 +20,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../hal/candump_log.h"
-#include "../../hal/rig_bus.h"
+#include "hal/candump_log.h"
+#include "hal/rig_bus.h"
 
 #define MAX_LANDINGS 64
 

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../hal/rig_synth.h"
+#include "hal/rig_synth.h"
 
 int main(int argc, char **argv)
 {

@@ -33,12 +33,12 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../../hal/can_if.h"
-#include "../../hal/candump_log.h"
-#include "../../hal/recorder.h"
-#include "../../hal/rig_bus.h"
-#include "../../hal/rig_input.h"
-#include "../../tests/check.h"
+#include "hal/can_if.h"
+#include "hal/candump_log.h"
+#include "hal/recorder.h"
+#include "hal/rig_bus.h"
+#include "hal/rig_input.h"
+#include "tests/check.h"
 
 static int64_t mono_ms(void)
 {

@@ -1,0 +1,323 @@
+/*
+ * cmd_bench_rig.c — `landing bench-rig`: the rig loop at 1 kHz under a
+ * SYNTHETIC stream of landings (host/rig/cycle.h), measuring for every PRED_GRF
+ * the time from its sample's frame arrival (kernel receive timestamp on
+ * SocketCAN; the producer's send stamp on the loopback pair) to its send,
+ * and the loop's CPU time per sample. A producer thread paces the stream
+ * with clock_nanosleep on absolute 1 ms ticks.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <pthread.h>
+#include <sched.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "hal/can_if.h"
+#include "host/rig/can_pair.h"
+#include "host/rig/cycle.h"
+#include "host/rig/loop.h"
+#include "host/rig/profile.h"
+#include "cli.h"
+#include "rig_opts.h"
+
+typedef struct producer {
+    int use_pair;
+    int fd;                 /* pair */
+    hal_can *can;           /* vcan: the producer's own socket */
+    rig_cycle cycle;
+    int64_t n_samples;
+    int fifo_priority;
+    volatile int stop;
+    uint64_t sent;
+    uint64_t lost;          /* writes refused */
+    uint64_t late_ticks;    /* woke more than 500 us after its tick */
+    uint64_t drained;
+    int64_t max_wake_late_us;
+} producer;
+
+static int64_t real_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+}
+
+static void add_ns(struct timespec *t, long ns)
+{
+    t->tv_nsec += ns;
+    while (t->tv_nsec >= 1000000000L) {
+        t->tv_nsec -= 1000000000L;
+        t->tv_sec++;
+    }
+}
+
+static void *producer_main(void *arg)
+{
+    producer *p = arg;
+    struct timespec tick;
+    int64_t k;
+    if (p->fifo_priority > 0) {
+        struct sched_param sp;
+        memset(&sp, 0, sizeof sp);
+        sp.sched_priority = p->fifo_priority;
+        pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    }
+    clock_gettime(CLOCK_MONOTONIC, &tick);
+    add_ns(&tick, 20 * 1000000L); /* let the loop settle */
+    for (k = 0; k < p->n_samples && !p->stop; ++k) {
+        hal_can_frame f[4];
+        struct timespec now;
+        int64_t late;
+        int i;
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &tick, NULL) == EINTR) {
+        }
+        clock_gettime(CLOCK_MONOTONIC, &now);
+        late = ((int64_t)now.tv_sec - tick.tv_sec) * 1000000 + (now.tv_nsec - tick.tv_nsec) / 1000;
+        if (late > 500) {
+            p->late_ticks++;
+        }
+        if (late > p->max_wake_late_us) {
+            p->max_wake_late_us = late;
+        }
+        rig_cycle_sample(&p->cycle, k, f);
+        for (i = 0; i < 4; ++i) {
+            int r;
+            f[i].t_us = real_us();
+            r = p->use_pair ? rig_pair_write(p->fd, &f[i]) : hal_can_send(p->can, &f[i]);
+            if (r == 0) {
+                p->sent++;
+            } else {
+                p->lost++;
+            }
+        }
+        if (p->use_pair) {
+            p->drained += (uint64_t)rig_pair_drain(p->fd);
+        } else {
+            hal_can_event ev;
+            while (hal_can_recv(p->can, &ev) == 1) {
+                p->drained++;
+            }
+        }
+        add_ns(&tick, 1000000L);
+    }
+    return NULL;
+}
+
+static void help(void)
+{
+    printf("usage: landing bench-rig [--backend loopback|vcan] [--iface IFACE] [--seconds S] [--profile FILE]\n"
+           "                         [--forecast inline|thread] [--rt-priority N] [--format csv|md]\n"
+           "                         [--record FILE] [--events FILE]\n\n"
+           "Runs the rig loop (landing rig) for S seconds (default 60) against a SYNTHETIC 1 kHz stream\n"
+           "of landings, one every 0.5 s (host/rig/cycle.h), and prints the latency of every PRED_GRF from its\n"
+           "sample's frame arrival to its send, and what was lost:\n"
+           "  backend,samples,p50_us,p99_us,p999_us,max_us,lost\n"
+           "(csv, the default; md: a table). Backends:\n"
+           "  loopback  an in-process socket pair and a producer thread (any host)\n"
+           "  vcan      SocketCAN on IFACE (default vcan0): the producer sends on its own socket\n"
+           "            (needs a kernel with CAN: make bench-rig-vcan runs it in the qemu guest)\n"
+           "The profile defaults to the embedded data/rig/bench.ini. CPU time per sample (landing and\n"
+           "other samples), the forecast worker's CPU, deadline misses and the producer's wake-up\n"
+           "lateness follow as '#' lines (on stderr in csv mode). lost = frames the producer could not\n"
+           "send + kernel drops + missing or incomplete samples + refused sends + recorder losses.\n");
+}
+
+static void print_extra(FILE *out, const char *backend, const producer *prod, const rig_loop_stats *st,
+                        const rig_latency *lat, const rig_profile *prof)
+{
+    fprintf(out,
+            "# %s: %.1f s, %llu samples sent by the producer (%llu frames, %llu refused), %llu landings, "
+            "%llu PRED_GRF (%llu expected), mean latency %.1f us\n",
+            backend, st->wall_s, (unsigned long long)prod->n_samples, (unsigned long long)prod->sent,
+            (unsigned long long)prod->lost, (unsigned long long)st->engine.landings,
+            (unsigned long long)st->engine.pred_grf,
+            (unsigned long long)(st->engine.landings * (uint64_t)prof->landing_samples),
+            lat->count ? lat->sum_us / (double)lat->count : 0.0);
+    fprintf(out,
+            "# cpu: loop thread %.3f s = %.1f us per sample; %.1f us per landing sample (%llu), %.1f us per other "
+            "sample (%llu); forecast: %.3f s in the loop's idle time (%.1f us per landing sample), worker %.3f s; "
+            "forecast steps %llu in idle time, %llu at publishing\n",
+            st->cpu_s, st->engine.samples ? st->cpu_s * 1e6 / (double)st->engine.samples : 0.0, st->cpu_us_landing,
+            (unsigned long long)st->samples_landing, st->cpu_us_other, (unsigned long long)st->samples_other,
+            st->cpu_idle_s, st->samples_landing ? st->cpu_idle_s * 1e6 / (double)st->samples_landing : 0.0,
+            st->worker_cpu_s, (unsigned long long)st->engine.forecast_idle_steps,
+            (unsigned long long)st->engine.forecast_forced_steps);
+    fprintf(out,
+            "# deadline misses (PRED_GRF > 1000 us) %llu; forecasts %llu, late %llu; kernel drops %llu, missing "
+            "samples %llu, incomplete %llu; producer woke > 500 us late %llu times (max %lld us); memory %s, %s; "
+            "page faults while running %ld minor, %ld major\n",
+            (unsigned long long)st->deadline_misses, (unsigned long long)st->engine.forecasts,
+            (unsigned long long)st->engine.forecasts_late, (unsigned long long)st->kernel_drops,
+            (unsigned long long)st->samples_missing, (unsigned long long)st->samples_incomplete,
+            (unsigned long long)prod->late_ticks, (long long)prod->max_wake_late_us,
+            st->rt.locked ? "locked" : "not locked", st->rt.fifo ? "SCHED_FIFO" : "normal scheduling",
+            st->minor_faults, st->major_faults);
+}
+
+int cmd_bench_rig(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        { "backend", required_argument, NULL, 'b' }, { "iface", required_argument, NULL, 'i' },
+        { "seconds", required_argument, NULL, 's' }, { "profile", required_argument, NULL, 'p' },
+        { "forecast", required_argument, NULL, 'f' }, { "rt-priority", required_argument, NULL, 'q' },
+        { "format", required_argument, NULL, 'F' },  { "record", required_argument, NULL, 'R' },
+        { "events", required_argument, NULL, 'e' },  { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 } };
+    static rig_profile prof;
+    static rig_models models;
+    static rig_loop_stats st;
+    static rig_latency lat;
+    static producer prod;
+    const char *backend = "loopback";
+    const char *iface = "vcan0";
+    const char *profile = "bench";
+    const char *format = "csv";
+    double seconds = 60.0;
+    rig_loop_opts o;
+    rig_cycle_config cc;
+    hal_can *can = NULL;
+    pthread_t th;
+    sigset_t block;
+    sigset_t old;
+    int opt;
+    int r;
+    int csv;
+    uint64_t lost;
+    memset(&o, 0, sizeof o);
+    o.forecast_mode = -1;
+    o.lock_memory = -1;
+    o.fifo_priority = -1;
+    optind = 1;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
+        char *end = NULL;
+        switch (opt) {
+        case 'b': backend = optarg; break;
+        case 'i': iface = optarg; break;
+        case 's':
+            seconds = strtod(optarg, &end);
+            if (end == optarg || *end != '\0' || !(seconds >= 0.5) || seconds > 86400.0) {
+                return cli_usage_error("bench-rig", "--seconds must be 0.5..86400, not '%s'", optarg);
+            }
+            break;
+        case 'p': profile = optarg; break;
+        case 'f':
+            if (cli_rig_forecast_mode("bench-rig", optarg, &o.forecast_mode) != CLI_OK) {
+                return CLI_USAGE;
+            }
+            break;
+        case 'q':
+            /* 98 at most: the producer thread runs one priority above the loop */
+            if (cli_rig_priority("bench-rig", optarg, 98, &o.fifo_priority) != CLI_OK) {
+                return CLI_USAGE;
+            }
+            break;
+        case 'F':
+            format = optarg;
+            if (strcmp(format, "csv") != 0 && strcmp(format, "md") != 0) {
+                return cli_usage_error("bench-rig", "--format must be csv or md, not '%s'", optarg);
+            }
+            break;
+        case 'R': o.record_path = optarg; break;
+        case 'e': o.events_path = optarg; break;
+        case 'h': help(); return CLI_OK;
+        default: return cli_usage_error("bench-rig", "unknown or incomplete option '%s'", argv[optind - 1]);
+        }
+    }
+    if (optind < argc) {
+        return cli_usage_error("bench-rig", "unexpected argument '%s'", argv[optind]);
+    }
+    if (strcmp(backend, "loopback") != 0 && strcmp(backend, "vcan") != 0) {
+        return cli_usage_error("bench-rig", "--backend must be loopback or vcan, not '%s'", backend);
+    }
+    csv = strcmp(format, "csv") == 0;
+    if (rig_profile_load(profile, NULL, &prof, &models) != 0) {
+        fprintf(stderr, "landing bench-rig: errors in the profile %s\n", profile);
+        return CLI_FAIL;
+    }
+    memset(&cc, 0, sizeof cc);
+    cc.cycle_ms = 500;
+    cc.touchdown_ms = 250;
+    cc.unload_ms = 400;
+    memset(&prod, 0, sizeof prod);
+    if (rig_cycle_init(&prod.cycle, &cc) != 0) {
+        fprintf(stderr, "landing bench-rig: bad landing cycle\n");
+        return CLI_FAIL;
+    }
+    prod.n_samples = (int64_t)(seconds * 1000.0 + 0.5);
+    {
+        /* the producer stands for the bus: one priority above the loop when FIFO is used */
+        int loop_prio = o.fifo_priority >= 0 ? o.fifo_priority : prof.fifo_priority;
+        prod.fifo_priority = loop_prio > 0 ? loop_prio + 1 : 0;
+    }
+    if (strcmp(backend, "loopback") == 0) {
+        r = rig_pair_open(&can, &prod.fd, 4 << 20);
+        prod.use_pair = 1;
+    } else {
+        hal_socketcan_config cfg;
+        memset(&cfg, 0, sizeof cfg);
+        cfg.rcvbuf_bytes = prof.rcvbuf_bytes;
+        r = hal_socketcan_open(&can, iface, &cfg);
+        if (r == 0) {
+            r = hal_socketcan_open(&prod.can, iface, NULL);
+        }
+    }
+    if (r != 0) {
+        fprintf(stderr, "landing bench-rig: cannot open the %s backend: %s\n", backend, strerror(-r));
+        hal_can_close(can);
+        return CLI_FAIL;
+    }
+    rig_lat_reset(&lat);
+    o.can = can;
+    o.source = prod.use_pair ? "loop0" : iface;
+    o.record_iface = o.source;
+    o.live = 1;
+    o.measure = 1;
+    o.max_seconds = seconds + 0.3; /* the producer starts 20 ms late; let the last sample through */
+    memset(&st, 0, sizeof st);
+    st.lat = &lat;
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
+    r = pthread_create(&th, NULL, producer_main, &prod);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    if (r != 0) {
+        fprintf(stderr, "landing bench-rig: cannot start the producer: %s\n", strerror(r));
+        return CLI_FAIL;
+    }
+    r = rig_loop_run(&prof, &models, &o, &st);
+    prod.stop = 1;
+    pthread_join(th, NULL);
+    hal_can_close(can);
+    if (prod.can != NULL) {
+        hal_can_close(prod.can);
+    }
+    if (prod.use_pair) {
+        close(prod.fd);
+    }
+    if (r != 0) {
+        return CLI_FAIL;
+    }
+    lost = prod.lost + st.kernel_drops + st.samples_missing + st.samples_incomplete + st.tx_failed + st.recorder_lost;
+    if (csv) {
+        printf("backend,samples,p50_us,p99_us,p999_us,max_us,lost\n");
+        printf("%s,%llu,%lld,%lld,%lld,%lld,%llu\n", backend, (unsigned long long)lat.count,
+               (long long)rig_lat_quantile(&lat, 0.5), (long long)rig_lat_quantile(&lat, 0.99),
+               (long long)rig_lat_quantile(&lat, 0.999), (long long)lat.max_us, (unsigned long long)lost);
+    } else {
+        printf("| backend | PRED_GRF samples | p50 us | p99 us | p99.9 us | max us | lost |\n"
+               "|---|---:|---:|---:|---:|---:|---:|\n");
+        printf("| %s | %llu | %lld | %lld | %lld | %lld | %llu |\n\n", backend, (unsigned long long)lat.count,
+               (long long)rig_lat_quantile(&lat, 0.5), (long long)rig_lat_quantile(&lat, 0.99),
+               (long long)rig_lat_quantile(&lat, 0.999), (long long)lat.max_us, (unsigned long long)lost);
+    }
+    fflush(stdout);
+    print_extra(csv ? stderr : stdout, backend, &prod, &st, &lat, &prof);
+    return st.backend_error != 0 ? CLI_FAIL : CLI_OK;
+}

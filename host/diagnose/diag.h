@@ -1,0 +1,213 @@
+/*
+ * diag.h — the missing-effect workflow (`landing diagnose`): where a model
+ * and recorded trials disagree, which effect of the library (effect.h)
+ * explains it, what is left, and whether it pays for itself.
+ *
+ * Gaps. Three plate channels are compared over the window after the
+ * kinematic touchdown: the vertical force, the horizontal force and the
+ * vertical force's moment about the MP joint's touchdown point (the centre
+ * of pressure times the force: smooth where the CoP itself is not). Each
+ * channel's gap is the RMS difference as a percentage of the measured peak
+ * of that channel (%VGRF of eq. 5.1 is the first); a trial's gap is the
+ * RMS of its three, a set's the RMS over its trials.
+ *
+ * Noise floor. What the comparison cannot resolve: the plate's noise, and
+ * what the touchdown state's stated measurement uncertainty (the sidecar's
+ * sigma_*) does to the simulated plate series — each input moved by one
+ * sigma, the gaps added in quadrature (independent errors). A base model
+ * whose gap is within that floor has nothing missing beyond noise.
+ *
+ * An effect pays for itself when, fitted (its parameters and the base
+ * knobs), (1) its information criterion beats the model without it
+ * (BIC with the residuals' effective sample count), (2) it closes at least
+ * `materiality` × the noise floor of the gap, and (3) fitted without a
+ * trial it still closes that trial's gap (held-out check, with two or more
+ * trials), on average by at least half its in-sample gain. The best such
+ * candidate is added and the search repeats.
+ */
+#ifndef LM_DIAGNOSE_DIAG_H
+#define LM_DIAGNOSE_DIAG_H
+
+#include <pthread.h>
+#include <stdio.h>
+
+#include "effect.h"
+#include "trial_data.h"
+#include "trial_model.h"
+
+#define DIAG_MAX_TRIALS 8
+#define DIAG_N_CH 3
+#define DIAG_MAX_CAND 40
+#define DIAG_MAX_ROUNDS 4
+#define DIAG_MAX_KNOBS 4
+
+enum { DIAG_FZ = 0, DIAG_FY = 1, DIAG_MP = 2 };
+extern const char *const diag_channel_names[DIAG_N_CH];
+extern const char *const diag_channel_units[DIAG_N_CH];
+
+typedef struct diag_options {
+    double window_s;          /* compared time after touchdown; 0: the base's duration */
+    double materiality;       /* a candidate must close this × the noise floor (1.5) */
+    int max_rounds;           /* effects added at most (3) */
+    int threads;              /* evaluation threads (0: online processors) */
+    int screen_points;        /* grid points of a 1-parameter screen (7); 4 per axis for 2 */
+    int refine_top;           /* candidates refined after the screen (3) */
+    int refine_evals_per_dim; /* Nelder-Mead evaluations per free parameter (40) */
+    int heldout;              /* 1: held-out check when there are >= 2 trials */
+    int pair_top;             /* when no single effect pays: pairs of the best N singles (6; 0 = off) */
+    int n_knobs;
+    const effect_def *knobs[DIAG_MAX_KNOBS]; /* base knobs re-fitted with every candidate */
+    FILE *progress;           /* one line per step, or NULL */
+} diag_options;
+
+void diag_options_defaults(diag_options *o);
+
+/* model runs of one diagnosis (its threads share it) */
+typedef struct diag_counter {
+    pthread_mutex_t lock;
+    long runs;
+} diag_counter;
+
+/* one trial prepared for the comparison */
+typedef struct diag_trial {
+    diag_counter *counter;     /* set by diag_run: counts this diagnosis's runs (may be NULL) */
+    const trial_data *data;
+    trial_model base;          /* the base model with this trial's touchdown */
+    int i0;                    /* first compared sample (t >= 0) */
+    int n;                     /* compared samples (t <= window) */
+    double scale[DIAG_N_CH];   /* measured peak |value| per channel */
+    double floor_ch[DIAG_N_CH];/* noise floor per channel, % */
+    double floor;              /* combined */
+    double noise_pct;          /* the plate noise alone, combined % */
+} diag_trial;
+
+typedef struct diag_gap {
+    double ch[DIAG_N_CH];      /* RMS difference, % of the measured peak */
+    double rms[DIAG_N_CH];     /* in N, N, N m */
+    double combined;           /* sqrt(mean ch^2) */
+} diag_gap;
+
+typedef struct diag_candidate {
+    const effect_def *def;     /* a pair: the first member's (see pair) */
+    int variant;
+    int is_pair;               /* 1: two effects fitted together (neither alone paid) */
+    int member[2];             /* a pair: the singles' indices in the round */
+    char id[64];
+    const char *why_not;       /* non-NULL: not applicable to this base */
+    int n_uses;
+    effect_use uses[TM_MAX_USES]; /* the fitted model's uses (accepted, knobs, this one) */
+    int k_params;              /* free parameters of the fit */
+    double fit_value;          /* the fitted objective (mean log gap^2, run.c) */
+    double screen_gap;         /* after the grid screen */
+    double gap;                /* after refinement (or the screen's if not refined) */
+    int refined;
+    double dbic;               /* BIC(with) - BIC(without) */
+    double gain;               /* the round's null gap - gap, % points */
+    int heldout_folds;
+    double heldout_gain;       /* mean over folds of the held-out trial's gain */
+    double heldout_in_gain;    /* mean in-sample gain of the same trials */
+    int pays;                  /* 1: meets every criterion */
+    char verdict[160];
+} diag_candidate;
+
+typedef struct diag_round {
+    int n_cand;
+    diag_candidate cand[DIAG_MAX_CAND];
+    int winner;                /* best refined candidate (-1: none) */
+    int accepted;              /* the winner paid and was added */
+    int n_null_uses;
+    effect_use null_uses[TM_MAX_USES]; /* the model before this round (knobs refitted) */
+    double null_gap;
+    diag_gap null_trial[DIAG_MAX_TRIALS];
+    double neff;               /* effective sample count of the null residuals */
+    char reason[256];
+} diag_round;
+
+typedef struct diag_result {
+    int n_rounds;
+    diag_round round[DIAG_MAX_ROUNDS];
+    int n_final_uses;
+    effect_use final_uses[TM_MAX_USES]; /* accepted effects and refitted knobs */
+    int n_added;                        /* effects added (not knobs) */
+    diag_gap before[DIAG_MAX_TRIALS];   /* the base (knobs at their start values) */
+    diag_gap after[DIAG_MAX_TRIALS];    /* the final model */
+    double gap_before, gap_after;
+    double floor;                       /* set-level noise floor */
+    int within_noise;                   /* the base's gap was within materiality x floor */
+    long sims;
+    double seconds;
+} diag_result;
+
+/* --- compare.c --- */
+/* Prepare trial t (base model built by the caller, touchdown set). */
+int diag_trial_prepare(diag_trial *dt, const trial_data *t, const trial_model *base, double window_s);
+/* Gap between the trial and a simulated record; resid (may be NULL) gets
+ * the normalised residuals, [ch][k], k < dt->n. */
+void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double (*resid)[TRIAL_MAX_SAMPLES]);
+/* Simulated channel value at sample k of the trial (interpolated). */
+double diag_sim_at(const diag_trial *dt, const sim_record *r, int ch, int k);
+/* Run the base with uses, compare. Returns 0, or -1 if the run failed. */
+int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, diag_gap *g, sim_record *rec);
+/* The noise floor of each trial (fills floor_ch, floor, noise_pct). */
+void diag_floors(diag_trial *trials, int n, int threads);
+/* Effective number of independent residual samples (AR(1) per channel). */
+double diag_neff(const diag_trial *trials, int n, const effect_use *uses, int n_uses);
+/* set-level gap: sqrt(mean over trials of combined^2) */
+double diag_set_gap(const diag_gap *g, int n);
+
+/* --- run.c --- */
+/* The whole workflow. Returns 0, or -1 when nothing could be compared. */
+int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res);
+
+/* --- shape.c: what the disagreement looks like --- */
+typedef struct diag_shape {
+    int ch;
+    int phase;                 /* 0 impact, 1 loading, 2 unloading */
+    double t0_s, t1_s;
+    double rms;                /* N or N m */
+    double pct;                /* % of the channel's peak */
+    double bias;               /* mean(measured - model) */
+    double lag_ms;             /* best shift of the model (+: the measurement is later) */
+    double lag_explains;       /* fraction of the RMS removed by that shift */
+    double gain;               /* best scale of the model */
+    double gain_explains;
+    double osc_hz;             /* residual oscillation frequency (0: none) */
+    int peak_missing;          /* +1: measured peak the model lacks; -1: model peak not measured */
+    double peak_t_s, peak_value;
+    char words[160];           /* "the model is 6.0 ms early", ... */
+} diag_shape;
+
+#define DIAG_N_PHASES 3
+extern const char *const diag_phase_names[DIAG_N_PHASES];
+/* Describe each channel x phase of a trial against a simulated record. */
+int diag_shapes(const diag_trial *dt, const sim_record *r, diag_shape out[DIAG_N_CH * DIAG_N_PHASES]);
+
+/* EMG: measured envelope against the one the model's neural activation
+ * predicts (landings). rms_pct[c]: RMS difference (% MVC) over the window;
+ * noise_pct[c]: the envelope's own spread before touchdown; lag_ms[c]:
+ * best shift. Returns the number of channels compared. */
+int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rms_pct[TRIAL_N_EMG],
+             double noise_pct[TRIAL_N_EMG], double lag_ms[TRIAL_N_EMG]);
+
+/* --- report.c --- */
+struct model_spec;
+typedef struct diag_report_files {
+    const char *dir;           /* where the SVGs and the spec go (NULL: none) */
+    const char *spec_path;     /* the extended model spec (NULL: dir/extended.ini) */
+} diag_report_files;
+
+/* Markdown report to out; SVG overlays and the extended spec into files.
+ * base_spec (may be NULL) is written back with the accepted effects. */
+int diag_report(FILE *out, const diag_options *o, diag_trial *trials, int n_trials, const diag_result *res,
+                const struct model_spec *base_spec, const diag_report_files *files);
+
+/* --- par.c: a parallel map --- */
+typedef void (*diag_task_fn)(void *ctx, int index);
+/* run fn(ctx, i) for i < n on `threads` threads (1: in this thread) */
+void diag_parallel(diag_task_fn fn, void *ctx, int n, int threads);
+
+/* counted simulations (all threads) */
+void diag_count_sims(long n);
+long diag_sims_total(void);
+
+#endif

@@ -1,0 +1,14 @@
+/*
+ * sizes.h — the library's effect sizes against the noise floor
+ * (`landing diagnose --effect-sizes`, sizes.c).
+ */
+#ifndef LM_DIAGNOSE_SIZES_H
+#define LM_DIAGNOSE_SIZES_H
+
+#include <stdio.h>
+
+#include "diag.h"
+
+int diag_effect_sizes(FILE *out, double materiality, int threads);
+
+#endif

@@ -1,0 +1,445 @@
+/*
+ * synth.c — write a SYNTHETIC recorded trial (synth.h).
+ */
+#include "synth.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hal/candump_log.h"
+#include "hal/rig_bus.h"
+
+#define SAMPLE_US 1000
+#define T0_US 1700000000000000ll /* arbitrary epoch of the first sample */
+#define IFACE "synthetic"
+#define TD_FRAMES_BEFORE_S 0.005
+
+static const char *const emg_names[SYNTH_N_EMG] = { "gastrocnemius", "tibialis_anterior", "biceps_femoris",
+                                                    "vastus_lateralis", "rectus_femoris", "gluteus_maximus" };
+/* gm_spec.mus index behind each EMG channel (ankle ext/flex, knee flex/ext, hip flex/ext) */
+static const int emg_muscle[SYNTH_N_EMG] = { 0, 1, 3, 2, 5, 4 };
+
+void synth_sensor_defaults(synth_sensor *s)
+{
+    static const double mvc[SYNTH_N_EMG] = { 500, 400, 300, 600, 450, 400 };
+    int i;
+    memset(s, 0, sizeof *s);
+    s->noise_force_n = 1.0;
+    s->noise_moment_nm = 0.2;
+    s->bias_force_n[0] = -3.0;
+    s->bias_force_n[1] = 2.0;
+    s->bias_force_n[2] = 12.5;
+    s->bias_moment_nm[0] = 0.5;
+    s->bias_moment_nm[1] = -0.3;
+    s->bias_moment_nm[2] = 0.1;
+    s->mp_on_plate_y_m = 0.10;
+    for (i = 0; i < SYNTH_N_EMG; ++i) {
+        s->emg_mvc_uv[i] = mvc[i];
+    }
+    s->emg_noise_uv = 5.0;
+    s->pre_touchdown_s = 0.5;
+    s->sigma_angle_deg = 1.0;
+    s->sigma_rate_dps = 20.0;
+    s->sigma_velocity_mps = 0.05;
+    s->sigma_position_m = 0.005;
+}
+
+int synth_emg_muscle(int channel)
+{
+    return emg_muscle[channel];
+}
+
+double synth_neural_activation(const gm_spec *s, int muscle, double t_s)
+{
+    const gm_spec_muscle *m = &s->mus[muscle];
+    double x = (m->act_duration_s > 0.0) ? t_s / m->act_duration_s : 1.0;
+    double q;
+    x = x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+    q = x * x * x * (x * (6.0 * x - 15.0) + 10.0);
+    return m->act_start + (m->act_end - m->act_start) * q;
+}
+
+double synth_emg_sigma_uv(const synth_sensor *sens, int channel, double activation)
+{
+    /* E|X| = sigma sqrt(2/pi): sigma = mvc (a/2) sqrt(pi/2) reads a/2 of MVC */
+    double a = activation > 0.0 ? activation : 0.0;
+    double s1 = sens->emg_mvc_uv[channel] * 0.5 * a * sqrt(M_PI / 2.0);
+    return sqrt(s1 * s1 + sens->emg_noise_uv * sens->emg_noise_uv);
+}
+
+/* --------------------------------------------------------- random --- */
+
+typedef struct rng {
+    uint64_t s;
+} rng;
+
+static uint64_t rng_next(rng *r)
+{
+    uint64_t z = (r->s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+static double rng_uniform(rng *r)
+{
+    return ((double)(rng_next(r) >> 11) + 0.5) / 9007199254740992.0;
+}
+
+static double rng_gauss(rng *r)
+{
+    double u1 = rng_uniform(r);
+    double u2 = rng_uniform(r);
+    return sqrt(-2.0 * log(u1)) * cos(2.0 * M_PI * u2);
+}
+
+/* ------------------------------------------------------- the log --- */
+
+static double rec_at(const sim_record *r, const double *y, double t_s)
+{
+    double x = t_s / r->dt_s;
+    int k = (int)floor(x);
+    double f = x - (double)k;
+    if (k < 0) {
+        return 0.0;
+    }
+    if (k >= r->n - 1) {
+        return y[r->n - 1];
+    }
+    return y[k] + f * (y[k + 1] - y[k]);
+}
+
+static int put_line(FILE *out, const hal_can_frame *f)
+{
+    char line[CANDUMP_LINE_MAX];
+    int len = candump_format_line(line, sizeof line, f, IFACE);
+    return (len > 0 && fwrite(line, 1, (size_t)len, out) == (size_t)len) ? 0 : -1;
+}
+
+/* encode phys[] into msg id at t_us; returns clamped-value count or -1 on a write error */
+static int put_msg(FILE *out, uint32_t id, const double *phys, int64_t t_us)
+{
+    hal_can_frame f;
+    const rig_message *m = rig_message_by_id(id);
+    int clamped;
+    memset(&f, 0, sizeof f);
+    clamped = rig_encode(m, phys, &f);
+    f.t_us = t_us;
+    return put_line(out, &f) == 0 ? clamped : -1;
+}
+
+/* a sensor frame: three channels, seq, status bits. Plate frames: bit 0
+ * saturated (a channel had to be clamped to the int16 range), bit 1
+ * trigger, bit 2 zeroing; EMG frames: bit 0 lead-off (never set here; a
+ * clamped EMG value sits at full scale, which the HAL flags by value). */
+static int put_sensor(FILE *out, uint32_t id, const double ch[3], unsigned seq, int trigger, int zeroing,
+                      int64_t t_us, long *saturated)
+{
+    double phys[RIG_MAX_SIGNALS];
+    hal_can_frame probe;
+    const rig_message *m = rig_message_by_id(id);
+    int clamped;
+    int i;
+    memset(phys, 0, sizeof phys);
+    for (i = 0; i < 3; ++i) {
+        phys[i] = ch[i];
+    }
+    phys[3] = (double)seq;
+    clamped = rig_encode(m, phys, &probe);
+    if (clamped > 0) {
+        (*saturated)++;
+    }
+    if (m->n_signals >= 7) {
+        phys[4] = clamped > 0 ? 1.0 : 0.0;
+        phys[5] = trigger ? 1.0 : 0.0;
+        phys[6] = zeroing ? 1.0 : 0.0;
+    }
+    return put_msg(out, id, phys, t_us) < 0 ? -1 : 0;
+}
+
+static double rest_plate_n(const trial_model *truth)
+{
+    double w = 0.0;
+    int i;
+    if (truth->kind == EFFECT_LANDING) {
+        gm_spec s;
+        trial_model_gm_spec(truth, &s);
+        for (i = 0; i < s.mat.n_springs - 1; ++i) {
+            w += s.mat.layer_mass_kg[i] * s.gravity_mps2;
+        }
+    } else {
+        drop_spec s;
+        trial_model_drop_spec(truth, &s);
+        for (i = 0; i < s.n_springs - 1; ++i) {
+            w += s.layer_mass_kg[i] * s.gravity_mps2;
+        }
+    }
+    return w;
+}
+
+static int write_td_frames(FILE *out, const gm_spec *s, int64_t t_us)
+{
+    const gm_spec_touchdown *t = &s->td;
+    double body[4] = { -t->v_down_mps, t->v_horiz_mps, t->have_trunk_angle ? t->trunk_deg : 0.0, 0.0 };
+    double angles[4] = { t->shoulder_deg, t->hip_deg, t->knee_deg, t->ankle_deg };
+    double rates[4] = { t->shoulder_dps, t->hip_dps, t->knee_dps, t->ankle_dps };
+    if (put_msg(out, RIG_ID_TD_BODY, body, t_us) < 0 || put_msg(out, RIG_ID_TD_ANGLES, angles, t_us + 120) < 0 ||
+        put_msg(out, RIG_ID_TD_RATES, rates, t_us + 240) < 0) {
+        return -1;
+    }
+    return 0;
+}
+
+/* --------------------------------------------------- the sidecar --- */
+
+#define SRC "; landing synth"
+
+static void write_touchdown(FILE *f, const gm_spec_touchdown *t, int with_error)
+{
+    const char *why = with_error ? "; landing synth (the truth plus the synthetic kinematics' error)"
+                                 : "; landing synth (the truth: exact synthetic kinematics)";
+    fprintf(f, "\n[touchdown]\n");
+    fprintf(f, "skill = %s %s\n", t->skill[0] ? t->skill : "synthetic", SRC);
+    fprintf(f, "travel = %s %s\n", t->travel_forward ? "forward" : "backward", SRC);
+    fprintf(f, "vertical_velocity_mps = %.6f %s\n", t->v_down_mps, why);
+    fprintf(f, "horizontal_velocity_mps = %.6f %s\n", t->v_horiz_mps, why);
+    fprintf(f, "shoulder_deg = %.5f %s\nhip_deg = %.5f %s\nknee_deg = %.5f %s\nankle_deg = %.5f %s\n",
+            t->shoulder_deg, why, t->hip_deg, why, t->knee_deg, why, t->ankle_deg, why);
+    fprintf(f, "mp_deg = %.5f %s\nelbow_deg = %.5f %s\n", t->mp_deg, why, t->elbow_deg, why);
+    fprintf(f, "shoulder_dps = %.4f %s\nhip_dps = %.4f %s\nknee_dps = %.4f %s\nankle_dps = %.4f %s\nmp_dps = %.4f %s\n",
+            t->shoulder_dps, why, t->hip_dps, why, t->knee_dps, why, t->ankle_dps, why, t->mp_dps, why);
+    if (t->have_trunk_angle) {
+        fprintf(f, "trunk_deg = %.5f %s\n", t->trunk_deg, why);
+    }
+    if (t->have_shank_angle) {
+        fprintf(f, "shank_deg = %.5f %s\n", t->shank_deg, why);
+    }
+    if (t->have_foot_pitch) {
+        fprintf(f, "foot_pitch_deg = %.5f %s\n", t->foot_pitch_deg, why);
+    }
+    if (!t->have_trunk_angle && !t->have_shank_angle && !t->have_foot_pitch) {
+        fprintf(f, "com_ahead_of_mp_m = %.6f %s\n", t->com_ahead_of_mp_m, why);
+    }
+    fprintf(f, "angular_momentum_kgm2ps = %.5f %s\n", t->angular_momentum_kgm2ps, why);
+    fprintf(f, "duration_s = %.4f %s\n", t->duration_s, SRC);
+}
+
+static int write_sidecar(const char *path, const char *log_path, const trial_model *truth, const trial_model *stated,
+                         const synth_sensor *sens, const synth_meta *meta, int64_t td_us, long n_samples,
+                         long frames, long saturated)
+{
+    FILE *f = fopen(path, "w");
+    const char *base_log = strrchr(log_path, '/');
+    effect_base eb = trial_model_base(truth);
+    int n_effects = 0;
+    int i;
+    int k;
+    if (f == NULL) {
+        return -1;
+    }
+    base_log = base_log ? base_log + 1 : log_path;
+    fprintf(f, "# SYNTHETIC DATA - NOT A MEASUREMENT.\n"
+               "# %s was written by `landing synth` (host/diagnose/synth.c) from the gymnast-mat model: no\n"
+               "# gymnast, rig or mat was involved, and no number in it describes a real landing.\n"
+               "# The sections say which effects, parameters, seed and sensor model made it.\n",
+            base_log);
+    if (meta->command != NULL) {
+        fprintf(f, "# command: %s\n", meta->command);
+    }
+    fprintf(f, "\n[synthetic]\n");
+    fprintf(f, "note = SYNTHETIC DATA - NOT A MEASUREMENT %s\n", SRC);
+    fprintf(f, "generator = landing synth (host/diagnose/synth.c) %s\n", SRC);
+    fprintf(f, "seed = %llu %s\n", (unsigned long long)meta->seed, SRC);
+    fprintf(f, "number = %s %s (number type of the simulation)\n", truth->use_double ? "double" : "fixed", SRC);
+    fprintf(f, "base = %s %s (the data the model was built from)\n", meta->base_name ? meta->base_name : "-", SRC);
+    if (meta->base_note != NULL) {
+        fprintf(f, "base_note = %s %s\n", meta->base_note, SRC);
+    }
+    if (truth->kind == EFFECT_LANDING) {
+        fprintf(f, "actuator_model = %d %s\nwobble = %s %s\n", truth->gm.actuator_model, SRC,
+                truth->gm.wobble_on ? "yes" : "no", SRC);
+    }
+    fprintf(f, "effects = ");
+    for (i = 0; i < truth->n_uses; ++i) {
+        char id[64];
+        effect_id(id, sizeof id, truth->use[i].def, truth->use[i].variant);
+        fprintf(f, "%s%s", n_effects++ ? "," : "", id);
+    }
+    fprintf(f, "%s %s (hidden in this trial; none = the base model alone)\n", n_effects ? "" : "none", SRC);
+    for (i = 0; i < truth->n_uses; ++i) {
+        const effect_use *u = &truth->use[i];
+        char id[64];
+        char desc[256];
+        effect_id(id, sizeof id, u->def, u->variant);
+        effect_describe_use(desc, sizeof desc, u, &eb);
+        fprintf(f, "\n[synthetic.effect.%d]\n", i + 1);
+        fprintf(f, "id = %s %s\n", id, SRC);
+        for (k = 0; k < u->def->n_params; ++k) {
+            fprintf(f, "%s = %.9g %s\n", u->def->param[k].name, u->p[k], SRC);
+        }
+        fprintf(f, "described = %s %s\n", desc, SRC);
+    }
+    fprintf(f, "\n[recording]\n");
+    fprintf(f, "kind = %s %s\n", truth->kind == EFFECT_LANDING ? "landing" : "drop", SRC);
+    if (truth->kind == EFFECT_LANDING && meta->base_name != NULL) {
+        fprintf(f, "data_trial = %s %s (data/trials: the gymnast and the activations of this landing)\n",
+                meta->base_name, SRC);
+    }
+    fprintf(f, "log = %s %s (candump -l; interface name 'synthetic')\n", base_log, SRC);
+    fprintf(f, "samples = %ld %s\nframes = %ld %s\nsaturated_frames = %ld %s\n", n_samples, SRC, frames, SRC,
+            saturated, SRC);
+    fprintf(f, "sample_rate_hz = 1000 %s\n", SRC);
+    fprintf(f, "first_sample_t_us = %lld %s\n", (long long)T0_US, SRC);
+    fprintf(f, "touchdown_t_us = %lld %s (kinematic touchdown: the contact reaches the mat surface)\n",
+            (long long)td_us, SRC);
+    fprintf(f, "pre_touchdown_s = %.4f %s\nduration_s = %.4f %s (after touchdown)\n", sens->pre_touchdown_s, SRC,
+            truth->duration_s, SRC);
+    fprintf(f, "plate_y_axis = facing %s (Fy and the centre of pressure along the way the gymnast faces)\n", SRC);
+    fprintf(f, "mp_on_plate_y_m = %.4f %s (plate y of the MP joint at touchdown)\n", sens->mp_on_plate_y_m, SRC);
+    fprintf(f, "noise_force_n = %.4g %s\nnoise_moment_nm = %.4g %s\n", sens->noise_force_n, SRC,
+            sens->noise_moment_nm, SRC);
+    fprintf(f, "bias_fx_n = %.4g %s\nbias_fy_n = %.4g %s\nbias_fz_n = %.4g %s (plus the mat's resting weight)\n",
+            sens->bias_force_n[0], SRC, sens->bias_force_n[1], SRC, sens->bias_force_n[2], SRC);
+    for (i = 0; i < SYNTH_N_EMG; ++i) {
+        fprintf(f, "emg.%s.mvc_uv = %.4g %s\n", emg_names[i], sens->emg_mvc_uv[i], SRC);
+    }
+    fprintf(f, "emg_noise_uv = %.4g %s\n", sens->emg_noise_uv, SRC);
+    fprintf(f, "kinematic_error_added = %s %s\n", sens->add_kinematic_error ? "yes" : "no", SRC);
+    fprintf(f, "sigma_angle_deg = %.4g %s (stated uncertainty of the touchdown angles)\n", sens->sigma_angle_deg, SRC);
+    fprintf(f, "sigma_rate_dps = %.4g %s\nsigma_velocity_mps = %.4g %s\nsigma_position_m = %.4g %s\n",
+            sens->sigma_rate_dps, SRC, sens->sigma_velocity_mps, SRC, sens->sigma_position_m, SRC);
+    if (truth->kind == EFFECT_LANDING) {
+        write_touchdown(f, &stated->gm.td, sens->add_kinematic_error);
+    } else {
+        const drop_spec *d = &stated->drop;
+        fprintf(f, "\n[drop]\n");
+        fprintf(f, "mat_model = %s %s (data/mat/ch3-models.ini)\n", meta->base_name ? meta->base_name : "-", SRC);
+        fprintf(f, "impactor_mass_kg = %.4f %s\n", d->impactor_mass_kg, SRC);
+        fprintf(f, "v_down_mps = %.6f %s (impact velocity as the video gave it)\n", d->v_down_mps, SRC);
+        fprintf(f, "v_horiz_mps = %.6f %s\n", d->v_horiz_mps, SRC);
+    }
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+/* the touchdown state as the (synthetic) kinematics system measured it */
+static void stated_touchdown(trial_model *m, const synth_sensor *s, rng *r)
+{
+    if (!s->add_kinematic_error) {
+        return;
+    }
+    if (m->kind == EFFECT_LANDING) {
+        gm_spec_touchdown *t = &m->gm.td;
+        t->v_down_mps += s->sigma_velocity_mps * rng_gauss(r);
+        t->v_horiz_mps += s->sigma_velocity_mps * rng_gauss(r);
+        t->shoulder_deg += s->sigma_angle_deg * rng_gauss(r);
+        t->hip_deg += s->sigma_angle_deg * rng_gauss(r);
+        t->knee_deg += s->sigma_angle_deg * rng_gauss(r);
+        t->ankle_deg += s->sigma_angle_deg * rng_gauss(r);
+        t->shoulder_dps += s->sigma_rate_dps * rng_gauss(r);
+        t->hip_dps += s->sigma_rate_dps * rng_gauss(r);
+        t->knee_dps += s->sigma_rate_dps * rng_gauss(r);
+        t->ankle_dps += s->sigma_rate_dps * rng_gauss(r);
+        t->com_ahead_of_mp_m += s->sigma_position_m * rng_gauss(r);
+    } else {
+        m->drop.v_down_mps += s->sigma_velocity_mps * rng_gauss(r);
+    }
+}
+
+int synth_write(const trial_model *truth, const synth_sensor *sens, const synth_meta *meta, const char *log_path,
+                char *err, size_t err_size)
+{
+    static const double td_frac_max = 0.999; /* touchdown phase within its millisecond */
+    sim_record *rec;
+    gm_spec eff;
+    trial_model stated = *truth;
+    rng r;
+    FILE *out;
+    char side[1024];
+    long pre = (long)(sens->pre_touchdown_s * 1000.0 + 0.5);
+    long n_after = (long)(truth->duration_s * 1000.0 + 0.5) + 1;
+    long n = pre + n_after;
+    long k;
+    long frames = 0;
+    long saturated = 0;
+    int64_t td_us;
+    double rest_w;
+    int td_sent = 0;
+    int rc = 0;
+    r.s = meta->seed * 0x2545F4914F6CDD1Dull + 0x1234567ull;
+    rec = malloc(sizeof *rec);
+    if (rec == NULL) {
+        snprintf(err, err_size, "out of memory");
+        return -1;
+    }
+    if (trial_model_run(truth, rec) != 0) {
+        snprintf(err, err_size, "the model run failed (non-finite output): nothing written");
+        free(rec);
+        return -1;
+    }
+    if (truth->kind == EFFECT_LANDING) {
+        trial_model_gm_spec(truth, &eff);
+    } else {
+        memset(&eff, 0, sizeof eff);
+    }
+    rest_w = rest_plate_n(truth);
+    td_us = T0_US + (int64_t)pre * SAMPLE_US + (int64_t)(rng_uniform(&r) * td_frac_max * SAMPLE_US);
+    stated_touchdown(&stated, sens, &r);
+    out = fopen(log_path, "w");
+    if (out == NULL) {
+        snprintf(err, err_size, "%s: cannot write: %s", log_path, strerror(errno));
+        free(rec);
+        return -1;
+    }
+    for (k = 0; k < n && rc == 0; ++k) {
+        int64_t t_us = T0_US + (int64_t)k * SAMPLE_US;
+        double tau = (double)(t_us - td_us) * 1e-6; /* time since touchdown */
+        double fz = 0.0, fy = 0.0, mfz = 0.0;
+        double ch[3];
+        double emg[SYNTH_N_EMG];
+        unsigned seq = (unsigned)(k % 256);
+        int c;
+        if (!td_sent && tau >= -TD_FRAMES_BEFORE_S && truth->kind == EFFECT_LANDING) {
+            /* the kinematics system's touchdown frames, just before contact */
+            rc = write_td_frames(out, &stated.gm, t_us - 600);
+            frames += 3;
+            td_sent = 1;
+        }
+        if (tau >= 0.0) {
+            fz = rec_at(rec, rec->fz_n, tau);
+            fy = rec_at(rec, rec->fy_n, tau);
+            mfz = rec_at(rec, rec->mfz_nm, tau);
+        }
+        /* FP_FORCE: Fx, Fy, Fz as the plate reads them (mat weight, bias, noise) */
+        ch[0] = sens->bias_force_n[0] + sens->noise_force_n * rng_gauss(&r);
+        ch[1] = fy + sens->bias_force_n[1] + sens->noise_force_n * rng_gauss(&r);
+        ch[2] = fz + rest_w + sens->bias_force_n[2] + sens->noise_force_n * rng_gauss(&r);
+        rc |= put_sensor(out, RIG_ID_FP_FORCE, ch, seq, fz > 25.0, k < 100, t_us, &saturated);
+        /* FP_MOMENT: Mx = -Fz y_cop, y_cop = MP's plate y + the model's CoP offset */
+        ch[0] = -(mfz + fz * sens->mp_on_plate_y_m) + sens->bias_moment_nm[0] + sens->noise_moment_nm * rng_gauss(&r);
+        ch[1] = sens->bias_moment_nm[1] + sens->noise_moment_nm * rng_gauss(&r);
+        ch[2] = sens->bias_moment_nm[2] + sens->noise_moment_nm * rng_gauss(&r);
+        rc |= put_sensor(out, RIG_ID_FP_MOMENT, ch, seq, fz > 25.0, k < 100, t_us + 120, &saturated);
+        for (c = 0; c < SYNTH_N_EMG; ++c) {
+            double a = (truth->kind == EFFECT_LANDING) ? synth_neural_activation(&eff, emg_muscle[c], tau) : 0.0;
+            emg[c] = synth_emg_sigma_uv(sens, c, a) * rng_gauss(&r);
+        }
+        rc |= put_sensor(out, RIG_ID_EMG_A, emg, seq, 0, 0, t_us + 240, &saturated);
+        rc |= put_sensor(out, RIG_ID_EMG_B, emg + 3, seq, 0, 0, t_us + 360, &saturated);
+        frames += 4;
+    }
+    if (fclose(out) != 0 || rc != 0) {
+        snprintf(err, err_size, "%s: write error", log_path);
+        free(rec);
+        return -1;
+    }
+    free(rec);
+    snprintf(side, sizeof side, "%s.ini", log_path);
+    if (write_sidecar(side, log_path, truth, &stated, sens, meta, td_us, n, frames, saturated) != 0) {
+        snprintf(err, err_size, "%s: write error", side);
+        return -1;
+    }
+    return 0;
+}

@@ -1,0 +1,89 @@
+/*
+ * trial_model.c — build and run a base model with effects (trial_model.h).
+ */
+#include "trial_model.h"
+
+#include <string.h>
+
+#include "host/model/touchdown.h"
+
+effect_base trial_model_base(const trial_model *tm)
+{
+    effect_base b;
+    b.gm = (tm->kind == EFFECT_LANDING) ? &tm->gm : NULL;
+    b.drop = (tm->kind == EFFECT_DROP) ? &tm->drop : NULL;
+    return b;
+}
+
+int trial_model_add(trial_model *tm, const effect_def *def, int variant, const double *p)
+{
+    effect_use *u;
+    int i;
+    if (tm->n_uses >= TM_MAX_USES) {
+        return -1;
+    }
+    u = &tm->use[tm->n_uses++];
+    memset(u, 0, sizeof *u);
+    u->def = def;
+    u->variant = variant;
+    for (i = 0; i < def->n_params; ++i) {
+        u->p[i] = p[i];
+    }
+    return 0;
+}
+
+void trial_model_gm_spec(const trial_model *tm, gm_spec *out)
+{
+    int i;
+    *out = tm->gm;
+    for (i = 0; i < tm->n_uses; ++i) {
+        if (tm->use[i].def->apply_gm != NULL) {
+            tm->use[i].def->apply_gm(out, tm->use[i].variant, tm->use[i].p);
+        }
+    }
+    gm_touchdown_d(out);
+}
+
+void trial_model_drop_spec(const trial_model *tm, drop_spec *out)
+{
+    int i;
+    *out = tm->drop;
+    for (i = 0; i < tm->n_uses; ++i) {
+        if (tm->use[i].def->apply_drop != NULL) {
+            tm->use[i].def->apply_drop(out, tm->use[i].variant, tm->use[i].p);
+        }
+    }
+}
+
+int trial_model_run(const trial_model *tm, sim_record *rec)
+{
+    int order;
+    int i;
+    if (tm->kind == EFFECT_LANDING) {
+        gm_spec s;
+        trial_model_gm_spec(tm, &s);
+        if (tm->use_double) {
+            gm_record_d(&s, tm->duration_s, rec);
+        } else {
+            gm_record_q(&s, tm->duration_s, rec);
+        }
+    } else {
+        drop_spec s;
+        trial_model_drop_spec(tm, &s);
+        if (tm->use_double) {
+            drop_record_d(&s, tm->duration_s, rec);
+        } else {
+            drop_record_q(&s, tm->duration_s, rec);
+        }
+    }
+    /* what the plate reports: post-processing effects, lowest order first */
+    for (order = 0; order <= 100; order += 10) {
+        for (i = 0; i < tm->n_uses; ++i) {
+            const effect_def *d = tm->use[i].def;
+            if (d->post != NULL && d->post_order == order) {
+                d->post(rec, tm->use[i].variant, tm->use[i].p);
+            }
+        }
+    }
+    return rec->finite ? 0 : -1;
+}

@@ -1,0 +1,111 @@
+/*
+ * gm_run.c — run a landing of the core's gymnast–mat model from a gm_spec
+ * and read its outputs back in doubles; compiled once per build of the core
+ * (gm_run_q / gm_run_d, gm_run.h; the core-typed helpers in gm_build.h).
+ */
+#include "gm_run.h"
+
+#include <stddef.h>
+
+#include "core/gm.h"
+#include "gm_build.h"
+
+#define gm_run LM_NS(gm_run)
+
+static void fnv(uint64_t *h, const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        *h ^= b[i];
+        *h *= 1099511628211ull;
+    }
+}
+
+uint64_t gm_state_hash(const gm_data *d)
+{
+    uint64_t h = 14695981039346656037ull; /* FNV-1a 64 offset basis 0xcbf29ce484222325 */
+    int i;
+    fnv(&h, d->q, sizeof d->q);
+    fnv(&h, d->qd, sizeof d->qd);
+    fnv(&h, d->wob_pos, sizeof d->wob_pos);
+    fnv(&h, d->wob_vel, sizeof d->wob_vel);
+    for (i = 0; i < GM_NC; ++i) {
+        fnv(&h, d->mat[i].disp_m, sizeof d->mat[i].disp_m);
+        fnv(&h, d->mat[i].vel_mps, sizeof d->mat[i].vel_mps);
+    }
+    fnv(&h, d->anchor_x_m, sizeof d->anchor_x_m);
+    for (i = 0; i < GM_NM; ++i) {
+        fnv(&h, &d->mus[i].cc_deg, sizeof d->mus[i].cc_deg);
+        fnv(&h, &d->mus[i].a_prev, sizeof d->mus[i].a_prev);
+    }
+    return h;
+}
+
+void gm_to_sample(const gm_data *d, gm_sample *s)
+{
+    const gm_outputs *o = &d->out;
+    int i;
+    s->t_s = r_to_double(o->time_s);
+    s->grf_vert_n = r_to_double(o->grf_vert_n);
+    s->grf_horiz_n = r_to_double(o->grf_horiz_n);
+    s->mat_def_vert_m = r_to_double(o->mat_def_vert_m);
+    s->mat_def_horiz_m = r_to_double(o->mat_def_horiz_m);
+    s->foot_mat_force_n = r_to_double(o->foot_mat_force_n);
+    s->foot_mat_force_step_n = r_to_double(o->foot_mat_force_step_n);
+    for (i = 0; i < 4; ++i) {
+        s->joint_deg[i] = r_to_double(o->joint_deg[i]);
+        s->joint_torque_nm[i] = r_to_double(o->joint_torque_nm[i]);
+    }
+    s->mp_deg = r_to_double(o->mp_deg);
+    s->trunk_deg = r_to_double(o->trunk_deg);
+    for (i = 0; i < 2; ++i) {
+        s->com_m[i] = r_to_double(o->com_m[i]);
+        s->com_vel_mps[i] = r_to_double(o->com_vel_mps[i]);
+        s->bone_torque_nm[i] = r_to_double(o->bone_torque_nm[i]);
+    }
+    for (i = 0; i < 3; ++i) {
+        s->jrf_n[i] = r_to_double(o->jrf_n[i]);
+        s->wobble_disp_m[i] = r_to_double(o->wobble_disp_m[i]);
+    }
+    for (i = 0; i < 8; ++i) {
+        s->muscle_force_n[i] = r_to_double(o->muscle_force_n[i]);
+        s->activation[i] = r_to_double(o->activation[i]);
+    }
+    s->energy_kinetic_j = r_to_double(o->energy_kinetic_j);
+    s->energy_potential_j = r_to_double(o->energy_potential_j);
+    s->energy_elastic_j = r_to_double(o->energy_elastic_j);
+    s->angular_momentum_kgm2ps = r_to_double(o->angular_momentum_kgm2ps);
+    s->contact_bits = (int)(r_to_double(o->contact_flags) + 0.5);
+    s->bottomed_out = r_to_double(o->bottomed_out) > 0.5;
+    s->flags = o->flags;
+    s->num_flags = d->num.flags;
+}
+
+long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info)
+{
+    /* on the caller's stack, not static: optimisers run landings on
+     * several threads at once */
+    gm_model model;
+    gm_data data;
+    long n = (long)(duration_s / spec->dt_s + 0.5);
+    long k;
+    gm_build(spec, &model);
+    gm_init(&model, &data);
+    for (k = 0; k < n; ++k) {
+        gm_step(&model, &data);
+        if (cb != NULL) {
+            gm_sample s;
+            gm_to_sample(&data, &s);
+            cb(ctx, &s);
+        }
+    }
+    if (info != NULL) {
+        info->steps = n;
+        info->num_flags = data.num.flags;
+        info->num_events = data.num.events;
+        info->model_flags = data.flags;
+        info->state_hash = gm_state_hash(&data);
+    }
+    return n;
+}
