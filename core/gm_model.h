@@ -30,13 +30,8 @@
 #include <stdint.h>
 #include "mat.h"
 #include "real.h"
-
-#define GM_NB 6 /* skeleton bodies */
-#define GM_NQ (GM_NB + 2)
-#define GM_NW 3 /* wobbling masses */
-#define GM_NC 3 /* contact points */
-#define GM_NJ 4 /* actuated joints: ankle, knee, hip, shoulder */
-#define GM_NM (2 * GM_NJ) /* muscles / torque generators: ext + flex per joint */
+#include "gm_sizes.h"
+#include "gm_output_list.h"
 
 #include "gm_extra.h" /* optional physics (off by default), uses GM_NJ / GM_NC sizes */
 
@@ -67,7 +62,7 @@ typedef struct gm_wobble_params {
     real_t inertia_kgm2;
     gm_point com;          /* rest position of its CoM in the bone frame */
     gm_point end[2];       /* attachment points in the bone frame ([0] origin end, [1] far end) */
-    real_t stiffness_n_per_m3; /* F = -k |d|^2 d  (cubic, MODEL-NOTES §2) */
+    real_t stiffness_n_per_m3; /* F = -k |d|^2 d  (cubic, docs/MODEL.md §2) */
     real_t damping_ns_per_m;   /*   - c d'        */
 } gm_wobble_params;
 
@@ -94,7 +89,7 @@ typedef struct gm_ninep {
 
 /* Activation ramp (§4.1.1, §5.3): level goes from start to end along the
  * quintic q(x) = x^3 (6x^2 - 15x + 10) over duration_s from t = 0.
- * Levels on the 0–2 scale of Appendix K (both limbs, MODEL-NOTES §3). */
+ * Levels on the 0–2 scale of Appendix K (both limbs, docs/MODEL.md §3). */
 typedef struct gm_ramp {
     real_t start;
     real_t end;
@@ -178,7 +173,7 @@ typedef struct gm_model {
     real_t rest_plate_force_n;         /* derived: the resting mat's weight on the plate */
     /* bone geometry for the mid-bone bending torque */
     real_t half_bone_inertia_frac;     /* I_half / I_bone (1/8 for a slender rod) */
-    /* derived by gm_model_derive() (core/gm_init.c) */
+    /* derived by gm_model_derive() (core/gm_step.c) */
     int32_t parent[GM_NB];             /* chain parent, -1 = the floating base (MP) */
     int32_t ancestor[GM_NB][GM_NB];    /* [i][j] = 1 if body i is a strict ancestor of body j */
     real_t subtree_mass_kg[GM_NB];     /* bone mass strictly below body k in the chain */
@@ -187,7 +182,7 @@ typedef struct gm_model {
     real_t mus_a_lo[GM_NM];            /* differential-activation bracket of each CC solve */
     real_t mus_a_hi[GM_NM];
     real_t mus_a_zero[GM_NM];          /* a(ω = 0), the branch point of the CC solve */
-    /* initial (touchdown) state: filled by the harness (host/gm_touchdown.c) */
+    /* initial (touchdown) state: filled by the harness (host/model/touchdown.c) */
     real_t q0[GM_NQ];
     real_t qd0[GM_NQ];
     real_t travel_sign;                /* +1 travelling forward (the way it faces), -1 backward */
@@ -195,33 +190,12 @@ typedef struct gm_model {
 } gm_model;
 
 /* Per-step outputs (state at the start of the step, forces that act on it). */
+/* the step's outputs: the fields of core/gm_output_list.h, then the flags */
+#define GM_OUT_FIELD(name, column, format) real_t name;
+#define GM_OUT_ARRAY(name, count, columns, format) real_t name[count];
 typedef struct gm_outputs {
-    real_t time_s;
-    real_t grf_vert_n;          /* plate under the mat, vertical (zeroed if plate_zeroed) */
-    real_t grf_horiz_n;         /* horizontal force on the gymnast, + in the travel direction */
-    real_t mat_def_vert_m;      /* deepest mat surface point under the foot */
-    real_t mat_def_horiz_m;     /* largest |horizontal deformation| of a contact point */
-    real_t foot_mat_force_n;    /* between the foot and the mat's top layer */
-    real_t foot_mat_force_step_n; /* its Runge-Kutta average over the step [t, t+dt]:
-                                     the force that actually acted (impulse / dt) */
-    real_t joint_deg[GM_NJ];    /* ankle, knee, hip, shoulder (thesis conventions) */
-    real_t mp_deg;
-    real_t trunk_deg;           /* trunk to the vertical, + leaning forward */
-    real_t com_m[2];
-    real_t com_vel_mps[2];      /* [0] in the travel direction */
-    real_t jrf_n[3];            /* ankle, knee, hip joint reaction (incl. lumped-muscle compression) */
-    real_t bone_torque_nm[2];   /* mid-shank, mid-thigh bending moment (signed) */
-    real_t muscle_force_n[GM_NM]; /* lumped-muscle force (model 3); torque / arm otherwise */
-    real_t joint_torque_nm[GM_NJ];/* net muscle torque, extension positive */
-    real_t activation[GM_NM];
-    real_t wobble_disp_m[GM_NW];/* distance of each wobbling mass CoM from its rest position on the bone */
-    real_t energy_kinetic_j;
-    real_t energy_potential_j;  /* gravity, relative to y = 0 */
-    real_t energy_elastic_j;    /* wobble, MP, SEC and mat springs */
-    real_t angular_momentum_kgm2ps; /* whole body about its CoM (z, + anticlockwise) */
-    real_t contact_flags;       /* bit i: contact point i loaded (as a number for tracing) */
-    real_t bottomed_out;        /* 1 while the mat is bottomed out under a point */
-    uint32_t flags;             /* GM_F_* */
+    GM_OUTPUT_LIST(GM_OUT_FIELD, GM_OUT_ARRAY)
+    uint32_t flags; /* GM_F_* */
 } gm_outputs;
 
 #define GM_F_MUSCLE_SOLVE 0x01u /* a contractile-velocity solve left a residual */

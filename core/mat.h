@@ -6,7 +6,7 @@
  * Every spring-damper is compression-only (never pulls) and has a selectable
  * law:
  *   MAT_LAW_HUNT_CROSSLEY  F = k·z + r·z·ż   (r in N·s/m², the law that
- *                          reproduces the thesis's tables, MODEL-NOTES §1.1)
+ *                          reproduces the thesis's tables, docs/MODEL.md §1.1)
  *   MAT_LAW_KELVIN_VOIGT   F = k·z + r·ż     (r in N·s/m)
  * with z ≥ 0 the compression; F is clamped at 0 (no tension).
  *

@@ -41,7 +41,7 @@ void muscle_ninep_derive(num_status *st, gm_ninep *fn);
  *   ω <  0: Tmax - (Tmax - T0) ωe/(ωe - ω) (eccentric, T0 at 0, -> Tmax)
  * The printed eccentric form E/(ωe + ω) + Tmax has a pole at ω = -ωe; this
  * is its mirror image that meets the concentric branch at T0 with k times
- * its slope (MODEL-NOTES §3). dT/dω is returned in *slope (N·m per °/s). */
+ * its slope (docs/MODEL.md §3). dT/dω is returned in *slope (N·m per °/s). */
 real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, real_t *slope);
 
 /* 1 - r (θ - θopt)^2, floored at `floor` (the fit goes negative outside the

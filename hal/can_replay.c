@@ -17,6 +17,7 @@
 
 #include "can_if.h"
 #include "candump_log.h"
+#include "clock.h"
 
 typedef struct replay {
     FILE *fp;
@@ -30,13 +31,6 @@ typedef struct replay {
     int64_t mono_t0_us;
     int ended;
 } replay;
-
-static int64_t mono_now_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
 
 /* read the next line into rp->pending */
 static int rp_read(hal_can *c, replay *rp)
@@ -90,10 +84,10 @@ static int64_t rp_due_in_us(replay *rp)
     if (!rp->started) {
         rp->started = 1;
         rp->log_t0_us = rp->pending.frame.t_us;
-        rp->mono_t0_us = mono_now_us();
+        rp->mono_t0_us = clock_mono_us();
         return 0;
     }
-    return (rp->pending.frame.t_us - rp->log_t0_us) - (mono_now_us() - rp->mono_t0_us);
+    return (rp->pending.frame.t_us - rp->log_t0_us) - (clock_mono_us() - rp->mono_t0_us);
 }
 
 static int rp_recv(hal_can *c, hal_can_event *ev)
@@ -134,7 +128,6 @@ static int rp_wait(hal_can *c, int timeout_ms)
 {
     replay *rp = c->impl;
     int64_t due;
-    struct timespec ts;
     if (rp->ended) {
         return 1;
     }
@@ -151,9 +144,7 @@ static int rp_wait(hal_can *c, int timeout_ms)
     if (due > (int64_t)timeout_ms * 1000) {
         due = (int64_t)timeout_ms * 1000;
     }
-    ts.tv_sec = (time_t)(due / 1000000);
-    ts.tv_nsec = (long)(due % 1000000) * 1000;
-    nanosleep(&ts, NULL);
+    clock_sleep_us(due);
     return rp_due_in_us(rp) <= 0;
 }
 

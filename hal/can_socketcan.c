@@ -37,6 +37,7 @@
 #include <unistd.h>
 
 #include "can_if.h"
+#include "clock.h"
 
 #ifndef SO_RXQ_OVFL
 #define SO_RXQ_OVFL 40 /* asm-generic/socket.h, since Linux 2.6.33 */
@@ -58,20 +59,6 @@ typedef struct sockcan {
     int have_pending;           /* a frame held back behind a HAL_EV_DROPS */
     hal_can_event pending;
 } sockcan;
-
-static int64_t mono_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
-
-static int64_t real_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
 
 /* Open and bind the socket; 0 or -errno. */
 static int sc_open_socket(sockcan *sc, const char *iface)
@@ -158,7 +145,7 @@ static void sc_gone(sockcan *sc)
 /* While down or gone: check (rate-limited) whether the link is back. */
 static int sc_check_link(hal_can *c, sockcan *sc, hal_can_event *ev)
 {
-    int64_t now = mono_us();
+    int64_t now = clock_mono_us();
     int r;
     if (now < sc->next_check_us) {
         return 0;
@@ -285,13 +272,13 @@ static int sc_recv(hal_can *c, hal_can_event *ev)
         }
         if (e == ENETDOWN) {
             sc->link = LINK_DOWN;
-            sc->next_check_us = mono_us() + (int64_t)sc->cfg.retry_ms * 1000;
+            sc->next_check_us = clock_mono_us() + (int64_t)sc->cfg.retry_ms * 1000;
             link_event(ev, HAL_EV_LINK_DOWN, e);
             return 1;
         }
         if (e == ENODEV) {
             sc_gone(sc);
-            sc->next_check_us = mono_us() + (int64_t)sc->cfg.retry_ms * 1000;
+            sc->next_check_us = clock_mono_us() + (int64_t)sc->cfg.retry_ms * 1000;
             link_event(ev, HAL_EV_LINK_DOWN, e);
             return 1;
         }
@@ -320,7 +307,7 @@ static int sc_recv(hal_can *c, hal_can_event *ev)
     memset(ev, 0, sizeof *ev);
     ev->kind = HAL_EV_FRAME;
     from_kernel(&kf, (int)n, &ev->frame);
-    ev->frame.t_us = t_us != 0 ? t_us : real_us();
+    ev->frame.t_us = t_us != 0 ? t_us : clock_real_us();
     if (have_ovfl) {
         hal_can_event frame_ev = *ev;
         if (drops_advance(sc, ovfl, ev)) {
@@ -372,7 +359,7 @@ static int sc_send(hal_can *c, const hal_can_frame *f)
         sc->link = LINK_DOWN;
         link_event(&sc->pending, HAL_EV_LINK_DOWN, ENETDOWN);
         sc->have_pending = 1;
-        sc->next_check_us = mono_us() + (int64_t)sc->cfg.retry_ms * 1000;
+        sc->next_check_us = clock_mono_us() + (int64_t)sc->cfg.retry_ms * 1000;
         return -ENETDOWN;
     }
     return -errno;
@@ -386,17 +373,14 @@ static int sc_wait(hal_can *c, int timeout_ms)
         return 1;
     }
     if (sc->link != LINK_UP) {
-        int64_t left_us = sc->next_check_us - mono_us();
+        int64_t left_us = sc->next_check_us - clock_mono_us();
         if (left_us > 0) {
-            struct timespec ts;
             if (left_us > (int64_t)timeout_ms * 1000) {
                 left_us = (int64_t)timeout_ms * 1000;
             }
-            ts.tv_sec = (time_t)(left_us / 1000000);
-            ts.tv_nsec = (long)(left_us % 1000000) * 1000;
-            nanosleep(&ts, NULL);
+            clock_sleep_us(left_us);
         }
-        return mono_us() >= sc->next_check_us;
+        return clock_mono_us() >= sc->next_check_us;
     }
     p.fd = sc->fd;
     p.events = POLLIN;

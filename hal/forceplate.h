@@ -11,7 +11,7 @@
  * full (the plate is not zeroed yet).
  *
  * Touchdown: the first sample whose zeroed Fz reaches threshold_n (25 N by
- * RIG-BUS.md). The `pretrigger` samples before it are kept (raw and
+ * docs/RIG-BUS.md). The `pretrigger` samples before it are kept (raw and
  * zeroed with the frozen offset) so the landing's onset is not lost.
  *
  * Missing samples (seq gaps) are skipped, not invented: the windows count

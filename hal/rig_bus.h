@@ -1,5 +1,5 @@
 /*
- * rig_bus.h — the landing rig's CAN bus (shared/notes/RIG-BUS.md) as data,
+ * rig_bus.h — the landing rig's CAN bus (docs/RIG-BUS.md) as data,
  * and the one table-driven encoder/decoder that uses it.
  *
  * rig_messages[] is the code's copy of data/can/landing-rig.dbc; the test

@@ -85,7 +85,7 @@ static void finish(sample_asm *sa, rig_sample *s)
     int c;
     report_gap(sa);
     for (c = 0; c < 3; ++c) {
-        s->force_n[c] = s->raw[PART_FP_FORCE][c] * 0.5;     /* 0.5 N per count (RIG-BUS.md) */
+        s->force_n[c] = s->raw[PART_FP_FORCE][c] * 0.5;     /* 0.5 N per count (docs/RIG-BUS.md) */
         s->moment_nm[c] = s->raw[PART_FP_MOMENT][c] * 0.1;  /* 0.1 N·m per count */
         s->emg_uv[c] = s->raw[PART_EMG_A][c];               /* 1 µV per count */
         s->emg_uv[3 + c] = s->raw[PART_EMG_B][c];

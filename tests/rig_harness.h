@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "hal/can_if.h"
+#include "hal/clock.h"
 #include "hal/rig_input.h"
 #include "host/rig/cycle.h"
 #include "host/rig/engine.h"
@@ -70,8 +71,7 @@ static void h_on_sample(void *ctx, const rig_processed *p)
         /* the thread path, made deterministic: wait for each job (never late) */
         int spins = 0;
         while (__atomic_load_n(&h->worker.epoch_done, __ATOMIC_ACQUIRE) != h->worker.epoch_posted && spins < 100000) {
-            struct timespec ts = { 0, 20000 };
-            nanosleep(&ts, NULL);
+            clock_sleep_us(20);
             spins++;
         }
     }

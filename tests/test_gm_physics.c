@@ -104,7 +104,7 @@ static void free_flight_errors(gm_spec *spec, int dbl, double *worst_pos, double
     *worst_pos = 0.0;
     *worst_h = 0.0;
     for (i = 0; i < tr.n; ++i) {
-        double t = tr.s[i].t_s;
+        double t = tr.s[i].time_s;
         double y = tr.s[0].com_m[1] + tr.s[0].com_vel_mps[1] * t - 0.5 * g * t * t;
         double x = tr.s[0].com_m[0] + sx * tr.s[0].com_vel_mps[0] * t;
         double e = fabs(tr.s[i].com_m[1] - y) + fabs(tr.s[i].com_m[0] - x);
@@ -165,7 +165,7 @@ static void test_impulse(int dbl)
     gm_touchdown_d(&spec);
     run(&spec, dbl, 0.1);
     for (i = 0; i + 1 < tr.n; ++i) {
-        double dt = tr.s[i + 1].t_s - tr.s[i].t_s;
+        double dt = tr.s[i + 1].time_s - tr.s[i].time_s;
         /* trapezoid rule over the samples (forces at each step's start) */
         /* the step-averaged (Runge-Kutta weighted) force is what acted over
          * [t_i, t_i+1]; the sample at t_i is instantaneous */

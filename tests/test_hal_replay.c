@@ -20,6 +20,7 @@
 #include "hal/rig_input.h"
 #include "hal/rig_synth.h"
 #include "check.h"
+#include "hal/clock.h"
 
 static char dir[] = "/tmp/test_hal_replay.XXXXXX";
 static char path_log[256];
@@ -43,13 +44,6 @@ static void on_sample(void *ctx, const rig_processed *p)
         c->peak_fz_n = p->force_n[2];
         c->peak_index = p->sample->index;
     }
-}
-
-static int64_t mono_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
 }
 
 /* compare two logs frame line by frame line; returns the number of differences */
@@ -229,7 +223,7 @@ static void test_timed(void)
     rig_synth_write_log(&sc, f, "can0");
     fclose(f);
     CHECK(hal_replay_open(&can, path_log, HAL_REPLAY_TIMED) == 0);
-    t0 = mono_ms();
+    t0 = (clock_mono_us() / 1000);
     for (;;) {
         int r = hal_can_recv(can, &ev);
         if (r == 1 && ev.kind == HAL_EV_END) {
@@ -241,7 +235,7 @@ static void test_timed(void)
             hal_can_wait(can, 10);
         }
     }
-    dt = mono_ms() - t0;
+    dt = (clock_mono_us() / 1000) - t0;
     hal_can_close(can);
     CHECK(frames == 1200);
     /* the last frame is at 299.36 ms */

@@ -14,6 +14,7 @@
 
 #include "host/opt/opt.h"
 #include "check.h"
+#include "hal/clock.h"
 
 #define PI 3.14159265358979323846
 
@@ -118,13 +119,6 @@ static void tf_done(tf_ctx *c)
     pthread_mutex_destroy(&c->lock);
 }
 
-static double wall_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int verbose;
 
 static void report(const char *what, const opt_result *r, int n, double t_s)
@@ -179,9 +173,9 @@ static int run_sa(double (*fn)(const double *, int, const double *), int n, cons
         b.n = n;
         b.lower = lo;
         b.upper = hi;
-        t = wall_s();
+        t = clock_mono_s();
         rc = opt_sa_minimize(tf_eval, c, &b, x0, o, r);
-        t = wall_s() - t;
+        t = clock_mono_s() - t;
     }
     report(what, r, n, t);
     return rc;
@@ -397,9 +391,9 @@ static int run_nm(double (*fn)(const double *, int, const double *), int n, cons
     b.n = n;
     b.lower = lo;
     b.upper = hi;
-    t = wall_s();
+    t = clock_mono_s();
     rc = opt_nm_minimize(tf_eval, c, &b, x0, o, r);
-    t = wall_s() - t;
+    t = clock_mono_s() - t;
     report(what, r, n, t);
     return rc;
 }

@@ -221,16 +221,16 @@ double mt_agreement_pct(const mt_row *r)
 const char *mt_table_note(const char *table)
 {
     if (strcmp(table, "3.14") == 0) {
-        return "Model 1 (one spring-damper, 24 kg). Reproduced WITHOUT gravity: the thesis computed Table 3.14 gravity-free (MODEL-NOTES 1.1).";
+        return "Model 1 (one spring-damper, 24 kg). Reproduced WITHOUT gravity: the thesis computed Table 3.14 gravity-free (docs/MODEL.md §1.1).";
     }
     if (strcmp(table, "3.15") == 0) {
-        return "Model 2. Reproduced WITHOUT gravity and with the reported force = spring force - 769 N, the thesis's 'inertia term' (section 3.7.3; MODEL-NOTES 1.1).";
+        return "Model 2. Reproduced WITHOUT gravity and with the reported force = spring force - 769 N, the thesis's 'inertia term' (section 3.7.3; docs/MODEL.md §1.1).";
     }
     if (strcmp(table, "3.16") == 0) {
-        return "Model 3 (3.7 kg + 26.4 kg). Reproduced WITHOUT gravity. The thesis prints no time to peak; its deformations are smaller than the top mass's travel (ours), so their definition is unclear (MODEL-NOTES 1.1).";
+        return "Model 3 (3.7 kg + 26.4 kg). Reproduced WITHOUT gravity. The thesis prints no time to peak; its deformations are smaller than the top mass's travel (ours), so their definition is unclear (docs/MODEL.md §1.1).";
     }
     if (strcmp(table, "3.17") == 0) {
-        return "Model 4 (3.7 + 2.4 + 24 kg). Reproduced WITH gravity (9.81 m/s^2): the only one of the four tables computed with gravity (MODEL-NOTES 1.1). No time to peak printed. The force includes the resting mat's own weight (about 60 N), as the thesis's numbers appear to: with the plate zeroed, trial 2151 would be -1.05 % instead of -0.3 %.";
+        return "Model 4 (3.7 + 2.4 + 24 kg). Reproduced WITH gravity (9.81 m/s^2): the only one of the four tables computed with gravity (docs/MODEL.md §1.1). No time to peak printed. The force includes the resting mat's own weight (about 60 N), as the thesis's numbers appear to: with the plate zeroed, trial 2151 would be -1.05 % instead of -0.3 %.";
     }
     if (strcmp(table, "3.9") == 0) {
         return "Model 5 with gravity on the oblique trial 60lb (5.6 m/s down, 2.6 m/s across). The thesis's force curves survive only in lost Figures 3.33/3.35; section 3.9 quotes a 0.11 m vertical deformation.";

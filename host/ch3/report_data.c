@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "report_internal.h"
+#include "host/model/numtext.h"
 
 #define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
@@ -93,8 +94,11 @@ static void same_value(rc3_ctx *c, const char *msec, const char *mkey, const cha
         }
         return;
     }
-    mv = strtod(m->value, NULL);
-    tv = strtod(t->value, NULL);
+    /* a malformed number is reported where it is read as one; here it is 0 */
+    mv = 0.0;
+    tv = 0.0;
+    (void)numtext_real(m->value, &mv);
+    (void)numtext_real(t->value, &tv);
     if (fabs(mv - tv) > 1e-9 * (fabs(mv) + fabs(tv))) {
         ini_error(&c->measured, m->line, "[%s] %s = %s, but %s:%d has [%s] %s = %s (the same printed number)", msec,
                   mkey, m->value, c->tables.path, t->line, tsec, tkey, t->value);

@@ -30,10 +30,12 @@
 #include <unistd.h>
 
 #include "bench_callgrind.h"
+#include "args.h"
 #include "cli.h"
 #include "host/model/gm_load.h"
 #include "host/model/gm_run.h"
 #include "host/model/touchdown.h"
+#include "hal/clock.h"
 
 #define N_TRIALS 4
 #define N_MODELS 3
@@ -79,13 +81,6 @@ static void help(void)
            "  --number T      only fixed (the product) or double (the reference)\n"
            "  --no-callgrind  skip the instruction counts\n"
            "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n");
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static int load_specs(const char *data_root, int model, gm_spec specs[N_TRIALS])
@@ -217,8 +212,6 @@ int cmd_bench(int argc, char **argv)
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        char *end = NULL;
-        long v;
         switch (opt) {
         case 'f':
             format = optarg;
@@ -227,18 +220,14 @@ int cmd_bench(int argc, char **argv)
             }
             break;
         case 'r':
-            v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 1 || v > 1000) {
-                return cli_usage_error("bench", "--repeats must be 1..1000, not '%s'", optarg);
+            if (cli_arg_int("bench", "--repeats", optarg, 1, 1000, &repeats) != CLI_OK) {
+                return CLI_USAGE;
             }
-            repeats = (int)v;
             break;
         case 'm':
-            v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 1 || v > 3) {
-                return cli_usage_error("bench", "--model must be 1, 2 or 3, not '%s'", optarg);
+            if (cli_arg_int("bench", "--model", optarg, 1, 3, &only_model) != CLI_OK) {
+                return CLI_USAGE;
             }
-            only_model = (int)v;
             break;
         case 'n':
             if (strcmp(optarg, "fixed") != 0 && strcmp(optarg, "double") != 0) {
@@ -289,9 +278,9 @@ int cmd_bench(int argc, char **argv)
             r->model = i;
             r->use_double = nb;
             for (k = 0; k < repeats; ++k) {
-                double t0 = now_s();
+                double t0 = clock_mono_s();
                 long steps = run_all(run, specs, NULL, &r->sim_s);
-                double dt = now_s() - t0;
+                double dt = clock_mono_s() - t0;
                 if (k == 0 || dt < r->best_wall_s) {
                     r->best_wall_s = dt;
                 }

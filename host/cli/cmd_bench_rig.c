@@ -4,7 +4,7 @@
  * the time from its sample's frame arrival (kernel receive timestamp on
  * SocketCAN; the producer's send stamp on the loopback pair) to its send,
  * and the loop's CPU time per sample. A producer thread paces the stream
- * with clock_nanosleep on absolute 1 ms ticks.
+ * with absolute 1 ms ticks (clock_sleep_until_mono_ns).
  */
 #include <errno.h>
 #include <getopt.h>
@@ -22,8 +22,10 @@
 #include "host/rig/cycle.h"
 #include "host/rig/loop.h"
 #include "host/rig/profile.h"
+#include "args.h"
 #include "cli.h"
 #include "rig_opts.h"
+#include "hal/clock.h"
 
 typedef struct producer {
     int use_pair;
@@ -40,26 +42,10 @@ typedef struct producer {
     int64_t max_wake_late_us;
 } producer;
 
-static int64_t real_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
-
-static void add_ns(struct timespec *t, long ns)
-{
-    t->tv_nsec += ns;
-    while (t->tv_nsec >= 1000000000L) {
-        t->tv_nsec -= 1000000000L;
-        t->tv_sec++;
-    }
-}
-
 static void *producer_main(void *arg)
 {
     producer *p = arg;
-    struct timespec tick;
+    int64_t tick_ns;
     int64_t k;
     if (p->fifo_priority > 0) {
         struct sched_param sp;
@@ -67,17 +53,13 @@ static void *producer_main(void *arg)
         sp.sched_priority = p->fifo_priority;
         pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     }
-    clock_gettime(CLOCK_MONOTONIC, &tick);
-    add_ns(&tick, 20 * 1000000L); /* let the loop settle */
+    tick_ns = clock_mono_ns() + 20 * 1000000L; /* let the loop settle */
     for (k = 0; k < p->n_samples && !p->stop; ++k) {
         hal_can_frame f[4];
-        struct timespec now;
         int64_t late;
         int i;
-        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &tick, NULL) == EINTR) {
-        }
-        clock_gettime(CLOCK_MONOTONIC, &now);
-        late = ((int64_t)now.tv_sec - tick.tv_sec) * 1000000 + (now.tv_nsec - tick.tv_nsec) / 1000;
+        clock_sleep_until_mono_ns(tick_ns);
+        late = (clock_mono_ns() - tick_ns) / 1000;
         if (late > 500) {
             p->late_ticks++;
         }
@@ -87,7 +69,7 @@ static void *producer_main(void *arg)
         rig_cycle_sample(&p->cycle, k, f);
         for (i = 0; i < 4; ++i) {
             int r;
-            f[i].t_us = real_us();
+            f[i].t_us = clock_real_us();
             r = p->use_pair ? rig_pair_write(p->fd, &f[i]) : hal_can_send(p->can, &f[i]);
             if (r == 0) {
                 p->sent++;
@@ -103,7 +85,7 @@ static void *producer_main(void *arg)
                 p->drained++;
             }
         }
-        add_ns(&tick, 1000000L);
+        tick_ns += 1000000L;
     }
     return NULL;
 }
@@ -188,43 +170,34 @@ int cmd_bench_rig(int argc, char **argv)
     int r;
     int csv;
     uint64_t lost;
-    memset(&o, 0, sizeof o);
-    o.forecast_mode = -1;
-    o.lock_memory = -1;
-    o.fifo_priority = -1;
+    cli_rig_opts_init(&o);
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        char *end = NULL;
+        /* 98 at most: the producer thread runs one priority above the loop */
+        r = cli_rig_shared_opt("bench-rig", opt, optarg, 98, &o);
+        if (r != CLI_NOT_MINE) {
+            if (r != CLI_OK) {
+                return r;
+            }
+            continue;
+        }
         switch (opt) {
         case 'b': backend = optarg; break;
         case 'i': iface = optarg; break;
         case 's':
-            seconds = strtod(optarg, &end);
-            if (end == optarg || *end != '\0' || !(seconds >= 0.5) || seconds > 86400.0) {
-                return cli_usage_error("bench-rig", "--seconds must be 0.5..86400, not '%s'", optarg);
+            if (cli_arg_real("bench-rig", "--seconds", optarg, (cli_range){ 0.5, 86400.0, 0, 0, "s" }, &seconds) !=
+                CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'p': profile = optarg; break;
-        case 'f':
-            if (cli_rig_forecast_mode("bench-rig", optarg, &o.forecast_mode) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'q':
-            /* 98 at most: the producer thread runs one priority above the loop */
-            if (cli_rig_priority("bench-rig", optarg, 98, &o.fifo_priority) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
         case 'F':
             format = optarg;
             if (strcmp(format, "csv") != 0 && strcmp(format, "md") != 0) {
                 return cli_usage_error("bench-rig", "--format must be csv or md, not '%s'", optarg);
             }
             break;
-        case 'R': o.record_path = optarg; break;
-        case 'e': o.events_path = optarg; break;
         case 'h': help(); return CLI_OK;
         default: return cli_usage_error("bench-rig", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
@@ -259,10 +232,7 @@ int cmd_bench_rig(int argc, char **argv)
         r = rig_pair_open(&can, &prod.fd, 4 << 20);
         prod.use_pair = 1;
     } else {
-        hal_socketcan_config cfg;
-        memset(&cfg, 0, sizeof cfg);
-        cfg.rcvbuf_bytes = prof.rcvbuf_bytes;
-        r = hal_socketcan_open(&can, iface, &cfg);
+        r = cli_rig_open_socketcan(iface, &prof, &can);
         if (r == 0) {
             r = hal_socketcan_open(&prod.can, iface, NULL);
         }

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "args.h"
 #include "cli.h"
 #include "host/diagnose/diag.h"
 #include "host/diagnose/selftest.h"
@@ -125,7 +126,6 @@ int cmd_diagnose(int argc, char **argv)
     diag_result *res;
     diag_report_files files;
     char err[600];
-    char *end;
     int opt;
     int i;
     int rc;
@@ -144,9 +144,8 @@ int cmd_diagnose(int argc, char **argv)
         case 'b': base_path = optarg; break;
         case 'o': out_dir = optarg; break;
         case 'w':
-            window = strtod(optarg, &end);
-            if (*end != '\0' || !(window >= 0.01) || window > 0.5) {
-                return cli_usage_error("diagnose", "--window must be 0.01..0.5 s, not '%s'", optarg);
+            if (cli_arg_real("diagnose", "--window", optarg, (cli_range){ 0.01, 0.5, 0, 0, "s" }, &window) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'k':
@@ -155,21 +154,19 @@ int cmd_diagnose(int argc, char **argv)
             }
             break;
         case 'm':
-            o.materiality = strtod(optarg, &end);
-            if (*end != '\0' || !(o.materiality >= 0.0) || o.materiality > 100.0) {
-                return cli_usage_error("diagnose", "--materiality must be 0..100, not '%s'", optarg);
+            if (cli_arg_real("diagnose", "--materiality", optarg, (cli_range){ 0.0, 100.0, 0, 0, "" },
+                             &o.materiality) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'r':
-            o.max_rounds = (int)strtol(optarg, &end, 10);
-            if (*end != '\0' || o.max_rounds < 0 || o.max_rounds > DIAG_MAX_ROUNDS) {
-                return cli_usage_error("diagnose", "--rounds must be 0..%d, not '%s'", DIAG_MAX_ROUNDS, optarg);
+            if (cli_arg_int("diagnose", "--rounds", optarg, 0, DIAG_MAX_ROUNDS, &o.max_rounds) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'j':
-            o.threads = (int)strtol(optarg, &end, 10);
-            if (*end != '\0' || o.threads < 1 || o.threads > 16) {
-                return cli_usage_error("diagnose", "--threads must be 1..16, not '%s'", optarg);
+            if (cli_arg_int("diagnose", "--threads", optarg, 1, 16, &o.threads) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'H': o.heldout = 0; break;
@@ -182,9 +179,8 @@ int cmd_diagnose(int argc, char **argv)
             format = optarg;
             break;
         case 'c':
-            cases = (int)strtol(optarg, &end, 10);
-            if (*end != '\0' || cases < 1 || cases > 1000) {
-                return cli_usage_error("diagnose", "--cases must be 1..1000, not '%s'", optarg);
+            if (cli_arg_int("diagnose", "--cases", optarg, 1, 1000, &cases) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'K': keep_dir = optarg; break;

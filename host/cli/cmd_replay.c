@@ -14,6 +14,7 @@
 #include "hal/can_if.h"
 #include "hal/recorder.h"
 #include "hal/rig_input.h"
+#include "args.h"
 #include "cli.h"
 
 typedef struct replay_summary {
@@ -102,27 +103,6 @@ static void on_sample(void *ctx, const rig_processed *p)
     }
 }
 
-static int parse_mvc(const char *arg, double mvc[RIG_N_EMG])
-{
-    const char *p = arg;
-    int c;
-    for (c = 0; c < RIG_N_EMG; ++c) {
-        char *end;
-        mvc[c] = strtod(p, &end);
-        if (end == p || !(mvc[c] > 0.0) || !isfinite(mvc[c])) {
-            return 0;
-        }
-        p = end;
-        if (c < RIG_N_EMG - 1) {
-            if (*p != ',') {
-                return 0;
-            }
-            p++;
-        }
-    }
-    return *p == '\0';
-}
-
 static double rel_ms(int64_t t_us, int64_t ref_us)
 {
     return (double)(t_us - ref_us) / 1000.0;
@@ -206,19 +186,6 @@ static void help(void)
            "1 unreadable log or write error, 2 usage error.\n");
 }
 
-static int parse_int(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (errno != 0 || end == s || *end != '\0' || v < lo || v > hi) {
-        return 0;
-    }
-    *out = v;
-    return 1;
-}
-
 int cmd_replay(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -233,7 +200,6 @@ int cmd_replay(int argc, char **argv)
     int timed = 0;
     int strict = 0;
     long max_reports = 20;
-    long v;
     rig_input_config cfg;
     static rig_input ri;
     static replay_summary rs;
@@ -243,7 +209,6 @@ int cmd_replay(int argc, char **argv)
     int opt;
     int r;
     int rc = CLI_OK;
-    char *endp;
     memset(&cfg, 0, sizeof cfg);
     memset(&rs, 0, sizeof rs);
     optind = 1;
@@ -255,31 +220,30 @@ int cmd_replay(int argc, char **argv)
         case 't': timed = 1; break;
         case 's': strict = 1; break;
         case 'm':
-            if (!parse_mvc(optarg, cfg.mvc_uv)) {
-                return cli_usage_error("replay", "--mvc-uv needs six positive numbers separated by commas, not '%s'", optarg);
+            if (cli_arg_reals("replay", "--mvc-uv", optarg, RIG_N_EMG, (cli_range){ 0.0, 1e9, 1, 0, "uV" },
+                              cfg.mvc_uv) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'T':
-            cfg.plate.threshold_n = strtod(optarg, &endp);
-            if (*endp != '\0' || !(cfg.plate.threshold_n > 0.0) || !(cfg.plate.threshold_n < 1e5)) {
-                return cli_usage_error("replay", "--threshold-n must be a force in N above 0, not '%s'", optarg);
+            if (cli_arg_real("replay", "--threshold-n", optarg, (cli_range){ 0.0, 1e5, 1, 1, "N" },
+                             &cfg.plate.threshold_n) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'z':
-            if (!parse_int(optarg, 1, FP_MAX_WINDOW, &v)) {
-                return cli_usage_error("replay", "--zero-window must be 1..%d samples, not '%s'", FP_MAX_WINDOW, optarg);
+            if (cli_arg_int("replay", "--zero-window", optarg, 1, FP_MAX_WINDOW, &cfg.plate.zero_window) != CLI_OK) {
+                return CLI_USAGE;
             }
-            cfg.plate.zero_window = (int)v;
             break;
         case 'p':
-            if (!parse_int(optarg, 1, FP_MAX_PRETRIGGER, &v)) {
-                return cli_usage_error("replay", "--pretrigger must be 1..%d samples, not '%s'", FP_MAX_PRETRIGGER, optarg);
+            if (cli_arg_int("replay", "--pretrigger", optarg, 1, FP_MAX_PRETRIGGER, &cfg.plate.pretrigger) != CLI_OK) {
+                return CLI_USAGE;
             }
-            cfg.plate.pretrigger = (int)v;
             break;
         case 'n':
-            if (!parse_int(optarg, 0, 1000000, &max_reports)) {
-                return cli_usage_error("replay", "--max-reports must be 0..1000000, not '%s'", optarg);
+            if (cli_arg_long("replay", "--max-reports", optarg, 0, 1000000, &max_reports) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'h': help(); return CLI_OK;

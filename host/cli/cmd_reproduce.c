@@ -14,9 +14,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "args.h"
 #include "cli.h"
 #include "host/reproduce/repro.h"
 #include "host/ch3/report.h"
+#include "hal/clock.h"
 
 static void help(void)
 {
@@ -40,13 +42,6 @@ static void help(void)
            "                optimisations get 2/3 of it, mat optimisations 1/3)\n"
            "  --quick       small budgets (for tests): the same pipeline, worse fits\n"
            "  --data DIR    read DIR/data/... instead of the embedded copy of data/\n");
-}
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 static int make_dir(const char *path)
@@ -120,7 +115,7 @@ int cmd_reproduce(int argc, char **argv)
     int opt;
     int plots = 0;
     int rc = CLI_OK;
-    double t0 = now_s(), t1;
+    double t0 = clock_mono_s(), t1;
     char report[1100], csv[1100];
     FILE *md;
     report_ch3_result r3;
@@ -128,19 +123,16 @@ int cmd_reproduce(int argc, char **argv)
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (opt) {
         case 'o': out_dir = optarg; break;
         case 't':
-            threads = (int)strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || threads < 1 || threads > 64) {
-                return cli_usage_error("reproduce", "--threads must be 1..64, not '%s'", optarg);
+            if (cli_arg_int("reproduce", "--threads", optarg, 1, 64, &threads) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'e':
-            evals = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || evals < 10 || evals > 10000000) {
-                return cli_usage_error("reproduce", "--evals must be 10..10000000, not '%s'", optarg);
+            if (cli_arg_long("reproduce", "--evals", optarg, 10, 10000000, &evals) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'q': quick = 1; break;
@@ -176,23 +168,23 @@ int cmd_reproduce(int argc, char **argv)
         rc = CLI_FAIL;
     }
     fprintf(stderr, "landing reproduce: chapter 5, 12 evaluation fits (%ld evaluations each)\n", st->o.evals_eval);
-    t1 = now_s();
+    t1 = clock_mono_s();
     if (repro_ch5_run(st) != 0) {
         fprintf(stderr, "landing reproduce: %d data error(s); nothing written\n", st->data_errors);
         free(st);
         return CLI_FAIL;
     }
-    st->eval_wall_s = now_s() - t1;
+    st->eval_wall_s = clock_mono_s() - t1;
     fprintf(stderr, "landing reproduce: chapter 6, 7 optimisations\n");
-    t1 = now_s();
+    t1 = clock_mono_s();
     if (repro_ch6_run(st) != 0) {
         rc = CLI_FAIL;
     }
-    st->ch6_wall_s = now_s() - t1;
+    st->ch6_wall_s = clock_mono_s() - t1;
     fprintf(stderr, "landing reproduce: sensitivity\n");
-    t1 = now_s();
+    t1 = clock_mono_s();
     repro_sens_run(st);
-    st->sens_wall_s = now_s() - t1;
+    st->sens_wall_s = clock_mono_s() - t1;
     repro_findings(st);
 
     md = fopen(report, "w");
@@ -233,7 +225,7 @@ int cmd_reproduce(int argc, char **argv)
         fprintf(stderr, "landing reproduce: cannot write %s\n", csv);
         rc = CLI_FAIL;
     }
-    summary(st, &r3, report, plots, now_s() - t0);
+    summary(st, &r3, report, plots, clock_mono_s() - t0);
     {
         int mi, ti;
         for (mi = 0; mi < REPRO_N_MODELS; ++mi) {

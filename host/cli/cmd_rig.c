@@ -13,6 +13,7 @@
 #include "hal/can_if.h"
 #include "host/rig/loop.h"
 #include "host/rig/profile.h"
+#include "args.h"
 #include "cli.h"
 #include "rig_opts.h"
 
@@ -50,27 +51,6 @@ static void help(void)
            "  --data DIR       read DIR/data/... instead of the embedded data\n\n"
            "SIGINT/SIGTERM stop it cleanly: open samples finished, logs flushed and closed, summary written.\n"
            "Exit status: 0 ok, 1 a profile, backend or write error, 2 usage error.\n");
-}
-
-static int parse_bases(const char *s, int32_t *out, int max)
-{
-    int n = 0;
-    const char *p = s;
-    while (*p != '\0' && n < max) {
-        char *end;
-        long v = strtol(p, &end, 10);
-        if (end == p || v < 0 || v > 10000) {
-            return -1;
-        }
-        out[n++] = (int32_t)v;
-        p = end;
-        if (*p == ',') {
-            p++;
-        } else if (*p != '\0') {
-            return -1;
-        }
-    }
-    return n;
 }
 
 static void print_eval(const rig_loop_stats *s)
@@ -125,45 +105,34 @@ int cmd_rig(int argc, char **argv)
     struct sigaction sa;
     int opt;
     int r;
-    memset(&o, 0, sizeof o);
-    o.forecast_mode = -1;
-    o.lock_memory = -1;
-    o.fifo_priority = -1;
+    cli_rig_opts_init(&o);
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        char *end = NULL;
+        r = cli_rig_shared_opt("rig", opt, optarg, 99, &o);
+        if (r != CLI_NOT_MINE) {
+            if (r != CLI_OK) {
+                return r;
+            }
+            continue;
+        }
         switch (opt) {
         case 'p': profile = optarg; break;
         case 'c': iface = optarg; break;
         case 'r': replay = optarg; break;
         case 't': timed = 1; break;
         case 'o': offline = optarg; break;
-        case 'R': o.record_path = optarg; break;
-        case 'e': o.events_path = optarg; break;
         case 'P': o.pred_out = optarg; break;
-        case 'f':
-            if (cli_rig_forecast_mode("rig", optarg, &o.forecast_mode) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'q':
-            if (cli_rig_priority("rig", optarg, 99, &o.fifo_priority) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
         case 'n': o.lock_memory = RIG_LOCK_NO; break;
         case 's':
-            o.max_seconds = strtod(optarg, &end);
-            if (end == optarg || *end != '\0' || !(o.max_seconds > 0.0)) {
-                return cli_usage_error("rig", "--seconds must be a positive number, not '%s'", optarg);
+            if (cli_arg_real("rig", "--seconds", optarg, (cli_range){ 0.0, 1e9, 1, 0, "s" }, &o.max_seconds) !=
+                CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'E':
-            n_bases = parse_bases(optarg, bases, RIG_EVAL_BASES);
-            if (n_bases <= 0) {
-                return cli_usage_error("rig", "--forecast-eval wants up to %d ms values like 5,10,20, not '%s'",
-                                       RIG_EVAL_BASES, optarg);
+            if (cli_arg_ints("rig", "--forecast-eval", optarg, 0, 10000, RIG_EVAL_BASES, bases, &n_bases) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'd': data_root = optarg; break;
@@ -191,10 +160,7 @@ int cmd_rig(int argc, char **argv)
         return CLI_FAIL;
     }
     if (iface != NULL) {
-        hal_socketcan_config cfg;
-        memset(&cfg, 0, sizeof cfg);
-        cfg.rcvbuf_bytes = prof.rcvbuf_bytes;
-        r = hal_socketcan_open(&can, iface, &cfg);
+        r = cli_rig_open_socketcan(iface, &prof, &can);
         if (r != 0) {
             fprintf(stderr, "landing rig: cannot open %s: %s%s\n", iface, strerror(-r),
                     r == -EAFNOSUPPORT ? " (this kernel has no CAN; tools/rig/vm.sh runs the rig in a qemu guest)"

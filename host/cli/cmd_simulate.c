@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "host/model/gm_load.h"
 #include "host/model/gm_summary.h"
@@ -31,44 +32,40 @@ typedef struct sim_ctx {
     int trace_error;
 } sim_ctx;
 
+/* the trace: every output of core/gm_output_list.h, then the total energy
+ * and the flags */
+#define COLUMN(name, column, format) fputs(first ? column : "," column, f), first = 0;
+#define COLUMNS(name, count, columns, format) fputs(first ? columns : "," columns, f), first = 0;
+
 static void trace_header(FILE *f)
 {
-    fprintf(f, "t_s,grf_vert_n,grf_horiz_n,mat_def_vert_m,mat_def_horiz_m,foot_mat_force_n,"
-               "ankle_deg,knee_deg,hip_deg,shoulder_deg,mp_deg,trunk_deg,com_x_m,com_y_m,com_vx_mps,com_vy_mps,"
-               "jrf_ankle_n,jrf_knee_n,jrf_hip_n,shank_torque_nm,thigh_torque_nm,"
-               "f_ankle_ext_n,f_ankle_flex_n,f_knee_ext_n,f_knee_flex_n,f_hip_ext_n,f_hip_flex_n,f_sh_ext_n,f_sh_flex_n,"
-               "tau_ankle_nm,tau_knee_nm,tau_hip_nm,tau_shoulder_nm,"
-               "act_ankle_ext,act_ankle_flex,act_knee_ext,act_knee_flex,act_hip_ext,act_hip_flex,act_sh_ext,act_sh_flex,"
-               "wobble_shank_m,wobble_thigh_m,wobble_trunk_m,energy_kinetic_j,energy_potential_j,energy_elastic_j,"
-               "energy_total_j,contact_bits,model_flags,num_flags\n");
+    int first = 1; /* no comma before the first column */
+    GM_OUTPUT_LIST(COLUMN, COLUMNS)
+    fputs(",energy_total_j,model_flags,num_flags\n", f);
+}
+
+#define VALUE(name, column, format) n += (first ? 0 : fputc(',', f) == EOF) + (fprintf(f, format, s->name) < 0), first = 0;
+#define VALUES(name, count, columns, format)                                                                   \
+    for (i = 0; i < (count); ++i) {                                                                          \
+        n += (first ? 0 : fputc(',', f) == EOF) + (fprintf(f, format, s->name[i]) < 0), first = 0;          \
+    }
+
+static int trace_row(FILE *f, const gm_sample *s)
+{
+    int first = 1;
+    int n = 0;
+    int i;
+    GM_OUTPUT_LIST(VALUE, VALUES)
+    n += fprintf(f, ",%.3f,%u,%u\n", s->energy_kinetic_j + s->energy_potential_j + s->energy_elastic_j, s->flags,
+                 s->num_flags) < 0;
+    return n == 0 ? 0 : -1;
 }
 
 static void on_sample(void *vctx, const gm_sample *s)
 {
     sim_ctx *c = vctx;
-    int i;
     gm_summary_add(&c->summary, s);
-    if (c->trace == NULL) {
-        return;
-    }
-    fprintf(c->trace, "%.5f,%.3f,%.3f,%.6f,%.6f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.5f,%.5f,%.2f,%.2f,%.2f,%.3f,%.3f",
-            s->t_s, s->grf_vert_n, s->grf_horiz_n, s->mat_def_vert_m, s->mat_def_horiz_m, s->foot_mat_force_n,
-            s->joint_deg[0], s->joint_deg[1], s->joint_deg[2], s->joint_deg[3], s->mp_deg, s->trunk_deg, s->com_m[0],
-            s->com_m[1], s->com_vel_mps[0], s->com_vel_mps[1], s->jrf_n[0], s->jrf_n[1], s->jrf_n[2],
-            s->bone_torque_nm[0], s->bone_torque_nm[1]);
-    for (i = 0; i < 8; ++i) {
-        fprintf(c->trace, ",%.2f", s->muscle_force_n[i]);
-    }
-    for (i = 0; i < 4; ++i) {
-        fprintf(c->trace, ",%.3f", s->joint_torque_nm[i]);
-    }
-    for (i = 0; i < 8; ++i) {
-        fprintf(c->trace, ",%.4f", s->activation[i]);
-    }
-    if (fprintf(c->trace, ",%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%d,%u,%u\n", s->wobble_disp_m[0], s->wobble_disp_m[1],
-                s->wobble_disp_m[2], s->energy_kinetic_j, s->energy_potential_j, s->energy_elastic_j,
-                s->energy_kinetic_j + s->energy_potential_j + s->energy_elastic_j, s->contact_bits, s->flags,
-                s->num_flags) < 0) {
+    if (c->trace != NULL && trace_row(c->trace, s) != 0) {
         c->trace_error = 1;
     }
 }
@@ -123,13 +120,11 @@ int cmd_simulate(int argc, char **argv)
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (opt) {
         case 't': trial = optarg; break;
         case 'm':
-            model = (int)strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || model < 1 || model > 3) {
-                return cli_usage_error("simulate", "--model must be 1, 2 or 3, not '%s'", optarg);
+            if (cli_arg_int("simulate", "--model", optarg, 1, 3, &model) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'f':
@@ -146,9 +141,9 @@ int cmd_simulate(int argc, char **argv)
             use_double = strcmp(optarg, "double") == 0;
             break;
         case 'u':
-            duration = strtod(optarg, &end);
-            if (end == optarg || *end != '\0' || !(duration > 0.0) || duration > 10.0) {
-                return cli_usage_error("simulate", "--duration must be a number of seconds in (0, 10], not '%s'", optarg);
+            if (cli_arg_real("simulate", "--duration", optarg, (cli_range){ 0.0, 10.0, 1, 0, "s" }, &duration) !=
+                CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'd': data_root = optarg; break;

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "host/diagnose/model_spec.h"
 #include "host/diagnose/synth.h"
@@ -90,7 +91,7 @@ int cmd_synth(int argc, char **argv)
     double duration = -1.0;
     double v_down = -1.0;
     double v_horiz = 0.0;
-    unsigned long long seed = 1;
+    uint64_t seed = 1;
     synth_sensor sens;
     synth_meta meta;
     model_spec spec;
@@ -100,7 +101,6 @@ int cmd_synth(int argc, char **argv)
     size_t used = 0;
     int opt;
     int i;
-    char *end;
     synth_sensor_defaults(&sens);
     optind = 1;
     opterr = 0;
@@ -109,9 +109,8 @@ int cmd_synth(int argc, char **argv)
         case 'o': out = optarg; break;
         case 't': trial = optarg; break;
         case 'm':
-            model = (int)strtol(optarg, &end, 10);
-            if (*end != '\0' || model < 1 || model > 3) {
-                return cli_usage_error("synth", "--model must be 1, 2 or 3, not '%s'", optarg);
+            if (cli_arg_int("synth", "--model", optarg, 1, 3, &model) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'b': base_path = optarg; break;
@@ -128,16 +127,13 @@ int cmd_synth(int argc, char **argv)
             randoms[n_randoms++] = optarg;
             break;
         case 's':
-            errno = 0;
-            seed = strtoull(optarg, &end, 10);
-            if (errno != 0 || *end != '\0' || end == optarg) {
-                return cli_usage_error("synth", "--seed must be a whole number, not '%s'", optarg);
+            if (cli_arg_u64("synth", "--seed", optarg, &seed) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'u':
-            duration = strtod(optarg, &end);
-            if (*end != '\0' || !(duration >= 0.01) || duration > 0.5) {
-                return cli_usage_error("synth", "--duration must be 0.01..0.5 s, not '%s'", optarg);
+            if (cli_arg_real("synth", "--duration", optarg, (cli_range){ 0.01, 0.5, 0, 0, "s" }, &duration) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'n':
@@ -153,23 +149,22 @@ int cmd_synth(int argc, char **argv)
             wobble = strcmp(optarg, "yes") == 0;
             break;
         case 'N':
-            sens.noise_force_n = strtod(optarg, &end);
-            if (*end != '\0' || !(sens.noise_force_n >= 0.0) || sens.noise_force_n > 1000.0) {
-                return cli_usage_error("synth", "--noise-n must be 0..1000 N, not '%s'", optarg);
+            if (cli_arg_real("synth", "--noise-n", optarg, (cli_range){ 0.0, 1000.0, 0, 0, "N" },
+                             &sens.noise_force_n) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'k': sens.add_kinematic_error = 1; break;
         case 'd': drop_model = optarg; break;
         case 'v':
-            v_down = strtod(optarg, &end);
-            if (*end != '\0' || !(v_down > 0.0) || v_down > 20.0) {
-                return cli_usage_error("synth", "--v-down must be 0..20 m/s, not '%s'", optarg);
+            if (cli_arg_real("synth", "--v-down", optarg, (cli_range){ 0.0, 20.0, 1, 0, "m/s" }, &v_down) != CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'V':
-            v_horiz = strtod(optarg, &end);
-            if (*end != '\0' || !(fabs(v_horiz) <= 20.0)) {
-                return cli_usage_error("synth", "--v-horiz must be -20..20 m/s, not '%s'", optarg);
+            if (cli_arg_real("synth", "--v-horiz", optarg, (cli_range){ -20.0, 20.0, 0, 0, "m/s" }, &v_horiz) !=
+                CLI_OK) {
+                return CLI_USAGE;
             }
             break;
         case 'h': help(); return CLI_OK;
@@ -246,6 +241,6 @@ int cmd_synth(int argc, char **argv)
         fprintf(stderr, "landing synth: %s\n", err);
         return CLI_FAIL;
     }
-    printf("wrote %s and %s.ini (SYNTHETIC: %d effect(s), seed %llu)\n", out, out, tm.n_uses, seed);
+    printf("wrote %s and %s.ini (SYNTHETIC: %d effect(s), seed %llu)\n", out, out, tm.n_uses, (unsigned long long)seed);
     return CLI_OK;
 }

@@ -3,6 +3,7 @@
  * floor, the residuals' effective sample count (diag.h).
  */
 #include "diag.h"
+#include "host/model/series.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -77,17 +78,7 @@ int diag_trial_prepare(diag_trial *dt, const trial_data *t, const trial_model *b
 
 double diag_sim_at(const diag_trial *dt, const sim_record *r, int ch, int k)
 {
-    const double *y = sim_channel(r, ch);
-    double x = dt->data->t_s[k] / r->dt_s;
-    int i = (int)floor(x);
-    double f = x - (double)i;
-    if (i < 0) {
-        return 0.0;
-    }
-    if (i >= r->n - 1) {
-        return y[r->n - 1];
-    }
-    return y[i] + f * (y[i + 1] - y[i]);
+    return series_at(sim_channel(r, ch), r->n, r->dt_s, dt->data->t_s[k]);
 }
 
 void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double (*resid)[TRIAL_MAX_SAMPLES])

@@ -1,9 +1,9 @@
 /*
  * effect.h — the missing-effect library: physical effects the thesis model
  * leaves out (or gets wrong), each a named, bounded change of a model
- * (MODEL-NOTES §6, the thesis's own record of effects found by hand).
+ * (docs/MODEL.md §6, the thesis's own record of effects found by hand).
  *
- * An effect is one file, host/effect_NAME.c, defining one `effect_def`,
+ * An effect is one file, host/diagnose/effects/NAME.c, defining one `effect_def`,
  * plus one line in the table of host/diagnose/effects.c. It changes a model in one
  * or both of two ways:
  *   apply_gm / apply_drop  change the model's description (gm_spec for a

@@ -1,9 +1,10 @@
 /*
  * effects.c — the missing-effect library's table (effect.h) and what the
- * effect files share. To add an effect: write host/effect_NAME.c with one
+ * effect files share. To add an effect: write host/diagnose/effects/NAME.c with one
  * `const effect_def effect_NAME`, and add it to effect_table below.
  */
 #include "effect.h"
+#include "host/model/series.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -163,12 +164,7 @@ static void delay_series(double *y, int n, double shift_samples)
      * place from the end backwards (sources are at lower indices) */
     int i;
     for (i = n - 1; i >= 0; --i) {
-        double src = (double)i - shift_samples;
-        int k = (int)floor(src);
-        double f = src - (double)k;
-        double a = (k >= 0 && k < n) ? y[k] : 0.0;
-        double b = (k + 1 >= 0 && k + 1 < n) ? y[k + 1] : 0.0;
-        y[i] = (src < 0.0) ? 0.0 : a + f * (b - a);
+        y[i] = series_at(y, n, 1.0, (double)i - shift_samples);
     }
 }
 

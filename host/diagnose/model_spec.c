@@ -11,6 +11,7 @@
 #include "host/model/gm_load.h"
 #include "host/model/ini.h"
 #include "host/model/mat_data.h"
+#include "host/model/numtext.h"
 
 void model_spec_default_landing(model_spec *s, const char *trial, int model)
 {
@@ -303,9 +304,9 @@ int model_spec_add_arg(model_spec *s, const char *arg, char *err, size_t err_siz
     if (eq != NULL) {
         const char *p = eq + 1;
         for (k = 0; k < def->n_params; ++k) {
-            char *end;
-            double v = strtod(p, &end);
-            if (end == p) {
+            const char *end;
+            double v = 0.0;
+            if (numtext_scan(p, &end, &v) != NUMTEXT_OK) {
                 snprintf(err, err_size, "'%s': parameter %d (%s) is not a number", arg, k + 1, def->param[k].name);
                 return 0;
             }

@@ -14,6 +14,7 @@
 #include <time.h>
 
 #include "host/opt/opt.h"
+#include "hal/clock.h"
 
 void diag_options_defaults(diag_options *o)
 {
@@ -775,8 +776,7 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     int n_model = 0;
     long calls = 0;
     double floor_sq = 0.0;
-    struct timespec t0;
-    struct timespec t1;
+    double t0_s;
     sim_record *rec;
     int i;
     int r;
@@ -790,7 +790,7 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     for (i = 0; i < n_trials; ++i) {
         trials[i].counter = &counter;
     }
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    t0_s = clock_mono_s();
     rec = malloc(sizeof *rec);
     if (rec == NULL) {
         return -1;
@@ -849,7 +849,6 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
         trials[i].counter = NULL;
     }
     pthread_mutex_destroy(&counter.lock);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    res->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    res->seconds = clock_mono_s() - t0_s;
     return 0;
 }

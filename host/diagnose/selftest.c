@@ -18,6 +18,7 @@
 #include "setup.h"
 #include "model_spec.h"
 #include "synth.h"
+#include "hal/clock.h"
 
 enum { ROW_EFFECT = 0, ROW_NONE, ROW_NONE_KIN, ROW_PAIR, ROW_THESIS_ANKLE, ROW_THESIS_HEEL };
 enum { V_CORRECT = 0, V_OTHER, V_NOTHING, V_ERROR };
@@ -272,10 +273,10 @@ static void run_case(void *vjob, int index)
     model_spec truth;
     model_spec base;
     diag_options o = job->o->diag;
-    struct timespec t0, t1;
+    double t0_s;
     int j;
     int i;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    t0_s = clock_mono_s();
     if (data == NULL || trials == NULL || res == NULL) {
         snprintf(c->error, sizeof c->error, "out of memory");
         goto done;
@@ -359,8 +360,7 @@ static void run_case(void *vjob, int index)
         }
     }
 done:
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    c->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    c->seconds = clock_mono_s() - t0_s;
     classify(r, c);
     if (job->o->keep_dir == NULL) {
         for (j = 0; j < ST_TRIALS; ++j) {
@@ -404,7 +404,7 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
     int errors = 0;
     double seconds = 0.0;
     long sims = 0;
-    struct timespec t0, t1;
+    double t0_s;
     int pass;
     if (cases == NULL) {
         return -1;
@@ -449,10 +449,9 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
         fprintf(stderr, "diagnose --self-test: %d cases of %d trials each, %d rows, in %s\n", n_cases, ST_TRIALS,
                 n_rows, dir);
     }
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    t0_s = clock_mono_s();
     diag_parallel(run_case, &job, n_cases, o->threads);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    seconds = clock_mono_s() - t0_s;
     fprintf(out, "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct\n");
     for (r = 0; r < n_rows; ++r) {
         int cnt[4] = { 0, 0, 0, 0 };

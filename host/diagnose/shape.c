@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "synth.h"
+#include "host/model/series.h"
 #include "hal/emg_envelope.h"
 
 const char *const diag_phase_names[DIAG_N_PHASES] = { "impact", "loading", "unloading" };
@@ -33,17 +34,7 @@ static const double *rec_of(const sim_record *r, int ch)
 
 static double rec_at(const sim_record *r, int ch, double t)
 {
-    const double *y = rec_of(r, ch);
-    double x = t / r->dt_s;
-    int i = (int)floor(x);
-    double f = x - (double)i;
-    if (i < 0) {
-        return 0.0;
-    }
-    if (i >= r->n - 1) {
-        return y[r->n - 1];
-    }
-    return y[i] + f * (y[i + 1] - y[i]);
+    return series_at(rec_of(r, ch), r->n, r->dt_s, t);
 }
 
 /* local maxima of |y| (sign kept) above prominence p over [a, b) */

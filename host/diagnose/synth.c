@@ -11,6 +11,7 @@
 
 #include "hal/candump_log.h"
 #include "hal/rig_bus.h"
+#include "host/model/series.h"
 
 #define SAMPLE_US 1000
 #define T0_US 1700000000000000ll /* arbitrary epoch of the first sample */
@@ -100,16 +101,7 @@ static double rng_gauss(rng *r)
 
 static double rec_at(const sim_record *r, const double *y, double t_s)
 {
-    double x = t_s / r->dt_s;
-    int k = (int)floor(x);
-    double f = x - (double)k;
-    if (k < 0) {
-        return 0.0;
-    }
-    if (k >= r->n - 1) {
-        return y[r->n - 1];
-    }
-    return y[k] + f * (y[k + 1] - y[k]);
+    return series_at(y, r->n, r->dt_s, t_s);
 }
 
 static int put_line(FILE *out, const hal_can_frame *f)

@@ -11,7 +11,7 @@
  *                saturated at its int16 range (status bit 0 then set);
  *                Mx from the centre of pressure along the gymnast's facing
  *                direction, My and Mz noise only (a sagittal model)
- *   EMG          six muscles (RIG-BUS.md order), Gaussian noise whose
+ *   EMG          six muscles (docs/RIG-BUS.md order), Gaussian noise whose
  *                amplitude follows the muscle's NEURAL activation (its ramp
  *                without any electromechanical delay: EMG leads force), so
  *                its 6 Hz envelope reads activation/2 × 100 % MVC, plus

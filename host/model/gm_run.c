@@ -42,42 +42,19 @@ uint64_t gm_state_hash(const gm_data *d)
     return h;
 }
 
+/* each output of core/gm_output_list.h into its double twin */
+#define TO_DOUBLE(name, column, format) s->name = r_to_double(o->name);
+#define TO_DOUBLE_ARRAY(name, count, columns, format)                                                         \
+    for (i = 0; i < (count); ++i) {                                                                         \
+        s->name[i] = r_to_double(o->name[i]);                                                               \
+    }
+
 void gm_to_sample(const gm_data *d, gm_sample *s)
 {
     const gm_outputs *o = &d->out;
     int i;
-    s->t_s = r_to_double(o->time_s);
-    s->grf_vert_n = r_to_double(o->grf_vert_n);
-    s->grf_horiz_n = r_to_double(o->grf_horiz_n);
-    s->mat_def_vert_m = r_to_double(o->mat_def_vert_m);
-    s->mat_def_horiz_m = r_to_double(o->mat_def_horiz_m);
-    s->foot_mat_force_n = r_to_double(o->foot_mat_force_n);
-    s->foot_mat_force_step_n = r_to_double(o->foot_mat_force_step_n);
-    for (i = 0; i < 4; ++i) {
-        s->joint_deg[i] = r_to_double(o->joint_deg[i]);
-        s->joint_torque_nm[i] = r_to_double(o->joint_torque_nm[i]);
-    }
-    s->mp_deg = r_to_double(o->mp_deg);
-    s->trunk_deg = r_to_double(o->trunk_deg);
-    for (i = 0; i < 2; ++i) {
-        s->com_m[i] = r_to_double(o->com_m[i]);
-        s->com_vel_mps[i] = r_to_double(o->com_vel_mps[i]);
-        s->bone_torque_nm[i] = r_to_double(o->bone_torque_nm[i]);
-    }
-    for (i = 0; i < 3; ++i) {
-        s->jrf_n[i] = r_to_double(o->jrf_n[i]);
-        s->wobble_disp_m[i] = r_to_double(o->wobble_disp_m[i]);
-    }
-    for (i = 0; i < 8; ++i) {
-        s->muscle_force_n[i] = r_to_double(o->muscle_force_n[i]);
-        s->activation[i] = r_to_double(o->activation[i]);
-    }
-    s->energy_kinetic_j = r_to_double(o->energy_kinetic_j);
-    s->energy_potential_j = r_to_double(o->energy_potential_j);
-    s->energy_elastic_j = r_to_double(o->energy_elastic_j);
-    s->angular_momentum_kgm2ps = r_to_double(o->angular_momentum_kgm2ps);
-    s->contact_bits = (int)(r_to_double(o->contact_flags) + 0.5);
-    s->bottomed_out = r_to_double(o->bottomed_out) > 0.5;
+    GM_OUTPUT_LIST(TO_DOUBLE, TO_DOUBLE_ARRAY)
+    s->contact_bits = (int)(s->contact_flags + 0.5);
     s->flags = o->flags;
     s->num_flags = d->num.flags;
 }

@@ -8,6 +8,8 @@
 
 #include <stdint.h>
 
+#include "core/gm_output_list.h"
+
 #define GM_SPEC_NM 8
 #define GM_SPEC_NJ 4
 
@@ -122,26 +124,13 @@ typedef struct gm_spec {
     gm_spec_extra extra;       /* optional physics, zero = off */
 } gm_spec;
 
-/* one traced step, in doubles */
+/* one traced step, in doubles: the outputs of core/gm_output_list.h, then
+ * what the harness derives from them */
+#define GM_SAMPLE_FIELD(name, column, format) double name;
+#define GM_SAMPLE_ARRAY(name, count, columns, format) double name[count];
 typedef struct gm_sample {
-    double t_s;
-    double grf_vert_n, grf_horiz_n;
-    double mat_def_vert_m, mat_def_horiz_m;
-    double foot_mat_force_n;
-    double foot_mat_force_step_n; /* RK4 average over the step: impulse / dt */
-    double joint_deg[4];       /* ankle, knee, hip, shoulder */
-    double mp_deg, trunk_deg;
-    double com_m[2], com_vel_mps[2];
-    double jrf_n[3];           /* ankle, knee, hip */
-    double bone_torque_nm[2];  /* shank, thigh (signed) */
-    double muscle_force_n[8];
-    double joint_torque_nm[4];
-    double activation[8];
-    double wobble_disp_m[3];
-    double energy_kinetic_j, energy_potential_j, energy_elastic_j;
-    double angular_momentum_kgm2ps; /* about the CoM */
-    int contact_bits;
-    int bottomed_out;
+    GM_OUTPUT_LIST(GM_SAMPLE_FIELD, GM_SAMPLE_ARRAY)
+    int contact_bits;          /* contact_flags as bits */
     uint32_t flags;            /* GM_F_* */
     uint32_t num_flags;        /* sticky fixed-point flags so far */
 } gm_sample;

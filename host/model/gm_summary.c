@@ -42,11 +42,11 @@ void gm_summary_add(void *summary, const gm_sample *x)
     int i;
     if (x->grf_vert_n > s->v[GQ_PEAK_VGRF]) {
         s->v[GQ_PEAK_VGRF] = x->grf_vert_n;
-        s->v[GQ_TIME_PEAK_VGRF] = x->t_s;
+        s->v[GQ_TIME_PEAK_VGRF] = x->time_s;
     }
     if (fabs(x->grf_horiz_n) > fabs(s->v[GQ_PEAK_HGRF])) {
         s->v[GQ_PEAK_HGRF] = x->grf_horiz_n;
-        s->v[GQ_TIME_PEAK_HGRF] = x->t_s;
+        s->v[GQ_TIME_PEAK_HGRF] = x->time_s;
     }
     if (x->mat_def_vert_m > s->v[GQ_MAX_DEF_V]) s->v[GQ_MAX_DEF_V] = x->mat_def_vert_m;
     if (x->mat_def_horiz_m > s->v[GQ_MAX_DEF_H]) s->v[GQ_MAX_DEF_H] = x->mat_def_horiz_m;

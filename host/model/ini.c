@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "numtext.h"
+
 void ini_error(ini_doc *doc, int line, const char *fmt, ...)
 {
     va_list ap;
@@ -313,20 +315,19 @@ int ini_get_number(ini_doc *doc, const char *section, const char *key, int requi
                    double min, double max, double *out)
 {
     ini_entry *e = find_mut(doc, section, key);
-    char *end;
-    double v;
+    numtext_status st;
+    double v = 0.0;
     if (e == NULL) {
         return missing(doc, section, key, required);
     }
     e->used = 1;
-    errno = 0;
-    v = strtod(e->value, &end);
-    if (end == e->value || *end != '\0') {
+    st = numtext_real(e->value, &v);
+    if (st == NUMTEXT_SYNTAX) {
         ini_error(doc, e->line, "'%s' must be a number, got '%s'", key, e->value);
         return 0;
     }
-    if (errno == ERANGE || !isfinite(v)) {
-        ini_error(doc, e->line, "'%s' = '%s' is not a finite number", key, e->value);
+    if (st != NUMTEXT_OK) {
+        ini_error(doc, e->line, "'%s' = '%s' %s", key, e->value, numtext_problem(st));
         return 0;
     }
     if (v < min || v > max) {

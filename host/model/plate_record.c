@@ -72,7 +72,7 @@ int gm_record(const gm_spec *spec, double duration_s, sim_record *out)
         out->fy_n[k] = spec->td.travel_forward ? s.grf_horiz_n : -s.grf_horiz_n;
         out->mfz_nm[k] = s.grf_vert_n * ratio;
         out->mat_def_m[k] = s.mat_def_vert_m;
-        out->bottomed_out |= s.bottomed_out;
+        out->bottomed_out |= s.bottomed_out > 0.5;
         if (!isfinite(s.grf_vert_n) || !isfinite(s.grf_horiz_n) || fabs(s.grf_vert_n) > 1e6) {
             out->finite = 0;
         }

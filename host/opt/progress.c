@@ -2,19 +2,13 @@
  * progress.c — the progress bar (see progress.h).
  */
 #include "progress.h"
+#include "hal/clock.h"
 
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
 
 #define BAR_WIDTH 30
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 void opt_progress_begin(opt_progress *pg, opt_progress_mode mode, const char *label, long total)
 {
@@ -56,7 +50,7 @@ void opt_progress_update(opt_progress *pg, long done, double best_f)
     if (!pg->enabled) {
         return;
     }
-    t = now_s();
+    t = clock_mono_s();
     if (pg->last_draw_s >= 0.0 && t - pg->last_draw_s < 0.1) {
         return;
     }

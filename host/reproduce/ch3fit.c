@@ -26,6 +26,7 @@
 #include "host/model/mat_data.h"
 #include "host/opt/opt.h"
 #include "repro.h"
+#include "hal/clock.h"
 
 static const double k_bounds[2] = { 20000.0, 400000.0 };
 static const double r_bounds[2] = { 0.0, 20000.0 };
@@ -36,13 +37,6 @@ typedef struct fit_ctx {
     double measured[RC3_NQ];
     const double *weight;
 } fit_ctx;
-
-static double wall_now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void quantities(const drop_result *r, double q[RC3_NQ])
 {
@@ -97,7 +91,7 @@ static int sa_fit(const repro_state *st, fit_ctx *ctx, repro_ch3sa *a, double th
     opt_bounds b = { 2, lower, upper };
     opt_sa_options o;
     opt_result res;
-    double t0 = wall_now_s();
+    double t0 = clock_mono_s();
     opt_sa_defaults(&o);
     o.seed = 1;
     o.nt = 5; /* two parameters: 5 step adjustments per temperature (Corana's 100 only repeats itself) */
@@ -120,7 +114,7 @@ static int sa_fit(const repro_state *st, fit_ctx *ctx, repro_ch3sa *a, double th
     xt[0] = thesis_k;
     xt[1] = thesis_r;
     a->f_thesis = objective(xt, ctx);
-    a->wall_s = wall_now_s() - t0;
+    a->wall_s = clock_mono_s() - t0;
     return 0;
 }
 

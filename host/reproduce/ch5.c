@@ -111,7 +111,7 @@ static void write_bounds(FILE *md, const repro_state *st)
     for (side = 0; side < 2; ++side) {
         fprintf(md, "### Table 5.%d — %s activation bounds\n\n", side + 1, side ? "Flexor" : "Extensor");
         fprintf(md, "Thesis: 0–1 scale as printed. Ours: the same bounds on Appendix K's 0–2 scale "
-                    "(MODEL-NOTES §3; levels doubled, times unchanged). `extact3`/`flexact3` (ramp start) are 0 in both. "
+                    "(docs/MODEL.md §3; levels doubled, times unchanged). `extact3`/`flexact3` (ramp start) are 0 in both. "
                     "A bound marked * was widened to contain Appendix K's own fitted value for some skill, so the "
                     "fit can start from the thesis's solution.\n\n");
         fprintf(md, "| parameter | thesis lower | thesis upper | ours lower | ours upper |\n|---|---:|---:|---:|---:|\n");

@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "host/model/touchdown.h"
+#include "hal/clock.h"
 
 typedef struct obj_ctx {
     const repro_fit *f;
@@ -78,8 +79,8 @@ int repro_fit_run(repro_fit *f)
     opt_bounds b;
     opt_nm_options o;
     obj_ctx c;
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    double t0_s;
+    t0_s = clock_mono_s();
     alloc_trace(&f->start_trace);
     alloc_trace(&f->best_trace);
     landing_run(&f->base, 0, &f->refs, &f->start, &f->start_trace);
@@ -136,8 +137,7 @@ int repro_fit_run(repro_fit *f)
     fit_space_apply(&f->space, f->x, &f->base, &f->best_spec);
     landing_run(&f->best_spec, 0, &f->refs, &f->best, &f->best_trace);
     landing_run(&f->best_spec, 1, &f->refs, &f->best_double, NULL);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    f->wall_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    f->wall_s = clock_mono_s() - t0_s;
     return f->status;
 }
 

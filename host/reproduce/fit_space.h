@@ -7,7 +7,7 @@
  * shoulder) the extensor ramp (extact1 start level, extact2 end level,
  * extact4 ramp time; extact3 = 0) and the flexor ramp (flexact2 start,
  * flexact1 end, flexact4 time; flexact3 = 0) — 24 parameters. Levels are on
- * the 0–2 scale of Appendix K (MODEL-NOTES §3), so the bounds are twice
+ * the 0–2 scale of Appendix K (docs/MODEL.md §3), so the bounds are twice
  * the printed 0–1 bounds. Where Appendix K's own fitted value lies outside
  * those bounds (12 of its 288 values, all flexor levels) the bound is
  * widened to contain it, so the fit can start from the thesis's solution;

@@ -17,7 +17,7 @@ static void on_sample(void *vctx, const gm_sample *s)
 {
     run_ctx *c = vctx;
     gm_summary_add(&c->le->sum, s);
-    if (s->t_s <= LE_INITIAL_WINDOW_S && s->foot_mat_force_n > c->le->initial_foot_mat_n) {
+    if (s->time_s <= LE_INITIAL_WINDOW_S && s->foot_mat_force_n > c->le->initial_foot_mat_n) {
         c->le->initial_foot_mat_n = s->foot_mat_force_n;
     }
     if (c->trace != NULL && c->trace->n < c->trace->cap) {

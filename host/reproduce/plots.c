@@ -49,7 +49,7 @@ static void add_line(plot_buf *b, const landing_trace *tr, int ch, const char *l
         return;
     }
     for (i = 0; i < tr->n; ++i) {
-        b->t[b->n][i] = tr->s[i].t_s;
+        b->t[b->n][i] = tr->s[i].time_s;
         b->y[b->n][i] = channel(&tr->s[i], ch);
     }
     snprintf(b->label[b->n], sizeof b->label[b->n], "%s", label);

@@ -9,7 +9,7 @@
  *   onto the model's 0-2 scale             -> level_m = clamp(scale a_m, floor, 2)
  *
  * The model's scale is 0-2 because its torque functions are one limb's and
- * the activations drive both limbs (MODEL-NOTES §3): the EMG of one side
+ * the activations drive both limbs (docs/MODEL.md §3): the EMG of one side
  * stands for both (scale 2). Muscles mapped "ramp" are not touched here;
  * the engine gives them the trial's ramp.
  *

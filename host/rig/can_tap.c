@@ -5,6 +5,7 @@
 
 #include <string.h>
 #include <time.h>
+#include "hal/clock.h"
 
 static int tap_recv(hal_can *c, hal_can_event *ev)
 {
@@ -18,9 +19,7 @@ static int tap_recv(hal_can *c, hal_can_event *ev)
             t->last_t_us = ev->frame.t_us;
             t->last_arrival_us = ev->frame.t_us;
             if (t->arrival_now) {
-                struct timespec ts;
-                clock_gettime(CLOCK_REALTIME, &ts);
-                t->last_arrival_us = (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+                t->last_arrival_us = clock_real_us();
             }
         }
     }

@@ -2,18 +2,12 @@
  * evlog.c — see evlog.h.
  */
 #include "evlog.h"
+#include "hal/clock.h"
 
 #include <errno.h>
 #include <stdarg.h>
 #include <string.h>
 #include <time.h>
-
-static int64_t mono_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
 
 static void write_out(rig_evlog *l, const char *s)
 {
@@ -50,14 +44,9 @@ static void *writer(void *arg)
 {
     rig_evlog *l = arg;
     for (;;) {
-        struct timespec ts;
+        /* sem_timedwait takes a CLOCK_REALTIME deadline */
+        struct timespec ts = clock_real_deadline(20 * 1000000L);
         int quit;
-        clock_gettime(CLOCK_REALTIME, &ts);
-        ts.tv_nsec += 20 * 1000000L;
-        if (ts.tv_nsec >= 1000000000L) {
-            ts.tv_sec++;
-            ts.tv_nsec -= 1000000000L;
-        }
         (void)sem_timedwait(&l->wake, &ts);
         quit = __atomic_load_n(&l->quit, __ATOMIC_ACQUIRE);
         drain(l);
@@ -71,7 +60,7 @@ static void *writer(void *arg)
 int rig_evlog_open(rig_evlog *l, const char *path, int threaded)
 {
     memset(l, 0, sizeof *l);
-    l->t0_us = mono_us();
+    l->t0_us = clock_mono_us();
     if (path == NULL || strcmp(path, "-") == 0) {
         l->out = stderr;
     } else {

@@ -2,17 +2,11 @@
  * fc_worker.c — see fc_worker.h.
  */
 #include "fc_worker.h"
+#include "hal/clock.h"
 
 #include <errno.h>
 #include <string.h>
 #include <time.h>
-
-static int64_t thread_cpu_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
-}
 
 static void *worker_main(void *arg)
 {
@@ -24,10 +18,10 @@ static void *worker_main(void *arg)
         if (__atomic_load_n(&w->quit, __ATOMIC_ACQUIRE)) {
             break;
         }
-        c0 = thread_cpu_ns();
+        c0 = clock_thread_cpu_ns();
         while (!rig_fc_run(&w->job, 1L << 30) && w->job.running) {
         }
-        __atomic_add_fetch(&w->cpu_ns, thread_cpu_ns() - c0, __ATOMIC_RELAXED);
+        __atomic_add_fetch(&w->cpu_ns, clock_thread_cpu_ns() - c0, __ATOMIC_RELAXED);
         w->jobs++;
         /* last: from here the loop may post the next job */
         __atomic_store_n(&w->epoch_done, w->epoch_posted, __ATOMIC_RELEASE);

@@ -18,6 +18,7 @@
 #include "evlog.h"
 #include "fc_worker.h"
 #include "status.h"
+#include "hal/clock.h"
 
 #define EVENTS_PER_WAKE 256 /* events handled between two looks at the RIG_STATUS clock (~64 samples) */
 #define DEADLINE_US 1000      /* one sample period */
@@ -48,34 +49,13 @@ typedef struct rig_loop {
     int io_error;
 } rig_loop;
 
-static int64_t real_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
-
-static int64_t mono_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
-
-static int64_t cpu_ns(clockid_t id)
-{
-    struct timespec ts;
-    clock_gettime(id, &ts);
-    return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
-}
-
 /* ---- the event log ------------------------------------------------------- */
 
 static void log_line(void *ctx, const char *text)
 {
     rig_loop *L = ctx;
     if (L->o->live) {
-        rig_evlog_printf(&L->log, "[%9.3f s] %s", (double)(mono_us() - L->log.t0_us) / 1e6, text);
+        rig_evlog_printf(&L->log, "[%9.3f s] %s", (double)(clock_mono_us() - L->log.t0_us) / 1e6, text);
     } else {
         rig_evlog_line(&L->log, text);
     }
@@ -139,10 +119,10 @@ static void emit(void *ctx, const hal_can_frame *f, int64_t sample_index, int he
     rig_loop *L = ctx;
     hal_can_frame tx = *f;
     int r;
-    tx.t_us = L->o->live ? real_us() : L->cur_t_us;
+    tx.t_us = L->o->live ? clock_real_us() : L->cur_t_us;
     r = rig_input_send(&L->ri, &tx);
     if (r == 0 && L->o->live && tx.id == RIG_ID_PRED_GRF && !held) {
-        int64_t lat = real_us() - L->tap.last_arrival_us;
+        int64_t lat = clock_real_us() - L->tap.last_arrival_us;
         if (lat > DEADLINE_US) {
             if (L->deadline_misses < 20) {
                 char line[160];
@@ -204,11 +184,11 @@ static void on_sample(void *ctx, const rig_processed *p)
     int was_landing = L->eng.state == RIG_LANDING;
     L->cur_t_us = p->sample->t_us;
     if (L->o->measure) {
-        c0 = cpu_ns(CLOCK_THREAD_CPUTIME_ID);
+        c0 = clock_thread_cpu_ns();
     }
     rig_engine_sample(&L->eng, p);
     if (L->o->measure) {
-        int64_t dt = cpu_ns(CLOCK_THREAD_CPUTIME_ID) - c0;
+        int64_t dt = clock_thread_cpu_ns() - c0;
         if (was_landing || L->eng.state == RIG_LANDING) {
             L->cpu_landing_ns += dt;
             L->n_landing++;
@@ -409,9 +389,9 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
         s->minor_faults = -(long)ru.ru_minflt;
         s->major_faults = -(long)ru.ru_majflt;
     }
-    t_start = mono_us();
+    t_start = clock_mono_us();
     next_status = t_start;
-    cpu0 = cpu_ns(CLOCK_THREAD_CPUTIME_ID);
+    cpu0 = clock_thread_cpu_ns();
     while (s->backend_error == 0) {
         int handled = 0;
         if (o->stop != NULL && *o->stop) {
@@ -419,13 +399,13 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
             break;
         }
         if (o->live) {
-            int64_t now = mono_us();
+            int64_t now = clock_mono_us();
             int timeout_ms;
             if (o->max_seconds > 0.0 && (double)(now - t_start) >= o->max_seconds * 1e6) {
                 break;
             }
             if (now >= next_status) {
-                send_status(L, real_us());
+                send_status(L, clock_real_us());
                 next_status += period_us;
                 if (next_status < now) {
                     next_status = now + period_us; /* fell behind: no catch-up burst of status frames */
@@ -457,7 +437,7 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
         }
         if (o->live && L->eng.fc_mode == RIG_FC_INLINE) {
             /* idle: forecast steps in small chunks while no input waits */
-            int64_t c0 = cpu_ns(CLOCK_THREAD_CPUTIME_ID);
+            int64_t c0 = clock_thread_cpu_ns();
             int worked = 0;
             while (rig_engine_idle(&L->eng, IDLE_CHUNK_STEPS)) {
                 worked = 1;
@@ -466,7 +446,7 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
                 }
             }
             if (worked) {
-                L->cpu_idle_ns += cpu_ns(CLOCK_THREAD_CPUTIME_ID) - c0;
+                L->cpu_idle_ns += clock_thread_cpu_ns() - c0;
             }
         }
         if (!o->live && handled == 0) {
@@ -483,16 +463,16 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
                    L->ri.plate.zeroed ? "Fz never reached the threshold" : "fewer samples than the zeroing window");
     }
     if (o->live) {
-        send_status(L, real_us());
+        send_status(L, clock_real_us());
     }
-    s->cpu_s = (double)(cpu_ns(CLOCK_THREAD_CPUTIME_ID) - cpu0) / 1e9;
+    s->cpu_s = (double)(clock_thread_cpu_ns() - cpu0) / 1e9;
     {
         struct rusage ru;
         getrusage(RUSAGE_SELF, &ru);
         s->minor_faults += (long)ru.ru_minflt;
         s->major_faults += (long)ru.ru_majflt;
     }
-    s->wall_s = (double)(mono_us() - t_start) / 1e6;
+    s->wall_s = (double)(clock_mono_us() - t_start) / 1e6;
     if (L->eng.fc_mode == RIG_FC_THREAD) {
         rig_fc_worker_stop(&L->worker);
         s->worker_cpu_s = (double)__atomic_load_n(&L->worker.cpu_ns, __ATOMIC_ACQUIRE) / 1e9;

@@ -14,6 +14,7 @@
 #include "host/model/ini.h"
 #include "host/model/gm_build.h"
 #include "host/model/touchdown.h"
+#include "host/model/numtext.h"
 
 const char *const rig_muscle_names[GM_NM] = {
     "ankle_ext", "ankle_flex", "knee_ext", "knee_flex", "hip_ext", "hip_flex", "shoulder_ext", "shoulder_flex",
@@ -67,9 +68,8 @@ static int parse_map(const char *s, double w[RIG_N_EMG], int *from_ramp, const c
             p++;
         }
         if (isdigit((unsigned char)*p) || *p == '.') {
-            char *end;
-            weight = strtod(p, &end);
-            if (end == p || !(weight >= 0.0) || weight > 10.0) {
+            const char *end;
+            if (numtext_scan(p, &end, &weight) != NUMTEXT_OK || !(weight >= 0.0) || weight > 10.0) {
                 *why = "a weight must be a number in [0, 10]";
                 return 0;
             }

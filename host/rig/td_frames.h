@@ -1,6 +1,6 @@
 /*
  * td_frames.h — the touchdown state from the kinematics system's TD_BODY,
- * TD_ANGLES and TD_RATES frames (shared/notes/RIG-BUS.md).
+ * TD_ANGLES and TD_RATES frames (docs/RIG-BUS.md).
  *
  * Conventions (the same as data/trials/ files, Tables 4.18-4.20 of the
  * thesis): joint angles in degrees, rates in deg/s with + = extending;

@@ -176,6 +176,8 @@ static const lm_field gm_model_fields[] = {
 #define GDF_IA(m) LM_FIELD_ARRAY(gm_data, m, LM_F_I32)
 #define GDF_RA(m) LM_FIELD_ARRAY(gm_data, m, LM_F_REAL)
 #define GDF_RR(first, n, T) LM_FIELD_REPEAT(gm_data, first, LM_F_REAL, n, sizeof(T))
+#define GDF_OUT(name, column, format) GDF_R(out.name),
+#define GDF_OUT_ARRAY(name, count, columns, format) GDF_RA(out.name),
 /* an array of gm_vec: its x and its y members */
 #define GDF_VEC(m, n) GDF_RR(m[0].x, n, gm_vec), GDF_RR(m[0].y, n, gm_vec)
 
@@ -207,31 +209,8 @@ static const lm_field gm_data_fields[] = {
     GDF_RR(mus[0].a_prev, GM_NM, gm_muscle_state),
     GDF_I(act_ext_on),
     GDF_RA(act_ext),
-    /* the step's outputs */
-    GDF_R(out.time_s),
-    GDF_R(out.grf_vert_n),
-    GDF_R(out.grf_horiz_n),
-    GDF_R(out.mat_def_vert_m),
-    GDF_R(out.mat_def_horiz_m),
-    GDF_R(out.foot_mat_force_n),
-    GDF_R(out.foot_mat_force_step_n),
-    GDF_RA(out.joint_deg),
-    GDF_R(out.mp_deg),
-    GDF_R(out.trunk_deg),
-    GDF_RA(out.com_m),
-    GDF_RA(out.com_vel_mps),
-    GDF_RA(out.jrf_n),
-    GDF_RA(out.bone_torque_nm),
-    GDF_RA(out.muscle_force_n),
-    GDF_RA(out.joint_torque_nm),
-    GDF_RA(out.activation),
-    GDF_RA(out.wobble_disp_m),
-    GDF_R(out.energy_kinetic_j),
-    GDF_R(out.energy_potential_j),
-    GDF_R(out.energy_elastic_j),
-    GDF_R(out.angular_momentum_kgm2ps),
-    GDF_R(out.contact_flags),
-    GDF_R(out.bottomed_out),
+    /* the step's outputs, in the order of core/gm_output_list.h */
+    GM_OUTPUT_LIST(GDF_OUT, GDF_OUT_ARRAY)
     GDF_U(out.flags),
     /* the last Runge-Kutta stage's scratch */
     GDF_RA(work.cs),

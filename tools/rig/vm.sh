@@ -1,7 +1,7 @@
 #!/bin/sh
 # tools/rig/vm.sh test|bench — the live rig on a real vcan interface.
 #
-# This machine's kernel has no CAN (shared/notes/VCAN-VM.md), so the rig runs
+# This machine's kernel has no CAN (docs/PLATFORM.md), so the rig runs
 # in the HAL's qemu guest (tools/vcan/run.sh prepares the kernel and the base
 # initramfs; VCAN_PREPARE_ONLY=1 makes it stop there). The run archive holds
 # the static landing binary, rig-check, SYNTHETIC trial logs made here by

@@ -3,7 +3,7 @@
 #
 # If this machine's kernel has CAN (vcan-guest probe), the scenarios run
 # here on a temporary interface. Otherwise (the project's build machines,
-# see shared/notes/VCAN-VM.md) a Debian kernel is booted under qemu (TCG)
+# see docs/PLATFORM.md) a Debian kernel is booted under qemu (TCG)
 # with an initramfs holding busybox, the can/vcan modules, can-utils and
 # the static test binary; the guest's serial output carries the results.
 #
@@ -110,7 +110,7 @@ if [ ! -s "$C/vmlinux" ] || [ ! -s "$C/modules/vcan.ko" ]; then
         [ -n "$ko" ] || fail "module $m.ko not in $deb"
         cp "$ko" "$C/modules/"
     done
-    # boot the uncompressed ELF (PVH): skips ~2.6 s of xz under TCG (VCAN-VM.md)
+    # boot the uncompressed ELF (PVH): skips ~2.6 s of xz under TCG (docs/PLATFORM.md)
     off=$(LC_ALL=C grep -obUaP '\xFD7zXZ\x00' "$vmlinuz" | head -n 1 | cut -d: -f1)
     if [ -n "$off" ]; then
         tail -c +$((off + 1)) "$vmlinuz" | xz -dc >"$C/vmlinux.tmp" 2>/dev/null # exits 1 on trailing bytes

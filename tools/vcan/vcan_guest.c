@@ -39,27 +39,11 @@
 #include "hal/rig_bus.h"
 #include "hal/rig_input.h"
 #include "tests/check.h"
-
-static int64_t mono_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
-}
-
-static int64_t real_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
+#include "hal/clock.h"
 
 static void sleep_ms(int ms)
 {
-    struct timespec ts;
-    ts.tv_sec = ms / 1000;
-    ts.tv_nsec = (long)(ms % 1000) * 1000000L;
-    nanosleep(&ts, NULL);
+    clock_sleep_us((int64_t)ms * 1000);
 }
 
 /* run a shell command in which every %s stands for iface */
@@ -194,7 +178,7 @@ static int cmd_roundtrip(const char *iface, long n)
     long out_of_order = 0;
     long bad_ts = 0;
     int64_t last_t = 0;
-    int64_t t0 = mono_ms();
+    int64_t t0 = (clock_mono_us() / 1000);
     hal_can_event ev;
     TEST_CASE("roundtrip: open two HAL sockets");
     CHECK(hal_socketcan_open(&tx, iface, NULL) == 0);
@@ -203,7 +187,7 @@ static int cmd_roundtrip(const char *iface, long n)
         return test_summary("vcan-roundtrip");
     }
     TEST_CASE("roundtrip: every frame arrives once, in order, with a kernel timestamp");
-    while (got < n && mono_ms() - t0 < 30000) {
+    while (got < n && (clock_mono_us() / 1000) - t0 < 30000) {
         /* keep at most 64 frames in flight: vcan has no flow control */
         while (sent < n && sent - got < 64) {
             hal_can_frame f;
@@ -235,7 +219,7 @@ static int cmd_roundtrip(const char *iface, long n)
         }
     }
     printf("  sent %ld, received %ld, out of order %ld, bad timestamps %ld, kernel drops %llu, %lld ms\n", sent, got,
-           out_of_order, bad_ts, (unsigned long long)rx->stats.rx_dropped, (long long)(mono_ms() - t0));
+           out_of_order, bad_ts, (unsigned long long)rx->stats.rx_dropped, (long long)((clock_mono_us() / 1000) - t0));
     CHECK(sent == n && got == n);
     CHECK(out_of_order == 0 && bad_ts == 0 && rx->stats.rx_dropped == 0);
     hal_can_close(tx);
@@ -265,8 +249,8 @@ static int cmd_burst(const char *iface, long n)
         sent++;
     }
     CHECK(sent == n);
-    t0 = mono_ms();
-    while (mono_ms() - t0 < 500) {
+    t0 = (clock_mono_us() / 1000);
+    while ((clock_mono_us() / 1000) - t0 < 500) {
         int r = hal_can_recv(rx, &ev);
         if (r == 1 && ev.kind == HAL_EV_FRAME) {
             got++;
@@ -326,16 +310,16 @@ static int cmd_replay(const char *iface, const char *log, const char *mode, cons
     }
     CHECK(rig_input_init(&ri, can, rec, NULL, iface, 10, hal_issue_print_file, stdout, NULL, NULL) == 0);
     backlog0 = backlog_drops();
-    t0 = mono_ms();
+    t0 = (clock_mono_us() / 1000);
     pid = spawn(fast ? argv_fast : argv_timed, NULL);
-    last_rx = mono_ms();
+    last_rx = (clock_mono_us() / 1000);
     /* receive until canplayer is done and the bus has been quiet for 1 s */
-    while (!(child_done && mono_ms() - last_rx > 1000) && mono_ms() - t0 < 600000) {
+    while (!(child_done && (clock_mono_us() / 1000) - last_rx > 1000) && (clock_mono_us() / 1000) - t0 < 600000) {
         int r;
         hal_can_wait(can, 20);
         r = rig_input_poll(&ri, 100000);
         if (r > 0) {
-            last_rx = mono_ms();
+            last_rx = (clock_mono_us() / 1000);
         }
         if (!child_done && waitpid(pid, &status, WNOHANG) == pid) {
             child_done = 1;
@@ -351,7 +335,7 @@ static int cmd_replay(const char *iface, const char *log, const char *mode, cons
            mode, src.n, received, kdrops, backlog, (unsigned long long)ri.assembly.stats.complete,
            (unsigned long long)ri.assembly.stats.incomplete, (unsigned long long)ri.assembly.stats.missing,
            (unsigned long long)rst.frames_written, (unsigned long long)rst.frames_lost,
-           (double)(mono_ms() - t0) / 1000.0);
+           (double)((clock_mono_us() / 1000) - t0) / 1000.0);
     TEST_CASE("replay: canplayer finished without error");
     CHECK(child_done && WIFEXITED(status) && WEXITSTATUS(status) == 0);
     TEST_CASE("replay: no silent loss: received + kernel drops + backlog drops == frames in the log");
@@ -444,9 +428,9 @@ static int cmd_candump(const char *iface, const char *out, long n_samples)
     CHECK(rig_input_init(&ri, can, rec, NULL, iface, 10, hal_issue_print_file, stdout, NULL, NULL) == 0);
     base = count_receivers(iface);
     pid = spawn(argv_dump, dump_path);
-    t0 = mono_ms();
-    while (count_receivers(iface) <= base && mono_ms() - t0 < 10000) {
-        sleep_ms(10); /* candump prints no "ready": wait for its receiver (VCAN-VM.md) */
+    t0 = (clock_mono_us() / 1000);
+    while (count_receivers(iface) <= base && (clock_mono_us() / 1000) - t0 < 10000) {
+        sleep_ms(10); /* candump prints no "ready": wait for its receiver (docs/PLATFORM.md) */
     }
     CHECK(count_receivers(iface) > base);
     TEST_CASE("candump: the HAL sends the controller's outputs (PRED_*, RIG_STATUS) at 1 kHz pace");
@@ -454,22 +438,22 @@ static int cmd_candump(const char *iface, const char *out, long n_samples)
         double grf[9] = { 1000.0 + (double)k, -50.5, 12.0, (double)(k % 256), 1, 0, 0, k > 100, 0 };
         hal_can_frame f;
         rig_encode(rig_message_by_id(RIG_ID_PRED_GRF), grf, &f);
-        f.t_us = real_us();
+        f.t_us = clock_real_us();
         rig_input_send(&ri, &f);
         if (k % 10 == 0) {
             double fc[9] = { 3900.0, 35.2, -120.3, (double)(k % 256), 1, 0, 0, 1, k % 20 == 0 };
             double in[9] = { 5000.0, -3200.0, 88.8, (double)(k % 256), 1, 0, 0, 0, 0 };
             rig_encode(rig_message_by_id(RIG_ID_PRED_FORECAST), fc, &f);
-            f.t_us = real_us();
+            f.t_us = clock_real_us();
             rig_input_send(&ri, &f);
             rig_encode(rig_message_by_id(RIG_ID_PRED_INTERNAL), in, &f);
-            f.t_us = real_us();
+            f.t_us = clock_real_us();
             rig_input_send(&ri, &f);
         }
         if (k % 100 == 0) {
             double st[6] = { 2, 0, (double)k, 3, 0, (double)((k / 100) % 256) };
             rig_encode(rig_message_by_id(RIG_ID_RIG_STATUS), st, &f);
-            f.t_us = real_us();
+            f.t_us = clock_real_us();
             rig_input_send(&ri, &f);
         }
         if (k % 4 == 3) {
@@ -541,8 +525,8 @@ static int cmd_errors(const char *iface)
         sh(sends[i], iface);
         rig_input_poll(&ri, 100);
     }
-    t0 = mono_ms();
-    while (ri.stats.frames < 10 && mono_ms() - t0 < 3000) {
+    t0 = (clock_mono_us() / 1000);
+    while (ri.stats.frames < 10 && (clock_mono_us() / 1000) - t0 < 3000) {
         hal_can_wait(can, 50);
         rig_input_poll(&ri, 100);
     }
@@ -566,8 +550,8 @@ static int cmd_errors(const char *iface)
 /* poll the HAL until an event of kind k arrives (or timeout); returns 1 if seen */
 static int await_event(hal_can *can, hal_can_event_kind k, int timeout_ms, hal_can_event *out)
 {
-    int64_t t0 = mono_ms();
-    while (mono_ms() - t0 < timeout_ms) {
+    int64_t t0 = (clock_mono_us() / 1000);
+    while ((clock_mono_us() / 1000) - t0 < timeout_ms) {
         hal_can_event ev;
         hal_can_wait(can, 20);
         while (hal_can_recv(can, &ev) == 1) {

@@ -27,7 +27,7 @@ static void apply_gm(gm_spec *s, int variant, const double *p)
     int n = s->mat.n_springs;
     (void)variant;
     s->mat.layer_mass_kg[n - 1] = p[0];
-    s->mat.law[n] = 0; /* Hunt-Crossley, as every layer (MODEL-NOTES 1.1) */
+    s->mat.law[n] = 0; /* Hunt-Crossley, as every layer (docs/MODEL.md §1.1) */
     s->mat.stiffness_n_per_m[n] = p[1];
     s->mat.damping[n] = SURFACE_DAMPING_NS_PER_M2;
     s->mat.n_springs = n + 1;
