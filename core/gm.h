@@ -3,10 +3,11 @@
  *
  *   gm_model_derive(&model)   once, after the harness filled a gm_model
  *   gm_init(&model, &data)    touchdown state (model.q0/qd0) -> data
- *   gm_step(&model, &data)    one fixed step dt: forces, accelerations and
- *                             outputs at time t (data.out), then the state
- *                             advanced to t + dt (classical Runge–Kutta 4,
- *                             see core/README.md)
+ *   gm_step(&model, &data)    one fixed step dt: the state advanced to
+ *                             t + dt (classical Runge–Kutta 4, see
+ *                             core/README.md); data.out: the state at t and
+ *                             the forces that acted over [t, t + dt] (their
+ *                             Runge–Kutta means, gm_model.h)
  *
  * The model is const after gm_model_derive; all mutable state is in the
  * data. No allocation, no I/O; every loop has a fixed bound.
@@ -19,12 +20,18 @@
 #define gm_model_derive LM_NS(gm_model_derive)
 #define gm_init LM_NS(gm_init)
 #define gm_step LM_NS(gm_step)
-#define gm_outputs_compute LM_NS(gm_outputs_compute)
+#define gm_outputs_state LM_NS(gm_outputs_state)
+#define gm_outputs_stage LM_NS(gm_outputs_stage)
+#define gm_outputs_finish LM_NS(gm_outputs_finish)
 
 void gm_model_derive(gm_model *m);
 void gm_init(const gm_model *m, gm_data *d);
 void gm_step(const gm_model *m, gm_data *d);
-/* called by gm_step after the accelerations are known */
-void gm_outputs_compute(const gm_model *m, gm_data *d);
+/* called by gm_step (gm_outputs.c): the state outputs at stage 0, then at
+ * every stage, after its accelerations, the stage's forces with its
+ * Runge–Kutta weight (1, 2, 2, 1), then the means */
+void gm_outputs_state(const gm_model *m, gm_data *d);
+void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight);
+void gm_outputs_finish(const gm_model *m, gm_data *d);
 
 #endif

@@ -3,6 +3,13 @@
  * spring, the muscles and the foot–mat contact. Each adds its generalised
  * forces to work->force (skeleton) and computes the accelerations of the
  * bodies it alone moves (wobbling masses, mat layers).
+ *
+ * Each also books the power of what it does that is not elastic or
+ * gravitational: work->power_passive_w (dampers, friction, clamps),
+ * work->power_active_w (muscles), so that the energy balance of gm_model.h
+ * can be checked: the power of an elastic force is minus the rate of the
+ * energy gm_outputs.c counts for it, and the rest is booked here. The
+ * forces themselves are computed exactly as without the bookkeeping.
  */
 #include "gm_forces.h"
 
@@ -50,6 +57,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
             gm_vec delta;
             gm_vec delta_v;
             gm_vec f;
+            gm_vec f_damp;
             real_t k_r2;
             off.u_m = r_sub(st, wp->end[e].u_m, wp->com.u_m);
             off.v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
@@ -63,8 +71,14 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
             k_r2 = r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x);
             k_r2 = r_add(st, k_r2, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
             w->wob_r2[i][e] = v_dot(st, delta, delta);
-            f = v_neg(st, v_add(st, v_scale(st, delta, k_r2), v_scale(st, delta_v, wp->damping_ns_per_m)));
+            f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
+            f = v_neg(st, v_add(st, v_scale(st, delta, k_r2), f_damp));
             w->wob_force[i][e] = f;
+            /* the pair acts at p_b (below), where the wobbling mass moves at
+             * Δ̇ − ω⊥Δ relative to the bone; the elastic pair, along Δ, does
+             * −d/dt(k|Δ|⁴/4) there, the damper −c Δ̇·(Δ̇ − ω⊥Δ) (N × m/s) */
+            w->power_passive_w = r_sub(st, w->power_passive_w,
+                                       v_dot(st, f_damp, v_sub(st, delta_v, v_scale(st, v_perp(st, delta), rate))));
             net = v_add(st, net, f);
             /* the pair (f on the wobbling mass, -f on the bone) acts at one
              * point, the bone's attachment, so it carries no net moment and
@@ -94,9 +108,11 @@ void gm_force_limits(const gm_model *m, gm_data *d)
         /* the damper fades in over the first 2° past the limit, so meeting
          * the stop at speed is not an impulse the fixed step cannot follow */
         real_t fade = r_min(r_mul(st, r_abs(st, pen), RC(0.5)), R_ONE);
-        real_t t = r_neg(st, r_add(st, r_mul(st, m->limit_k_nm_per_deg[j], pen),
-                                   r_mul(st, r_mul(st, m->limit_c_nms_per_deg[j], fade), rate)));
+        real_t damp = r_mul(st, r_mul(st, m->limit_c_nms_per_deg[j], fade), rate);
+        real_t t = r_neg(st, r_add(st, r_mul(st, m->limit_k_nm_per_deg[j], pen), damp));
         d->work.limit_torque[j] = t;
+        /* the damper's power −c f ω² (N·m × °/s × π/180 = W) */
+        d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, r_mul(st, damp, DEG_TO_RAD), rate));
         gm_apply_joint_torque(st, d, jp, t);
     }
 }
@@ -106,14 +122,20 @@ void gm_force_mp(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     real_t angle = gm_joint_angle_deg(st, d, &m->mp_joint);
     real_t rate = gm_joint_rate_dps(st, d, &m->mp_joint);
+    real_t rate_rad = r_mul(st, rate, DEG_TO_RAD);
     /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
+    real_t damp = r_mul(st, m->mp_damping_nms_per_rad, rate_rad);
     real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
-                               r_mul(st, m->mp_damping_nms_per_rad, r_mul(st, rate, DEG_TO_RAD))));
+                               damp));
+    d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, damp, rate_rad));
     if (m->hold_nm_per_rad > R_ZERO) {
         /* test fixture: hold the MP too (gm_model.h) */
         /* the toes are light (0.3 g m^2): a softer hold keeps the step stable */
-        t = r_sub(st, t, r_add(st, r_mul(st, RC(1000.0), r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
-                               r_mul(st, RC(0.05), r_mul(st, rate, DEG_TO_RAD))));
+        real_t hold = r_add(st, r_mul(st, RC(1000.0), r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+                            r_mul(st, RC(0.05), rate_rad));
+        t = r_sub(st, t, hold);
+        /* a fixture, not part of the body: its power counts as put in */
+        d->work.power_active_w = r_sub(st, d->work.power_active_w, r_mul(st, hold, rate_rad));
     }
     d->work.mp_torque = t;
     gm_apply_joint_torque(st, d, &m->mp_joint, t);
@@ -132,6 +154,20 @@ static real_t sec_angle(num_status *st, int32_t is_flexor, real_t joint_deg, rea
     return r_sub(st, r_sub(st, RC(360.0), joint_deg), cc_deg);
 }
 
+/* Power of a CC + SEC muscle (models 2, 3) carrying torque t_nm: the CC
+ * shortening at w_cc puts in t ω_cc; the SEC's damper and its slack clamp
+ * take −(t − K θsec⁺) θ̇sec (the elastic rest is −d/dt ½ K θsec⁺², counted
+ * by gm_outputs.c); so that, with the joint's power, energy balances
+ * exactly whatever the solve's residual. °/s × π/180: W. */
+static void cc_sec_power(num_status *st, gm_work *w, const gm_muscle_params *mp, real_t t_nm, real_t sec_deg,
+                         real_t sec_rate_dps, real_t w_cc_dps)
+{
+    real_t elastic = r_mul(st, mp->sec_nm_per_deg, r_max(sec_deg, R_ZERO));
+    w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul(st, t_nm, DEG_TO_RAD), w_cc_dps));
+    w->power_passive_w = r_sub(st, w->power_passive_w,
+                               r_mul(st, r_mul(st, r_sub(st, t_nm, elastic), DEG_TO_RAD), sec_rate_dps));
+}
+
 void gm_force_muscles(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
@@ -147,7 +183,11 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             const gm_muscle_params *mp = &m->mus[i];
             real_t act = d->act_ext_on ? d->act_ext[i] : muscle_ramp_level(st, &mp->act, d->time_s);
             real_t torque;
-            d->out.activation[i] = act;
+            real_t w_cc = R_ZERO;
+            real_t sec_rate = R_ZERO; /* θ̇sec: the joint's part, then + ω_cc */
+            if (d->stage == 0) {
+                d->out.activation[i] = act; /* a state output: at t */
+            }
             if (m->actuator_model == GM_ACT_TORQUE) {
                 /* ω > 0 concentric: extending for extensors, flexing for flexors */
                 real_t w_conc = side ? r_neg(st, rate) : rate;
@@ -156,7 +196,6 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             } else {
                 muscle_cc_in in;
                 real_t residual;
-                real_t w_cc;
                 in.activation = act;
                 in.cc_angle_deg = d->mus[i].cc_deg;
                 in.sec_angle_deg = sec_angle(st, side, angle, rate, d->mus[i].cc_deg, &in.sec_rate_joint_dps);
@@ -168,6 +207,7 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
                 in.a_zero = m->mus_a_zero[i];
                 w->sec_deg[i] = in.sec_angle_deg;
                 w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i].a_prev, &torque, &residual);
+                sec_rate = r_add(st, in.sec_rate_joint_dps, w_cc);
                 /* concentric (shortening) velocity reduces the CC angle */
                 w->cc_rate_dps[i] = r_neg(st, w_cc);
                 if (residual > r_mul(st, RC(0.001), mp->fn.t0_nm)) {
@@ -177,8 +217,15 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             if (!m->on.muscles) {
                 torque = R_ZERO;
             }
+            if (m->actuator_model != GM_ACT_TORQUE) {
+                cc_sec_power(st, w, mp, torque, w->sec_deg[i], sec_rate, w_cc);
+            }
             w->muscle_force[i] = r_div(st, torque, mp->moment_arm_m);
             net = side ? r_sub(st, net, torque) : r_add(st, net, torque);
+        }
+        if (m->actuator_model == GM_ACT_TORQUE) {
+            /* a torque generator is all active: its power is the joint's */
+            w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul(st, net, DEG_TO_RAD), rate));
         }
         if (m->hold_nm_per_rad > R_ZERO) {
             /* test fixture: a stiff posture-holding spring (deg -> rad) */
@@ -186,10 +233,35 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             real_t hold = r_add(st, r_mul(st, m->hold_nm_per_rad, err),
                                 r_mul(st, m->hold_nms_per_rad, r_mul(st, rate, RC(0.017453292519943295))));
             net = r_sub(st, net, hold);
+            /* a fixture, not part of the body: its power counts as put in */
+            w->power_active_w = r_sub(st, w->power_active_w, r_mul(st, r_mul(st, hold, DEG_TO_RAD), rate));
         }
         w->joint_torque[j] = net;
         gm_apply_joint_torque(st, d, &m->joint[j], net);
     }
+}
+
+/* Power of the non-elastic part of a contact point's forces: the
+ * horizontal element's damper and the friction limit, (fh − f_elastic(x)) v
+ * (f_elastic evaluated whether or not the point touches, as gm_outputs.c
+ * counts the element's energy at the x the anchor leaves), and the top
+ * spring's damper and compression-only clamp, −(f − k z⁺) ż (f ≤ 2e4 N,
+ * speeds ≤ 10 m/s: well inside Q32.32). */
+static real_t contact_power(num_status *st, const gm_model *m, int32_t c, real_t fh, real_t x, real_t vx, real_t f_top,
+                            real_t z, real_t zd)
+{
+    real_t fh_el = r_mul(st, m->contact[c].horiz_share, mat_horiz_force(st, &m->mat_h, x, R_ZERO));
+    real_t k = m->mat_col[c].spring[m->mat.n_springs - 1].stiffness_n_per_m;
+    real_t fv_el = m->on.contact ? r_mul(st, k, r_max(z, R_ZERO)) : R_ZERO;
+    return r_sub(st, r_mul(st, r_sub(st, fh, fh_el), vx), r_mul(st, r_sub(st, f_top, fv_el), zd));
+}
+
+/* Energy of the horizontal element moved by the stage-0 anchor update
+ * (x_before → x_after): no force does this work, so it is booked apart. */
+static void book_reanchor(num_status *st, const gm_model *m, gm_work *w, int32_t c, real_t x_before, real_t x_after)
+{
+    real_t de = r_sub(st, mat_horiz_energy(st, &m->mat_h, x_after), mat_horiz_energy(st, &m->mat_h, x_before));
+    w->reanchor_j = r_add(st, w->reanchor_j, r_mul(st, m->contact[c].horiz_share, de));
 }
 
 void gm_force_contact(const gm_model *m, gm_data *d)
@@ -200,9 +272,13 @@ void gm_force_contact(const gm_model *m, gm_data *d)
     int32_t top = n - 1;           /* the spring under the foot */
     int32_t i;
     int32_t c;
+    if (d->stage == 0) {
+        w->reanchor_j = R_ZERO;
+    }
     for (c = 0; c < GM_NC; ++c) {
         const gm_contact_params *cp = &m->contact[c];
         const mat_vert *col = &m->mat_col[c];
+        real_t x_before;
         real_t u_top = (n > 1) ? d->mat[c].disp_m[n - 2] : R_ZERO;
         real_t ud_top = (n > 1) ? d->mat[c].vel_mps[n - 2] : R_ZERO;
         gm_vec pos;
@@ -231,6 +307,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
             w->bottom_force[c] = m->on.contact ? fb : R_ZERO;
         }
         d->in_contact[c] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
+        x_before = r_sub(st, pos.x, d->anchor_x_m[c]);
         /* at the start of a step (stage 0) an unloaded point drags its
          * anchor along, so it touches down with zero horizontal deformation;
          * the anchor then stays fixed through the step's stages */
@@ -257,6 +334,12 @@ void gm_force_contact(const gm_model *m, gm_data *d)
                 d->flags |= GM_F_SLIP;
             }
         }
+        if (d->stage == 0) {
+            book_reanchor(st, m, w, c, x_before, r_sub(st, pos.x, d->anchor_x_m[c]));
+        }
+        w->power_passive_w = r_add(st, w->power_passive_w,
+                                   contact_power(st, m, c, fh, r_sub(st, pos.x, d->anchor_x_m[c]), vel.x,
+                                                 r_sub(st, fv, w->bottom_force[c]), z, zd));
         w->contact_pos[c] = pos;
         w->contact_vel[c] = vel;
         w->contact_z[c] = z;
@@ -269,9 +352,13 @@ void gm_force_contact(const gm_model *m, gm_data *d)
             real_t below_v = R_ZERO;
             for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
                 if (i < top) {
+                    real_t zd_i = r_sub(st, d->mat[c].vel_mps[i], below_v);
+                    real_t f_el = r_mul(st, col->spring[i].stiffness_n_per_m, r_max(r_sub(st, d->mat[c].disp_m[i], below), R_ZERO));
                     w->layer_z[c][i] = r_sub(st, d->mat[c].disp_m[i], below);
-                    w->spring_force[c][i] = mat_spring_force(st, &col->spring[i], w->layer_z[c][i],
-                                                             r_sub(st, d->mat[c].vel_mps[i], below_v));
+                    w->spring_force[c][i] = mat_spring_force(st, &col->spring[i], w->layer_z[c][i], zd_i);
+                    /* its damper and clamp: −(f − k z⁺) ż */
+                    w->power_passive_w = r_sub(st, w->power_passive_w,
+                                               r_mul(st, r_sub(st, w->spring_force[c][i], f_el), zd_i));
                     below = d->mat[c].disp_m[i];
                     below_v = d->mat[c].vel_mps[i];
                 } else {

@@ -194,34 +194,57 @@ typedef struct gm_model {
     gm_extra extra;                    /* optional physics, all off (zero) normally: gm_extra.h */
 } gm_model;
 
-/* Per-step outputs (state at the start of the step, forces that act on it). */
+/* Per-step outputs of the step [t, t + dt]. Two kinds (issue 17):
+ *   state   the state at t, the start of the step (stage 0): time, mat
+ *           deformation, angles, CoM and its velocity, wobble displacement,
+ *           activation, energies, angular momentum;
+ *   [mean]  what acted over the step: the Runge–Kutta-weighted mean of the
+ *           value at the four stages, (s0 + 2 s1 + 2 s2 + s3) / 6 — the
+ *           force the integrator actually applied, so mean × dt is the
+ *           step's impulse (work, for powers) and integrating a trace of
+ *           them reproduces the state it reports;
+ *   [any]   contact state: set if it held at any stage of the step. */
 typedef struct gm_outputs {
     real_t time_s;
-    real_t grf_vert_n;          /* plate under the mat, vertical (zeroed if plate_zeroed) */
-    real_t grf_horiz_n;         /* horizontal force on the gymnast, + in the travel direction */
+    real_t grf_vert_n;          /* [mean] plate under the mat, vertical (zeroed if plate_zeroed) */
+    real_t grf_horiz_n;         /* [mean] horizontal force on the gymnast, + in the travel direction */
     real_t mat_def_vert_m;      /* deepest mat surface point under the foot */
     real_t mat_def_horiz_m;     /* largest |horizontal deformation| of a contact point */
-    real_t foot_mat_force_n;    /* between the foot and the mat's top layer */
-    real_t foot_mat_force_step_n; /* its Runge-Kutta average over the step [t, t+dt]:
-                                     the force that actually acted (impulse / dt) */
+    real_t foot_mat_force_n;    /* [mean] between the foot and the mat's top layer */
+    real_t foot_mat_force_step_n; /* the same (kept for its readers; it was the only
+                                     mean when the other forces were stage 0's) */
     real_t joint_deg[GM_NJ];    /* ankle, knee, hip, shoulder (thesis conventions) */
     real_t mp_deg;
     real_t trunk_deg;           /* trunk to the vertical, + leaning forward */
     real_t com_m[2];
     real_t com_vel_mps[2];      /* [0] in the travel direction */
-    real_t jrf_n[3];            /* ankle, knee, hip joint reaction (incl. lumped-muscle compression) */
-    real_t bone_torque_nm[2];   /* mid-shank, mid-thigh bending moment (signed) */
-    real_t muscle_force_n[GM_NM]; /* lumped-muscle force (model 3); torque / arm otherwise */
-    real_t joint_torque_nm[GM_NJ];/* net muscle torque, extension positive */
+    real_t jrf_n[3];            /* [mean] ankle, knee, hip joint reaction (incl. lumped-muscle
+                                   compression): magnitude of the mean vector */
+    real_t bone_torque_nm[2];   /* [mean] mid-shank, mid-thigh bending moment (signed) */
+    real_t muscle_force_n[GM_NM]; /* [mean] lumped-muscle force (model 3); torque / arm otherwise */
+    real_t joint_torque_nm[GM_NJ];/* [mean] net muscle torque, extension positive */
     real_t activation[GM_NM];
     real_t wobble_disp_m[GM_NW];/* distance of each wobbling mass CoM from its rest position on the bone */
-    real_t energy_kinetic_j;
+    real_t energy_kinetic_j;    /* skeleton, wobbling masses and mat layers */
     real_t energy_potential_j;  /* gravity, relative to y = 0 */
-    real_t energy_elastic_j;    /* wobble, MP, SEC and mat springs */
+    real_t energy_elastic_j;    /* wobble, MP, SEC, joint-stop and mat springs (incl. bottoming out) */
     real_t angular_momentum_kgm2ps; /* whole body about its CoM (z, + anticlockwise) */
-    real_t contact_flags;       /* bit i: contact point i loaded (as a number for tracing) */
-    real_t bottomed_out;        /* 1 while the mat is bottomed out under a point */
-    uint32_t flags;             /* GM_F_* */
+    /* The balances the step obeys (host/invariants.c checks them):
+     *   Δ(M v_com)  = (Σ contact force + M g) dt     foot_mat_force_n, grf_horiz_n
+     *   ΔH_com      = torque_com_ext_nm dt          (gravity has no moment about the CoM)
+     *   ΔE          = (power_active_w + power_passive_w) dt + the next step's energy_reanchor_j
+     * with E = kinetic + potential + elastic of the gymnast and the mat. */
+    real_t torque_com_ext_nm;   /* [mean] moment of the contact forces about the whole-body CoM (z) */
+    real_t power_active_w;      /* [mean] power the muscles put in: torque generators (model 1),
+                                   contractile components (models 2, 3); tests' hold springs */
+    real_t power_passive_w;     /* [mean] power of the non-conservative passive forces: every
+                                   damper, contact friction, the compression-only clamp of the
+                                   mat springs (<= 0: dissipation) */
+    real_t energy_reanchor_j;   /* elastic energy of the horizontal mat element changed when the
+                                   contact anchors moved at t (slip, lift-off): no force did it */
+    real_t contact_flags;       /* [any] bit i: contact point i loaded (as a number for tracing) */
+    real_t bottomed_out;        /* [any] 1 while the mat is bottomed out under a point */
+    uint32_t flags;             /* GM_F_* (sticky, after the step) */
 } gm_outputs;
 
 #define GM_F_MUSCLE_SOLVE 0x01u /* a contractile-velocity solve left a residual */
@@ -269,6 +292,14 @@ typedef struct gm_work {
     real_t wob_r2[GM_NW][2];      /* |Δ|² of each wobbling-mass spring */
     real_t sec_deg[GM_NM];        /* SEC stretch (models 2, 3) */
     real_t layer_z[GM_NC][MAT_MAX_SPRINGS]; /* compression of each column's springs below the top one */
+    /* the stage's power balance, filled by the force functions (gm_outputs.h) */
+    real_t power_active_w;        /* muscles (and the tests' hold springs) */
+    real_t power_passive_w;       /* dampers, friction, clamps */
+    real_t reanchor_j;            /* stage 0: energy change of the anchor moves */
+    /* the step's accumulators of the [mean] / [any] outputs (gm_outputs.c) */
+    gm_vec jrf_sum[3];            /* Σ weight × joint reaction vector */
+    int32_t contact_any;          /* OR of the stages' contact bits */
+    int32_t bottomed_any;
 } gm_work;
 
 typedef struct gm_muscle_state {

@@ -1,7 +1,11 @@
 /*
- * gm_outputs.c — what one step reports (gm_outputs in gm_model.h): ground
- * reaction, mat deformation, angles, CoM, joint reaction forces, mid-bone
- * bending torques, muscle forces and energies, all at the step's time t.
+ * gm_outputs.c — what one step reports (gm_outputs in gm_model.h): the
+ * state at the step's time t (angles, mat deformation, CoM, energies,
+ * angular momentum) from stage 0, and the forces that acted over the step
+ * (ground reaction, joint reaction forces, mid-bone bending torques, muscle
+ * forces, the moment of the contact forces, the muscles' and dampers'
+ * powers) as the Runge–Kutta-weighted mean of the four stages, so that
+ * they are the impulse (work) the integrator applied, divided by dt.
  */
 #include "gm.h"
 
@@ -76,14 +80,14 @@ static real_t mid_bone_moment(const gm_model *m, gm_data *d, int32_t bone, int32
     return r_sub(st, inertia_term, ext);
 }
 
-static real_t energies_elastic(const gm_model *m, gm_data *d)
+/* Elastic energy of the skeleton's springs: wobbling masses, MP, SECs and
+ * the joint range stops. */
+static real_t elastic_body(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     real_t e = R_ZERO;
     int32_t i;
-    int32_t c;
-    int32_t top = m->mat.n_springs - 1;
     if (m->on.wobble) {
         for (i = 0; i < GM_NW; ++i) {
             /* ∫ k r^3 dr = k r^4 / 4 for each end */
@@ -102,7 +106,28 @@ static real_t energies_elastic(const gm_model *m, gm_data *d)
             e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->mus[i].sec_nm_per_deg, r_mul(st, s, s)), RC(0.5)), DEG_TO_RAD));
         }
     }
-    /* mat: the elastic part ½ k z² of each column's springs */
+    for (i = 0; i <= GM_NJ; ++i) {
+        /* range stops: ½ k Δ² (k in N·m/°, Δ in °: × π/180 for joules);
+         * Δ ≤ a few tens of degrees, k Δ² ≤ 1e6 */
+        const gm_joint_params *jp = (i < GM_NJ) ? &m->joint[i] : &m->mp_joint;
+        real_t angle = gm_joint_angle_deg(st, d, jp);
+        real_t pen = r_add(st, r_min(r_sub(st, angle, m->limit_min_deg[i]), R_ZERO),
+                           r_max(r_sub(st, angle, m->limit_max_deg[i]), R_ZERO));
+        e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->limit_k_nm_per_deg[i], r_mul(st, pen, pen)), RC(0.5)), DEG_TO_RAD));
+    }
+    return e;
+}
+
+/* Elastic energy of the mat: the columns' springs ½ k z², the bottomed-out
+ * foam, the horizontal element at each contact point. */
+static real_t elastic_mat(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    real_t e = R_ZERO;
+    int32_t i;
+    int32_t c;
+    int32_t top = m->mat.n_springs - 1;
     for (c = 0; c < GM_NC; ++c) {
         const mat_vert *col = &m->mat_col[c];
         for (i = 0; i < top; ++i) {
@@ -111,96 +136,59 @@ static real_t energies_elastic(const gm_model *m, gm_data *d)
         }
         {
             real_t z = m->on.contact ? r_max(w->contact_z[c], R_ZERO) : R_ZERO;
+            /* the bottoming-out spring F = k_b s past: ½ F past */
+            real_t past = r_max(r_sub(st, r_neg(st, w->contact_pos[c].y), m->bottom_onset_m), R_ZERO);
             e = r_add(st, e, r_mul(st, r_mul(st, col->spring[top].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
+            e = r_add(st, e, r_mul(st, r_mul(st, w->bottom_force[c], past), RC(0.5)));
         }
-        if (m->mat_h.law == MAT_HLAW_LINEAR) {
-            real_t x = w->contact_xrel[c];
-            real_t kh = r_mul(st, m->mat_h.k1, m->contact[c].horiz_share);
-            e = r_add(st, e, r_mul(st, r_mul(st, kh, r_mul(st, x, x)), RC(0.5)));
-        }
+        /* contact_xrel is 0 for a point out of contact (its anchor follows it) */
+        e = r_add(st, e, r_mul(st, m->contact[c].horiz_share, mat_horiz_energy(st, &m->mat_h, w->contact_xrel[c])));
     }
     return e;
 }
 
-void gm_outputs_compute(const gm_model *m, gm_data *d)
+/* Position, velocity, mass and spin I ω of the skeleton's bodies and the
+ * wobbling masses (the mat layers are not part of the gymnast). */
+static void mass_points(const gm_model *m, gm_data *d, gm_vec pos[GM_NB + GM_NW], gm_vec vel[GM_NB + GM_NW],
+                        real_t mass[GM_NB + GM_NW], real_t spin[GM_NB + GM_NW])
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    int32_t i;
+    for (i = 0; i < GM_NB; ++i) {
+        real_t rate = d->qd[2 + i];
+        pos[i] = v_add(st, w->origin[i], w->to_com[i]);
+        vel[i] = v_madd(st, w->origin_vel[i], v_perp(st, w->to_com[i]), rate);
+        mass[i] = m->body[i].mass_kg;
+        spin[i] = r_mul(st, m->body[i].inertia_kgm2, rate);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        int32_t on = m->on.wobble;
+        pos[GM_NB + i] = on ? v2(d->wob_pos[i][0], d->wob_pos[i][1]) : v2(R_ZERO, R_ZERO);
+        vel[GM_NB + i] = on ? v2(d->wob_vel[i][0], d->wob_vel[i][1]) : v2(R_ZERO, R_ZERO);
+        mass[GM_NB + i] = on ? m->wob[i].mass_kg : R_ZERO;
+        spin[GM_NB + i] = on ? r_mul(st, m->wob[i].inertia_kgm2, d->wob_vel[i][2]) : R_ZERO;
+    }
+}
+
+/* The mat's deformation under the sole and the wobbling masses'
+ * displacements, at t. */
+static void state_deformations(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     gm_outputs *o = &d->out;
     int32_t i;
-    int32_t k;
-    int32_t lumped = (m->actuator_model == GM_ACT_LUMPED);
-    real_t ke = R_ZERO;
-    real_t pe = R_ZERO;
-    gm_vec mp_sum = v2(R_ZERO, R_ZERO);
-    gm_vec mv_sum = v2(R_ZERO, R_ZERO);
-    gm_vec f_ankle;
-    gm_vec f_knee;
-    gm_vec f_hip;
-    real_t inv_mass = r_div(st, R_ONE, m->total_mass_kg);
-    gm_vec pos_all[GM_NB + GM_NW];
-    gm_vec vel_all[GM_NB + GM_NW];
-    real_t mass_all[GM_NB + GM_NW];
-    real_t spin_all[GM_NB + GM_NW]; /* I ω of each body */
-
-    o->time_s = d->time_s;
-    o->grf_vert_n = r_add(st, r_add(st, w->spring_force[0][0], w->spring_force[1][0]), w->spring_force[2][0]);
-    for (i = 0; i < GM_NC; ++i) {
-        /* a bottomed-out column presses straight on the plate */
-        o->grf_vert_n = r_add(st, o->grf_vert_n, w->bottom_force[i]);
-    }
-    if (m->plate_zeroed) {
-        o->grf_vert_n = r_sub(st, o->grf_vert_n, m->rest_plate_force_n);
-    }
-    o->grf_horiz_n = R_ZERO;
-    o->foot_mat_force_n = R_ZERO;
-    o->bottomed_out = R_ZERO;
     o->mat_def_vert_m = R_ZERO;
     o->mat_def_horiz_m = R_ZERO;
-    o->contact_flags = R_ZERO;
     for (i = 0; i < GM_NC; ++i) {
-        real_t depth = r_neg(st, w->contact_pos[i].y);
-        o->grf_horiz_n = r_add(st, o->grf_horiz_n, w->contact_force[i].x);
-        o->foot_mat_force_n = r_add(st, o->foot_mat_force_n, w->contact_force[i].y);
-        if (d->in_contact[i]) {
-            /* the mat's deformation is read under the sole (heel and MP),
-             * as the thesis estimated it from the MP's displacement (Table
-             * 5.4); the toe tip's soft 2 % column would overstate it */
-            if (i != GM_C_TOE) {
-                o->mat_def_vert_m = r_max(o->mat_def_vert_m, depth);
-                o->mat_def_horiz_m = r_max(o->mat_def_horiz_m, r_abs(st, w->contact_xrel[i]));
-            }
-            o->contact_flags = r_add(st, o->contact_flags, r_from_int((int32_t)1 << i));
-            o->bottomed_out = (w->bottom_force[i] > R_ZERO) ? R_ONE : o->bottomed_out;
+        /* the mat's deformation is read under the sole (heel and MP), as
+         * the thesis estimated it from the MP's displacement (Table 5.4);
+         * the toe tip's soft 2 % column would overstate it */
+        if (d->in_contact[i] && (i != GM_C_TOE)) {
+            o->mat_def_vert_m = r_max(o->mat_def_vert_m, r_neg(st, w->contact_pos[i].y));
+            o->mat_def_horiz_m = r_max(o->mat_def_horiz_m, r_abs(st, w->contact_xrel[i]));
         }
-    }
-    o->grf_horiz_n = r_mul(st, o->grf_horiz_n, m->travel_sign);
-
-    for (i = 0; i < GM_NJ; ++i) {
-        o->joint_deg[i] = gm_joint_angle_deg(st, d, &m->joint[i]);
-        o->joint_torque_nm[i] = w->joint_torque[i];
-    }
-    o->mp_deg = gm_joint_angle_deg(st, d, &m->mp_joint);
-    o->trunk_deg = r_sub(st, RC(90.0), r_mul(st, d->q[2 + GM_TRUNK], RAD_TO_DEG));
-    for (i = 0; i < GM_NM; ++i) {
-        o->muscle_force_n[i] = w->muscle_force[i];
-    }
-
-    /* CoM, energies and angular momentum over the skeleton and the
-     * wobbling masses (the mat layers count in the energies only) */
-    for (i = 0; i < GM_NB + GM_NW; ++i) {
-        mass_all[i] = R_ZERO;
-        spin_all[i] = R_ZERO;
-        pos_all[i] = v2(R_ZERO, R_ZERO);
-        vel_all[i] = v2(R_ZERO, R_ZERO);
-    }
-    for (i = 0; i < GM_NB; ++i) {
-        const gm_body_params *b = &m->body[i];
-        real_t rate = d->qd[2 + i];
-        pos_all[i] = v_add(st, w->origin[i], w->to_com[i]);
-        vel_all[i] = v_madd(st, w->origin_vel[i], v_perp(st, w->to_com[i]), rate);
-        mass_all[i] = b->mass_kg;
-        spin_all[i] = r_mul(st, b->inertia_kgm2, rate);
     }
     for (i = 0; i < GM_NW; ++i) {
         const gm_wobble_params *wp = &m->wob[i];
@@ -208,23 +196,37 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
         gm_vec rest_vel;
         gm_vec arm;
         gm_point_world(st, m, d, wp->bone, &wp->com, &rest, &rest_vel, &arm);
-        if (!m->on.wobble) {
-            o->wobble_disp_m[i] = R_ZERO;
-            continue;
-        }
-        pos_all[GM_NB + i] = v2(d->wob_pos[i][0], d->wob_pos[i][1]);
-        vel_all[GM_NB + i] = v2(d->wob_vel[i][0], d->wob_vel[i][1]);
-        mass_all[GM_NB + i] = wp->mass_kg;
-        spin_all[GM_NB + i] = r_mul(st, wp->inertia_kgm2, d->wob_vel[i][2]);
-        o->wobble_disp_m[i] = magnitude(st, v_sub(st, pos_all[GM_NB + i], rest));
+        o->wobble_disp_m[i] = m->on.wobble ? magnitude(st, v_sub(st, v2(d->wob_pos[i][0], d->wob_pos[i][1]), rest))
+                                           : R_ZERO;
     }
+}
+
+/* CoM, its velocity, the angular momentum about it, and the energies, at t. */
+static void state_momenta_energies(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_outputs *o = &d->out;
+    int32_t i;
+    int32_t k;
+    real_t ke = R_ZERO;
+    real_t pe = R_ZERO;
+    real_t h = R_ZERO;
+    gm_vec mp_sum = v2(R_ZERO, R_ZERO);
+    gm_vec mv_sum = v2(R_ZERO, R_ZERO);
+    gm_vec com;
+    gm_vec com_vel;
+    real_t inv_mass = r_div(st, R_ONE, m->total_mass_kg);
+    gm_vec pos[GM_NB + GM_NW];
+    gm_vec vel[GM_NB + GM_NW];
+    real_t mass[GM_NB + GM_NW];
+    real_t spin[GM_NB + GM_NW]; /* I ω of each body */
+    mass_points(m, d, pos, vel, mass, spin);
     for (i = 0; i < GM_NB + GM_NW; ++i) {
-        gm_vec v = vel_all[i];
         real_t om = (i < GM_NB) ? d->qd[2 + i] : d->wob_vel[i - GM_NB][2];
-        mp_sum = v_add(st, mp_sum, v_scale(st, pos_all[i], mass_all[i]));
-        mv_sum = v_add(st, mv_sum, v_scale(st, v, mass_all[i]));
-        ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, mass_all[i], v_dot(st, v, v)), r_mul(st, spin_all[i], om))));
-        pe = r_add(st, pe, r_mul(st, r_mul(st, mass_all[i], m->gravity_mps2), pos_all[i].y));
+        mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
+        mv_sum = v_add(st, mv_sum, v_scale(st, vel[i], mass[i]));
+        ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, mass[i], v_dot(st, vel[i], vel[i])), r_mul(st, spin[i], om))));
+        pe = r_add(st, pe, r_mul(st, r_mul(st, mass[i], m->gravity_mps2), pos[i].y));
     }
     for (k = 0; k < GM_NC; ++k) {
         for (i = 0; i < m->mat.n_springs - 1; ++i) {
@@ -234,25 +236,132 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
             pe = r_sub(st, pe, r_mul(st, r_mul(st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
         }
     }
-    {
-        gm_vec com = v_scale(st, mp_sum, inv_mass);
-        gm_vec com_vel = v_scale(st, mv_sum, inv_mass);
-        real_t h = R_ZERO;
-        for (i = 0; i < GM_NB + GM_NW; ++i) {
-            gm_vec rel = v_sub(st, pos_all[i], com);
-            gm_vec relv = v_sub(st, vel_all[i], com_vel);
-            h = r_add(st, h, r_add(st, spin_all[i], r_mul(st, mass_all[i], v_cross(st, rel, relv))));
-        }
-        o->angular_momentum_kgm2ps = h;
-        o->com_m[0] = com.x;
-        o->com_m[1] = com.y;
-        o->com_vel_mps[0] = r_mul(st, com_vel.x, m->travel_sign);
-        o->com_vel_mps[1] = com_vel.y;
+    com = v_scale(st, mp_sum, inv_mass);
+    com_vel = v_scale(st, mv_sum, inv_mass);
+    for (i = 0; i < GM_NB + GM_NW; ++i) {
+        h = r_add(st, h, r_add(st, spin[i], r_mul(st, mass[i], v_cross(st, v_sub(st, pos[i], com), v_sub(st, vel[i], com_vel)))));
     }
+    o->angular_momentum_kgm2ps = h;
+    o->com_m[0] = com.x;
+    o->com_m[1] = com.y;
+    o->com_vel_mps[0] = r_mul(st, com_vel.x, m->travel_sign);
+    o->com_vel_mps[1] = com_vel.y;
     o->energy_kinetic_j = ke;
     o->energy_potential_j = pe;
-    o->energy_elastic_j = energies_elastic(m, d);
+    o->energy_elastic_j = r_add(st, elastic_body(m, d), elastic_mat(m, d));
+}
 
+void gm_outputs_state(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    gm_outputs *o = &d->out;
+    int32_t i;
+    o->time_s = d->time_s;
+    for (i = 0; i < GM_NJ; ++i) {
+        o->joint_deg[i] = gm_joint_angle_deg(st, d, &m->joint[i]);
+    }
+    o->mp_deg = gm_joint_angle_deg(st, d, &m->mp_joint);
+    o->trunk_deg = r_sub(st, RC(90.0), r_mul(st, d->q[2 + GM_TRUNK], RAD_TO_DEG));
+    state_deformations(m, d);
+    state_momenta_energies(m, d);
+    o->energy_reanchor_j = w->reanchor_j;
+    /* the [mean] and [any] outputs accumulate from here */
+    o->grf_vert_n = R_ZERO;
+    o->grf_horiz_n = R_ZERO;
+    o->foot_mat_force_n = R_ZERO;
+    o->torque_com_ext_nm = R_ZERO;
+    o->power_active_w = R_ZERO;
+    o->power_passive_w = R_ZERO;
+    o->bone_torque_nm[0] = R_ZERO;
+    o->bone_torque_nm[1] = R_ZERO;
+    for (i = 0; i < GM_NJ; ++i) {
+        o->joint_torque_nm[i] = R_ZERO;
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        o->muscle_force_n[i] = R_ZERO;
+    }
+    for (i = 0; i < 3; ++i) {
+        w->jrf_sum[i] = v2(R_ZERO, R_ZERO);
+    }
+    w->contact_any = 0;
+    w->bottomed_any = 0;
+}
+
+/* sum += weight × v (weight 1 or 2: exact in Q32.32) */
+static void acc(num_status *st, real_t *sum, real_t v, int32_t weight)
+{
+    *sum = r_add(st, *sum, (weight == 2) ? r_mul_i(st, v, 2) : v);
+}
+
+static gm_vec acc_vec(num_status *st, gm_vec sum, gm_vec v, int32_t weight)
+{
+    return (weight == 2) ? v_add(st, sum, v_add(st, v, v)) : v_add(st, sum, v);
+}
+
+/* The stage's contact forces: their sums, their moment about the CoM (the
+ * only external moment there: gravity acts at each body's CoM), the
+ * contact bits. */
+static void stage_contact(const gm_model *m, gm_data *d, int32_t weight)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    gm_outputs *o = &d->out;
+    gm_vec pos[GM_NB + GM_NW];
+    gm_vec vel[GM_NB + GM_NW];
+    real_t mass[GM_NB + GM_NW];
+    real_t spin[GM_NB + GM_NW];
+    gm_vec mp_sum = v2(R_ZERO, R_ZERO);
+    gm_vec com;
+    real_t plate = R_ZERO;
+    real_t horiz = R_ZERO;
+    real_t vert = R_ZERO;
+    real_t torque = R_ZERO;
+    int32_t i;
+    mass_points(m, d, pos, vel, mass, spin);
+    for (i = 0; i < GM_NB + GM_NW; ++i) {
+        mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
+    }
+    com = v_scale(st, mp_sum, r_div(st, R_ONE, m->total_mass_kg));
+    for (i = 0; i < GM_NC; ++i) {
+        /* the plate: the bottom springs, and a bottomed-out column, which
+         * presses straight on it */
+        plate = r_add(st, plate, r_add(st, w->spring_force[i][0], w->bottom_force[i]));
+        horiz = r_add(st, horiz, w->contact_force[i].x);
+        vert = r_add(st, vert, w->contact_force[i].y);
+        torque = r_add(st, torque, v_cross(st, v_sub(st, w->contact_pos[i], com), w->contact_force[i]));
+        if (d->in_contact[i]) {
+            w->contact_any |= (int32_t)1 << i;
+            w->bottomed_any |= (w->bottom_force[i] > R_ZERO) ? 1 : 0;
+        }
+    }
+    if (m->plate_zeroed) {
+        plate = r_sub(st, plate, m->rest_plate_force_n);
+    }
+    acc(st, &o->grf_vert_n, plate, weight);
+    acc(st, &o->grf_horiz_n, r_mul(st, horiz, m->travel_sign), weight);
+    acc(st, &o->foot_mat_force_n, vert, weight);
+    acc(st, &o->torque_com_ext_nm, torque, weight);
+}
+
+void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    gm_outputs *o = &d->out;
+    int32_t i;
+    gm_vec f_ankle;
+    gm_vec f_knee;
+    gm_vec f_hip;
+    stage_contact(m, d, weight);
+    acc(st, &o->power_active_w, w->power_active_w, weight);
+    acc(st, &o->power_passive_w, w->power_passive_w, weight);
+    for (i = 0; i < GM_NJ; ++i) {
+        acc(st, &o->joint_torque_nm[i], w->joint_torque[i], weight);
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        acc(st, &o->muscle_force_n[i], w->muscle_force[i], weight);
+    }
     /* joint reaction forces: the net force from below, plus (model 3) the
      * compression of the lumped muscles that cross the joint, which run
      * along the bone above it (ankle muscles along the shank, knee and hip
@@ -260,19 +369,53 @@ void gm_outputs_compute(const gm_model *m, gm_data *d)
     f_ankle = force_from_below(m, d, GM_SHANK, GM_W_SHANK);
     f_knee = force_from_below(m, d, GM_THIGH, GM_W_THIGH);
     f_hip = force_from_below(m, d, GM_TRUNK, GM_W_TRUNK);
-    o->bone_torque_nm[0] = mid_bone_moment(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
-                                           (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_ANKLE]) : w->joint_torque[GM_J_ANKLE]);
-    o->bone_torque_nm[1] = mid_bone_moment(m, d, GM_THIGH, GM_W_THIGH, f_knee,
-                                           (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_KNEE]) : w->joint_torque[GM_J_KNEE]);
-    if (lumped) {
+    acc(st, &o->bone_torque_nm[0],
+        mid_bone_moment(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
+                        (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_ANKLE]) : w->joint_torque[GM_J_ANKLE]),
+        weight);
+    acc(st, &o->bone_torque_nm[1],
+        mid_bone_moment(m, d, GM_THIGH, GM_W_THIGH, f_knee,
+                        (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_KNEE]) : w->joint_torque[GM_J_KNEE]),
+        weight);
+    if (m->actuator_model == GM_ACT_LUMPED) {
         gm_vec e_shank = v2(w->cs[GM_SHANK], w->sn[GM_SHANK]);
         gm_vec e_thigh = v2(w->cs[GM_THIGH], w->sn[GM_THIGH]);
         f_ankle = v_madd(st, f_ankle, e_shank, r_add(st, w->muscle_force[0], w->muscle_force[1]));
         f_knee = v_madd(st, f_knee, e_thigh, r_add(st, w->muscle_force[2], w->muscle_force[3]));
         f_hip = v_madd(st, f_hip, e_thigh, r_add(st, w->muscle_force[4], w->muscle_force[5]));
     }
-    o->jrf_n[0] = magnitude(st, f_ankle);
-    o->jrf_n[1] = magnitude(st, f_knee);
-    o->jrf_n[2] = magnitude(st, f_hip);
+    w->jrf_sum[0] = acc_vec(st, w->jrf_sum[0], f_ankle, weight);
+    w->jrf_sum[1] = acc_vec(st, w->jrf_sum[1], f_knee, weight);
+    w->jrf_sum[2] = acc_vec(st, w->jrf_sum[2], f_hip, weight);
+}
+
+void gm_outputs_finish(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    gm_outputs *o = &d->out;
+    const real_t sixth = RC(1.0 / 6.0); /* the weights 1, 2, 2, 1 sum to 6 */
+    int32_t i;
+    (void)m;
+    o->grf_vert_n = r_mul(st, o->grf_vert_n, sixth);
+    o->grf_horiz_n = r_mul(st, o->grf_horiz_n, sixth);
+    o->foot_mat_force_n = r_mul(st, o->foot_mat_force_n, sixth);
+    o->foot_mat_force_step_n = o->foot_mat_force_n;
+    o->torque_com_ext_nm = r_mul(st, o->torque_com_ext_nm, sixth);
+    o->power_active_w = r_mul(st, o->power_active_w, sixth);
+    o->power_passive_w = r_mul(st, o->power_passive_w, sixth);
+    o->bone_torque_nm[0] = r_mul(st, o->bone_torque_nm[0], sixth);
+    o->bone_torque_nm[1] = r_mul(st, o->bone_torque_nm[1], sixth);
+    for (i = 0; i < GM_NJ; ++i) {
+        o->joint_torque_nm[i] = r_mul(st, o->joint_torque_nm[i], sixth);
+    }
+    for (i = 0; i < GM_NM; ++i) {
+        o->muscle_force_n[i] = r_mul(st, o->muscle_force_n[i], sixth);
+    }
+    for (i = 0; i < 3; ++i) {
+        o->jrf_n[i] = magnitude(st, v_scale(st, w->jrf_sum[i], sixth));
+    }
+    o->contact_flags = r_from_int(w->contact_any);
+    o->bottomed_out = w->bottomed_any ? R_ONE : R_ZERO;
     o->flags = d->flags;
 }

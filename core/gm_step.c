@@ -287,6 +287,8 @@ static void evaluate(const gm_model *m, gm_data *d)
     for (i = 0; i < GM_NQ; ++i) {
         w->force[i] = R_ZERO;
     }
+    w->power_active_w = R_ZERO; /* booked by the force functions */
+    w->power_passive_w = R_ZERO;
     gm_force_gravity(m, d);
     if (m->on.wobble) {
         gm_force_wobble(m, d);
@@ -311,8 +313,11 @@ void gm_step(const gm_model *m, gm_data *d)
      * Euler was tried first: it is first order in the absolute-angle
      * coordinates, and at 0.2 ms its momentum error over a landing was
      * 3.5 % of the impulse; RK4 at 0.5 ms brings it below 0.1 %, see
-     * tests/test_gm_physics.c.) The outputs describe the state at the
-     * start of the step (stage 0). */
+     * tests/test_gm_physics.c.) The outputs give the state at the start of
+     * the step (stage 0) and, for the forces, the mean of the four stages
+     * with the weights the update gives them (issue 17: a force reported
+     * from stage 0 alone is not the one that acted, and integrating it
+     * does not reproduce the momentum). */
     num_status *st = &d->num;
     real_t x0[GM_NX];
     real_t k[GM_NX];
@@ -323,20 +328,15 @@ void gm_step(const gm_model *m, gm_data *d)
     real_t t0 = d->time_s;
     int32_t i;
     int32_t s;
-    real_t foot_avg = R_ZERO;
     state_get(d, x0);
     for (s = 0; s < 4; ++s) {
-        real_t foot = R_ZERO;
         d->stage = s;
         evaluate(m, d);
+        gm_com_accelerations(m, d);
         if (s == 0) {
-            gm_com_accelerations(m, d);
-            gm_outputs_compute(m, d);
+            gm_outputs_state(m, d);
         }
-        for (i = 0; i < GM_NC; ++i) {
-            foot = r_add(st, foot, d->work.contact_force[i].y);
-        }
-        foot_avg = r_add(st, foot_avg, ((s == 1) || (s == 2)) ? r_mul_i(st, foot, 2) : foot);
+        gm_outputs_stage(m, d, ((s == 1) || (s == 2)) ? 2 : 1);
         state_rate(m, d, k);
         for (i = 0; i < GM_NX; ++i) {
             /* weights 1, 2, 2, 1 */
@@ -354,7 +354,7 @@ void gm_step(const gm_model *m, gm_data *d)
         xs[i] = r_add(st, x0[i], r_mul(st, acc[i], r_mul(st, dt, RC(1.0 / 6.0))));
     }
     state_set(d, xs);
-    d->out.foot_mat_force_step_n = r_mul(st, foot_avg, RC(1.0 / 6.0));
+    gm_outputs_finish(m, d);
     d->stage = 0;
     d->time_s = r_add(st, t0, dt);
     d->step++;

@@ -107,3 +107,26 @@ real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_
     }
     return r_neg(st, r_add(st, elastic, damping));
 }
+
+real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m)
+{
+    /* |x| is at most a few cm: every power of it stays far inside Q32.32;
+     * the large coefficients multiply first so the terms keep their
+     * precision (as in mat_horiz_force) */
+    real_t ax = r_abs(st, x_m);
+    real_t x2 = r_mul(st, x_m, x_m);
+    if (h->law == MAT_HLAW_POLY) {
+        /* k1 |x|^3 / 3 + k2 x^4 / 4 + k3 |x|^5 / 5 */
+        real_t p = r_add(st, r_mul(st, r_add(st, r_mul(st, r_mul(st, h->k3, RC(0.2)), ax), r_mul(st, h->k2, RC(0.25))), ax),
+                         r_mul(st, h->k1, RC(1.0 / 3.0)));
+        return r_mul(st, r_mul(st, p, ax), x2);
+    }
+    if (h->law == MAT_HLAW_LINEAR) {
+        return r_mul(st, r_mul(st, h->k1, x2), RC(0.5));
+    }
+    if (h->law == MAT_HLAW_LINEAR_CUBIC) {
+        /* k1 x^2 / 2 + k2 x^4 / 4 */
+        return r_mul(st, r_add(st, r_mul(st, r_mul(st, h->k2, RC(0.25)), x2), r_mul(st, h->k1, RC(0.5))), x2);
+    }
+    return R_ZERO;
+}

@@ -78,6 +78,7 @@ typedef struct mat_horiz {
 #define mat_vert_rest_state LM_NS(mat_vert_rest_state)
 #define mat_horiz_force LM_NS(mat_horiz_force)
 #define mat_vert_surface_disp LM_NS(mat_vert_surface_disp)
+#define mat_horiz_energy LM_NS(mat_horiz_energy)
 
 /* Force of one compression-only spring-damper at compression z (m, > 0
  * compressed) and compression rate zdot (m/s). Always >= 0. */
@@ -103,5 +104,9 @@ real_t mat_vert_surface_disp(const mat_vert *m, const mat_vert_state *s);
 /* Horizontal force (N) on the body at horizontal deformation x (m) and
  * velocity v (m/s) of the contact point relative to its anchor. */
 real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_mps);
+
+/* Elastic energy (J) of the horizontal element at deformation x (m): the
+ * integral of its elastic force, so that -dE/dx = mat_horiz_force(x, 0). */
+real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m);
 
 #endif

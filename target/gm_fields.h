@@ -230,6 +230,10 @@ static const lm_field gm_data_fields[] = {
     GDF_R(out.energy_potential_j),
     GDF_R(out.energy_elastic_j),
     GDF_R(out.angular_momentum_kgm2ps),
+    GDF_R(out.torque_com_ext_nm),
+    GDF_R(out.power_active_w),
+    GDF_R(out.power_passive_w),
+    GDF_R(out.energy_reanchor_j),
     GDF_R(out.contact_flags),
     GDF_R(out.bottomed_out),
     GDF_U(out.flags),
@@ -285,6 +289,12 @@ static const lm_field gm_data_fields[] = {
     GDF_RR(work.layer_z[0][1], GM_NC, real_t[MAT_MAX_SPRINGS]),
     GDF_RR(work.layer_z[0][2], GM_NC, real_t[MAT_MAX_SPRINGS]),
     GDF_RR(work.layer_z[0][3], GM_NC, real_t[MAT_MAX_SPRINGS]),
+    GDF_R(work.power_active_w),
+    GDF_R(work.power_passive_w),
+    GDF_R(work.reanchor_j),
+    GDF_VEC(work.jrf_sum, 3),
+    GDF_I(work.contact_any),
+    GDF_I(work.bottomed_any),
 };
 
 /* The final state hash of a landing, as host/sim_gm.c gm_state_hash()
