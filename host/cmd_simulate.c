@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "gm_load.h"
 #include "gm_summary.h"
+#include "invariants.h"
 #include "sim_gm.h"
 #include "sim_touchdown.h"
 
@@ -27,6 +28,7 @@ static const int shown[] = {
 
 typedef struct sim_ctx {
     gm_summary summary;
+    gm_invariants inv;
     FILE *trace;
     int trace_error;
 } sim_ctx;
@@ -40,7 +42,8 @@ static void trace_header(FILE *f)
                "tau_ankle_nm,tau_knee_nm,tau_hip_nm,tau_shoulder_nm,"
                "act_ankle_ext,act_ankle_flex,act_knee_ext,act_knee_flex,act_hip_ext,act_hip_flex,act_sh_ext,act_sh_flex,"
                "wobble_shank_m,wobble_thigh_m,wobble_trunk_m,energy_kinetic_j,energy_potential_j,energy_elastic_j,"
-               "energy_total_j,contact_bits,model_flags,num_flags\n");
+               "energy_total_j,contact_bits,model_flags,num_flags,"
+               "angular_momentum_kgm2ps,torque_com_ext_nm,power_active_w,power_passive_w,energy_reanchor_j\n");
 }
 
 static void on_sample(void *vctx, const gm_sample *s)
@@ -48,6 +51,7 @@ static void on_sample(void *vctx, const gm_sample *s)
     sim_ctx *c = vctx;
     int i;
     gm_summary_add(&c->summary, s);
+    gm_inv_add(&c->inv, s);
     if (c->trace == NULL) {
         return;
     }
@@ -65,10 +69,11 @@ static void on_sample(void *vctx, const gm_sample *s)
     for (i = 0; i < 8; ++i) {
         fprintf(c->trace, ",%.4f", s->activation[i]);
     }
-    if (fprintf(c->trace, ",%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%d,%u,%u\n", s->wobble_disp_m[0], s->wobble_disp_m[1],
-                s->wobble_disp_m[2], s->energy_kinetic_j, s->energy_potential_j, s->energy_elastic_j,
-                s->energy_kinetic_j + s->energy_potential_j + s->energy_elastic_j, s->contact_bits, s->flags,
-                s->num_flags) < 0) {
+    if (fprintf(c->trace, ",%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%d,%u,%u,%.5f,%.4f,%.3f,%.3f,%.6f\n", s->wobble_disp_m[0],
+                s->wobble_disp_m[1], s->wobble_disp_m[2], s->energy_kinetic_j, s->energy_potential_j,
+                s->energy_elastic_j, s->energy_kinetic_j + s->energy_potential_j + s->energy_elastic_j,
+                s->contact_bits, s->flags, s->num_flags, s->angular_momentum_kgm2ps, s->torque_com_ext_nm,
+                s->power_active_w, s->power_passive_w, s->energy_reanchor_j) < 0) {
         c->trace_error = 1;
     }
 }
@@ -76,17 +81,22 @@ static void on_sample(void *vctx, const gm_sample *s)
 static void help(void)
 {
     printf("usage: landing simulate --trial NAME|FILE --model 1|2|3 [--format md|csv] [--trace FILE]\n"
-           "                        [--number fixed|double] [--duration S] [--data DIR]\n\n"
+           "                        [--number fixed|double] [--duration S] [--data DIR] [--check-invariants]\n\n"
            "Simulates one vault landing (NAME: back-somersault, front-somersault, handspring,\n"
            "tsukahara, or the path of a trial .ini file) with thesis model 1 (torque generators),\n"
            "2 (contractile + rotational series elastic component) or 3 (lumped linear muscles),\n"
            "driven by the thesis's own activation parameters (Appendix K), and prints a summary\n"
            "beside the thesis's values for that skill and model and what was measured.\n\n"
            "  --format md     Markdown (default); csv: quantity,thesis,ours\n"
-           "  --trace FILE    write every step's outputs as CSV\n"
+           "  --trace FILE    write every step's outputs as CSV: the state at t and the forces,\n"
+           "                  torques and powers that acted over [t, t + dt] (Runge-Kutta means)\n"
            "  --number T      fixed (default, the product) or double (the reference)\n"
            "  --duration S    simulated time (default: the trial's, 0.1 s)\n"
-           "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n");
+           "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n"
+           "  --check-invariants  instead of the summary, the worst residual of each invariant\n"
+           "                  (impulse = change of momentum per axis, angular impulse about the CoM\n"
+           "                  = change of H, energy balance with muscle and passive work); exit 1\n"
+           "                  if one exceeds its tolerance\n");
 }
 
 static void print_value(char *buf, size_t n, int has, double v)
@@ -105,12 +115,14 @@ int cmd_simulate(int argc, char **argv)
         { "format", required_argument, NULL, 'f' }, { "trace", required_argument, NULL, 'o' },
         { "number", required_argument, NULL, 'n' }, { "duration", required_argument, NULL, 'u' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
+        { "check-invariants", no_argument, NULL, 'i' },
         { NULL, 0, NULL, 0 } };
     const char *trial = NULL;
     const char *format = "md";
     const char *trace_path = NULL;
     const char *data_root = NULL;
     int use_double = 0;
+    int check_invariants = 0;
     int model = 0;
     double duration = -1.0;
     int opt;
@@ -152,6 +164,7 @@ int cmd_simulate(int argc, char **argv)
             }
             break;
         case 'd': data_root = optarg; break;
+        case 'i': check_invariants = 1; break;
         case 'h': help(); return CLI_OK;
         default: return cli_usage_error("simulate", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
@@ -172,6 +185,7 @@ int cmd_simulate(int argc, char **argv)
     }
     memset(&ctx, 0, sizeof ctx);
     gm_summary_init(&ctx.summary);
+    gm_inv_init(&ctx.inv, &spec);
     if (trace_path != NULL) {
         ctx.trace = fopen(trace_path, "w");
         if (ctx.trace == NULL) {
@@ -188,6 +202,11 @@ int cmd_simulate(int argc, char **argv)
     if (ctx.trace != NULL && (fclose(ctx.trace) != 0 || ctx.trace_error)) {
         fprintf(stderr, "landing simulate: error writing %s\n", trace_path);
         return CLI_FAIL;
+    }
+    if (check_invariants) {
+        printf("# %s, model %d (%s build): invariants\n\n", spec.td.name, model, use_double ? "double" : "fixed-point");
+        gm_inv_print(stdout, &ctx.inv);
+        return gm_inv_ok(&ctx.inv) ? CLI_OK : CLI_FAIL;
     }
     if (strcmp(format, "csv") == 0) {
         printf("quantity,thesis,ours\n");

@@ -127,8 +127,9 @@ typedef struct gm_sample {
     double t_s;
     double grf_vert_n, grf_horiz_n;
     double mat_def_vert_m, mat_def_horiz_m;
-    double foot_mat_force_n;
-    double foot_mat_force_step_n; /* RK4 average over the step: impulse / dt */
+    double foot_mat_force_n;   /* the forces, torques and powers: Runge-Kutta means over the
+                                  step [t, t + dt] (impulse / dt); angles, CoM, energies: at t */
+    double foot_mat_force_step_n; /* = foot_mat_force_n (was its only mean) */
     double joint_deg[4];       /* ankle, knee, hip, shoulder */
     double mp_deg, trunk_deg;
     double com_m[2], com_vel_mps[2];
@@ -140,6 +141,11 @@ typedef struct gm_sample {
     double wobble_disp_m[3];
     double energy_kinetic_j, energy_potential_j, energy_elastic_j;
     double angular_momentum_kgm2ps; /* about the CoM */
+    /* over the step [t, t + dt] (core/gm_model.h: the balances they close) */
+    double torque_com_ext_nm;  /* moment of the contact forces about the CoM */
+    double power_active_w;     /* muscles */
+    double power_passive_w;    /* dampers, friction, clamps (<= 0) */
+    double energy_reanchor_j;  /* horizontal mat element's energy moved at t by its anchors */
     int contact_bits;
     int bottomed_out;
     uint32_t flags;            /* GM_F_* */

@@ -304,6 +304,10 @@ void gm_to_sample(const gm_data *d, gm_sample *s)
     s->energy_potential_j = r_to_double(o->energy_potential_j);
     s->energy_elastic_j = r_to_double(o->energy_elastic_j);
     s->angular_momentum_kgm2ps = r_to_double(o->angular_momentum_kgm2ps);
+    s->torque_com_ext_nm = r_to_double(o->torque_com_ext_nm);
+    s->power_active_w = r_to_double(o->power_active_w);
+    s->power_passive_w = r_to_double(o->power_passive_w);
+    s->energy_reanchor_j = r_to_double(o->energy_reanchor_j);
     s->contact_bits = (int)(r_to_double(o->contact_flags) + 0.5);
     s->bottomed_out = r_to_double(o->bottomed_out) > 0.5;
     s->flags = o->flags;
