@@ -158,7 +158,8 @@ typedef struct gm_model {
     real_t limit_min_deg[GM_NJ + 1];   /* ankle, knee, hip, shoulder, MP */
     real_t limit_max_deg[GM_NJ + 1];
     real_t limit_k_nm_per_deg[GM_NJ + 1];
-    real_t limit_c_nms_per_deg[GM_NJ + 1];
+    real_t limit_c_nms_per_deg[GM_NJ + 1];   /* the damper at the min stop … */
+    real_t limit_c_max_nms_per_deg[GM_NJ + 1]; /* … and at the max stop */
     real_t hold_nm_per_rad;            /* tests only: stiff springs holding every joint at its
                                           touchdown angle (0 in all real runs) */
     real_t hold_nms_per_rad;

@@ -129,6 +129,10 @@ static void read_model(ini_doc *d, gm_spec *s)
             num(d, "model", key, 0.0, 1e4, &s->limit_k_nm_per_deg[i]);
             snprintf(key, sizeof key, "limit.%s.c_nms_per_deg", jn[i]);
             num(d, "model", key, 0.0, 1e3, &s->limit_c_nms_per_deg[i]);
+            /* optional: the max stop's own damper (both stops use c_nms_per_deg otherwise) */
+            s->limit_c_max_nms_per_deg[i] = s->limit_c_nms_per_deg[i];
+            snprintf(key, sizeof key, "limit.%s.c_max_nms_per_deg", jn[i]);
+            ini_get_number(d, "model", key, 0, 0.0, 1e3, &s->limit_c_max_nms_per_deg[i]);
             if (s->limit_min_deg[i] >= s->limit_max_deg[i]) {
                 const ini_entry *e = ini_find(d, "model", key);
                 ini_error(d, e ? e->line : 0, "limit.%s: min_deg must be below max_deg", jn[i]);

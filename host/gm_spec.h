@@ -111,6 +111,7 @@ typedef struct gm_spec {
     double friction_coeff;
     double mat_depth_m, bottom_onset_m, bottom_n_per_m;
     double limit_min_deg[5], limit_max_deg[5], limit_k_nm_per_deg[5], limit_c_nms_per_deg[5];
+    double limit_c_max_nms_per_deg[5]; /* the max stop's damper (= limit_c_nms_per_deg unless given) */
     int limits_on;
     int plate_zeroed;
     double hold_nm_per_rad, hold_nms_per_rad; /* tests: posture-holding springs (0 normally) */

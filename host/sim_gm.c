@@ -228,6 +228,7 @@ void gm_build(const gm_spec *s, gm_model *m)
         m->limit_max_deg[i] = r_from_double(s->limits_on ? s->limit_max_deg[i] : 1e4);
         m->limit_k_nm_per_deg[i] = r_from_double(s->limit_k_nm_per_deg[i]);
         m->limit_c_nms_per_deg[i] = r_from_double(s->damping_on ? s->limit_c_nms_per_deg[i] : 0.0);
+        m->limit_c_max_nms_per_deg[i] = r_from_double(s->damping_on ? s->limit_c_max_nms_per_deg[i] : 0.0);
     }
     m->plate_zeroed = s->plate_zeroed;
     m->half_bone_inertia_frac = RC(0.125);

@@ -107,6 +107,7 @@ static const lm_field gm_model_fields[] = {
     GMF_RA(limit_max_deg),
     GMF_RA(limit_k_nm_per_deg),
     GMF_RA(limit_c_nms_per_deg),
+    GMF_RA(limit_c_max_nms_per_deg),
     GMF_R(hold_nm_per_rad),
     GMF_R(hold_nms_per_rad),
     GMF_RA(hold_angle_deg),
