@@ -27,22 +27,25 @@ static real_t magnitude(num_status *st, gm_vec v)
 }
 
 /* Net force the segment below a joint exerts on everything above it: the
- * sum of m (a - g) over the bodies and wobbling masses above. */
-static gm_vec force_from_below(const gm_model *m, gm_data *d, int32_t first_body, int32_t first_wobble)
+ * sum of m (a - g) over the bodies and wobbling masses above; for the hip,
+ * knee and ankle at once (each adds the segment below the last: the
+ * chain above the shank is trunk, arm, thigh). |f| ≤ 1e5 N. */
+static void forces_from_below(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_vec *f_knee, gm_vec *f_ankle)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
-    gm_vec f = v2(R_ZERO, R_ZERO);
-    int32_t k;
-    for (k = first_body; k < GM_NB; ++k) {
-        f = v_add(st, f, inertial_force(st, m->body[k].mass_kg, w->com_acc[k], m->gravity_mps2));
-    }
-    if (m->on.wobble) {
-        for (k = first_wobble; k < GM_NW; ++k) {
-            f = v_add(st, f, inertial_force(st, m->wob[k].mass_kg, w->wob_acc[k], m->gravity_mps2));
-        }
-    }
-    return f;
+    int32_t on = m->on.wobble;
+    real_t g = m->gravity_mps2;
+    gm_vec f = v_add(st, inertial_force(st, m->body[GM_TRUNK].mass_kg, w->com_acc[GM_TRUNK], g),
+                     inertial_force(st, m->body[GM_ARM].mass_kg, w->com_acc[GM_ARM], g));
+    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_TRUNK].mass_kg, w->wob_acc[GM_W_TRUNK], g)) : f;
+    *f_hip = f;
+    f = v_add(st, f, inertial_force(st, m->body[GM_THIGH].mass_kg, w->com_acc[GM_THIGH], g));
+    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_THIGH].mass_kg, w->wob_acc[GM_W_THIGH], g)) : f;
+    *f_knee = f;
+    f = v_add(st, f, inertial_force(st, m->body[GM_SHANK].mass_kg, w->com_acc[GM_SHANK], g));
+    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_SHANK].mass_kg, w->wob_acc[GM_W_SHANK], g)) : f;
+    *f_ankle = f;
 }
 
 /* Internal bending moment at the middle of a bone, from the free body of
@@ -307,10 +310,6 @@ static void stage_contact(const gm_model *m, gm_data *d, int32_t weight)
     num_status *st = &d->num;
     gm_work *w = &d->work;
     gm_outputs *o = &d->out;
-    gm_vec pos[GM_NB + GM_NW];
-    gm_vec vel[GM_NB + GM_NW];
-    real_t mass[GM_NB + GM_NW];
-    real_t spin[GM_NB + GM_NW];
     gm_vec mp_sum = v2(R_ZERO, R_ZERO);
     gm_vec com;
     real_t plate = R_ZERO;
@@ -318,9 +317,11 @@ static void stage_contact(const gm_model *m, gm_data *d, int32_t weight)
     real_t vert = R_ZERO;
     real_t torque = R_ZERO;
     int32_t i;
-    mass_points(m, d, pos, vel, mass, spin);
-    for (i = 0; i < GM_NB + GM_NW; ++i) {
-        mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
+    for (i = 0; i < GM_NB; ++i) {
+        mp_sum = v_add(st, mp_sum, v_scale(st, v_add(st, w->origin[i], w->to_com[i]), m->body[i].mass_kg));
+    }
+    for (i = 0; m->on.wobble && (i < GM_NW); ++i) {
+        mp_sum = v_add(st, mp_sum, v_scale(st, v2(d->wob_pos[i][0], d->wob_pos[i][1]), m->wob[i].mass_kg));
     }
     com = v_scale(st, mp_sum, r_div(st, R_ONE, m->total_mass_kg));
     for (i = 0; i < GM_NC; ++i) {
@@ -366,9 +367,7 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
      * compression of the lumped muscles that cross the joint, which run
      * along the bone above it (ankle muscles along the shank, knee and hip
      * muscles along the thigh) */
-    f_ankle = force_from_below(m, d, GM_SHANK, GM_W_SHANK);
-    f_knee = force_from_below(m, d, GM_THIGH, GM_W_THIGH);
-    f_hip = force_from_below(m, d, GM_TRUNK, GM_W_TRUNK);
+    forces_from_below(m, d, &f_hip, &f_knee, &f_ankle);
     acc(st, &o->bone_torque_nm[0],
         mid_bone_moment(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
                         (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_ANKLE]) : w->joint_torque[GM_J_ANKLE]),
