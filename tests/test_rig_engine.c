@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "../host/sim_gm.h"
+#include "../host/sim_gm_core.h"
 #include "check.h"
 #include "rig_harness.h"
 
@@ -451,13 +452,19 @@ static void test_overflow(void)
     static rig_models m;
     static const char *text =
         "[rig]\nmodel = 3 ; test\ntrial = handspring ; test\nactivation = ramps ; test\n"
-        "landing_ms = 300 ; test: beyond the model's 0.1 s the fixed-point run saturates\n"
+        "landing_ms = 300 ; test: beyond the model's 0.1 s, with the old stop damper below, the run saturates\n"
         "forecast_every = 50 ; test\n";
     rig_cycle c;
     int flagged = 0;
     int i;
     TEST_CASE("overflow: a 300 ms landing saturates the core: frames flagged (bit 1), counted, no crash");
     CHECK(h_profile_text(text, &p, &m) == 0);
+    /* The landings of data/ no longer saturate (issue 17 made the ankle's
+     * plantarflexion stop critically damped). With the 0.5 N m s/deg it
+     * had, this one's foot mode sits at RK4's stability limit and the run
+     * diverges from about 0.17 s: a model known to saturate. */
+    m.spec[0].limit_c_max_nms_per_deg[0] = 0.5;
+    gm_build(&m.spec[0], &m.model[0]);
     cycle(&c, 1);
     h_init(&h, &p, &m, RIG_FC_SYNC);
     h_samples(&h, &c, 0, 999);
