@@ -56,12 +56,14 @@ static void run_landing(const gm_spec *spec, int dbl, gm_invariants *iv)
 
 static void test_landing(const char *trial, int model, int dbl)
 {
-    char name[160];
+    /* check.h keeps the pointer until the next case: one buffer per case */
+    static char names[2][4][3][160];
+    char *name = names[dbl != 0][(trial[0] == 'b') ? 0 : (trial[0] == 'f') ? 1 : (trial[0] == 'h') ? 2 : 3][(model - 1) % 3];
     gm_spec spec;
     gm_invariants iv;
     int k;
-    snprintf(name, sizeof name, "%s model %d (%s): impulse, angular impulse and energy balances hold", trial, model,
-             dbl ? "double" : "fixed");
+    snprintf(name, sizeof names[0][0][0], "%s model %d (%s): impulse, angular impulse and energy balances hold", trial,
+             model, dbl ? "double" : "fixed");
     TEST_CASE(name);
     if (!load(trial, model, &spec)) {
         return;
