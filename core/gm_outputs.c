@@ -291,7 +291,9 @@ void gm_outputs_state(const gm_model *m, gm_data *d)
     w->bottomed_any = 0;
 }
 
-/* sum += weight × v (weight 1 or 2: exact in Q32.32) */
+/* sum += weight × v (weight 1 or 2: exact in Q32.32). A sum reaches 6×
+ * a stage value: forces ≤ 1e5 N, moments ≤ 1e5 N m, powers ≤ 1e6 W stay
+ * far inside ±2^31; an overflow would saturate and set the sticky flag. */
 static void acc(num_status *st, real_t *sum, real_t v, int32_t weight)
 {
     *sum = r_add(st, *sum, (weight == 2) ? r_mul_i(st, v, 2) : v);
