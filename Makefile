@@ -41,7 +41,7 @@ CORE_ONCE_SRC    := core/fx.c
 CORE_TWICE_SRC   := $(filter-out $(CORE_ONCE_SRC),$(wildcard core/*.c))
 HAL_SRC          := $(wildcard hal/*.c)
 MODEL_BRIDGE_SRC := $(addprefix host/model/,gm_build.c gm_build_extra.c gm_run.c drop_run.c \
-                      plate_record.c touchdown.c)
+                      drop_invariants.c plate_record.c touchdown.c)
 MODEL_ONCE_SRC   := $(filter-out $(MODEL_BRIDGE_SRC),$(wildcard host/model/*.c))
 OPT_SRC          := $(wildcard host/opt/*.c)
 PLOT_SRC         := $(wildcard host/plot/*.c)

@@ -153,7 +153,8 @@ typedef struct gm_model {
     real_t limit_min_deg[GM_NJ + 1];   /* ankle, knee, hip, shoulder, MP */
     real_t limit_max_deg[GM_NJ + 1];
     real_t limit_k_nm_per_deg[GM_NJ + 1];
-    real_t limit_c_nms_per_deg[GM_NJ + 1];
+    real_t limit_c_nms_per_deg[GM_NJ + 1];   /* the damper at the min stop … */
+    real_t limit_c_max_nms_per_deg[GM_NJ + 1]; /* … and at the max stop */
     real_t hold_nm_per_rad;            /* tests only: stiff springs holding every joint at its
                                           touchdown angle (0 in all real runs) */
     real_t hold_nms_per_rad;
@@ -189,13 +190,28 @@ typedef struct gm_model {
     gm_extra extra;                    /* optional physics, all off (zero) normally: gm_extra.h */
 } gm_model;
 
-/* Per-step outputs (state at the start of the step, forces that act on it). */
-/* the step's outputs: the fields of core/gm_output_list.h, then the flags */
+/* Per-step outputs of the step [t, t + dt]: the fields of core/gm_output_list.h,
+ * then the flags. Two kinds (issue 17; each field's comment in the list says
+ * which):
+ *   state   the state at t, the start of the step (stage 0): time, mat
+ *           deformation, angles, CoM and its velocity, wobble displacement,
+ *           activation, energies, angular momentum;
+ *   [mean]  what acted over the step: the Runge–Kutta-weighted mean of the
+ *           value at the four stages, (s0 + 2 s1 + 2 s2 + s3) / 6 — the
+ *           force the integrator actually applied, so mean × dt is the
+ *           step's impulse (work, for powers) and integrating a trace of
+ *           them reproduces the state it reports;
+ *   [any]   contact state: set if it held at any stage of the step.
+ * The balances the step obeys (host/model/invariants.c checks them):
+ *   Δ(M v_com)  = (Σ contact force + M g) dt     foot_mat_force_n, grf_horiz_n
+ *   ΔH_com      = torque_com_ext_nm dt          (gravity has no moment about the CoM)
+ *   ΔE          = (power_active_w + power_passive_w) dt + the next step's energy_reanchor_j
+ * with E = kinetic + potential + elastic of the gymnast and the mat. */
 #define GM_OUT_FIELD(name, column, format) real_t name;
 #define GM_OUT_ARRAY(name, count, columns, format) real_t name[count];
 typedef struct gm_outputs {
     GM_OUTPUT_LIST(GM_OUT_FIELD, GM_OUT_ARRAY)
-    uint32_t flags; /* GM_F_* */
+    uint32_t flags; /* GM_F_* (sticky, after the step) */
 } gm_outputs;
 
 #define GM_F_MUSCLE_SOLVE 0x01u /* a contractile-velocity solve left a residual */
@@ -243,6 +259,14 @@ typedef struct gm_work {
     real_t wob_r2[GM_NW][2];      /* |Δ|² of each wobbling-mass spring */
     real_t sec_deg[GM_NM];        /* SEC stretch (models 2, 3) */
     real_t layer_z[GM_NC][MAT_MAX_SPRINGS]; /* compression of each column's springs below the top one */
+    /* the stage's power balance, filled by the force functions (gm_outputs.h) */
+    real_t power_active_w;        /* muscles (and the tests' hold springs) */
+    real_t power_passive_w;       /* dampers, friction, clamps */
+    real_t reanchor_j;            /* stage 0: energy change of the anchor moves */
+    /* the step's accumulators of the [mean] / [any] outputs (gm_outputs.c) */
+    gm_vec jrf_sum[3];            /* Σ weight × joint reaction vector */
+    int32_t contact_any;          /* OR of the stages' contact bits */
+    int32_t bottomed_any;
 } gm_work;
 
 typedef struct gm_muscle_state {

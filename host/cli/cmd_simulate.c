@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "host/model/gm_load.h"
 #include "host/model/gm_summary.h"
+#include "host/model/invariants.h"
 #include "host/model/gm_run.h"
 #include "host/model/touchdown.h"
 
@@ -28,6 +29,7 @@ static const int shown[] = {
 
 typedef struct sim_ctx {
     gm_summary summary;
+    gm_invariants inv;
     FILE *trace;
     int trace_error;
 } sim_ctx;
@@ -65,6 +67,7 @@ static void on_sample(void *vctx, const gm_sample *s)
 {
     sim_ctx *c = vctx;
     gm_summary_add(&c->summary, s);
+    gm_inv_add(&c->inv, s);
     if (c->trace != NULL && trace_row(c->trace, s) != 0) {
         c->trace_error = 1;
     }
@@ -73,17 +76,22 @@ static void on_sample(void *vctx, const gm_sample *s)
 static void help(void)
 {
     printf("usage: landing simulate --trial NAME|FILE --model 1|2|3 [--format md|csv] [--trace FILE]\n"
-           "                        [--number fixed|double] [--duration S] [--data DIR]\n\n"
+           "                        [--number fixed|double] [--duration S] [--data DIR] [--check-invariants]\n\n"
            "Simulates one vault landing (NAME: back-somersault, front-somersault, handspring,\n"
            "tsukahara, or the path of a trial .ini file) with thesis model 1 (torque generators),\n"
            "2 (contractile + rotational series elastic component) or 3 (lumped linear muscles),\n"
            "driven by the thesis's own activation parameters (Appendix K), and prints a summary\n"
            "beside the thesis's values for that skill and model and what was measured.\n\n"
            "  --format md     Markdown (default); csv: quantity,thesis,ours\n"
-           "  --trace FILE    write every step's outputs as CSV\n"
+           "  --trace FILE    write every step's outputs as CSV: the state at t and the forces,\n"
+           "                  torques and powers that acted over [t, t + dt] (Runge-Kutta means)\n"
            "  --number T      fixed (default, the product) or double (the reference)\n"
            "  --duration S    simulated time (default: the trial's, 0.1 s)\n"
-           "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n");
+           "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n"
+           "  --check-invariants  instead of the summary, the worst residual of each invariant\n"
+           "                  (impulse = change of momentum per axis, angular impulse about the CoM\n"
+           "                  = change of H, energy balance with muscle and passive work); exit 1\n"
+           "                  if one exceeds its tolerance\n");
 }
 
 static void print_value(char *buf, size_t n, int has, double v)
@@ -102,12 +110,14 @@ int cmd_simulate(int argc, char **argv)
         { "format", required_argument, NULL, 'f' }, { "trace", required_argument, NULL, 'o' },
         { "number", required_argument, NULL, 'n' }, { "duration", required_argument, NULL, 'u' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
+        { "check-invariants", no_argument, NULL, 'i' },
         { NULL, 0, NULL, 0 } };
     const char *trial = NULL;
     const char *format = "md";
     const char *trace_path = NULL;
     const char *data_root = NULL;
     int use_double = 0;
+    int check_invariants = 0;
     int model = 0;
     double duration = -1.0;
     int opt;
@@ -147,6 +157,7 @@ int cmd_simulate(int argc, char **argv)
             }
             break;
         case 'd': data_root = optarg; break;
+        case 'i': check_invariants = 1; break;
         case 'h': help(); return CLI_OK;
         default: return cli_usage_error("simulate", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
@@ -167,6 +178,7 @@ int cmd_simulate(int argc, char **argv)
     }
     memset(&ctx, 0, sizeof ctx);
     gm_summary_init(&ctx.summary);
+    gm_inv_init(&ctx.inv, &spec);
     if (trace_path != NULL) {
         ctx.trace = fopen(trace_path, "w");
         if (ctx.trace == NULL) {
@@ -183,6 +195,11 @@ int cmd_simulate(int argc, char **argv)
     if (ctx.trace != NULL && (fclose(ctx.trace) != 0 || ctx.trace_error)) {
         fprintf(stderr, "landing simulate: error writing %s\n", trace_path);
         return CLI_FAIL;
+    }
+    if (check_invariants) {
+        printf("# %s, model %d (%s build): invariants\n\n", spec.td.name, model, use_double ? "double" : "fixed-point");
+        gm_inv_print(stdout, &ctx.inv);
+        return gm_inv_ok(&ctx.inv) ? CLI_OK : CLI_FAIL;
     }
     if (strcmp(format, "csv") == 0) {
         printf("quantity,thesis,ours\n");

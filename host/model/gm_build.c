@@ -252,6 +252,7 @@ static void build_limits(const gm_spec *s, gm_model *m)
         m->limit_max_deg[i] = r_from_double(s->limits_on ? s->limit_max_deg[i] : 1e4);
         m->limit_k_nm_per_deg[i] = r_from_double(s->limit_k_nm_per_deg[i]);
         m->limit_c_nms_per_deg[i] = r_from_double(s->damping_on ? s->limit_c_nms_per_deg[i] : 0.0);
+        m->limit_c_max_nms_per_deg[i] = r_from_double(s->damping_on ? s->limit_c_max_nms_per_deg[i] : 0.0);
     }
 }
 

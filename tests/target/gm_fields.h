@@ -107,6 +107,7 @@ static const lm_field gm_model_fields[] = {
     GMF_RA(limit_max_deg),
     GMF_RA(limit_k_nm_per_deg),
     GMF_RA(limit_c_nms_per_deg),
+    GMF_RA(limit_c_max_nms_per_deg),
     GMF_R(hold_nm_per_rad),
     GMF_R(hold_nms_per_rad),
     GMF_RA(hold_angle_deg),
@@ -264,9 +265,15 @@ static const lm_field gm_data_fields[] = {
     GDF_RR(work.layer_z[0][1], GM_NC, real_t[MAT_MAX_SPRINGS]),
     GDF_RR(work.layer_z[0][2], GM_NC, real_t[MAT_MAX_SPRINGS]),
     GDF_RR(work.layer_z[0][3], GM_NC, real_t[MAT_MAX_SPRINGS]),
+    GDF_R(work.power_active_w),
+    GDF_R(work.power_passive_w),
+    GDF_R(work.reanchor_j),
+    GDF_VEC(work.jrf_sum, 3),
+    GDF_I(work.contact_any),
+    GDF_I(work.bottomed_any),
 };
 
-/* The final state hash of a landing, as host/model/gm_build.c gm_state_hash()
+/* The final state hash of a landing, as host/model/gm_run.c gm_state_hash()
  * computes it (FNV-1a 64 over the raw bytes of q, qd, wob_pos, wob_vel,
  * each mat column's disp_m then vel_mps, anchor_x_m, and each muscle's
  * cc_deg then a_prev). That function folds memory; this one folds values
