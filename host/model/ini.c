@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "numtext.h"
 
@@ -55,6 +56,35 @@ static int valid_name(const char *s)
     return 1;
 }
 
+/* look-up callbacks of the index: is entry / section `id` the name in ctx? */
+typedef struct entry_name {
+    const ini_doc *doc;
+    const char *section;
+    const char *key;
+} entry_name;
+
+static int same_entry(const void *ctx, int id)
+{
+    const entry_name *n = ctx;
+    const ini_entry *e = &n->doc->entries[id];
+    return strcmp(e->section, n->section) == 0 && strcmp(e->key, n->key) == 0;
+}
+
+static int same_section(const void *ctx, int id)
+{
+    const entry_name *n = ctx;
+    return strcmp(n->doc->sections[id].name, n->section) == 0;
+}
+
+static int find_entry_id(const ini_doc *doc, const char *section, const char *key)
+{
+    entry_name n;
+    n.doc = doc;
+    n.section = section;
+    n.key = key;
+    return ini_index_find(&doc->entry_index, ini_hash2(section, key), same_entry, &n);
+}
+
 static int push_entry(ini_doc *doc, const ini_entry *e)
 {
     if (doc->n_entries == doc->cap_entries) {
@@ -66,6 +96,10 @@ static int push_entry(ini_doc *doc, const ini_entry *e)
         }
         doc->entries = p;
         doc->cap_entries = cap;
+    }
+    if (ini_index_add(&doc->entry_index, ini_hash2(e->section, e->key), doc->n_entries) != 0) {
+        ini_error(doc, e->line, "out of memory");
+        return 0;
     }
     doc->entries[doc->n_entries++] = *e;
     return 1;
@@ -83,6 +117,10 @@ static int push_section(ini_doc *doc, const char *name, int line)
         doc->sections = p;
         doc->cap_sections = cap;
     }
+    if (ini_index_add(&doc->section_index, ini_hash2(name, NULL), doc->n_sections) != 0) {
+        ini_error(doc, line, "out of memory");
+        return 0;
+    }
     snprintf(doc->sections[doc->n_sections].name, INI_NAME_MAX, "%s", name);
     doc->sections[doc->n_sections].line = line;
     doc->n_sections++;
@@ -91,13 +129,99 @@ static int push_section(ini_doc *doc, const char *name, int line)
 
 static const ini_section *find_section(const ini_doc *doc, const char *name)
 {
-    int i;
-    for (i = 0; i < doc->n_sections; ++i) {
-        if (strcmp(doc->sections[i].name, name) == 0) {
-            return &doc->sections[i];
-        }
+    entry_name n;
+    int id;
+    n.doc = doc;
+    n.section = name;
+    n.key = NULL;
+    id = ini_index_find(&doc->section_index, ini_hash2(name, NULL), same_section, &n);
+    return id >= 0 ? &doc->sections[id] : NULL;
+}
+
+/* "[name]": a new current section (current keeps the old one on an error) */
+static void parse_section(ini_doc *doc, int line_no, char *s, char current[INI_NAME_MAX])
+{
+    char *close = strchr(s, ']');
+    char *name;
+    const ini_section *prev;
+    if (close == NULL) {
+        ini_error(doc, line_no, "section header without closing ']'");
+        return;
     }
-    return NULL;
+    if (*trim(close + 1) != '\0' && *trim(close + 1) != '#' && *trim(close + 1) != ';') {
+        ini_error(doc, line_no, "text after section header");
+    }
+    *close = '\0';
+    name = trim(s + 1);
+    if (!valid_name(name) || strlen(name) >= INI_NAME_MAX) {
+        ini_error(doc, line_no, "invalid section name '%s'", name);
+        return;
+    }
+    prev = find_section(doc, name);
+    if (prev != NULL) {
+        ini_error(doc, line_no, "duplicate section [%s] (first at line %d)", name, prev->line);
+    }
+    snprintf(current, INI_NAME_MAX, "%s", name);
+    if (prev == NULL) {
+        push_section(doc, name, line_no);
+    }
+}
+
+/* "key = value ; source" in section current */
+static void parse_key(ini_doc *doc, int line_no, char *s, const char *current)
+{
+    ini_entry e;
+    char *eq = strchr(s, '=');
+    char *semi;
+    char *key;
+    char *value;
+    char *source = NULL;
+    int first;
+    if (eq == NULL) {
+        ini_error(doc, line_no, "expected 'key = value ; source', got '%.60s'", s);
+        return;
+    }
+    if (current[0] == '\0') {
+        ini_error(doc, line_no, "key outside any [section]");
+        return;
+    }
+    *eq = '\0';
+    key = trim(s);
+    semi = strchr(eq + 1, ';');
+    if (semi != NULL) {
+        *semi = '\0';
+        source = trim(semi + 1);
+    }
+    value = trim(eq + 1);
+    if (!valid_name(key) || strlen(key) >= INI_NAME_MAX) {
+        ini_error(doc, line_no, "invalid key name '%s'", key);
+        return;
+    }
+    if (*value == '\0') {
+        ini_error(doc, line_no, "key '%s' has no value", key);
+        return;
+    }
+    if (strlen(value) >= INI_VALUE_MAX) {
+        ini_error(doc, line_no, "value of '%s' too long", key);
+        return;
+    }
+    if (source == NULL || *source == '\0') {
+        ini_error(doc, line_no, "value of '%s' has no source: end the line with '; <thesis table/section>'", key);
+        return;
+    }
+    first = find_entry_id(doc, current, key);
+    if (first >= 0) {
+        ini_error(doc, line_no, "duplicate key '%s' in [%s] (first at line %d)", key, current,
+                  doc->entries[first].line);
+        return;
+    }
+    memset(&e, 0, sizeof e);
+    snprintf(e.section, sizeof e.section, "%s", current);
+    snprintf(e.key, sizeof e.key, "%s", key);
+    snprintf(e.value, sizeof e.value, "%s", value);
+    snprintf(e.source, sizeof e.source, "%s", source);
+    e.line = line_no;
+    push_entry(doc, &e);
 }
 
 int ini_parse(ini_doc *doc, const char *path, const char *text)
@@ -109,28 +233,17 @@ int ini_parse(ini_doc *doc, const char *path, const char *text)
     snprintf(doc->path, sizeof doc->path, "%s", path);
     while (*p != '\0') {
         char buf[1024];
-        size_t len = 0;
+        size_t len = strcspn(p, "\n");
         char *s;
-        char *semi;
-        char *eq;
         line_no++;
-        while (p[len] != '\0' && p[len] != '\n') {
-            len++;
-        }
         if (len >= sizeof buf) {
             ini_error(doc, line_no, "line longer than %zu characters", sizeof buf - 1);
-            p += len;
-            if (*p == '\n') {
-                p++;
-            }
+            p += len + (p[len] == '\n');
             continue;
         }
         memcpy(buf, p, len);
         buf[len] = '\0';
-        p += len;
-        if (*p == '\n') {
-            p++;
-        }
+        p += len + (p[len] == '\n');
         if (len > 0 && buf[len - 1] == '\r') {
             buf[len - 1] = '\0';
         }
@@ -139,127 +252,73 @@ int ini_parse(ini_doc *doc, const char *path, const char *text)
             continue;
         }
         if (*s == '[') {
-            char *close = strchr(s, ']');
-            char *name;
-            if (close == NULL) {
-                ini_error(doc, line_no, "section header without closing ']'");
-                continue;
-            }
-            if (*trim(close + 1) != '\0' && *trim(close + 1) != '#' && *trim(close + 1) != ';') {
-                ini_error(doc, line_no, "text after section header");
-            }
-            *close = '\0';
-            name = trim(s + 1);
-            if (!valid_name(name) || strlen(name) >= INI_NAME_MAX) {
-                ini_error(doc, line_no, "invalid section name '%s'", name);
-                continue;
-            }
-            {
-                const ini_section *prev = find_section(doc, name);
-                if (prev != NULL) {
-                    ini_error(doc, line_no, "duplicate section [%s] (first at line %d)", name, prev->line);
-                }
-            }
-            snprintf(current, sizeof current, "%s", name);
-            push_section(doc, name, line_no);
-            continue;
-        }
-        eq = strchr(s, '=');
-        if (eq == NULL) {
-            ini_error(doc, line_no, "expected 'key = value ; source', got '%.60s'", s);
-            continue;
-        }
-        if (current[0] == '\0') {
-            ini_error(doc, line_no, "key outside any [section]");
-            continue;
-        }
-        *eq = '\0';
-        {
-            ini_entry e;
-            char *key = trim(s);
-            char *value;
-            char *source = NULL;
-            int i;
-            memset(&e, 0, sizeof e);
-            semi = strchr(eq + 1, ';');
-            if (semi != NULL) {
-                *semi = '\0';
-                source = trim(semi + 1);
-            }
-            value = trim(eq + 1);
-            if (!valid_name(key) || strlen(key) >= INI_NAME_MAX) {
-                ini_error(doc, line_no, "invalid key name '%s'", key);
-                continue;
-            }
-            if (*value == '\0') {
-                ini_error(doc, line_no, "key '%s' has no value", key);
-                continue;
-            }
-            if (strlen(value) >= INI_VALUE_MAX) {
-                ini_error(doc, line_no, "value of '%s' too long", key);
-                continue;
-            }
-            if (source == NULL || *source == '\0') {
-                ini_error(doc, line_no, "value of '%s' has no source: end the line with '; <thesis table/section>'", key);
-                continue;
-            }
-            for (i = 0; i < doc->n_entries; ++i) {
-                if (strcmp(doc->entries[i].section, current) == 0 && strcmp(doc->entries[i].key, key) == 0) {
-                    ini_error(doc, line_no, "duplicate key '%s' in [%s] (first at line %d)", key, current,
-                              doc->entries[i].line);
-                    break;
-                }
-            }
-            if (i < doc->n_entries) {
-                continue;
-            }
-            snprintf(e.section, sizeof e.section, "%s", current);
-            snprintf(e.key, sizeof e.key, "%s", key);
-            snprintf(e.value, sizeof e.value, "%s", value);
-            snprintf(e.source, sizeof e.source, "%s", source);
-            e.line = line_no;
-            push_entry(doc, &e);
+            parse_section(doc, line_no, s, current);
+        } else {
+            parse_key(doc, line_no, s, current);
         }
     }
     return doc->errors;
 }
 
+static int load_error(ini_doc *doc, const char *path, const char *why)
+{
+    memset(doc, 0, sizeof *doc);
+    snprintf(doc->path, sizeof doc->path, "%s", path);
+    ini_error(doc, 0, "%s", why);
+    return doc->errors;
+}
+
+/* the whole of a regular file, NUL-terminated, in *text (*len bytes); NULL and why on failure */
+static char *read_all(FILE *f, size_t *len, const char **why)
+{
+    struct stat st;
+    char *text;
+    if (fstat(fileno(f), &st) != 0) {
+        *why = "cannot read";
+        return NULL;
+    }
+    if (S_ISDIR(st.st_mode)) {
+        *why = "is a directory, not a data file";
+        return NULL;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        *why = "is not a regular file";
+        return NULL;
+    }
+    text = malloc((size_t)st.st_size + 1u);
+    if (text == NULL) {
+        *why = "out of memory";
+        return NULL;
+    }
+    *len = fread(text, 1, (size_t)st.st_size, f);
+    if (ferror(f) || *len != (size_t)st.st_size) {
+        free(text);
+        *why = "short read";
+        return NULL;
+    }
+    text[*len] = '\0';
+    return text;
+}
+
 int ini_load_file(ini_doc *doc, const char *path)
 {
     FILE *f = fopen(path, "rb");
+    const char *why = NULL;
     char *text;
-    long size;
-    size_t got;
+    size_t got = 0;
     int errors;
     if (f == NULL) {
-        memset(doc, 0, sizeof *doc);
-        snprintf(doc->path, sizeof doc->path, "%s", path);
-        ini_error(doc, 0, "cannot open: %s", strerror(errno));
-        return doc->errors;
+        char msg[128];
+        snprintf(msg, sizeof msg, "cannot open: %s", strerror(errno));
+        return load_error(doc, path, msg);
     }
-    if (fseek(f, 0, SEEK_END) != 0 || (size = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
-        fclose(f);
-        memset(doc, 0, sizeof *doc);
-        snprintf(doc->path, sizeof doc->path, "%s", path);
-        ini_error(doc, 0, "cannot read");
-        return doc->errors;
-    }
-    text = malloc((size_t)size + 1u);
-    if (text == NULL) {
-        fclose(f);
-        memset(doc, 0, sizeof *doc);
-        snprintf(doc->path, sizeof doc->path, "%s", path);
-        ini_error(doc, 0, "out of memory");
-        return doc->errors;
-    }
-    got = fread(text, 1, (size_t)size, f);
+    text = read_all(f, &got, &why);
     fclose(f);
-    text[got] = '\0';
+    if (text == NULL) {
+        return load_error(doc, path, why);
+    }
     errors = ini_parse(doc, path, text);
-    if (got != (size_t)size) {
-        ini_error(doc, 0, "short read");
-        errors = doc->errors;
-    } else if (strlen(text) != got) {
+    if (strlen(text) != got) {
         ini_error(doc, 0, "file contains NUL bytes (binary file?)");
         errors = doc->errors;
     }
@@ -271,6 +330,8 @@ void ini_free(ini_doc *doc)
 {
     free(doc->entries);
     free(doc->sections);
+    ini_index_free(&doc->entry_index);
+    ini_index_free(&doc->section_index);
     doc->entries = NULL;
     doc->sections = NULL;
     doc->n_entries = 0;
@@ -284,13 +345,8 @@ int ini_has_section(const ini_doc *doc, const char *section)
 
 const ini_entry *ini_find(const ini_doc *doc, const char *section, const char *key)
 {
-    int i;
-    for (i = 0; i < doc->n_entries; ++i) {
-        if (strcmp(doc->entries[i].section, section) == 0 && strcmp(doc->entries[i].key, key) == 0) {
-            return &doc->entries[i];
-        }
-    }
-    return NULL;
+    int id = find_entry_id(doc, section, key);
+    return id >= 0 ? &doc->entries[id] : NULL;
 }
 
 static ini_entry *find_mut(ini_doc *doc, const char *section, const char *key)

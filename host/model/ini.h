@@ -21,6 +21,8 @@
 
 #include <stddef.h>
 
+#include "ini_index.h"
+
 #define INI_NAME_MAX 96
 #define INI_VALUE_MAX 256
 
@@ -47,12 +49,15 @@ typedef struct ini_doc {
     int n_sections;
     int cap_sections;
     int errors;  /* errors found so far in this document */
+    ini_index entry_index;   /* (section, key) -> entry: O(1) duplicate checks and look-ups */
+    ini_index section_index; /* section name -> section */
 } ini_doc;
 
 /* Parse text (NUL-terminated) named `path` for messages. Returns the
  * number of errors (0 = clean). The doc must be freed with ini_free. */
 int ini_parse(ini_doc *doc, const char *path, const char *text);
-/* Read a file and parse it; an unreadable file is one error. */
+/* Read a file and parse it; an unreadable file (or a directory, or not a
+ * regular file) is one error naming why. */
 int ini_load_file(ini_doc *doc, const char *path);
 void ini_free(ini_doc *doc);
 
