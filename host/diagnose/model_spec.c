@@ -32,6 +32,97 @@ void model_spec_default_drop(model_spec *s, const char *mat_model)
     s->duration_s = 0.06;
 }
 
+/* ---- overrides ------------------------------------------------------------ */
+
+typedef enum { OV_T0, OV_STIFFNESS, OV_DAMPING, OV_LAYER_MASS } ov_kind;
+
+/* each key's form and the range its data file allows (host/model/gm_load.c,
+ * host/model/mat_data.c): an override must not run a model no data file could */
+static const struct {
+    const char *prefix;
+    const char *suffix;
+    int by_name;        /* NAME (a muscle) rather than an index */
+    double lo, hi;
+} ov_table[] = {
+    [OV_T0] = { "muscle.", ".t0_nm", 1, 0.1, 5000.0 },
+    [OV_STIFFNESS] = { "mat.spring.", ".stiffness_n_per_m", 0, 1.0, 1e9 },
+    [OV_DAMPING] = { "mat.spring.", ".damping", 0, 0.0, 1e7 },
+    [OV_LAYER_MASS] = { "mat.layer.", ".mass_kg", 0, 0.01, 1000.0 },
+};
+#define OV_KINDS ((int)(sizeof ov_table / sizeof ov_table[0]))
+
+/* Split key into one of the forms above: PREFIX middle SUFFIX with the
+ * whole key matched (a suffix that only starts like one is not one). The
+ * middle is a muscle name ([a-z_]+) or an index (decimal digits). Returns
+ * the kind, or -1. */
+static int ov_parse(const char *key, char *name, size_t name_size, int *idx)
+{
+    int k;
+    for (k = 0; k < OV_KINDS; ++k) {
+        size_t lp = strlen(ov_table[k].prefix);
+        size_t ls = strlen(ov_table[k].suffix);
+        size_t lk = strlen(key);
+        size_t lm;
+        size_t i;
+        int ok = 1;
+        if (lk <= lp + ls || strncmp(key, ov_table[k].prefix, lp) != 0 ||
+            strcmp(key + lk - ls, ov_table[k].suffix) != 0) {
+            continue;
+        }
+        lm = lk - lp - ls;
+        for (i = 0; i < lm; ++i) {
+            char c = key[lp + i];
+            ok &= ov_table[k].by_name ? ((c >= 'a' && c <= 'z') || c == '_') : (c >= '0' && c <= '9');
+        }
+        if (!ok || lm >= name_size || (!ov_table[k].by_name && lm > 3)) {
+            continue;
+        }
+        memcpy(name, key + lp, lm);
+        name[lm] = '\0';
+        *idx = -1;
+        if (!ov_table[k].by_name) {
+            long v = -1;
+            if (numtext_long(name, &v) != NUMTEXT_OK) {
+                continue;
+            }
+            *idx = (int)v;
+        }
+        return k;
+    }
+    return -1;
+}
+
+static void read_overrides(ini_doc *d, model_spec *s)
+{
+    int i;
+    for (i = 0; i < d->n_entries; ++i) {
+        ini_entry *e = &d->entries[i];
+        char name[64];
+        int idx;
+        int k;
+        if (strcmp(e->section, "override") != 0) {
+            continue;
+        }
+        if (s->n_overrides >= MS_MAX_OVERRIDES) {
+            ini_error(d, e->line, "more than %d overrides", MS_MAX_OVERRIDES);
+            break;
+        }
+        k = ov_parse(e->key, name, sizeof name, &idx);
+        if (k < 0) {
+            e->used = 1;
+            ini_error(d, e->line, "unknown override '%s' (muscle.NAME.t0_nm, mat.spring.N.stiffness_n_per_m, "
+                      "mat.spring.N.damping, mat.layer.N.mass_kg)", e->key);
+            continue;
+        }
+        snprintf(s->ov_key[s->n_overrides], sizeof s->ov_key[0], "%s", e->key);
+        snprintf(s->ov_source[s->n_overrides], sizeof s->ov_source[0], "%s", e->source);
+        s->ov_line[s->n_overrides] = e->line;
+        if (ini_get_number(d, "override", e->key, 1, ov_table[k].lo, ov_table[k].hi, &s->ov_value[s->n_overrides])) {
+            s->n_overrides++;
+        }
+    }
+}
+
 static int read_use(ini_doc *d, const char *sec, model_spec *s)
 {
     char id[96];
@@ -48,7 +139,8 @@ static int read_use(ini_doc *d, const char *sec, model_spec *s)
         return 0;
     }
     if (s->n_uses >= TM_MAX_USES) {
-        ini_error(d, 0, "more than %d effects", TM_MAX_USES);
+        ini_error(d, ini_section_line(d, sec), "[%s]: more than %d effects and knobs in one model", sec,
+                  TM_MAX_USES);
         return 0;
     }
     u = &s->use[s->n_uses++];
@@ -79,6 +171,7 @@ int model_spec_read(const char *path, model_spec *s)
     s->wobble = -1;
     s->model = 3;
     s->duration_s = 0.1;
+    snprintf(s->path, sizeof s->path, "%s", path);
     if (errors != 0) {
         ini_free(&d);
         return errors;
@@ -99,21 +192,7 @@ int model_spec_read(const char *path, model_spec *s)
         ini_get_number(&d, "drop", "v_horiz_mps", 0, -20.0, 20.0, &s->v_horiz_mps);
     }
     ini_get_number(&d, "spec", "duration_s", 0, 0.005, 0.5, &s->duration_s);
-    for (i = 0; i < d.n_entries; ++i) {
-        ini_entry *e = &d.entries[i];
-        if (strcmp(e->section, "override") != 0) {
-            continue;
-        }
-        if (s->n_overrides >= MS_MAX_OVERRIDES) {
-            ini_error(&d, e->line, "more than %d overrides", MS_MAX_OVERRIDES);
-            break;
-        }
-        snprintf(s->ov_key[s->n_overrides], sizeof s->ov_key[0], "%s", e->key);
-        snprintf(s->ov_source[s->n_overrides], sizeof s->ov_source[0], "%s", e->source);
-        if (ini_get_number(&d, "override", e->key, 1, -1e9, 1e9, &s->ov_value[s->n_overrides])) {
-            s->n_overrides++;
-        }
-    }
+    read_overrides(&d, s);
     n = ini_sections_with_prefix(&d, "effect.", names, 64);
     for (i = 0; i < n; ++i) {
         read_use(&d, names[i], s);
@@ -181,52 +260,45 @@ int model_spec_write(const char *path, const model_spec *s, const char *header)
     return fclose(f) == 0 ? 0 : -1;
 }
 
-/* overrides: muscle.NAME.t0_nm, mat.spring.N.stiffness_n_per_m,
- * mat.spring.N.damping, mat.layer.N.mass_kg */
-static int apply_override(const char *key, double v, trial_model *tm)
+/* Apply one override; NULL, or why it cannot apply to this model. */
+static const char *apply_override(const char *key, double v, trial_model *tm)
 {
-    int idx;
     char name[64];
+    int idx = -1;
+    int k = ov_parse(key, name, sizeof name, &idx);
+    int n_springs = tm->kind == EFFECT_LANDING ? tm->gm.mat.n_springs : tm->drop.n_springs;
     int i;
-    if (tm->kind == EFFECT_LANDING) {
-        gm_spec *g = &tm->gm;
-        if (sscanf(key, "muscle.%63[a-z_].t0_nm", name) == 1) {
-            for (i = 0; i < GM_SPEC_NM; ++i) {
-                if (strcmp(g->mus[i].name, name) == 0) {
-                    g->mus[i].fn.t0_nm = v;
-                    return 1;
-                }
-            }
-            return 0;
-        }
-        if (sscanf(key, "mat.spring.%d.stiffness_n_per_m", &idx) == 1 && idx >= 0 && idx < g->mat.n_springs) {
-            g->mat.stiffness_n_per_m[idx] = v;
-            return 1;
-        }
-        if (sscanf(key, "mat.spring.%d.damping", &idx) == 1 && idx >= 0 && idx < g->mat.n_springs) {
-            g->mat.damping[idx] = v;
-            return 1;
-        }
-        if (sscanf(key, "mat.layer.%d.mass_kg", &idx) == 1 && idx >= 0 && idx < g->mat.n_springs - 1) {
-            g->mat.layer_mass_kg[idx] = v;
-            return 1;
-        }
-    } else {
-        drop_spec *d = &tm->drop;
-        if (sscanf(key, "mat.spring.%d.stiffness_n_per_m", &idx) == 1 && idx >= 0 && idx < d->n_springs) {
-            d->stiffness_n_per_m[idx] = v;
-            return 1;
-        }
-        if (sscanf(key, "mat.spring.%d.damping", &idx) == 1 && idx >= 0 && idx < d->n_springs) {
-            d->damping[idx] = v;
-            return 1;
-        }
-        if (sscanf(key, "mat.layer.%d.mass_kg", &idx) == 1 && idx >= 0 && idx < d->n_springs - 1) {
-            d->layer_mass_kg[idx] = v;
-            return 1;
-        }
+    if (k < 0) {
+        return "unknown override";
     }
-    return 0;
+    if (!(v >= ov_table[k].lo && v <= ov_table[k].hi)) {
+        return "value outside the range its data file allows";
+    }
+    if (k == OV_T0) {
+        if (tm->kind != EFFECT_LANDING) {
+            return "a drop test has no muscles";
+        }
+        for (i = 0; i < GM_SPEC_NM; ++i) {
+            if (strcmp(tm->gm.mus[i].name, name) == 0) {
+                tm->gm.mus[i].fn.t0_nm = v;
+                return NULL;
+            }
+        }
+        return "no muscle of that name in data/gymnast/muscles.ini";
+    }
+    if (idx >= (k == OV_LAYER_MASS ? n_springs - 1 : n_springs)) {
+        return k == OV_LAYER_MASS ? "the mat has no layer of that number" : "the mat has no spring of that number";
+    }
+    if (tm->kind == EFFECT_LANDING) {
+        double *field = k == OV_STIFFNESS ? tm->gm.mat.stiffness_n_per_m
+                                          : (k == OV_DAMPING ? tm->gm.mat.damping : tm->gm.mat.layer_mass_kg);
+        field[idx] = v;
+    } else {
+        double *field = k == OV_STIFFNESS ? tm->drop.stiffness_n_per_m
+                                          : (k == OV_DAMPING ? tm->drop.damping : tm->drop.layer_mass_kg);
+        field[idx] = v;
+    }
+    return NULL;
 }
 
 int model_spec_build(const model_spec *s, trial_model *tm)
@@ -258,8 +330,14 @@ int model_spec_build(const model_spec *s, trial_model *tm)
         tm->drop.v_horiz_mps = s->v_horiz_mps;
     }
     for (i = 0; i < s->n_overrides; ++i) {
-        if (!apply_override(s->ov_key[i], s->ov_value[i], tm)) {
-            fprintf(stderr, "model spec: unknown override '%s'\n", s->ov_key[i]);
+        const char *why = apply_override(s->ov_key[i], s->ov_value[i], tm);
+        if (why != NULL) {
+            if (s->ov_line[i] > 0) {
+                fprintf(stderr, "%s:%d: error: override '%s' = %g: %s\n", s->path, s->ov_line[i], s->ov_key[i],
+                        s->ov_value[i], why);
+            } else {
+                fprintf(stderr, "model spec: override '%s' = %g: %s\n", s->ov_key[i], s->ov_value[i], why);
+            }
             errors++;
         }
     }

@@ -41,6 +41,8 @@ typedef struct model_spec {
     char ov_key[MS_MAX_OVERRIDES][96];
     double ov_value[MS_MAX_OVERRIDES];
     char ov_source[MS_MAX_OVERRIDES][256];
+    int ov_line[MS_MAX_OVERRIDES];    /* line of the override in path (0: set by a program) */
+    char path[256];                   /* the file read ("" if none), for messages */
     int n_uses;
     effect_use use[TM_MAX_USES];
 } model_spec;
@@ -55,8 +57,16 @@ int model_spec_read(const char *path, model_spec *s);
 int model_spec_write(const char *path, const model_spec *s, const char *header);
 
 /* Build the trial model: the data model, overrides, then the uses.
- * Returns the number of errors (bad override keys, data errors). The
- * landing's touchdown is the data trial's until the caller replaces it. */
+ * Returns the number of errors (bad override keys, data errors), each
+ * reported as path:line. The landing's touchdown is the data trial's until
+ * the caller replaces it.
+ *
+ * Override keys (matched whole, values in the data files' ranges,
+ * host/model/gm_load.c and mat_data.c):
+ *   muscle.NAME.t0_nm              [0.1, 5000]   NAME as in data/gymnast/muscles.ini
+ *   mat.spring.N.stiffness_n_per_m [1, 1e9]      N < the mat's springs
+ *   mat.spring.N.damping           [0, 1e7]
+ *   mat.layer.N.mass_kg            [0.01, 1000]  N < the mat's layers */
 int model_spec_build(const model_spec *s, trial_model *tm);
 
 /* Apply an "id:p1,p2" effect argument (command line) to a spec. Returns 1,

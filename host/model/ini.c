@@ -343,6 +343,12 @@ int ini_has_section(const ini_doc *doc, const char *section)
     return find_section(doc, section) != NULL;
 }
 
+int ini_section_line(const ini_doc *doc, const char *section)
+{
+    const ini_section *s = find_section(doc, section);
+    return s != NULL ? s->line : 0;
+}
+
 const ini_entry *ini_find(const ini_doc *doc, const char *section, const char *key)
 {
     int id = find_entry_id(doc, section, key);

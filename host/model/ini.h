@@ -69,6 +69,8 @@ void ini_error(ini_doc *doc, int line, const char *fmt, ...)
     ;
 
 int ini_has_section(const ini_doc *doc, const char *section);
+/* The line of section's header, 0 if there is none. */
+int ini_section_line(const ini_doc *doc, const char *section);
 const ini_entry *ini_find(const ini_doc *doc, const char *section, const char *key);
 
 /* Typed getters. Return 1 on success; on failure report and return 0
