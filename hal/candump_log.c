@@ -35,18 +35,16 @@ static int is_space(char c)
     return c == ' ' || c == '\t';
 }
 
-int candump_parse_frame(const char *s, size_t len, hal_can_frame *f, const char **error)
+/* The id: 3 hex digits (11-bit) or 8 (29-bit, or an error frame with
+ * CAN_ERR_FLAG); *idx past the '#'. can-utils writes an 8-digit id as the
+ * 29 id bits, plus bit 29 for an error frame (lib.c snprintf_canframe), so
+ * bits 30 and 31 (CAN_RTR_FLAG, CAN_EFF_FLAG of the kernel's can_id) are
+ * never part of the text: an id with them is refused, not masked. */
+static int parse_id(const char *s, size_t len, hal_can_frame *f, size_t *idx, const char **error)
 {
     size_t i;
-    size_t idx;
     size_t id_digits;
     uint32_t id = 0;
-    unsigned max_len = HAL_CAN_MAX_DLEN;
-    unsigned n = 0;
-    memset(f->data, 0, sizeof f->data);
-    f->flags = 0;
-    f->len = 0;
-    f->id = 0;
     if (len >= 4 && s[3] == '#') {
         id_digits = 3;
     } else if (len >= 6 && s[5] == '#') {
@@ -67,12 +65,13 @@ int candump_parse_frame(const char *s, size_t len, hal_can_frame *f, const char 
         id = (id << 4) | (uint32_t)v;
     }
     if (id_digits == 8) {
+        if (id > (HAL_CAN_EFF_MASK | CAN_ERR_FLAG_BIT)) {
+            *error = "29-bit id with bit 30 or 31 set (flag bits are not part of a candump id)";
+            return 0;
+        }
         if ((id & CAN_ERR_FLAG_BIT) != 0u) {
             f->flags |= HAL_CAN_FLAG_ERR;
-            id &= HAL_CAN_EFF_MASK & ~CAN_ERR_FLAG_BIT;
-        } else if (id > HAL_CAN_EFF_MASK) {
-            *error = "29-bit id out of range (flag bits set in the id)";
-            return 0;
+            id &= HAL_CAN_EFF_MASK;
         } else {
             f->flags |= HAL_CAN_FLAG_EFF;
         }
@@ -81,49 +80,63 @@ int candump_parse_frame(const char *s, size_t len, hal_can_frame *f, const char 
         return 0;
     }
     f->id = id;
-    idx = id_digits + 1;
-    if (idx < len && (s[idx] == 'R' || s[idx] == 'r')) {
-        if (f->flags & HAL_CAN_FLAG_ERR) {
-            *error = "error frame cannot be a remote request";
+    *idx = id_digits + 1;
+    return 1;
+}
+
+/* "R" or "R<dlc>" after the '#': the rest of the text */
+static int parse_rtr(const char *s, size_t len, size_t idx, hal_can_frame *f, const char **error)
+{
+    if (f->flags & HAL_CAN_FLAG_ERR) {
+        *error = "error frame cannot be a remote request";
+        return 0;
+    }
+    f->flags |= HAL_CAN_FLAG_RTR;
+    idx++;
+    if (idx < len) {
+        int v = hex_nibble(s[idx]);
+        if (v < 0 || v > 8) {
+            *error = "remote request DLC must be one digit 0..8";
             return 0;
         }
-        f->flags |= HAL_CAN_FLAG_RTR;
+        f->len = (uint8_t)v;
         idx++;
-        if (idx < len) {
-            int v = hex_nibble(s[idx]);
-            if (v < 0 || v > 8) {
-                *error = "remote request DLC must be one digit 0..8";
-                return 0;
-            }
-            f->len = (uint8_t)v;
-            idx++;
-        }
-        if (idx != len) {
-            *error = "characters after the remote request DLC";
-            return 0;
-        }
-        return 1;
     }
-    if (idx < len && s[idx] == '#') {
-        int v;
-        if (f->flags & HAL_CAN_FLAG_ERR) {
-            *error = "error frame cannot be a CAN FD frame";
-            return 0;
-        }
-        if (idx + 1 >= len || (v = hex_nibble(s[idx + 1])) < 0) {
-            *error = "CAN FD frame needs one hex flags digit after '##'";
-            return 0;
-        }
-        f->flags |= HAL_CAN_FLAG_FD;
-        if (v & 1) {
-            f->flags |= HAL_CAN_FLAG_BRS;
-        }
-        if (v & 2) {
-            f->flags |= HAL_CAN_FLAG_ESI;
-        }
-        max_len = HAL_CANFD_MAX_DLEN;
-        idx += 2;
+    if (idx != len) {
+        *error = "characters after the remote request DLC";
+        return 0;
     }
+    return 1;
+}
+
+/* "#F" after the id's '#': a CAN FD frame's flags nibble */
+static int parse_fd_flags(const char *s, size_t len, size_t *idx, hal_can_frame *f, const char **error)
+{
+    int v;
+    if (f->flags & HAL_CAN_FLAG_ERR) {
+        *error = "error frame cannot be a CAN FD frame";
+        return 0;
+    }
+    if (*idx + 1 >= len || (v = hex_nibble(s[*idx + 1])) < 0) {
+        *error = "CAN FD frame needs one hex flags digit after '##'";
+        return 0;
+    }
+    f->flags |= HAL_CAN_FLAG_FD;
+    if (v & 1) {
+        f->flags |= HAL_CAN_FLAG_BRS;
+    }
+    if (v & 2) {
+        f->flags |= HAL_CAN_FLAG_ESI;
+    }
+    *idx += 2;
+    return 1;
+}
+
+/* the data bytes from idx to the end ('.' separators, a classic frame's '_' raw DLC) */
+static int parse_data(const char *s, size_t len, size_t idx, hal_can_frame *f, const char **error)
+{
+    unsigned max_len = (f->flags & HAL_CAN_FLAG_FD) ? HAL_CANFD_MAX_DLEN : HAL_CAN_MAX_DLEN;
+    unsigned n = 0;
     while (idx < len) {
         int hi;
         int lo;
@@ -163,6 +176,25 @@ int candump_parse_frame(const char *s, size_t len, hal_can_frame *f, const char 
     }
     f->len = (uint8_t)n;
     return 1;
+}
+
+int candump_parse_frame(const char *s, size_t len, hal_can_frame *f, const char **error)
+{
+    size_t idx = 0;
+    memset(f->data, 0, sizeof f->data);
+    f->flags = 0;
+    f->len = 0;
+    f->id = 0;
+    if (!parse_id(s, len, f, &idx, error)) {
+        return 0;
+    }
+    if (idx < len && (s[idx] == 'R' || s[idx] == 'r')) {
+        return parse_rtr(s, len, idx, f, error);
+    }
+    if (idx < len && s[idx] == '#' && !parse_fd_flags(s, len, &idx, f, error)) {
+        return 0;
+    }
+    return parse_data(s, len, idx, f, error);
 }
 
 /* Parse the unsigned decimal at s[*i..len); at most max_digits digits. */
@@ -253,15 +285,107 @@ static candump_kind parse_note(const char *s, size_t len, candump_entry *e)
     return e->kind = CANDUMP_BAD;
 }
 
-candump_kind candump_parse_line(const char *s, size_t len, candump_entry *e)
+/* "(seconds.fraction)" at s[*i]: µs in *t_us. candump -l writes the seconds
+ * as %010ld: 10 digits reach the year 2286; more is not a candump time (a
+ * 12-digit one would make a timed replay wait for 30 000 years). */
+static int parse_timestamp(const char *s, size_t len, size_t *i, int64_t *t_us, const char **error)
 {
-    size_t i = 0;
-    size_t start;
     uint64_t sec;
     uint64_t frac;
     int n_digits;
     int n_frac;
+    (*i)++;
+    if (!parse_u64(s, len, i, 10, &sec, &n_digits) || *i >= len || s[*i] != '.') {
+        *error = (*i < len && s[*i] >= '0' && s[*i] <= '9') ? "timestamp seconds have more than 10 digits"
+                                                            : "timestamp must be (seconds.fraction)";
+        return 0;
+    }
+    (*i)++;
+    if (!parse_u64(s, len, i, 9, &frac, &n_frac) || (n_frac != 6 && n_frac != 9)) {
+        *error = "timestamp fraction must have 6 or 9 digits";
+        return 0;
+    }
+    if (*i >= len || s[*i] != ')') {
+        *error = "timestamp must end with ')'";
+        return 0;
+    }
+    (*i)++;
+    if (n_frac == 9) {
+        frac /= 1000u;
+    }
+    *t_us = (int64_t)(sec * 1000000u + frac);
+    return 1;
+}
+
+/* the next blank-separated word at s[*i] (after blanks): its start and length */
+static size_t next_word(const char *s, size_t len, size_t *i, size_t *start)
+{
+    while (*i < len && is_space(s[*i])) {
+        (*i)++;
+    }
+    *start = *i;
+    while (*i < len && !is_space(s[*i])) {
+        (*i)++;
+    }
+    return *i - *start;
+}
+
+/* after the frame: nothing, or candump -x's direction marker R / T */
+static int parse_direction(const char *s, size_t len, size_t i, hal_can_frame *f, const char **error)
+{
+    while (i < len && is_space(s[i])) {
+        i++;
+    }
+    if (i == len) {
+        return 1;
+    }
+    if (i + 1 == len && (s[i] == 'T' || s[i] == 'R')) {
+        if (s[i] == 'T') {
+            f->flags |= HAL_CAN_FLAG_TX;
+        }
+        return 1;
+    }
+    *error = "unexpected text after the frame";
+    return 0;
+}
+
+/* "(time) iface frame [R|T]" from s[i], the '(' */
+static candump_kind parse_frame_line(const char *s, size_t len, size_t i, candump_entry *e)
+{
+    size_t start;
+    size_t n;
+    int64_t t_us = 0;
     const char *err = NULL;
+    if (!parse_timestamp(s, len, &i, &t_us, &e->error)) {
+        return e->kind = CANDUMP_BAD;
+    }
+    if (i >= len || !is_space(s[i])) {
+        e->error = "missing space after the timestamp";
+        return e->kind = CANDUMP_BAD;
+    }
+    n = next_word(s, len, &i, &start);
+    if (n == 0 || n >= CANDUMP_IFNAME_MAX) {
+        e->error = (n == 0) ? "missing interface name" : "interface name longer than 15 characters";
+        return e->kind = CANDUMP_BAD;
+    }
+    memcpy(e->iface, s + start, n);
+    e->iface[n] = '\0';
+    n = next_word(s, len, &i, &start);
+    if (n == 0) {
+        e->error = "missing frame after the interface name";
+        return e->kind = CANDUMP_BAD;
+    }
+    if (!candump_parse_frame(s + start, n, &e->frame, &err) || !parse_direction(s, len, i, &e->frame, &err)) {
+        e->error = err;
+        return e->kind = CANDUMP_BAD;
+    }
+    e->frame.t_us = t_us;
+    return e->kind = CANDUMP_FRAME;
+}
+
+candump_kind candump_parse_line(const char *s, size_t len, candump_entry *e)
+{
+    size_t i = 0;
     memset(e, 0, sizeof *e);
     if (memchr(s, '\0', len) != NULL) {
         e->error = "line contains a NUL byte";
@@ -279,77 +403,7 @@ candump_kind candump_parse_line(const char *s, size_t len, candump_entry *e)
     if (s[i] != '(') {
         return parse_note(s + i, len - i, e);
     }
-    i++;
-    /* 12 digits of seconds reach the year 33658: enough, and no overflow below */
-    if (!parse_u64(s, len, &i, 12, &sec, &n_digits) || i >= len || s[i] != '.') {
-        e->error = "timestamp must be (seconds.fraction)";
-        return e->kind = CANDUMP_BAD;
-    }
-    i++;
-    if (!parse_u64(s, len, &i, 9, &frac, &n_frac) || (n_frac != 6 && n_frac != 9)) {
-        e->error = "timestamp fraction must have 6 or 9 digits";
-        return e->kind = CANDUMP_BAD;
-    }
-    if (i >= len || s[i] != ')') {
-        e->error = "timestamp must end with ')'";
-        return e->kind = CANDUMP_BAD;
-    }
-    i++;
-    if (n_frac == 9) {
-        frac /= 1000u;
-    }
-    e->frame.t_us = (int64_t)(sec * 1000000u + frac);
-    if (i >= len || !is_space(s[i])) {
-        e->error = "missing space after the timestamp";
-        return e->kind = CANDUMP_BAD;
-    }
-    while (i < len && is_space(s[i])) {
-        i++;
-    }
-    start = i;
-    while (i < len && !is_space(s[i])) {
-        i++;
-    }
-    if (i == start || i - start >= CANDUMP_IFNAME_MAX) {
-        e->error = (i == start) ? "missing interface name" : "interface name longer than 15 characters";
-        return e->kind = CANDUMP_BAD;
-    }
-    memcpy(e->iface, s + start, i - start);
-    e->iface[i - start] = '\0';
-    while (i < len && is_space(s[i])) {
-        i++;
-    }
-    start = i;
-    while (i < len && !is_space(s[i])) {
-        i++;
-    }
-    if (i == start) {
-        e->error = "missing frame after the interface name";
-        return e->kind = CANDUMP_BAD;
-    }
-    {
-        int64_t t_us = e->frame.t_us;
-        if (!candump_parse_frame(s + start, i - start, &e->frame, &err)) {
-            e->error = err;
-            return e->kind = CANDUMP_BAD;
-        }
-        e->frame.t_us = t_us;
-    }
-    while (i < len && is_space(s[i])) {
-        i++;
-    }
-    if (i < len) {
-        /* candump -x direction marker */
-        if (i + 1 == len && (s[i] == 'T' || s[i] == 'R')) {
-            if (s[i] == 'T') {
-                e->frame.flags |= HAL_CAN_FLAG_TX;
-            }
-        } else {
-            e->error = "unexpected text after the frame";
-            return e->kind = CANDUMP_BAD;
-        }
-    }
-    return e->kind = CANDUMP_FRAME;
+    return parse_frame_line(s, len, i, e);
 }
 
 static const char hex_upper[] = "0123456789ABCDEF";

@@ -5,6 +5,7 @@
 #include "dbc.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,10 +62,15 @@ static int ident(cursor *c, char *out)
     return 1;
 }
 
+/* A DBC number: [+|-] digits [. digits] [(e|E) [+|-] digits], nothing
+ * else ("0xA9" is not 169, nor 0 followed by junk), and one a double holds
+ * as written: no overflow to inf, no non-zero value that underflows (1e-400). */
 static int number(cursor *c, double *out)
 {
     char buf[64];
     size_t k = 0;
+    size_t j = 0;
+    int digits = 0;
     char *end;
     skip_ws(c);
     while (c->i < c->n && k + 1 < sizeof buf &&
@@ -73,11 +79,39 @@ static int number(cursor *c, double *out)
         buf[k++] = c->s[c->i++];
     }
     buf[k] = '\0';
-    if (k == 0) {
+    if (c->i < c->n && isalnum((unsigned char)c->s[c->i])) {
+        return 0; /* "0xA9", "1.5kg": a number runs into letters */
+    }
+    /* the form, checked before strtod (which would take hex, inf and nan) */
+    j += (buf[j] == '+' || buf[j] == '-');
+    for (; isdigit((unsigned char)buf[j]); ++j) {
+        digits++;
+    }
+    if (buf[j] == '.') {
+        for (++j; isdigit((unsigned char)buf[j]); ++j) {
+            digits++;
+        }
+    }
+    if (digits == 0) {
         return 0;
     }
+    if (buf[j] == 'e' || buf[j] == 'E') {
+        int exp_digits = 0;
+        ++j;
+        j += (buf[j] == '+' || buf[j] == '-');
+        for (; isdigit((unsigned char)buf[j]); ++j) {
+            exp_digits++;
+        }
+        if (exp_digits == 0) {
+            return 0;
+        }
+    }
+    if (buf[j] != '\0') {
+        return 0;
+    }
+    errno = 0;
     *out = strtod(buf, &end);
-    return *end == '\0' && isfinite(*out);
+    return *end == '\0' && isfinite(*out) && errno != ERANGE;
 }
 
 static int uinteger(cursor *c, unsigned long long max, unsigned long long *out)

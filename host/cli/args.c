@@ -24,11 +24,16 @@ int cli_arg_real(const char *cmd, const char *opt, const char *text, cli_range r
 {
     double v = 0.0;
     char what[96];
-    if (numtext_real(text, &v) == NUMTEXT_OK && in_range(v, r)) {
+    numtext_status st = numtext_real(text, &v);
+    if (st == NUMTEXT_OK && in_range(v, r)) {
         *out = v;
         return CLI_OK;
     }
     describe(r, what, sizeof what);
+    if (st != NUMTEXT_OK && st != NUMTEXT_SYNTAX) {
+        /* say why a number-looking text is not one: "1e-400 is too small to represent" */
+        return cli_usage_error(cmd, "%s must be %s: '%s' %s", opt, what, text, numtext_problem(st));
+    }
     return cli_usage_error(cmd, "%s must be %s, not '%s'", opt, what, text);
 }
 
@@ -97,10 +102,12 @@ int cli_arg_reals(const char *cmd, const char *opt, const char *text, int n, cli
     double v[16];
     const char *p = text;
     char what[96];
+    numtext_status st = NUMTEXT_OK;
     int k;
     for (k = 0; k < n && k < 16; ++k) {
         const char *end;
-        if (numtext_scan(p, &end, &v[k]) != NUMTEXT_OK || !in_range(v[k], r)) {
+        st = numtext_scan(p, &end, &v[k]);
+        if (st != NUMTEXT_OK || !in_range(v[k], r)) {
             break;
         }
         p = end;
@@ -116,6 +123,10 @@ int cli_arg_reals(const char *cmd, const char *opt, const char *text, int n, cli
         return CLI_OK;
     }
     describe(r, what, sizeof what);
+    if (st != NUMTEXT_OK && st != NUMTEXT_SYNTAX) {
+        return cli_usage_error(cmd, "%s must be %d values separated by commas, each %s: value %d of '%s' %s", opt, n,
+                               what, k + 1, text, numtext_problem(st));
+    }
     return cli_usage_error(cmd, "%s must be %d values separated by commas, each %s, not '%s'", opt, n, what, text);
 }
 

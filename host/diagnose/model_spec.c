@@ -384,8 +384,10 @@ int model_spec_add_arg(model_spec *s, const char *arg, char *err, size_t err_siz
         for (k = 0; k < def->n_params; ++k) {
             const char *end;
             double v = 0.0;
-            if (numtext_scan(p, &end, &v) != NUMTEXT_OK) {
-                snprintf(err, err_size, "'%s': parameter %d (%s) is not a number", arg, k + 1, def->param[k].name);
+            numtext_status st = numtext_scan(p, &end, &v);
+            if (st != NUMTEXT_OK) {
+                snprintf(err, err_size, "'%s': parameter %d (%s) %s", arg, k + 1, def->param[k].name,
+                         numtext_problem(st));
                 return 0;
             }
             if (v < def->param[k].lo || v > def->param[k].hi) {
