@@ -59,6 +59,8 @@ typedef struct hal_can_stats {
     uint64_t rx_dropped;    /* frames lost before reading (kernel SO_RXQ_OVFL, loopback queue full, log notes) */
     uint64_t link_downs;    /* HAL_EV_LINK_DOWN events */
     uint64_t bad_input;     /* replay: malformed lines */
+    uint64_t time_jumps;    /* timed replay: steps of the log's time back or forward by more than
+                               HAL_REPLAY_MAX_PAUSE_US, not waited for (the pacing re-anchored) */
 } hal_can_stats;
 
 typedef struct hal_can hal_can;
@@ -108,8 +110,15 @@ typedef enum hal_replay_timing {
     HAL_REPLAY_TIMED        /* frames released at the log's pace (from the first frame) */
 } hal_replay_timing;
 
+/* The longest pause of a log a timed replay waits through (10 s: longer
+ * than any pause inside a trial, far shorter than an unattended wait). */
+#define HAL_REPLAY_MAX_PAUSE_US 10000000
+
 /* Open path ("-" = stdin). Frames keep their log timestamps. send() is
- * accepted and counted but goes nowhere. Returns 0 or -errno. */
+ * accepted and counted but goes nowhere. Timed: a step of the log's time
+ * back, or forward by more than HAL_REPLAY_MAX_PAUSE_US, is released at
+ * once and the pacing re-anchored there (stats.time_jumps). Returns 0 or
+ * -errno (-EISDIR: path is a directory). */
 int hal_replay_open(hal_can **out, const char *path, hal_replay_timing timing);
 
 /* ---- in-process loopback ------------------------------------------------ */

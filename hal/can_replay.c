@@ -7,12 +7,18 @@
  * line is reported, never skipped silently. HAL_EV_END ends the log.
  *
  * Timed mode releases each frame when as much time has passed since the
- * first frame (CLOCK_MONOTONIC) as the log says; a log whose time goes
- * backwards releases at once.
+ * first frame (CLOCK_MONOTONIC) as the log says. A log's time that steps
+ * back, or forward by more than HAL_REPLAY_MAX_PAUSE_US, is not replayed as
+ * such: the frame is released at once and the pacing continues from it
+ * (re-anchored), counted in stats.time_jumps. Without this, one frame
+ * stamped in the far future stalled `replay --timed` with no output, and
+ * after a step back every later frame came at once (issue 15 item 4). The
+ * frames keep their log times; judging them is the sample assembler's job.
  */
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include "can_if.h"
@@ -27,8 +33,10 @@ typedef struct replay {
     int have_pending;       /* an event read but not yet released (timed mode) */
     hal_can_event pending;
     int started;
-    int64_t log_t0_us;
-    int64_t mono_t0_us;
+    int64_t log_t0_us;      /* the pacing anchor: this log time ... */
+    int64_t mono_t0_us;     /* ... was released at this CLOCK_MONOTONIC time */
+    int64_t prev_log_us;    /* log time of the last frame released */
+    int pending_judged;     /* the pending frame's step from prev_log_us was looked at */
     int ended;
 } replay;
 
@@ -75,19 +83,49 @@ static int rp_read(hal_can *c, replay *rp)
     return 1;
 }
 
-/* µs until the pending frame is due (<= 0: due now) */
-static int64_t rp_due_in_us(replay *rp)
+static void rp_anchor(replay *rp, int64_t log_us)
 {
+    rp->log_t0_us = log_us;
+    rp->mono_t0_us = clock_mono_us();
+}
+
+/* µs until the pending frame is due (<= 0: due now) */
+static int64_t rp_due_in_us(hal_can *c, replay *rp)
+{
+    int64_t t;
     if (rp->timing != HAL_REPLAY_TIMED || rp->pending.kind != HAL_EV_FRAME) {
         return 0;
     }
+    t = rp->pending.frame.t_us;
     if (!rp->started) {
         rp->started = 1;
-        rp->log_t0_us = rp->pending.frame.t_us;
-        rp->mono_t0_us = clock_mono_us();
+        rp->pending_judged = 1;
+        rp_anchor(rp, t);
         return 0;
     }
-    return (rp->pending.frame.t_us - rp->log_t0_us) - (clock_mono_us() - rp->mono_t0_us);
+    if (!rp->pending_judged) {
+        rp->pending_judged = 1;
+        if (t < rp->prev_log_us || t - rp->prev_log_us > HAL_REPLAY_MAX_PAUSE_US) {
+            c->stats.time_jumps++;
+            rp_anchor(rp, t);
+            return 0;
+        }
+    }
+    return (t - rp->log_t0_us) - (clock_mono_us() - rp->mono_t0_us);
+}
+
+/* the pending event goes out: remember a frame's log time for the next step */
+static void rp_release(replay *rp, hal_can_event *ev)
+{
+    *ev = rp->pending;
+    rp->have_pending = 0;
+    if (ev->kind == HAL_EV_FRAME) {
+        rp->prev_log_us = ev->frame.t_us;
+        rp->pending_judged = 0;
+    }
+    if (ev->kind == HAL_EV_END) {
+        rp->ended = 1;
+    }
 }
 
 static int rp_recv(hal_can *c, hal_can_event *ev)
@@ -106,14 +144,10 @@ static int rp_recv(hal_can *c, hal_can_event *ev)
             return r;
         }
     }
-    if (!rp->have_pending || rp_due_in_us(rp) > 0) {
+    if (!rp->have_pending || rp_due_in_us(c, rp) > 0) {
         return 0;
     }
-    *ev = rp->pending;
-    rp->have_pending = 0;
-    if (ev->kind == HAL_EV_END) {
-        rp->ended = 1;
-    }
+    rp_release(rp, ev);
     return 1;
 }
 
@@ -137,7 +171,7 @@ static int rp_wait(hal_can *c, int timeout_ms)
             return 1; /* blank line or error: let recv sort it out */
         }
     }
-    due = rp_due_in_us(rp);
+    due = rp_due_in_us(c, rp);
     if (due <= 0) {
         return 1;
     }
@@ -145,7 +179,7 @@ static int rp_wait(hal_can *c, int timeout_ms)
         due = (int64_t)timeout_ms * 1000;
     }
     clock_sleep_us(due);
-    return rp_due_in_us(rp) <= 0;
+    return rp_due_in_us(c, rp) <= 0;
 }
 
 static void rp_close(hal_can *c)
@@ -173,9 +207,15 @@ int hal_replay_open(hal_can **out, const char *path, hal_replay_timing timing)
     if (strcmp(path, "-") == 0) {
         fp = stdin;
     } else {
+        struct stat st;
         fp = fopen(path, "r");
         if (fp == NULL) {
             return -errno;
+        }
+        /* a directory opens, then fails on the first read: say what it is instead */
+        if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+            fclose(fp);
+            return -EISDIR;
         }
         owns = 1;
     }
