@@ -31,7 +31,11 @@ typedef struct hal_can_frame {
     uint8_t flags;   /* HAL_CAN_FLAG_* */
     uint8_t len;     /* payload length in bytes: 0..8 (classic, RTR: requested DLC), 0..64 (FD) */
     uint8_t data[HAL_CANFD_MAX_DLEN];
-    int64_t t_us;    /* receive (or send) time, µs since the Unix epoch; 0 = unknown */
+    int64_t t_us;    /* receive (or send) time, µs since the Unix epoch; 0 = unknown. The wall
+                        clock: what a candump log line says (readers expect seconds since 1970) */
+    int64_t mono_us; /* the time to judge intervals by, µs, 0 = use t_us: live, the kernel's receive
+                        stamp on CLOCK_MONOTONIC (or the adapter's hardware clock), which no clock
+                        change steps; a replay leaves it 0 (the log's time is all there is) */
 } hal_can_frame;
 
 /* 1 if len is a length a CAN FD frame can have (0..8, 12, 16, 20, 24, 32, 48, 64). */

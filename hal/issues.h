@@ -35,6 +35,10 @@ typedef enum hal_issue_kind {
     HAL_ISSUE_LEAD_OFF,         /* sample with an EMG electrode off */
     HAL_ISSUE_TX_FAILED,        /* a send was refused */
     HAL_ISSUE_NO_TOUCHDOWN,     /* trial ended without touchdown / before zeroing */
+    HAL_ISSUE_TIME_JUMP,        /* a frame's time disagrees with its seq: a bad stamp or a step of the clock */
+    HAL_ISSUE_TIME_BACKWARDS,   /* a sensor frame stamped earlier than the one before it */
+    HAL_ISSUE_SEQ_RESTART,      /* the sensor's seq restarted (time continued): re-synchronised */
+    HAL_ISSUE_SEQ_JUMP,         /* a frame's seq far ahead of its time and its neighbours: discarded */
     HAL_ISSUE_COUNT
 } hal_issue_kind;
 

@@ -44,6 +44,7 @@ void sample_asm_init(sample_asm *sa, const sample_asm_config *cfg, hal_issues *i
     sa->issues = issues;
     sa->on_sample = on_sample;
     sa->ctx = ctx;
+    seq_timeline_init(&sa->tl, sa->cfg.period_us);
 }
 
 static void report(sample_asm *sa, hal_issue_kind k, long line, int64_t id, int seq, int64_t sample,
@@ -162,79 +163,16 @@ static void emit_ready(sample_asm *sa)
     }
 }
 
-static int64_t unwrap(sample_asm *sa, unsigned seq, int64_t t_us)
+static int64_t judged_t(const hal_can_frame *f)
 {
-    int64_t expected = sa->newest;
-    int64_t d;
-    if (t_us > 0 && sa->newest_t_us > 0 && t_us > sa->newest_t_us) {
-        /* elapsed periods, rounded: resolves seq across outages > 256 samples */
-        expected += (t_us - sa->newest_t_us + sa->cfg.period_us / 2) / sa->cfg.period_us;
-    }
-    d = ((int64_t)seq - (expected % 256) + 256) % 256;
-    if (d >= 128) {
-        d -= 256;
-    }
-    return expected + d;
+    return f->mono_us != 0 ? f->mono_us : f->t_us;
 }
 
-int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line)
+/* the frame's channels and status bits into its (open) sample */
+static void merge(sample_asm *sa, rig_sample *s, int part, const rig_msg *m)
 {
-    int part = part_of(f->id);
-    unsigned seq;
-    int64_t index;
-    rig_sample *s;
     int c;
-    if (part < 0 || m->msg == NULL) {
-        return 0;
-    }
-    seq = (unsigned)m->raw[RIG_SIG_SEQ];
-    sa->stats.frames++;
-    if (!sa->started) {
-        sa->started = 1;
-        index = (int64_t)seq;
-        sa->next_out = index;
-        sa->newest = index;
-        sa->newest_t_us = f->t_us;
-    } else {
-        index = unwrap(sa, seq, f->t_us);
-    }
-    if (index < sa->next_out) {
-        int64_t h = index % SAMPLE_HISTORY;
-        if (index >= 0 && sa->history_index[h] == index && (sa->history_parts[h] & (1u << part))) {
-            sa->stats.duplicates++;
-            report(sa, HAL_ISSUE_DUPLICATE, line, f->id, (int)seq, index, 1, "sample already emitted");
-        } else {
-            sa->stats.late++;
-            report(sa, HAL_ISSUE_LATE, line, f->id, (int)seq, index, 1, "sample already emitted");
-        }
-        return 1;
-    }
-    if (index >= sa->next_out + sa->cfg.window) {
-        advance_to(sa, index - sa->cfg.window + 1);
-        emit_ready(sa);
-    }
-    if (index < sa->newest) {
-        sa->stats.out_of_order++;
-        report(sa, HAL_ISSUE_OUT_OF_ORDER, line, f->id, (int)seq, index, 1, NULL);
-    } else {
-        sa->newest = index;
-        if (f->t_us > 0) {
-            sa->newest_t_us = f->t_us;
-        }
-    }
-    s = slot_for(sa, index);
-    if (s->index != index) {
-        memset(s, 0, sizeof *s);
-        s->index = index;
-        s->seq = (uint8_t)seq;
-        s->t_us = f->t_us;
-        s->line = line;
-    }
-    if (s->parts & (1u << part)) {
-        sa->stats.duplicates++;
-        report(sa, HAL_ISSUE_DUPLICATE, line, f->id, (int)seq, index, 1, "first frame kept");
-        return 1;
-    }
+    sa->stats.merged++;
     s->parts |= (uint8_t)(1u << part);
     for (c = 0; c < 3; ++c) {
         int16_t v = (int16_t)m->raw[RIG_SIG_CH0 + c];
@@ -252,12 +190,219 @@ int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, lo
         s->plate_trigger = (uint8_t)m->raw[RIG_SIG_TRIGGER];
         s->plate_zeroing = (uint8_t)m->raw[RIG_SIG_ZEROING];
     }
+}
+
+/* A frame whose sample is index: late, duplicate, out of order or new.
+ * time_ok: its time may anchor the timeline (else it is estimated). */
+static void place(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line, int64_t index, int time_ok)
+{
+    int part = part_of(f->id);
+    unsigned seq = (unsigned)m->raw[RIG_SIG_SEQ];
+    int64_t t_judged = judged_t(f);
+    rig_sample *s;
+    if (!time_ok) {
+        t_judged = sa->tl.newest_t_us > 0 ? sa->tl.newest_t_us + (index - sa->tl.newest) * sa->cfg.period_us : 0;
+    }
+    if (index < sa->next_out) {
+        int64_t h = index % SAMPLE_HISTORY;
+        if (index >= 0 && sa->history_index[h] == index && (sa->history_parts[h] & (1u << part))) {
+            sa->stats.duplicates++;
+            report(sa, HAL_ISSUE_DUPLICATE, line, f->id, (int)seq, index, 1, "sample already emitted");
+        } else {
+            sa->stats.late++;
+            report(sa, HAL_ISSUE_LATE, line, f->id, (int)seq, index, 1, "sample already emitted");
+        }
+        return;
+    }
+    if (index >= sa->next_out + sa->cfg.window) {
+        advance_to(sa, index - sa->cfg.window + 1);
+        emit_ready(sa);
+    }
+    seq_timeline_placed(&sa->tl, index, judged_t(f), time_ok);
+    if (index < sa->newest) {
+        sa->stats.out_of_order++;
+        report(sa, HAL_ISSUE_OUT_OF_ORDER, line, f->id, (int)seq, index, 1, NULL);
+    } else {
+        sa->newest = index;
+        if (f->t_us > 0) {
+            sa->newest_t_us = f->t_us;
+        }
+    }
+    s = slot_for(sa, index);
+    if (s->index != index) {
+        memset(s, 0, sizeof *s);
+        s->index = index;
+        s->seq = (uint8_t)seq;
+        s->t_us = f->t_us;
+        s->mono_us = t_judged;
+        s->line = line;
+    }
+    if (s->parts & (1u << part)) {
+        sa->stats.duplicates++;
+        report(sa, HAL_ISSUE_DUPLICATE, line, f->id, (int)seq, index, 1, "first frame kept");
+        return;
+    }
+    merge(sa, s, part, m);
     emit_ready(sa);
+}
+
+static void report_back(sample_asm *sa, const sample_held *h)
+{
+    char detail[96];
+    if (h->v.back_us <= 0) {
+        return;
+    }
+    sa->stats.time_backwards++;
+    snprintf(detail, sizeof detail, "stamped %.6f s earlier than the frame before it", (double)h->v.back_us * 1e-6);
+    report(sa, HAL_ISSUE_TIME_BACKWARDS, h->line, h->f.id, (int)h->v.seq, -1, 1, detail);
+}
+
+/* A held frame judged alone: the frames after it kept to the old
+ * timeline. t_next: the time of the frame that showed it (0: none). */
+static void take_alone(sample_asm *sa, const sample_held *h, int64_t t_next)
+{
+    seq_view v;
+    char detail[128];
+    seq_judge(&sa->tl, h->v.seq, h->v.t_us, &v);
+    if (v.a_step > SEQ_TOL_PERIODS) {
+        /* its seq is ahead of its own time and of the frames around it */
+        sa->stats.discarded++;
+        snprintf(detail, sizeof detail, "seq %u is %lld samples ahead of its time and the frames after it: "
+                 "frame discarded", h->v.seq, (long long)v.a_step);
+        report(sa, HAL_ISSUE_SEQ_JUMP, h->line, h->f.id, (int)h->v.seq, v.a_index, 1, detail);
+        return;
+    }
+    if (h->v.t_us > 0 && t_next > 0 &&
+        (h->v.t_us - t_next > SEQ_TOL_PERIODS * sa->cfg.period_us ||
+         t_next - h->v.t_us > SEQ_TOL_PERIODS * sa->cfg.period_us)) {
+        sa->stats.time_jumps++;
+        snprintf(detail, sizeof detail, "stamped %+.6f s from the frame after it: its seq kept, its time not used",
+                 (double)(h->v.t_us - t_next) * 1e-6);
+        report(sa, HAL_ISSUE_TIME_JUMP, h->line, h->f.id, (int)h->v.seq, v.a_index, 1, detail);
+    } else {
+        report_back(sa, h);
+    }
+    place(sa, &h->m, &h->f, h->line, v.a_index, 0);
+}
+
+static void release_alone(sample_asm *sa, int64_t t_next)
+{
+    int i;
+    int n = sa->n_held;
+    sa->n_held = 0;
+    for (i = 0; i < n; ++i) {
+        take_alone(sa, &sa->held[i], t_next);
+    }
+}
+
+/* what a confirmed change of the timeline at h was, reported */
+static void report_change(sample_asm *sa, const sample_held *h, seq_decision d, int64_t index)
+{
+    char detail[160];
+    if (d == SEQ_RESTARTED) {
+        sa->stats.seq_restarts++;
+        snprintf(detail, sizeof detail, "seq went from %u to %u with the time going on (%+lld ms): "
+                 "re-synchronised, this is sample %lld", (unsigned)(sa->tl.newest & 0xFF), h->v.seq,
+                 (long long)(h->v.have_t ? h->v.e : 1), (long long)index);
+        report(sa, HAL_ISSUE_SEQ_RESTART, h->line, h->f.id, (int)h->v.seq, index, 1, detail);
+    } else if (d == SEQ_TIME_STEP) {
+        int64_t step_us = h->v.t_us - (sa->tl.newest_t_us + h->v.a_step * sa->cfg.period_us);
+        sa->stats.time_jumps++;
+        snprintf(detail, sizeof detail, "the frames' time stepped %+.6f s while seq went on: time base re-anchored",
+                 (double)step_us * 1e-6);
+        report(sa, HAL_ISSUE_TIME_JUMP, h->line, h->f.id, (int)h->v.seq, index, 1, detail);
+    }
+}
+
+/* A frame of a later sample agreed with the held ones: the timeline changed at the first. */
+static void confirm(sample_asm *sa)
+{
+    int64_t index = 0;
+    int n = sa->n_held;
+    int i;
+    seq_decision d = seq_decide(&sa->tl, &sa->held[0].v, &index);
+    sa->n_held = 0;
+    report_change(sa, &sa->held[0], d, index);
+    if (d == SEQ_RESTARTED) {
+        seq_resync(&sa->tl, sa->held[0].v.seq, index);
+    }
+    place(sa, &sa->held[0].m, &sa->held[0].f, sa->held[0].line, index, 1);
+    for (i = 1; i < n; ++i) {
+        seq_view v;
+        seq_judge(&sa->tl, sa->held[i].v.seq, sa->held[i].v.t_us, &v);
+        place(sa, &sa->held[i].m, &sa->held[i].f, sa->held[i].line, v.a_index, 1);
+    }
+}
+
+static void hold(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line, const seq_view *v)
+{
+    sample_held *h = &sa->held[sa->n_held++];
+    h->m = *m;
+    h->f = *f;
+    h->line = line;
+    h->v = *v;
+}
+
+/* one sensor frame after the first */
+static void take(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line)
+{
+    unsigned seq = (unsigned)m->raw[RIG_SIG_SEQ];
+    int64_t t = judged_t(f);
+    seq_view v;
+    seq_judge(&sa->tl, seq, t, &v);
+    seq_timeline_saw(&sa->tl, t);
+    if (sa->n_held > 0) {
+        int64_t after_first = 0;
+        int64_t after_last;
+        if (!v.consistent && sa->n_held < SAMPLE_HOLD_MAX &&
+            seq_follows(&sa->tl, &sa->held[sa->n_held - 1].v, seq, t, &after_last)) {
+            (void)seq_follows(&sa->tl, &sa->held[0].v, seq, t, &after_first);
+            hold(sa, m, f, line, &v);
+            if (after_first >= SEQ_CONFIRM_SAMPLES) {
+                confirm(sa);
+            }
+            return;
+        }
+        release_alone(sa, t);
+        seq_judge(&sa->tl, seq, t, &v);
+    }
+    if (v.consistent) {
+        sample_held h;
+        h.f = *f;
+        h.line = line;
+        h.v = v;
+        report_back(sa, &h);
+        place(sa, m, f, line, v.a_index, 1);
+    } else {
+        hold(sa, m, f, line, &v);
+    }
+}
+
+int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line)
+{
+    int part = part_of(f->id);
+    unsigned seq;
+    if (part < 0 || m->msg == NULL) {
+        return 0;
+    }
+    seq = (unsigned)m->raw[RIG_SIG_SEQ];
+    sa->stats.frames++;
+    if (!sa->started) {
+        sa->started = 1;
+        seq_timeline_start(&sa->tl, seq, judged_t(f));
+        sa->next_out = (int64_t)seq;
+        sa->newest = (int64_t)seq;
+        sa->newest_t_us = f->t_us;
+        place(sa, m, f, line, (int64_t)seq, 1);
+        return 1;
+    }
+    take(sa, m, f, line);
     return 1;
 }
 
 void sample_asm_flush(sample_asm *sa)
 {
+    release_alone(sa, 0);
     if (sa->started) {
         advance_to(sa, sa->newest + 1);
         report_gap(sa);

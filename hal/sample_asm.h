@@ -4,10 +4,12 @@
  * A sample is one reading of every channel: the four sensor frames
  * FP_FORCE, FP_MOMENT, EMG_A and EMG_B with the same seq. seq is a sample
  * counter modulo 256; the assembler unwraps it into a sample index that
- * keeps counting (index mod 256 == seq). To unwrap across an outage longer
- * than 256 samples it uses the frames' timestamps: the expected index is
- * the newest index plus the elapsed time in periods, and seq picks the
- * nearest index with that residue.
+ * keeps counting. Which index a frame has is judged from its seq and its
+ * time together (seq_timeline.h): a frame on which they disagree is held
+ * (at most SAMPLE_HOLD_MAX frames) until the frames after it show whether
+ * it was alone (late, a bad timestamp, a corrupt seq) or the timeline
+ * changed (an outage longer than 128 samples, a step of the clock, a seq
+ * restart). The time judged is the frame's mono_us, else its t_us.
  *
  * Samples stay open for `window` samples so that late and out-of-order
  * frames can still join them; a complete sample is emitted at once (in
@@ -21,6 +23,14 @@
  *   out of order  a frame for an older sample than the newest seen (still merged)
  *   saturated     a channel at full scale (status bit 0, or the value at the int16 limits)
  *   lead-off      an EMG electrode off (status bit 0)
+ *   time jump     a frame's time disagrees with its seq: one bad stamp (seq kept) or a step of
+ *                 the clock (re-anchored); the samples are unaffected
+ *   time back     a frame stamped earlier than the frame before it
+ *   seq restart   the node's counter restarted while the time went on: re-synchronised
+ *   seq jump      a frame's seq far ahead of its time and its neighbours: discarded
+ * Every sensor frame ends in exactly one of: merged into a sample, a
+ * duplicate, late, or discarded (stats: frames == merged + duplicates +
+ * late + discarded once nothing is held, e.g. after sample_asm_flush).
  */
 #ifndef HAL_SAMPLE_ASM_H
 #define HAL_SAMPLE_ASM_H
@@ -30,10 +40,12 @@
 #include "can_frame.h"
 #include "issues.h"
 #include "rig_bus.h"
+#include "seq_timeline.h"
 
 #define RIG_N_EMG 6
 #define SAMPLE_ASM_MAX_WINDOW 64
 #define SAMPLE_HISTORY 256  /* emitted samples remembered to tell late from duplicate */
+#define SAMPLE_HOLD_MAX 16  /* frames held while the timeline is in doubt (four samples) */
 
 /* parts of a sample (bit numbers in rig_sample.parts) */
 enum { PART_FP_FORCE = 0, PART_FP_MOMENT = 1, PART_EMG_A = 2, PART_EMG_B = 3, N_PARTS = 4 };
@@ -46,7 +58,9 @@ typedef struct rig_sample {
     int64_t index;            /* sample number (unwrapped seq) */
     uint8_t seq;              /* index mod 256, as on the bus */
     uint8_t parts;            /* which frames arrived (bit PART_*) */
-    int64_t t_us;             /* timestamp of the sample's first frame */
+    int64_t t_us;             /* timestamp of the sample's first frame (wall clock, as logged) */
+    int64_t mono_us;          /* its judged time (mono_us, else t_us; the timeline's estimate
+                                 where that frame's time was found wrong); 0 = none */
     long line;                /* log line of the sample's first frame (replay) */
     int16_t raw[N_PARTS][3];  /* channel values as sent */
     double force_n[3];        /* Fx, Fy, Fz, as measured (not zeroed) */
@@ -67,6 +81,8 @@ typedef struct sample_asm_config {
 
 typedef struct sample_asm_stats {
     uint64_t frames;          /* sensor frames accepted */
+    uint64_t merged;          /* of which merged into a sample */
+    uint64_t discarded;       /* of which discarded as faults (seq jump) */
     uint64_t samples;         /* samples emitted */
     uint64_t complete;        /* emitted with all four frames */
     uint64_t incomplete;
@@ -77,7 +93,18 @@ typedef struct sample_asm_stats {
     uint64_t out_of_order;
     uint64_t saturated;       /* samples with any channel saturated */
     uint64_t lead_off;        /* samples with any electrode off */
+    uint64_t time_jumps;      /* frames whose time was not used (bad stamp) or re-anchored the timeline */
+    uint64_t time_backwards;
+    uint64_t seq_restarts;
 } sample_asm_stats;
+
+/* a frame waiting for the frames after it (see above) */
+typedef struct sample_held {
+    rig_msg m;
+    hal_can_frame f;
+    long line;
+    seq_view v;               /* as judged when it arrived */
+} sample_held;
 
 typedef struct sample_asm {
     sample_asm_config cfg;
@@ -90,6 +117,9 @@ typedef struct sample_asm {
     int64_t newest_t_us;
     int64_t gap_start;        /* the current run of missing samples, reported when it ends */
     int64_t gap_len;
+    seq_timeline tl;          /* seq + time -> index */
+    sample_held held[SAMPLE_HOLD_MAX];
+    int n_held;
     sample_asm_stats stats;
     hal_issues *issues;
     rig_sample_fn on_sample;
@@ -104,7 +134,8 @@ void sample_asm_init(sample_asm *sa, const sample_asm_config *cfg, hal_issues *i
  * other messages are ignored (returns 0); sensor frames return 1. */
 int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line);
 
-/* Emit everything still open (end of a trial). */
+/* Emit everything still open (end of a trial); frames still held are
+ * judged alone. */
 void sample_asm_flush(sample_asm *sa);
 
 #endif
