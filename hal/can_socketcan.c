@@ -5,7 +5,14 @@
  *
  * What it does for the rig loop:
  *   - non-blocking raw socket, classic and (reported) CAN FD frames;
- *   - kernel receive timestamps (SO_TIMESTAMP, µs) on every frame;
+ *   - kernel receive timestamps (SO_TIMESTAMP, µs) on every frame: the
+ *     kernel stamps them on CLOCK_REALTIME, which the candump log line
+ *     keeps (t_us); for judging time (mono_us: seq vs time, latency) the
+ *     stamp is moved onto CLOCK_MONOTONIC by the two clocks' offset read
+ *     with the frame. An NTP step or `date -s` then shifts at most the
+ *     frames already queued when it happened (the assembler judges those
+ *     against seq), instead of every frame after it, which aborted a
+ *     landing (issue 15 item 1);
  *   - kernel drops (SO_RXQ_OVFL: the socket's running drop counter arrives
  *     as ancillary data with every frame) turned into HAL_EV_DROPS, emitted
  *     before the frame that revealed them. SO_RXQ_OVFL alone misses drops
@@ -234,6 +241,23 @@ static void from_kernel(const struct canfd_frame *kf, int nbytes, hal_can_frame 
     memcpy(f->data, kf->data, f->len);
 }
 
+/* The kernel's CLOCK_REALTIME receive stamp rt_us (0: none) as the log's
+ * time, and on CLOCK_MONOTONIC for judging: the offset between the two
+ * clocks is read now, bracketed by two monotonic reads so that a
+ * preemption between them does not enter the offset. */
+static void stamp(hal_can_frame *f, int64_t rt_us)
+{
+    int64_t m0 = clock_mono_us();
+    int64_t rt_now = clock_real_us();
+    int64_t m1 = clock_mono_us();
+    int64_t offset_us = rt_now - (m0 + (m1 - m0) / 2);
+    f->t_us = rt_us != 0 ? rt_us : rt_now;
+    f->mono_us = f->t_us - offset_us;
+    if (f->mono_us > m1) {
+        f->mono_us = m1; /* stamped in our future: the offset moved meanwhile; now is the latest it can be */
+    }
+}
+
 static int sc_recv(hal_can *c, hal_can_event *ev)
 {
     sockcan *sc = c->impl;
@@ -307,7 +331,7 @@ static int sc_recv(hal_can *c, hal_can_event *ev)
     memset(ev, 0, sizeof *ev);
     ev->kind = HAL_EV_FRAME;
     from_kernel(&kf, (int)n, &ev->frame);
-    ev->frame.t_us = t_us != 0 ? t_us : clock_real_us();
+    stamp(&ev->frame, t_us);
     if (have_ovfl) {
         hal_can_event frame_ev = *ev;
         if (drops_advance(sc, ovfl, ev)) {

@@ -70,6 +70,7 @@ static void *producer_main(void *arg)
         for (i = 0; i < 4; ++i) {
             int r;
             f[i].t_us = clock_real_us();
+            f[i].mono_us = clock_mono_us(); /* the latency clock (host/rig/can_tap.h) */
             r = p->use_pair ? rig_pair_write(p->fd, &f[i]) : hal_can_send(p->can, &f[i]);
             if (r == 0) {
                 p->sent++;

@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,20 +18,34 @@
 #include "args.h"
 #include "cli.h"
 
+/* Times in the summary and the CSV are on the sample clock (index × period
+ * from the first sample): the seq counter is exact where a log's timestamps
+ * may be wrong (a clock step, a bad stamp; hal/seq_timeline.h), and they
+ * were what made "touchdown at -9.499 s" (issue 15 item 9). */
 typedef struct replay_summary {
     FILE *csv;
-    int64_t first_t_us;
+    double period_ms;
     int have_first;
     int64_t first_index;
     int64_t touchdown_index;
-    int64_t touchdown_t_us;
+    int have_peak[3];           /* a zeroed sample with the force frame came */
     double peak_n[3];           /* max |zeroed force| after zeroing, signed value kept */
-    int64_t peak_t_us[3];
+    int64_t peak_index[3];
+    int peak_saturated[3];      /* the peak sample had that channel at full scale */
+    int have_env[RIG_N_EMG];
     double peak_env_uv[RIG_N_EMG];
-    double peak_env_pct[RIG_N_EMG];
-    int64_t peak_env_t_us[RIG_N_EMG];
+    double peak_env_pct[RIG_N_EMG];  /* NaN without an MVC */
+    int64_t peak_env_index[RIG_N_EMG];
     int csv_error;
 } replay_summary;
+
+static volatile sig_atomic_t replay_stop;
+
+static void on_stop_signal(int sig)
+{
+    (void)sig;
+    replay_stop = 1;
+}
 
 static void csv_header(FILE *f)
 {
@@ -48,73 +63,85 @@ static void csv_header(FILE *f)
     fprintf(f, ",saturated,lead_off,plate_zeroed,touchdown\n");
 }
 
-static void on_sample(void *ctx, const rig_processed *p)
+static void track_peaks(replay_summary *rs, const rig_processed *p)
 {
-    replay_summary *rs = ctx;
     const rig_sample *s = p->sample;
     int c;
-    if (!rs->have_first) {
-        rs->have_first = 1;
-        rs->first_t_us = s->t_us;
-        rs->first_index = s->index;
-    }
-    if (p->touchdown) {
-        rs->touchdown_index = s->index;
-        rs->touchdown_t_us = s->t_us;
-    }
-    if (p->plate_zeroed && (s->parts & 1u)) {
+    if (p->plate_zeroed && (s->parts & (1u << PART_FP_FORCE))) {
         for (c = 0; c < 3; ++c) {
-            if (fabs(p->force_n[c]) > fabs(rs->peak_n[c])) {
+            if (!rs->have_peak[c] || fabs(p->force_n[c]) > fabs(rs->peak_n[c])) {
+                rs->have_peak[c] = 1;
                 rs->peak_n[c] = p->force_n[c];
-                rs->peak_t_us[c] = s->t_us;
+                rs->peak_index[c] = s->index;
+                rs->peak_saturated[c] = (s->saturated >> c) & 1u;
             }
         }
     }
     for (c = 0; c < RIG_N_EMG; ++c) {
-        if (p->emg_env_uv[c] > rs->peak_env_uv[c]) {
+        if (!rs->have_env[c] || p->emg_env_uv[c] > rs->peak_env_uv[c]) {
+            rs->have_env[c] = 1;
             rs->peak_env_uv[c] = p->emg_env_uv[c];
             rs->peak_env_pct[c] = p->emg_pct_mvc[c];
-            rs->peak_env_t_us[c] = s->t_us;
-        }
-    }
-    if (rs->csv != NULL) {
-        FILE *f = rs->csv;
-        fprintf(f, "%lld,%u,%.6f,%u", (long long)s->index, (unsigned)s->seq, (double)(s->t_us - rs->first_t_us) * 1e-6,
-                (unsigned)s->parts);
-        fprintf(f, ",%.1f,%.1f,%.1f,%.2f,%.2f,%.2f,%.1f", p->force_n[0], p->force_n[1], p->force_n[2], p->moment_nm[0],
-                p->moment_nm[1], p->moment_nm[2], s->force_n[2]);
-        for (c = 0; c < RIG_N_EMG; ++c) {
-            fprintf(f, ",%.0f", s->emg_uv[c]);
-        }
-        for (c = 0; c < RIG_N_EMG; ++c) {
-            fprintf(f, ",%.3f", p->emg_env_uv[c]);
-        }
-        for (c = 0; c < RIG_N_EMG; ++c) {
-            if (isnan(p->emg_pct_mvc[c])) {
-                fprintf(f, ",");
-            } else {
-                fprintf(f, ",%.3f", p->emg_pct_mvc[c]);
-            }
-        }
-        if (fprintf(f, ",0x%03X,0x%02X,%d,%d\n", (unsigned)s->saturated, (unsigned)s->lead_off, p->plate_zeroed,
-                    p->touchdown) < 0) {
-            rs->csv_error = 1;
+            rs->peak_env_index[c] = s->index;
         }
     }
 }
 
-static double rel_ms(int64_t t_us, int64_t ref_us)
+static void csv_row(replay_summary *rs, const rig_processed *p)
 {
-    return (double)(t_us - ref_us) / 1000.0;
+    const rig_sample *s = p->sample;
+    FILE *f = rs->csv;
+    int c;
+    fprintf(f, "%lld,%u,%.6f,%u", (long long)s->index, (unsigned)s->seq,
+            (double)(s->index - rs->first_index) * rs->period_ms * 1e-3, (unsigned)s->parts);
+    fprintf(f, ",%.1f,%.1f,%.1f,%.2f,%.2f,%.2f,%.1f", p->force_n[0], p->force_n[1], p->force_n[2], p->moment_nm[0],
+            p->moment_nm[1], p->moment_nm[2], s->force_n[2]);
+    for (c = 0; c < RIG_N_EMG; ++c) {
+        fprintf(f, ",%.0f", s->emg_uv[c]);
+    }
+    for (c = 0; c < RIG_N_EMG; ++c) {
+        fprintf(f, ",%.3f", p->emg_env_uv[c]);
+    }
+    for (c = 0; c < RIG_N_EMG; ++c) {
+        if (isnan(p->emg_pct_mvc[c])) {
+            fprintf(f, ",");
+        } else {
+            fprintf(f, ",%.3f", p->emg_pct_mvc[c]);
+        }
+    }
+    if (fprintf(f, ",0x%03X,0x%02X,%d,%d\n", (unsigned)s->saturated, (unsigned)s->lead_off, p->plate_zeroed,
+                p->touchdown) < 0) {
+        rs->csv_error = 1;
+    }
 }
 
-static void print_summary(const char *path, const rig_input *ri, const replay_summary *rs)
+static void on_sample(void *ctx, const rig_processed *p)
+{
+    replay_summary *rs = ctx;
+    const rig_sample *s = p->sample;
+    if (!rs->have_first) {
+        rs->have_first = 1;
+        rs->first_index = s->index;
+    }
+    if (p->touchdown) {
+        rs->touchdown_index = s->index;
+    }
+    track_peaks(rs, p);
+    if (rs->csv != NULL) {
+        csv_row(rs, p);
+    }
+}
+
+/* ms between two samples on the sample clock */
+static double rel_ms(const replay_summary *rs, int64_t index, int64_t ref)
+{
+    return (double)(index - ref) * rs->period_ms;
+}
+
+static void print_counts(const char *path, const rig_input *ri)
 {
     const sample_asm_stats *a = &ri->assembly.stats;
     const hal_issues *is = &ri->issues;
-    const forceplate *fp = &ri->plate;
-    static const char *const axis[3] = { "Fx", "Fy", "Fz" };
-    int c;
     printf("trial %s\n", path);
     printf("frames:   %llu received, %llu decoded (%llu sensor, %llu touchdown-state, %llu command, %llu controller output)\n",
            (unsigned long long)ri->stats.frames, (unsigned long long)ri->stats.decoded,
@@ -130,32 +157,67 @@ static void print_summary(const char *path, const rig_input *ri, const replay_su
     printf("losses:   %llu frame(s) dropped before reading (log notes), %llu not logged (recorder overflow notes)\n",
            (unsigned long long)is->amount[HAL_ISSUE_KERNEL_DROPS],
            (unsigned long long)is->amount[HAL_ISSUE_RECORDER_OVERFLOW]);
+    if (a->time_jumps + a->time_backwards + a->seq_restarts + a->discarded > 0) {
+        printf("timing:   %llu timestamp jump(s), %llu step(s) back, %llu seq restart(s), %llu frame(s) discarded "
+               "(seq far ahead of its time); sample times are by seq\n",
+               (unsigned long long)a->time_jumps, (unsigned long long)a->time_backwards,
+               (unsigned long long)a->seq_restarts, (unsigned long long)a->discarded);
+    }
+}
+
+static void print_peak(const replay_summary *rs, int c, int64_t ref, const char *from)
+{
+    static const char *const axis[3] = { "Fx", "Fy", "Fz" };
+    if (!rs->have_peak[c]) {
+        printf("peak %s:  none (no zeroed sample with the force frame)\n", axis[c]);
+    } else if (rs->peak_n[c] == 0.0) {
+        printf("peak %s:  0.0 N (the channel stayed at 0 after zeroing)\n", axis[c]);
+    } else {
+        printf("peak %s:  %.1f N at %+.1f ms from %s%s\n", axis[c], rs->peak_n[c],
+               rel_ms(rs, rs->peak_index[c], ref), from,
+               rs->peak_saturated[c] ? " (saturated: the channel was at full scale, the true peak may be higher)" : "");
+    }
+}
+
+static void print_emg(const replay_summary *rs, const rig_input_config *cfg, int64_t ref, const char *from)
+{
+    int c;
+    for (c = 0; c < RIG_N_EMG; ++c) {
+        if (!rs->have_env[c]) {
+            printf("EMG %-18s none\n", rig_emg_names[c]);
+            continue;
+        }
+        printf("EMG %-18s envelope peak %7.1f uV", rig_emg_names[c], rs->peak_env_uv[c]);
+        /* % MVC only with an MVC to divide by (--mvc-uv) */
+        if (cfg->mvc_uv[c] > 0.0 && !isnan(rs->peak_env_pct[c])) {
+            printf(" = %6.1f %% MVC", rs->peak_env_pct[c]);
+        }
+        printf(" at %+.1f ms from %s\n", rel_ms(rs, rs->peak_env_index[c], ref), from);
+    }
+}
+
+static void print_summary(const char *path, const rig_input *ri, const rig_input_config *cfg,
+                          const replay_summary *rs)
+{
+    const hal_issues *is = &ri->issues;
+    const forceplate *fp = &ri->plate;
+    int c;
+    print_counts(path, ri);
     printf("plate:    offset Fx %.2f N, Fy %.2f N, Fz %.2f N (mean of %d samples before the %d pre-trigger samples)\n",
            fp->offset[0], fp->offset[1], fp->offset[2], fp->cfg.zero_window, fp->cfg.pretrigger);
     if (fp->touched_down) {
         printf("touchdown: sample %lld (seq %lld) at %.3f s from the first sample (Fz >= %.1f N zeroed); "
                "%d pre-trigger samples kept\n",
                (long long)rs->touchdown_index, (long long)(rs->touchdown_index % 256),
-               rel_ms(rs->touchdown_t_us, rs->first_t_us) / 1000.0, fp->cfg.threshold_n, fp->n_kept);
-        for (c = 0; c < 3; ++c) {
-            printf("peak %s:  %.1f N at %+.1f ms from touchdown\n", axis[c], rs->peak_n[c],
-                   rel_ms(rs->peak_t_us[c], rs->touchdown_t_us));
-        }
+               rel_ms(rs, rs->touchdown_index, rs->first_index) / 1000.0, fp->cfg.threshold_n, fp->n_kept);
     } else {
         printf("touchdown: none (Fz never reached %.1f N above the offset)\n", fp->cfg.threshold_n);
-        for (c = 0; c < 3; ++c) {
-            printf("peak %s:  %.1f N at %.3f s from the first sample\n", axis[c], rs->peak_n[c],
-                   rel_ms(rs->peak_t_us[c], rs->first_t_us) / 1000.0);
-        }
     }
-    for (c = 0; c < RIG_N_EMG; ++c) {
-        int64_t ref = fp->touched_down ? rs->touchdown_t_us : rs->first_t_us;
-        printf("EMG %-18s envelope peak %7.1f uV", rig_emg_names[c], rs->peak_env_uv[c]);
-        if (!isnan(rs->peak_env_pct[c])) {
-            printf(" = %6.1f %% MVC", rs->peak_env_pct[c]);
-        }
-        printf(" at %+.1f ms from %s\n", rel_ms(rs->peak_env_t_us[c], ref), fp->touched_down ? "touchdown" : "start");
+    for (c = 0; c < 3; ++c) {
+        print_peak(rs, c, fp->touched_down ? rs->touchdown_index : rs->first_index,
+                   fp->touched_down ? "touchdown" : "the first sample");
     }
+    print_emg(rs, cfg, fp->touched_down ? rs->touchdown_index : rs->first_index, fp->touched_down ? "touchdown" : "start");
     printf("conditions: %llu\n", (unsigned long long)hal_issues_total(is));
     hal_issues_summary(is, stdout);
 }
@@ -186,7 +248,39 @@ static void help(void)
            "1 unreadable log or write error, 2 usage error.\n");
 }
 
-int cmd_replay(int argc, char **argv)
+typedef struct replay_opts {
+    const char *log;
+    const char *csv_path;
+    const char *record_path;
+    int timed;
+    int strict;
+    long max_reports;
+    rig_input_config cfg;
+} replay_opts;
+
+/* one option of getopt's; CLI_OK, CLI_USAGE, or -1 for --help */
+static int replay_opt(int opt, const char *arg, const char *bad, replay_opts *o)
+{
+    switch (opt) {
+    case 'c': o->csv_path = arg; return CLI_OK;
+    case 'r': o->record_path = arg; return CLI_OK;
+    case 't': o->timed = 1; return CLI_OK;
+    case 's': o->strict = 1; return CLI_OK;
+    case 'm':
+        return cli_arg_reals("replay", "--mvc-uv", arg, RIG_N_EMG, (cli_range){ 0.0, 1e9, 1, 0, "uV" },
+                             o->cfg.mvc_uv);
+    case 'T':
+        return cli_arg_real("replay", "--threshold-n", arg, (cli_range){ 0.0, 1e5, 1, 1, "N" },
+                            &o->cfg.plate.threshold_n);
+    case 'z': return cli_arg_int("replay", "--zero-window", arg, 1, FP_MAX_WINDOW, &o->cfg.plate.zero_window);
+    case 'p': return cli_arg_int("replay", "--pretrigger", arg, 1, FP_MAX_PRETRIGGER, &o->cfg.plate.pretrigger);
+    case 'n': return cli_arg_long("replay", "--max-reports", arg, 0, 1000000, &o->max_reports);
+    case 'h': help(); return -1;
+    default: return cli_usage_error("replay", "unknown or incomplete option '%s'", bad);
+    }
+}
+
+static int parse_opts(int argc, char **argv, replay_opts *o)
 {
     static const struct option opts[] = {
         { "csv", required_argument, NULL, 'c' },         { "record", required_argument, NULL, 'r' },
@@ -195,60 +289,15 @@ int cmd_replay(int argc, char **argv)
         { "pretrigger", required_argument, NULL, 'p' },  { "max-reports", required_argument, NULL, 'n' },
         { "strict", no_argument, NULL, 's' },            { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
-    const char *csv_path = NULL;
-    const char *record_path = NULL;
-    int timed = 0;
-    int strict = 0;
-    long max_reports = 20;
-    rig_input_config cfg;
-    static rig_input ri;
-    static replay_summary rs;
-    hal_can *can = NULL;
-    hal_recorder *rec = NULL;
-    hal_recorder_stats rst;
     int opt;
-    int r;
-    int rc = CLI_OK;
-    memset(&cfg, 0, sizeof cfg);
-    memset(&rs, 0, sizeof rs);
+    memset(o, 0, sizeof *o);
+    o->max_reports = 20;
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        switch (opt) {
-        case 'c': csv_path = optarg; break;
-        case 'r': record_path = optarg; break;
-        case 't': timed = 1; break;
-        case 's': strict = 1; break;
-        case 'm':
-            if (cli_arg_reals("replay", "--mvc-uv", optarg, RIG_N_EMG, (cli_range){ 0.0, 1e9, 1, 0, "uV" },
-                              cfg.mvc_uv) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'T':
-            if (cli_arg_real("replay", "--threshold-n", optarg, (cli_range){ 0.0, 1e5, 1, 1, "N" },
-                             &cfg.plate.threshold_n) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'z':
-            if (cli_arg_int("replay", "--zero-window", optarg, 1, FP_MAX_WINDOW, &cfg.plate.zero_window) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'p':
-            if (cli_arg_int("replay", "--pretrigger", optarg, 1, FP_MAX_PRETRIGGER, &cfg.plate.pretrigger) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'n':
-            if (cli_arg_long("replay", "--max-reports", optarg, 0, 1000000, &max_reports) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'h': help(); return CLI_OK;
-        default:
-            return cli_usage_error("replay", "unknown or incomplete option '%s'", argv[optind - 1]);
+        int r = replay_opt(opt, optarg, argv[optind - 1], o);
+        if (r != CLI_OK) {
+            return r;
         }
     }
     if (optind >= argc) {
@@ -257,67 +306,146 @@ int cmd_replay(int argc, char **argv)
     if (optind + 1 < argc) {
         return cli_usage_error("replay", "unexpected argument '%s'", argv[optind + 1]);
     }
-    r = hal_replay_open(&can, argv[optind], timed ? HAL_REPLAY_TIMED : HAL_REPLAY_FAST);
+    o->log = argv[optind];
+    return CLI_OK;
+}
+
+/* the log, the CSV (with its header) and the recorder; CLI_OK or CLI_FAIL (all closed) */
+static int open_io(const replay_opts *o, hal_can **can, replay_summary *rs, hal_recorder **rec)
+{
+    int r = hal_replay_open(can, o->log, o->timed ? HAL_REPLAY_TIMED : HAL_REPLAY_FAST);
     if (r < 0) {
-        fprintf(stderr, "landing replay: %s: %s\n", argv[optind], strerror(-r));
+        fprintf(stderr, "landing replay: %s: %s\n", o->log, strerror(-r));
         return CLI_FAIL;
     }
-    if (csv_path != NULL) {
-        rs.csv = fopen(csv_path, "w");
-        if (rs.csv == NULL) {
-            fprintf(stderr, "landing replay: %s: %s\n", csv_path, strerror(errno));
-            hal_can_close(can);
+    if (o->csv_path != NULL) {
+        rs->csv = fopen(o->csv_path, "w");
+        if (rs->csv == NULL) {
+            fprintf(stderr, "landing replay: %s: %s\n", o->csv_path, strerror(errno));
+            hal_can_close(*can);
             return CLI_FAIL;
         }
-        csv_header(rs.csv);
+        csv_header(rs->csv);
     }
-    if (record_path != NULL) {
-        r = hal_recorder_open(&rec, record_path, "can0", 0);
+    if (o->record_path != NULL) {
+        r = hal_recorder_open(rec, o->record_path, "can0", 0);
         if (r < 0) {
-            fprintf(stderr, "landing replay: %s: %s\n", record_path, strerror(-r));
-            if (rs.csv != NULL) {
-                fclose(rs.csv);
+            fprintf(stderr, "landing replay: %s: %s\n", o->record_path, strerror(-r));
+            if (rs->csv != NULL) {
+                fclose(rs->csv);
             }
-            hal_can_close(can);
+            hal_can_close(*can);
             return CLI_FAIL;
         }
     }
-    if (rig_input_init(&ri, can, rec, &cfg, argv[optind], (unsigned)max_reports, hal_issue_print_file, stderr,
-                       on_sample, &rs) != 0) {
-        fprintf(stderr, "landing replay: invalid configuration\n");
-        rc = CLI_FAIL;
-    }
-    while (rc == CLI_OK && !ri.ended) {
-        r = rig_input_poll(&ri, 4096);
+    return CLI_OK;
+}
+
+/* read the log to its end or a signal; CLI_OK or CLI_FAIL (a read error) */
+static int read_log(const replay_opts *o, hal_can *can, rig_input *ri)
+{
+    while (!ri->ended) {
+        int r;
+        if (replay_stop) {
+            fprintf(stderr, "landing replay: %s: stopped by a signal after %llu frames; the summary covers the "
+                            "log up to there\n", o->log, (unsigned long long)ri->stats.frames);
+            return CLI_OK;
+        }
+        r = rig_input_poll(ri, 4096);
         if (r < 0) {
-            fprintf(stderr, "landing replay: %s: read error: %s\n", argv[optind], strerror(-r));
-            rc = CLI_FAIL;
-        } else if (r == 0) {
+            fprintf(stderr, "landing replay: %s: read error: %s\n", o->log, strerror(-r));
+            return CLI_FAIL;
+        }
+        if (r == 0) {
             hal_can_wait(can, 100);
         }
     }
-    rig_input_finish(&ri);
+    return CLI_OK;
+}
+
+/* close the outputs; CLI_FAIL on any write error (each named) */
+static int close_io(const replay_opts *o, hal_recorder *rec, replay_summary *rs)
+{
+    int rc = CLI_OK;
     if (rec != NULL) {
-        r = hal_recorder_close(rec, &rst);
+        hal_recorder_stats rst;
+        int r = hal_recorder_close(rec, &rst);
         if (r < 0) {
-            fprintf(stderr, "landing replay: %s: write error: %s\n", record_path, strerror(-r));
+            fprintf(stderr, "landing replay: %s: write error: %s\n", o->record_path, strerror(-r));
             rc = CLI_FAIL;
         }
         if (rst.frames_lost > 0) {
             fprintf(stderr, "landing replay: %s: %llu frame(s) not recorded (queue full; noted in the log)\n",
-                    record_path, (unsigned long long)rst.frames_lost);
+                    o->record_path, (unsigned long long)rst.frames_lost);
         }
     }
-    if (rs.csv != NULL && (fclose(rs.csv) != 0 || rs.csv_error)) {
-        fprintf(stderr, "landing replay: %s: write error\n", csv_path);
+    if (rs->csv != NULL && (fclose(rs->csv) != 0 || rs->csv_error)) {
+        fprintf(stderr, "landing replay: %s: write error\n", o->csv_path);
         rc = CLI_FAIL;
     }
-    hal_can_close(can);
+    rs->csv = NULL;
+    return rc;
+}
+
+/* SIGINT/SIGTERM end the reading; the rows written stay whole, the summary is printed */
+static void catch_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+int cmd_replay(int argc, char **argv)
+{
+    static rig_input ri;
+    static replay_summary rs;
+    replay_opts o;
+    hal_can *can = NULL;
+    hal_recorder *rec = NULL;
+    int rc = parse_opts(argc, argv, &o);
+    if (rc != CLI_OK) {
+        return rc < 0 ? CLI_OK : rc;
+    }
+    memset(&rs, 0, sizeof rs);
+    replay_stop = 0;
+    if (open_io(&o, &can, &rs, &rec) != CLI_OK) {
+        return CLI_FAIL;
+    }
+    catch_signals();
+    if (rig_input_init(&ri, can, rec, &o.cfg, o.log, (unsigned)o.max_reports, hal_issue_print_file, stderr,
+                       on_sample, &rs) != 0) {
+        fprintf(stderr, "landing replay: invalid configuration\n");
+        rc = CLI_FAIL;
+    } else {
+        rs.period_ms = (double)ri.assembly.cfg.period_us / 1000.0;
+        rc = read_log(&o, can, &ri);
+        rig_input_finish(&ri);
+    }
+    if (close_io(&o, rec, &rs) != CLI_OK) {
+        rc = CLI_FAIL;
+    }
     if (rc == CLI_OK) {
-        print_summary(argv[optind], &ri, &rs);
-        if (strict && hal_issues_total(&ri.issues) > 0) {
+        print_summary(o.log, &ri, &o.cfg, &rs);
+        if (replay_stop) {
+            printf("stopped:  by a signal after %llu frames: this summary covers the log up to there\n",
+                   (unsigned long long)ri.stats.frames);
+        }
+        if (o.timed && can->stats.time_jumps > 0) {
+            printf("pacing:   %llu step(s) of the log's time back or forward by more than %d s, not waited for\n",
+                   (unsigned long long)can->stats.time_jumps, HAL_REPLAY_MAX_PAUSE_US / 1000000);
+        }
+        if (o.strict && hal_issues_total(&ri.issues) > 0) {
+            rc = CLI_FAIL;
+        }
+        /* a full disk or a closed pipe must not pass for a summary written */
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            fprintf(stderr, "landing replay: the summary could not be written: %s\n", strerror(errno));
             rc = CLI_FAIL;
         }
     }
+    hal_can_close(can);
     return rc;
 }

@@ -17,9 +17,11 @@ static int tap_recv(hal_can *c, hal_can_event *ev)
             t->last_id = ev->frame.id;
             t->last_flags = ev->frame.flags;
             t->last_t_us = ev->frame.t_us;
-            t->last_arrival_us = ev->frame.t_us;
+            /* the latency clock is CLOCK_MONOTONIC: the kernel's stamp moved onto it
+             * (hal/can_socketcan.c), or the time the frame was read */
+            t->last_arrival_us = ev->frame.mono_us != 0 ? ev->frame.mono_us : clock_mono_us();
             if (t->arrival_now) {
-                t->last_arrival_us = clock_real_us();
+                t->last_arrival_us = clock_mono_us();
             }
         }
     }

@@ -16,9 +16,10 @@ typedef struct rig_tap {
     uint32_t last_id;
     uint8_t last_flags;
     int64_t last_t_us;        /* the frame's receive time (kernel timestamp, or the log's) */
-    int64_t last_arrival_us;  /* when it arrived, for the latency clock: last_t_us, or with
-                                 arrival_now the time it was read here (CLOCK_REALTIME) —
-                                 for a replayed log, whose own times are the recording's */
+    int64_t last_arrival_us;  /* when it arrived, on CLOCK_MONOTONIC (the latency clock): the
+                                 frame's mono_us (the kernel's stamp), or with arrival_now
+                                 (or no stamp) the time it was read here — for a replayed
+                                 log, whose own times are the recording's */
     int arrival_now;
 } rig_tap;
 

@@ -443,7 +443,7 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     }
     e->next_index = index + 1;
     e->n.samples++;
-    burst_check(e, s->t_us, index);
+    burst_check(e, s->mono_us != 0 ? s->mono_us : s->t_us, index); /* the judged time (hal/sample_asm.h) */
     if (have_fz) {
         e->last_fz_n = p->force_n[2];
     }

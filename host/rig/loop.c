@@ -91,7 +91,9 @@ static void gather(const rig_loop *L, rig_status_counts *c)
                       issue_events(L, HAL_ISSUE_WRONG_DLC) + issue_events(L, HAL_ISSUE_RTR) +
                       issue_events(L, HAL_ISSUE_FD_FRAME) + issue_events(L, HAL_ISSUE_EXTENDED_ID) +
                       issue_events(L, HAL_ISSUE_DUPLICATE) + issue_events(L, HAL_ISSUE_LATE) +
-                      issue_events(L, HAL_ISSUE_OUT_OF_ORDER);
+                      issue_events(L, HAL_ISSUE_OUT_OF_ORDER) + issue_events(L, HAL_ISSUE_TIME_JUMP) +
+                      issue_events(L, HAL_ISSUE_TIME_BACKWARDS) + issue_events(L, HAL_ISSUE_SEQ_RESTART) +
+                      issue_events(L, HAL_ISSUE_SEQ_JUMP);
     c->bus_errors = issue_events(L, HAL_ISSUE_ERROR_FRAME);
     c->drops = kernel + rec + __atomic_load_n(&L->log.lost, __ATOMIC_ACQUIRE);
     c->link_downs = issue_events(L, HAL_ISSUE_LINK_DOWN);
@@ -122,7 +124,7 @@ static void emit(void *ctx, const hal_can_frame *f, int64_t sample_index, int he
     tx.t_us = L->o->live ? clock_real_us() : L->cur_t_us;
     r = rig_input_send(&L->ri, &tx);
     if (r == 0 && L->o->live && tx.id == RIG_ID_PRED_GRF && !held) {
-        int64_t lat = clock_real_us() - L->tap.last_arrival_us;
+        int64_t lat = clock_mono_us() - L->tap.last_arrival_us;
         if (lat > DEADLINE_US) {
             if (L->deadline_misses < 20) {
                 char line[160];
