@@ -24,6 +24,8 @@ typedef struct entry {
 struct hal_recorder {
     pthread_mutex_t mu;
     pthread_cond_t cv;
+    pthread_cond_t space;    /* the writer took entries out (blocking mode waits on it) */
+    int blocking;
     pthread_t thread;
     entry *q;
     int cap;
@@ -83,6 +85,9 @@ static void *writer(void *arg)
             batch[n++] = r->q[r->head];
             r->head = (r->head + 1) % r->cap;
             r->count--;
+        }
+        if (n > 0) {
+            pthread_cond_broadcast(&r->space);
         }
         done = r->closing && r->count == 0;
         pthread_mutex_unlock(&r->mu);
@@ -152,6 +157,7 @@ int hal_recorder_open(hal_recorder **out, const char *path, const char *iface, i
     }
     pthread_mutex_init(&r->mu, NULL);
     pthread_cond_init(&r->cv, NULL);
+    pthread_cond_init(&r->space, NULL);
     e = pthread_create(&r->thread, NULL, writer, r);
     if (e != 0) {
         if (r->owns_fp) {
@@ -159,6 +165,7 @@ int hal_recorder_open(hal_recorder **out, const char *path, const char *iface, i
         }
         pthread_mutex_destroy(&r->mu);
         pthread_cond_destroy(&r->cv);
+        pthread_cond_destroy(&r->space);
         free(r->q);
         free(r);
         return -e;
@@ -178,6 +185,10 @@ static int push(hal_recorder *r, const entry *e)
     int was_empty;
     int rc = 0;
     pthread_mutex_lock(&r->mu);
+    while (r->blocking && r->count >= r->cap - 1) {
+        pthread_cond_signal(&r->cv);
+        pthread_cond_wait(&r->space, &r->mu); /* offline: wait for the writer, lose nothing */
+    }
     was_empty = r->count == 0;
     if (r->count < r->cap - 1) {
         r->q[(r->head + r->count) % r->cap] = *e;
@@ -233,6 +244,13 @@ int hal_recorder_drops(hal_recorder *r, uint32_t dropped, uint32_t total)
     return push(r, &e);
 }
 
+void hal_recorder_set_blocking(hal_recorder *r, int on)
+{
+    pthread_mutex_lock(&r->mu);
+    r->blocking = on;
+    pthread_mutex_unlock(&r->mu);
+}
+
 void hal_recorder_stats_get(hal_recorder *r, hal_recorder_stats *out)
 {
     pthread_mutex_lock(&r->mu);
@@ -269,6 +287,7 @@ int hal_recorder_close(hal_recorder *r, hal_recorder_stats *out)
     }
     pthread_mutex_destroy(&r->mu);
     pthread_cond_destroy(&r->cv);
+    pthread_cond_destroy(&r->space);
     free(r->q);
     free(r);
     return rc;

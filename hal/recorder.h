@@ -47,6 +47,11 @@ int hal_recorder_frame(hal_recorder *r, const hal_can_frame *f);
 /* Queue a DROPCOUNT note: dropped new frames, total so far. */
 int hal_recorder_drops(hal_recorder *r, uint32_t dropped, uint32_t total);
 
+/* Blocking mode (for offline runs, where nothing waits on the caller): a
+ * full queue makes hal_recorder_frame wait for the writer instead of
+ * losing the frame. Off by default (the live loop must never wait). */
+void hal_recorder_set_blocking(hal_recorder *r, int on);
+
 /* A consistent snapshot of the counters (may be called at any time). */
 void hal_recorder_stats_get(hal_recorder *r, hal_recorder_stats *out);
 

@@ -482,6 +482,14 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     }
 }
 
+void rig_engine_finish(rig_engine *e)
+{
+    if (e->state == RIG_LANDING) {
+        /* the input ended inside the window: the landing still gets its line, saying so */
+        landing_end(e, RIG_DONE, "ended with the input");
+    }
+}
+
 void rig_engine_eval_forecasts(rig_engine *e, const int32_t *bases, int n)
 {
     int i;

@@ -157,6 +157,10 @@ int rig_engine_idle(rig_engine *e, long max_steps);
 void rig_engine_td(rig_engine *e, const rig_msg *m);
 void rig_engine_cmd(rig_engine *e, const rig_msg *m);
 
+/* The input ended (log, signal, --seconds): a landing still open ends here,
+ * with its line in the event log. */
+void rig_engine_finish(rig_engine *e);
+
 /* Evaluate forecasts from these landing samples (ms after touchdown) in
  * every landing, alongside the normal ones (offline use: it costs a whole
  * forecast per base on the sample path). */

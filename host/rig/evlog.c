@@ -9,10 +9,18 @@
 #include <string.h>
 #include <time.h>
 
+static void write_error(rig_evlog *l)
+{
+    l->write_errors++;
+    if (l->first_errno == 0) {
+        l->first_errno = errno != 0 ? errno : EIO;
+    }
+}
+
 static void write_out(rig_evlog *l, const char *s)
 {
     if (fputs(s, l->out) < 0 || fputc('\n', l->out) == EOF) {
-        l->write_errors++;
+        write_error(l);
     }
     l->written++;
 }
@@ -36,7 +44,7 @@ static void drain(rig_evlog *l)
         l->lost_reported = lost;
     }
     if (fflush(l->out) != 0) {
-        l->write_errors++;
+        write_error(l);
     }
 }
 
@@ -126,13 +134,14 @@ int rig_evlog_close(rig_evlog *l)
         pthread_join(l->thread, NULL);
         sem_destroy(&l->wake);
         l->started = 0;
-    } else if (l->out != NULL) {
-        fflush(l->out);
+    } else if (l->out != NULL && fflush(l->out) != 0) {
+        /* buffered lines fail here, not at fputs: a full disk must not pass for a log written */
+        write_error(l);
+    }
+    if (l->owns_out && l->out != NULL && fclose(l->out) != 0) {
+        write_error(l);
     }
     err = l->write_errors;
-    if (l->owns_out && l->out != NULL && fclose(l->out) != 0) {
-        err++;
-    }
     l->out = NULL;
     return err ? -1 : 0;
 }

@@ -31,6 +31,7 @@ typedef struct rig_evlog {
     uint64_t lost;            /* atomic */
     uint64_t lost_reported;
     int write_errors;
+    int first_errno;          /* of the first failed write, 0 none */
     int quit;
     sem_t wake;
     pthread_t thread;

@@ -62,6 +62,7 @@ typedef struct rig_loop_stats {
     uint64_t tx_failed;
     uint64_t kernel_drops;
     uint64_t recorder_lost;
+    uint64_t pred_lost;           /* PRED_* frames --pred-out's queue refused (live only; offline waits) */
     uint64_t evlog_lost;
     uint64_t deadline_misses;     /* PRED_GRF later than one sample period */
     rig_latency *lat;             /* PRED_GRF latency (live); caller-owned, may be NULL */
