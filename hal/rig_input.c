@@ -16,6 +16,10 @@ static void on_assembled(void *ctx, const rig_sample *s)
     p.sample = s;
     p.touchdown = forceplate_step(&ri->plate, s, p.force_n, p.moment_nm);
     p.plate_zeroed = ri->plate.zeroed;
+    if (p.touchdown) {
+        p.pre = ri->plate.kept; /* the onset before the trigger: where the contact was */
+        p.n_pre = ri->plate.n_kept;
+    }
     for (c = 0; c < RIG_N_EMG; ++c) {
         int part = c < 3 ? PART_EMG_A : PART_EMG_B;
         if (s->parts & (1u << part)) {

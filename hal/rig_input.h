@@ -40,6 +40,8 @@ typedef struct rig_processed {
     double emg_pct_mvc[RIG_N_EMG];/* envelope, % MVC (NaN without MVC) */
     int plate_zeroed;             /* the offset window was full */
     int touchdown;                /* this sample is the touchdown */
+    const fp_kept *pre;           /* touchdown: the plate's pre-trigger samples (oldest first), else NULL */
+    int n_pre;
 } rig_processed;
 
 typedef void (*rig_processed_fn)(void *ctx, const rig_processed *p);

@@ -142,35 +142,34 @@ static int frames_equal(const harness *a, const harness *b)
     return frames_equal_q(a, b, 0);
 }
 
-static void test_ramps_equal_simulate(void)
+/* PRED_GRF / PRED_INTERNAL of h against simulate's run: sample j is the
+ * model at n_back + 2 j steps from the contact (the first of the sample's
+ * two steps; n_back: the steps from the fitted contact to the trigger
+ * sample), as the zeroed plate reads it (never below zero). */
+static void check_vs_simulate(const harness *hh, int n_back)
 {
-    rig_cycle c;
     gm_run_info info;
     int i;
     int j = 0;
     int mism = 0;
     int mism_int = 0;
-    TEST_CASE("ramps: PRED_GRF and PRED_INTERNAL are landing simulate's model run, sample for sample");
-    cycle(&c, 1);
-    CHECK(h_init(&h, &prof_ramps, &ms_ramps, RIG_FC_SYNC) == 0);
-    h_samples(&h, &c, 0, 999);
-    h_finish(&h);
     tr.n = 0;
-    gm_run_q(&ms_ramps.spec[0], prof_ramps.landing_samples * 0.001, on_sim, &tr, &info);
-    CHECK(tr.n == 2 * prof_ramps.landing_samples);
-    CHECK(h_count(&h, RIG_ID_PRED_GRF, 0) == prof_ramps.landing_samples);
-    for (i = 0; i < h.n_out; ++i) {
-        const hal_can_frame *f = &h.out[i];
+    gm_run_q(&ms_ramps.spec[0], prof_ramps.landing_samples * 0.001 + n_back * 0.0005 + 0.001, on_sim, &tr, &info);
+    CHECK(tr.n >= n_back + 2 * prof_ramps.landing_samples);
+    CHECK(h_count(hh, RIG_ID_PRED_GRF, 0) == prof_ramps.landing_samples);
+    for (i = 0; i < hh->n_out; ++i) {
+        const hal_can_frame *f = &hh->out[i];
         if (f->id == RIG_ID_PRED_GRF) {
-            int k = 2 * j; /* the first of the sample's two model steps */
-            if (raw16(f, 0) != enc(tr.fz[k], 0.5)) {
+            int k = n_back + 2 * j; /* the first of the sample's two model steps */
+            double want = tr.fz[k] < 0.0 ? 0.0 : tr.fz[k];
+            if (raw16(f, 0) != enc(want, 0.5)) {
                 if (mism++ < 3) {
-                    printf("  sample %d: PRED_GRF Fz raw %d, simulate %d\n", j, raw16(f, 0), enc(tr.fz[k], 0.5));
+                    printf("  sample %d: PRED_GRF Fz raw %d, simulate %d\n", j, raw16(f, 0), enc(want, 0.5));
                 }
             }
             j++;
         } else if (f->id == RIG_ID_PRED_INTERNAL) {
-            int k = 2 * (j - 1);
+            int k = n_back + 2 * (j - 1);
             if (raw16(f, 0) != enc(tr.jrf_ankle[k], 1.0) || raw16(f, 2) != enc(tr.jrf_knee[k], 1.0) ||
                 raw16(f, 4) != enc(tr.shank[k], 0.1)) {
                 mism_int++;
@@ -178,8 +177,34 @@ static void test_ramps_equal_simulate(void)
         }
     }
     CHECK_MSG(mism == 0, "%d of %d PRED_GRF differ from simulate", mism, j);
-    CHECK(mism_int == 0 && h_count(&h, RIG_ID_PRED_INTERNAL, 0) == prof_ramps.landing_samples / 10);
-    CHECK(h.e.n.landings == 1 && h.e.n.overflow_samples == 0);
+    CHECK(mism_int == 0 && h_count(hh, RIG_ID_PRED_INTERNAL, 0) == prof_ramps.landing_samples / 10);
+    CHECK(hh->e.n.landings == 1 && hh->e.n.overflow_samples == 0);
+}
+
+static void test_ramps_equal_simulate(void)
+{
+    rig_cycle c;
+    int i;
+    int j = 0;
+    TEST_CASE("ramps, model from the trigger sample (model_start = trigger): PRED_GRF and PRED_INTERNAL are "
+              "landing simulate's run, sample for sample");
+    cycle(&c, 1);
+    prof_ramps.model_start = RIG_START_AT_TRIGGER;
+    CHECK(h_init(&h, &prof_ramps, &ms_ramps, RIG_FC_SYNC) == 0);
+    h_samples(&h, &c, 0, 999);
+    h_finish(&h);
+    CHECK(h.e.n_back == 0);
+    check_vs_simulate(&h, 0);
+    h_free(&h);
+    prof_ramps.model_start = RIG_START_AT_CONTACT;
+    TEST_CASE("ramps, model from the fitted contact (the profile's): the same run, n_back steps on, sample for sample");
+    cycle(&c, 1);
+    CHECK(h_init(&h, &prof_ramps, &ms_ramps, RIG_FC_SYNC) == 0);
+    h_samples(&h, &c, 0, 999);
+    h_finish(&h);
+    printf("  contact fitted %.2f ms before the trigger: %d steps\n", h.e.contact_lag_s * 1e3, (int)h.e.n_back);
+    CHECK(h.e.contact_lag_s >= 0.0 && h.e.n_back >= 1 && h.e.n_back <= 2 * prof_ramps.contact_max_samples);
+    check_vs_simulate(&h, (int)h.e.n_back);
     TEST_CASE("ramps: every forecast equals the landing's final peak (nothing ahead is unknown)");
     {
         double peak = -1e9;

@@ -12,6 +12,7 @@
 #include "hal/candump_log.h"
 #include "hal/rig_bus.h"
 #include "host/model/series.h"
+#include "host/model/touchdown.h"
 
 #define SAMPLE_US 1000
 #define T0_US 1700000000000000ll /* arbitrary epoch of the first sample */
@@ -172,12 +173,30 @@ static double rest_plate_n(const trial_model *truth)
     return w;
 }
 
+/* TD_BODY carries the trunk's angle from the vertical and its rate (+
+ * forward, host/rig/td_frames.h): those of the touchdown state itself,
+ * whichever way the trial gave its posture (a trunk angle, a shank angle,
+ * the CoM's place over the MP) and its spin (the angular momentum). They
+ * were sent as 0 and 0 for a trial without a trunk angle, so a rig built
+ * the landing from another state than the recording's (issue 15, the live
+ * path: the handspring's PRED_GRF peaked 329 N low and 8 ms early). */
+static void trunk_of_state(const gm_spec *s, double *angle_deg, double *rate_dps)
+{
+    static gm_spec st;
+    const double deg = M_PI / 180.0;
+    st = *s;
+    gm_touchdown_d(&st);
+    *angle_deg = 90.0 - st.q0[6] / deg;  /* host/model/touchdown.c: trunk φ = 90° − trunk_deg */
+    *rate_dps = -st.qd0[6] / deg;        /* + forward = clockwise for a gymnast facing +x */
+}
+
 static int write_td_frames(FILE *out, const gm_spec *s, int64_t t_us)
 {
     const gm_spec_touchdown *t = &s->td;
-    double body[4] = { -t->v_down_mps, t->v_horiz_mps, t->have_trunk_angle ? t->trunk_deg : 0.0, 0.0 };
+    double body[4] = { -t->v_down_mps, t->v_horiz_mps, 0.0, 0.0 };
     double angles[4] = { t->shoulder_deg, t->hip_deg, t->knee_deg, t->ankle_deg };
     double rates[4] = { t->shoulder_dps, t->hip_dps, t->knee_dps, t->ankle_dps };
+    trunk_of_state(s, &body[2], &body[3]);
     if (put_msg(out, RIG_ID_TD_BODY, body, t_us) < 0 || put_msg(out, RIG_ID_TD_ANGLES, angles, t_us + 120) < 0 ||
         put_msg(out, RIG_ID_TD_RATES, rates, t_us + 240) < 0) {
         return -1;

@@ -10,6 +10,7 @@
 #include "core/drop.h"
 #include "core/gm.h"
 #include "gm_build.h"
+#include "plate_reading.h"
 
 #define gm_record LM_NS(gm_record)
 #define drop_record LM_NS(drop_record)
@@ -67,7 +68,7 @@ int gm_record(const gm_spec *spec, double duration_s, sim_record *out)
         double sfx;
         gm_step(&model, &data); /* outputs of time t_k, state advanced to t_k + dt */
         gm_to_sample(&data, &s);
-        out->fz_n[k] = s.grf_vert_n;
+        out->fz_n[k] = plate_reading_fz_n(s.grf_vert_n); /* the plate under the resting mat: plate_reading.h */
         /* grf_horiz_n is + in the travel direction; the plate's axis is the facing one */
         out->fy_n[k] = spec->td.travel_forward ? s.grf_horiz_n : -s.grf_horiz_n;
         out->mfz_nm[k] = s.grf_vert_n * ratio;

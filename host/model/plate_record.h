@@ -25,7 +25,8 @@ typedef struct sim_record {
     double dt_s;
     int travel_forward;          /* landing: 1 the gymnast travels the way it faces */
     /* plate quantities (what post-processing effects act on) */
-    double fz_n[SIMREC_MAX];     /* vertical, zeroed with the resting mat on the plate (N) */
+    double fz_n[SIMREC_MAX];     /* vertical, zeroed with the resting mat on the plate (N), as the plate
+                                    reads it: never below zero (plate_reading.h) */
     double fy_n[SIMREC_MAX];     /* horizontal force on the body, + in the gymnast's FACING
                                     direction (drop: + in the impactor's travel) (N) */
     double mfz_nm[SIMREC_MAX];   /* Σ (column force − its resting force) · (column x − MP x at

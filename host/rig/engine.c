@@ -9,6 +9,7 @@
 
 #include "core/gm.h"
 #include "host/model/gm_build.h"
+#include "host/model/plate_reading.h"
 #include "stepper.h"
 
 #define GAP_ACT_HOLD_MAX 1000 /* after this many held samples the activation dynamics are settled */
@@ -140,14 +141,18 @@ void rig_engine_td(rig_engine *e, const rig_msg *m)
         if (td_build(e, &e->td, &e->td_model) == 0) {
             e->td_ready = 1;
             e->td_ready_trial = e->trial;
+            /* its onset too, now, off the touchdown sample (e->data is free while armed) */
+            rig_onset_compute(&e->td_model, &e->data, e->models->onset[e->trial].n, &e->td_onset);
         } else {
             td_clear(e);
         }
     }
 }
 
-static void landing_model(rig_engine *e, int64_t index)
+/* this landing's model into e->model; returns its onset table */
+static const rig_onset *landing_model(rig_engine *e, int64_t index)
 {
+    const rig_onset *onset;
     rig_td_frames fresh;
     int g;
     int n_fresh = 0;
@@ -168,26 +173,92 @@ static void landing_model(rig_engine *e, int64_t index)
         note(e, "%d TD frame(s) older than %d samples at touchdown: not used", n_stale, e->prof->td_max_age_samples);
     }
     e->landing_td = 0;
+    onset = &e->models->onset[e->trial];
     if (n_fresh == RIG_TD_GROUPS && e->td_ready && e->td_ready_trial == e->trial) {
         memcpy(&e->model, &e->td_model, sizeof e->model);
         e->landing_td = 1;
+        onset = &e->td_onset;
     } else if (n_fresh > 0 && td_build(e, &fresh, &e->model) == 0) {
         e->landing_td = 1;
         if (n_fresh < RIG_TD_GROUPS) {
             note(e, "only %d of the 3 TD frames came: the others from trial '%s'", n_fresh,
                  e->prof->trial_name[e->trial]);
         }
+        if (e->prof->model_start == RIG_START_AT_CONTACT) {
+            /* built only now: its onset costs the touchdown sample (the rare path) */
+            rig_onset_compute(&e->model, &e->data, e->models->onset[e->trial].n, &e->td_onset);
+            onset = &e->td_onset;
+        }
     } else {
         memcpy(&e->model, &e->models->model[e->trial], sizeof e->model);
     }
     td_clear(e);
+    return onset;
 }
 
-static void landing_start(rig_engine *e, int64_t index)
+/* EMG-driven muscles: the activation the EMG gives now (each sample, before its steps) */
+static void set_act_ext(rig_engine *e)
 {
+    int k;
+    if (e->data.act_ext_on) {
+        for (k = 0; k < GM_NM; ++k) {
+            if (!e->fc_from_ramp[k]) {
+                e->data.act_ext[k] = r_from_double(rig_act_level(&e->act, k));
+            }
+        }
+    }
+}
+
+/* The lag from the contact to the trigger sample p, fitted to the plate's
+ * pre-trigger samples and p (onset.h); -1 if there is nothing to fit. */
+static double fit_contact(const rig_engine *e, const rig_onset *onset, const rig_processed *p)
+{
+    double fz[FP_MAX_PRETRIGGER + 1];
+    double before[FP_MAX_PRETRIGGER + 1];
+    int n = 0;
+    int k;
+    if (p->pre == NULL || !(p->sample->parts & (1u << PART_FP_FORCE))) {
+        return -1.0;
+    }
+    for (k = 0; k < p->n_pre && k < FP_MAX_PRETRIGGER; ++k) {
+        fz[n] = p->pre[k].force_n[2];
+        before[n] = (double)(p->sample->index - p->pre[k].index) * 1e-3; /* on the sample clock */
+        n++;
+    }
+    fz[n] = p->force_n[2];
+    before[n] = 0.0;
+    n++;
+    return rig_onset_fit_s(onset, fz, before, n, (double)e->prof->contact_max_samples * 1e-3);
+}
+
+/* the model from the fitted contact to the trigger sample: n_back steps now */
+static void catch_up(rig_engine *e, const rig_onset *onset, const rig_processed *p)
+{
+    double dt_s = r_to_double(e->model.dt_s);
+    int32_t k;
+    e->n_back = 0;
+    e->contact_lag_s = -1.0;
+    if (e->prof->model_start != RIG_START_AT_CONTACT || !(dt_s > 0.0)) {
+        return;
+    }
+    e->contact_lag_s = fit_contact(e, onset, p);
+    if (e->contact_lag_s < 0.0) {
+        return;
+    }
+    /* the model steps on a fixed grid from the contact: the nearest step (±dt/2) */
+    e->n_back = (int32_t)(e->contact_lag_s / dt_s + 0.5);
+    set_act_ext(e);
+    for (k = 0; k < e->n_back; ++k) {
+        rig_model_step(&e->model, &e->data, e->fc_from_ramp);
+    }
+}
+
+static void landing_start(rig_engine *e, const rig_processed *p)
+{
+    int64_t index = p->sample->index;
     int emg = e->prof->act.source == RIG_ACT_EMG;
+    const rig_onset *onset = landing_model(e, index);
     int i;
-    landing_model(e, index);
     for (i = 0; i < GM_NM; ++i) {
         e->fc_from_ramp[i] = emg ? e->prof->act.from_ramp[i] : 1;
         if (emg && !e->prof->act.from_ramp[i]) {
@@ -198,6 +269,7 @@ static void landing_start(rig_engine *e, int64_t index)
     }
     gm_init(&e->model, &e->data);
     e->data.act_ext_on = emg;
+    catch_up(e, onset, p);
     e->state = RIG_LANDING;
     e->td_index = index;
     e->j = 0;
@@ -214,6 +286,14 @@ static void landing_start(rig_engine *e, int64_t index)
     note(e, "landing %u: touchdown at sample %lld (seq %d), model %d, trial '%s', state from %s, activation %s",
          (unsigned)e->landing_id, (long long)index, (int)(index % 256), e->prof->model, e->prof->trial_name[e->trial],
          e->landing_td ? "TD frames" : "the trial", emg ? "EMG" : "ramps");
+    if (e->contact_lag_s >= 0.0) {
+        note(e, "landing %u: contact fitted %.2f ms before the trigger sample: the model started %d steps (%.1f ms) "
+                "before it", (unsigned)e->landing_id, e->contact_lag_s * 1e3, (int)e->n_back,
+             (double)e->n_back * r_to_double(e->model.dt_s) * 1e3);
+    } else if (e->prof->model_start == RIG_START_AT_CONTACT) {
+        note(e, "landing %u: no pre-trigger samples to fit the contact to: the model starts at the trigger sample",
+             (unsigned)e->landing_id);
+    }
 }
 
 static void landing_end(rig_engine *e, int state, const char *why)
@@ -321,13 +401,7 @@ static void landing_sample(rig_engine *e, int64_t index, int held, int saturated
     double fz_n;
     uint8_t flags;
     int k;
-    if (d->act_ext_on) {
-        for (k = 0; k < GM_NM; ++k) {
-            if (!e->fc_from_ramp[k]) {
-                d->act_ext[k] = r_from_double(rig_act_level(&e->act, k));
-            }
-        }
-    }
+    set_act_ext(e);
     for (k = 0; k < e->models->n_sub; ++k) {
         rig_model_step(&e->model, d, e->fc_from_ramp);
         if (k == 0) { /* the outputs at this sample's time, j ms after touchdown */
@@ -356,7 +430,7 @@ static void landing_sample(rig_engine *e, int64_t index, int held, int saturated
         flags |= RIG_FLAG_HELD;
     }
     flags |= risk_bits(e);
-    fz_n = r_to_double(fz);
+    fz_n = plate_reading_fz_n(r_to_double(fz)); /* what the zeroed plate will read (plate_reading.h) */
     e->n.pred_grf++;
     send_out(e, RIG_ID_PRED_GRF, fz_n, r_to_double(fy) * p->plate_fy_sign, e->last_fz_n - fz_n, index, flags, held);
     if (p->internal_every > 0 && e->j % p->internal_every == 0) {
@@ -457,7 +531,7 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     switch (e->state) {
     case RIG_ARMED:
         if (p->touchdown) {
-            landing_start(e, index);
+            landing_start(e, p);
             landing_sample(e, index, !complete, saturated);
         }
         break;

@@ -17,10 +17,15 @@
  *               re-arms like done
  *
  * At touchdown the model starts from the TD_* frames if fresh ones came
- * (td_frames.h), else from the selected trial's touchdown state. Each
- * sample steps the model n_sub times (1 ms / dt: 2 for models 2 and 3,
- * 5 for model 1); the prediction of landing sample j is the model's output
- * at j ms after touchdown (the first of those steps).
+ * (td_frames.h), else from the selected trial's touchdown state. Its t = 0
+ * is the contact, fitted to the plate's pre-trigger samples (onset.h,
+ * profile model_start = contact; or the trigger sample, model_start =
+ * trigger): on the trigger sample the model first catches up over the
+ * n_back steps from the contact to it. Each sample then steps the model
+ * n_sub times (1 ms / dt: 2 for models 2 and 3, 5 for model 1); the
+ * prediction of landing sample j is the model's output at n_back dt + j ms
+ * after the contact (the first of those steps), the time that sample was
+ * taken.
  *
  * A missing sample (seq gap) or one with a frame missing is held: the
  * model still steps, the EMG excitation and the measured force are the
@@ -120,6 +125,9 @@ typedef struct rig_engine {
     gm_spec spec_scratch;       /* for building a model from TD frames */
     int fc_from_ramp[GM_NM];    /* muscles that follow their ramp during this landing */
     rig_fc_result main_peak;    /* the live model's peak so far this landing */
+    rig_onset td_onset;         /* td_model's plate force from its contact (onset.h) */
+    int32_t n_back;             /* this landing: model steps run from the fitted contact to the trigger sample */
+    double contact_lag_s;       /* ... the fitted lag itself (-1: not fitted, started at the trigger) */
 
     /* forecast */
     rig_forecast fc;            /* inline / sync */

@@ -167,6 +167,7 @@ static void read_rig(ini_doc *d, rig_profile *p)
     static const char *const modes[] = { "inline", "thread", NULL };
     static const char *const locks[] = { "no", "yes", "required", NULL };
     static const char *const starts[] = { "armed", "idle", NULL };
+    static const char *const model_starts[] = { "contact", "trigger", NULL };
     int n;
     double sign;
     p->model = get_int(d, "rig", "model", 1, 3, 3);
@@ -211,6 +212,8 @@ static void read_rig(ini_doc *d, rig_profile *p)
     p->max_gap_samples = get_int(d, "rig", "max_gap_ms", 1, 1000, 50);
     p->burst_samples = get_int(d, "rig", "burst_samples", 2, 1000, 4);
     p->start_state = get_enum(d, "rig", "start", starts, RIG_START_ARMED);
+    p->model_start = get_enum(d, "rig", "model_start", model_starts, RIG_START_AT_CONTACT);
+    p->contact_max_samples = get_int(d, "rig", "contact_max_ms", 1, 100, 20);
     p->status_period_ms = get_int(d, "rig", "status_period_ms", 10, 10000, 100);
     p->plate_threshold_n = get_num(d, "plate", "threshold_n", 1.0, 1000.0, 25.0);
     p->plate_zero_window = get_int(d, "plate", "zero_window", 1, 2000, 200);
@@ -241,6 +244,7 @@ static int load_doc(ini_doc *d, const char *path, const char *data_root)
 
 static int build_models(rig_profile *p, const char *data_root, rig_models *ms)
 {
+    static gm_data scratch; /* for the onset tables (profile load is not real time) */
     int errors = 0;
     int t;
     for (t = 0; t < p->n_trials; ++t) {
@@ -263,6 +267,8 @@ static int build_models(rig_profile *p, const char *data_root, rig_models *ms)
         }
         ms->n_sub = (int)n;
         gm_build(s, &ms->model[t]);
+        /* the plate force from the contact, over the longest lag the contact is fitted to (+1 ms) */
+        rig_onset_compute(&ms->model[t], &scratch, (int)((p->contact_max_samples + 1) * n) + 1, &ms->onset[t]);
     }
     return errors;
 }

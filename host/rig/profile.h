@@ -14,6 +14,7 @@
 
 #include "core/gm_model.h"
 #include "hal/sample_asm.h"
+#include "onset.h"
 #include "host/model/gm_spec.h"
 
 #define RIG_MAX_TRIALS 8      /* selectable trials (RIG_CMD 4 argument 1..8) */
@@ -23,6 +24,7 @@ enum rig_act_source { RIG_ACT_RAMPS = 0, RIG_ACT_EMG = 1 };
 enum rig_forecast_mode { RIG_FC_INLINE = 0, RIG_FC_THREAD = 1, RIG_FC_SYNC = 2 };
 enum rig_lock_mode { RIG_LOCK_NO = 0, RIG_LOCK_YES = 1, RIG_LOCK_REQUIRED = 2 };
 enum rig_start_state { RIG_START_ARMED = 0, RIG_START_IDLE = 1 };
+enum rig_model_start { RIG_START_AT_CONTACT = 0, RIG_START_AT_TRIGGER = 1 };
 
 /* How the eight model muscles (GM_NM, order of core/gm_model.h) get
  * their activation (0-2 scale, both limbs) from the six EMG channels
@@ -60,6 +62,9 @@ typedef struct rig_profile {
     int max_gap_samples;                 /* a longer input gap during a landing aborts it */
     int burst_samples;                   /* this many samples arriving < 1/4 period apart = a burst */
     int start_state;                     /* enum rig_start_state */
+    int model_start;                     /* enum rig_model_start: the model's t = 0 at the fitted contact
+                                            (host/rig/onset.h) or at the 25 N trigger sample */
+    int contact_max_samples;             /* the contact is fitted at most this long before the trigger */
     int status_period_ms;                /* RIG_STATUS period (100 = 10 Hz) */
     /* force plate (hal/forceplate.h) */
     double plate_threshold_n;
@@ -77,6 +82,7 @@ typedef struct rig_models {
     int n_sub;                           /* model steps per 1 ms sample (1 ms / dt) */
     gm_spec spec[RIG_MAX_TRIALS];        /* with the touchdown state computed (gm_touchdown_d) */
     gm_model model[RIG_MAX_TRIALS];      /* fixed point, derived */
+    rig_onset onset[RIG_MAX_TRIALS];     /* each model's plate force from its contact (host/rig/onset.h) */
 } rig_models;
 
 /* Load path (a file, or the name of an embedded data/rig/NAME.ini) and

@@ -13,9 +13,17 @@
  *       OR of the PRED_GRF flags, frames flagged held / overflow, the
  *       RIG_STATUS error bits (OR), states seen and the largest counters,
  *       and the forecasts published in each landing
+ *   rig-check accuracy LOG
+ *       the first landing's PRED_GRF against what the plate measured, both
+ *       from the frames themselves (measured = predicted + the frame's
+ *       "measured - predicted"): key=value lines samples, rms_n, rms_pct
+ *       (of the measured peak), the predicted and measured peaks and their
+ *       landing sample (ms after the trigger), peak_err_pct, peak_dt_ms,
+ *       min_pred_n
  *
  * Other frames (the sensor frames candump also saw) are ignored.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -213,6 +221,65 @@ static int stats(const char *path)
     return o.bad_lines == 0 ? 0 : 1;
 }
 
+static int16_t raw16(const hal_can_frame *f, int off)
+{
+    return (int16_t)(uint16_t)(f->data[off] | (f->data[off + 1] << 8));
+}
+
+static int accuracy(const char *path)
+{
+    out_frames o;
+    double sum2 = 0.0;
+    double pk_pred = -1e30;
+    double pk_meas = -1e30;
+    double min_pred = 1e30;
+    long at_pred = -1;
+    long at_meas = -1;
+    long j = 0;
+    long i;
+    int last_seq = -1;
+    if (!read_log(path, &o, 0)) {
+        return 2;
+    }
+    for (i = 0; i < o.n; ++i) {
+        const hal_can_frame *f = &o.f[i];
+        double pred;
+        double meas;
+        if (f->id != RIG_ID_PRED_GRF) {
+            continue;
+        }
+        if (last_seq >= 0 && f->data[6] != (uint8_t)(last_seq + 1)) {
+            break; /* the first landing only: its PRED_GRF have consecutive seq */
+        }
+        last_seq = f->data[6];
+        pred = raw16(f, 0) * 0.5;            /* docs/RIG-BUS.md: 0.5 N per count */
+        meas = pred + raw16(f, 4) * 0.5;     /* measured - predicted */
+        sum2 += (meas - pred) * (meas - pred);
+        if (pred > pk_pred) {
+            pk_pred = pred;
+            at_pred = j;
+        }
+        if (meas > pk_meas) {
+            pk_meas = meas;
+            at_meas = j;
+        }
+        if (pred < min_pred) {
+            min_pred = pred;
+        }
+        j++;
+    }
+    free(o.f);
+    if (j == 0 || !(pk_meas > 0.0)) {
+        fprintf(stderr, "%s: no landing with a measured peak\n", path);
+        return 1;
+    }
+    printf("samples=%ld\nrms_n=%.2f\nrms_pct=%.3f\npeak_pred_n=%.1f\npeak_pred_ms=%ld\npeak_meas_n=%.1f\n"
+           "peak_meas_ms=%ld\npeak_err_pct=%.3f\npeak_dt_ms=%ld\nmin_pred_n=%.1f\n",
+           j, sqrt(sum2 / (double)j), 100.0 * sqrt(sum2 / (double)j) / pk_meas, pk_pred, at_pred, pk_meas, at_meas,
+           100.0 * (pk_pred - pk_meas) / pk_meas, at_pred - at_meas, min_pred);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 4 && strcmp(argv[1], "compare") == 0) {
@@ -221,6 +288,9 @@ int main(int argc, char **argv)
     if (argc == 3 && strcmp(argv[1], "stats") == 0) {
         return stats(argv[2]);
     }
-    fprintf(stderr, "usage: rig-check compare A.log B.log | rig-check stats LOG\n");
+    if (argc == 3 && strcmp(argv[1], "accuracy") == 0) {
+        return accuracy(argv[2]);
+    }
+    fprintf(stderr, "usage: rig-check compare A.log B.log | rig-check stats LOG | rig-check accuracy LOG\n");
     return 2;
 }
