@@ -65,6 +65,11 @@ typedef struct sockcan {
     int no_meminfo;             /* SO_MEMINFO unsupported (kernel < 4.12) */
     int have_pending;           /* a frame held back behind a HAL_EV_DROPS */
     hal_can_event pending;
+    /* CLOCK_REALTIME - CLOCK_MONOTONIC, estimated (stamp()) */
+    int64_t off_us;
+    int64_t off_w_us;           /* its uncertainty: the bracket it was read in, aged */
+    int64_t off_at_us;          /* when (monotonic) */
+    int have_off;
 } sockcan;
 
 /* Open and bind the socket; 0 or -errno. */
@@ -241,20 +246,46 @@ static void from_kernel(const struct canfd_frame *kf, int nbytes, hal_can_frame 
     memcpy(f->data, kf->data, f->len);
 }
 
-/* The kernel's CLOCK_REALTIME receive stamp rt_us (0: none) as the log's
- * time, and on CLOCK_MONOTONIC for judging: the offset between the two
- * clocks is read now, bracketed by two monotonic reads so that a
- * preemption between them does not enter the offset. */
-static void stamp(hal_can_frame *f, int64_t rt_us)
+/* The offset CLOCK_REALTIME - CLOCK_MONOTONIC, kept by a minimum filter:
+ * each read brackets a realtime read between two monotonic ones, and a
+ * reading is taken when its bracket is narrower than the estimate's (aged
+ * by 100 ppm of the time since, to follow NTP's slewing) or when it
+ * disagrees with the estimate by more than both brackets and 1 ms (a step
+ * of the clock). A wide bracket (the thread preempted between the reads;
+ * tens of ms under a loaded emulator, measured in the vcan guest) never
+ * enters the estimate, so consecutive frames keep the kernel's order. */
+static int64_t clock_offset_us(sockcan *sc, int64_t *now_mono_us)
 {
     int64_t m0 = clock_mono_us();
     int64_t rt_now = clock_real_us();
     int64_t m1 = clock_mono_us();
-    int64_t offset_us = rt_now - (m0 + (m1 - m0) / 2);
-    f->t_us = rt_us != 0 ? rt_us : rt_now;
+    int64_t w = m1 - m0;
+    int64_t off = rt_now - (m0 + w / 2);
+    *now_mono_us = m1;
+    if (sc->have_off) {
+        int64_t aged = sc->off_w_us + (m1 - sc->off_at_us) / 10000;
+        int64_t d = off > sc->off_us ? off - sc->off_us : sc->off_us - off;
+        if (w > aged && d <= (w + aged) / 2 + 1000) {
+            return sc->off_us; /* the estimate is better than this reading and agrees with it */
+        }
+    }
+    sc->have_off = 1;
+    sc->off_us = off;
+    sc->off_w_us = w;
+    sc->off_at_us = m1;
+    return off;
+}
+
+/* The kernel's CLOCK_REALTIME receive stamp rt_us (0: none) as the log's
+ * time, and on CLOCK_MONOTONIC for judging (mono_us). */
+static void stamp(sockcan *sc, hal_can_frame *f, int64_t rt_us)
+{
+    int64_t now_mono;
+    int64_t offset_us = clock_offset_us(sc, &now_mono);
+    f->t_us = rt_us != 0 ? rt_us : now_mono + offset_us;
     f->mono_us = f->t_us - offset_us;
-    if (f->mono_us > m1) {
-        f->mono_us = m1; /* stamped in our future: the offset moved meanwhile; now is the latest it can be */
+    if (f->mono_us > now_mono) {
+        f->mono_us = now_mono; /* stamped in our future: the offset moved meanwhile; now is the latest it can be */
     }
 }
 
@@ -331,7 +362,7 @@ static int sc_recv(hal_can *c, hal_can_event *ev)
     memset(ev, 0, sizeof *ev);
     ev->kind = HAL_EV_FRAME;
     from_kernel(&kf, (int)n, &ev->frame);
-    stamp(&ev->frame, t_us);
+    stamp(sc, &ev->frame, t_us);
     if (have_ovfl) {
         hal_can_event frame_ev = *ev;
         if (drops_advance(sc, ovfl, ev)) {

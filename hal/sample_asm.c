@@ -305,6 +305,8 @@ static void report_change(sample_asm *sa, const sample_held *h, seq_decision d, 
                  "re-synchronised, this is sample %lld", (unsigned)(sa->tl.newest & 0xFF), h->v.seq,
                  (long long)(h->v.have_t ? h->v.e : 1), (long long)index);
         report(sa, HAL_ISSUE_SEQ_RESTART, h->line, h->f.id, (int)h->v.seq, index, 1, detail);
+    } else if (d == SEQ_TIME_STEP && h->v.e > h->v.a_step && h->v.e - h->v.a_step < 128) {
+        sa->stats.stalls++; /* late on the wire, then a burst: seq says which samples they are */
     } else if (d == SEQ_TIME_STEP) {
         int64_t step_us = h->v.t_us - (sa->tl.newest_t_us + h->v.a_step * sa->cfg.period_us);
         sa->stats.time_jumps++;

@@ -96,6 +96,7 @@ typedef struct sample_asm_stats {
     uint64_t time_jumps;      /* frames whose time was not used (bad stamp) or re-anchored the timeline */
     uint64_t time_backwards;
     uint64_t seq_restarts;
+    uint64_t stalls;          /* the frames' time stepped < 128 samples ahead with seq going on */
 } sample_asm_stats;
 
 /* a frame waiting for the frames after it (see above) */

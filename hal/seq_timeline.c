@@ -58,11 +58,10 @@ void seq_judge(const seq_timeline *tl, unsigned seq, int64_t t_us, seq_view *v)
         v->consistent = 1; /* also a frame of an older sample stamped as old: late, by its seq */
     } else if (v->a_step < 0) {
         v->consistent = 0; /* an older seq stamped now: late, or a restart; the next frames tell */
-    } else if (!v->have_t) {
-        v->consistent = 1;
     } else {
-        /* seq ahead of a time that runs too fast to count by: a gap */
-        v->consistent = v->a_step > v->e + SEQ_TOL_PERIODS && !tl->trusted;
+        /* forward by seq: with no time, or a time that does not run at real time
+         * (it cannot count samples), a gap of a_step - 1 as seq alone says */
+        v->consistent = !v->have_t || !tl->trusted;
     }
 }
 
@@ -125,9 +124,12 @@ void seq_timeline_placed(seq_timeline *tl, int64_t index, int64_t t_us, int time
         tl->pace_index = tl->newest;
         tl->pace_t_us = tl->newest_t_us;
     } else if (tl->newest - tl->pace_index >= SEQ_PACE_SAMPLES) {
-        /* at least 3/4 of real time over the window: the time can count samples */
+        /* the window ran at real time (3/4 to 4/3 of it): only then does the time
+         * count samples; a sender slower or faster than the node's clock (canplayer
+         * under a loaded emulator, a log replayed as fast as it goes) does not */
         int64_t span_us = tl->newest_t_us - tl->pace_t_us;
-        tl->trusted = 4 * span_us >= 3 * (tl->newest - tl->pace_index) * tl->period_us;
+        int64_t real_us = (tl->newest - tl->pace_index) * tl->period_us;
+        tl->trusted = 4 * span_us >= 3 * real_us && 3 * span_us <= 4 * real_us;
         tl->pace_index = tl->newest;
         tl->pace_t_us = tl->newest_t_us;
     }

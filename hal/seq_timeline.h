@@ -22,10 +22,15 @@
  *     time step with seq continuing (reported, the time re-anchored), or a
  *     seq restart with the time continuing (reported, seq re-synchronised:
  *     later frames map through an offset).
- * A stream whose time runs much faster than real time (a log replayed as
- * fast as it goes, frames stamped on arrival) says nothing about elapsed
- * time: then ("untrusted", judged over each 32 samples) a forward seq step
- * is a gap whatever the time says, as the seq counter alone would have it.
+ * A stream whose time does not run at real time (a log replayed as fast as
+ * it goes; a sender slower than the node's clock, as canplayer in a loaded
+ * emulator) says nothing about elapsed samples: then ("untrusted": the last
+ * 32 samples took less than 3/4 or more than 4/3 of their real time) a
+ * forward seq step is a gap whatever the time says, as the seq counter
+ * alone would have it, and a restart is not timed by the clock.
+ * A time step forward of less than 128 samples with seq going on is a
+ * delivery stall (frames late on the wire or in the sender, then a burst):
+ * taken by seq, counted (stats.stalls), not reported as a fault.
  * Frames without a time (t = 0) are judged by seq alone.
  */
 #ifndef HAL_SEQ_TIMELINE_H

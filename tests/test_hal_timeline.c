@@ -250,6 +250,50 @@ static void test_seq_faults(void)
     CHECK(conditions() == 1 && accounted());
 
 
+    TEST_CASE("a sender at 0.4x and one at 2x real time, 20 samples dropped now and then: gaps only, "
+              "no restart and nothing discarded (the vcan guest's canplayer under load)");
+    {
+        static const int64_t us_per_sample[2] = { 2500, 500 };
+        int r;
+        for (r = 0; r < 2; ++r) {
+            int64_t t = T0_US;
+            setup();
+            for (k = 0; k < 1200; ++k) {
+                int p;
+                t += us_per_sample[r];
+                for (p = 0; p < 4 && k % 100 >= 20; ++p) {
+                    inject(ids[p], (unsigned)(k % 256), t + p * 20);
+                }
+            }
+            run();
+            /* the stream starts at sample 20: 11 dropped runs of 20 after it */
+            CHECK_MSG(ri.assembly.stats.missing == 220 && ev(HAL_ISSUE_SEQ_GAP) == 11 && accounted(),
+                      "%lld us a sample: %llu missing, %llu gaps", (long long)us_per_sample[r],
+                      (unsigned long long)ri.assembly.stats.missing, (unsigned long long)ev(HAL_ISSUE_SEQ_GAP));
+            CHECK_MSG(conditions() == 11 && ri.assembly.stats.discarded == 0 && ri.assembly.stats.duplicates == 0,
+                      "%llu conditions: restarts %llu, jumps %llu, seq jumps %llu", (unsigned long long)conditions(),
+                      (unsigned long long)ev(HAL_ISSUE_SEQ_RESTART), (unsigned long long)ev(HAL_ISSUE_TIME_JUMP),
+                      (unsigned long long)ev(HAL_ISSUE_SEQ_JUMP));
+        }
+    }
+
+    TEST_CASE("a 30 ms stall of a real-time sender, then the burst that catches up: taken by seq, "
+              "counted as a stall, not reported");
+    setup();
+    for (k = 0; k < 600; ++k) {
+        int p;
+        for (p = 0; p < 4; ++p) {
+            /* samples 300..329 were held back and all sent in a burst at 329's time */
+            int64_t t = (k >= 300 && k < 330) ? T0_US + 329000 + (k - 300) * 10 + p * 2 : T0_US + k * 1000 + p * 120;
+            inject(ids[p], (unsigned)(k % 256), t);
+        }
+    }
+    run();
+    CHECK_MSG(continuous(0, 600) && accounted() && conditions() == 0 && ri.assembly.stats.stalls == 1,
+              "%llu conditions (jumps %llu), %llu stalls", (unsigned long long)conditions(),
+              (unsigned long long)ev(HAL_ISSUE_TIME_JUMP), (unsigned long long)ri.assembly.stats.stalls);
+
+
     TEST_CASE("frames without a time: seq alone (a 40-sample gap, a late frame), all accounted");
     setup();
     for (k = 0; k < 300; ++k) {
