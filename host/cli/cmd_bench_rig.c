@@ -142,7 +142,34 @@ static void print_extra(FILE *out, const char *backend, const producer *prod, co
             st->minor_faults, st->major_faults);
 }
 
-int cmd_bench_rig(int argc, char **argv)
+typedef struct bench_opts {
+    const char *backend;
+    const char *iface;
+    const char *profile;
+    int csv;
+    double seconds;
+} bench_opts;
+
+/* one of bench-rig's own options; CLI_OK, CLI_USAGE, or -1 for --help */
+static int bench_opt(int opt, const char *arg, const char *bad, bench_opts *b)
+{
+    switch (opt) {
+    case 'b': b->backend = arg; return CLI_OK;
+    case 'i': b->iface = arg; return CLI_OK;
+    case 's': return cli_arg_real("bench-rig", "--seconds", arg, (cli_range){ 0.5, 86400.0, 0, 0, "s" }, &b->seconds);
+    case 'p': b->profile = arg; return CLI_OK;
+    case 'F':
+        if (strcmp(arg, "csv") != 0 && strcmp(arg, "md") != 0) {
+            return cli_usage_error("bench-rig", "--format must be csv or md, not '%s'", arg);
+        }
+        b->csv = strcmp(arg, "csv") == 0;
+        return CLI_OK;
+    case 'h': help(); return -1;
+    default: return cli_usage_error("bench-rig", "unknown or incomplete option '%s'", bad);
+    }
+}
+
+static int parse_opts(int argc, char **argv, bench_opts *b, rig_loop_opts *o)
 {
     static const struct option opts[] = {
         { "backend", required_argument, NULL, 'b' }, { "iface", required_argument, NULL, 'i' },
@@ -151,120 +178,143 @@ int cmd_bench_rig(int argc, char **argv)
         { "format", required_argument, NULL, 'F' },  { "record", required_argument, NULL, 'R' },
         { "events", required_argument, NULL, 'e' },  { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
-    static rig_profile prof;
-    static rig_models models;
-    static rig_loop_stats st;
-    static rig_latency lat;
-    static producer prod;
-    const char *backend = "loopback";
-    const char *iface = "vcan0";
-    const char *profile = "bench";
-    const char *format = "csv";
-    double seconds = 60.0;
-    rig_loop_opts o;
-    rig_cycle_config cc;
-    hal_can *can = NULL;
-    pthread_t th;
-    sigset_t block;
-    sigset_t old;
     int opt;
-    int r;
-    int csv;
-    uint64_t lost;
-    cli_rig_opts_init(&o);
+    b->backend = "loopback";
+    b->iface = "vcan0";
+    b->profile = "bench";
+    b->csv = 1;
+    b->seconds = 60.0;
+    cli_rig_opts_init(o);
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
         /* 98 at most: the producer thread runs one priority above the loop */
-        r = cli_rig_shared_opt("bench-rig", opt, optarg, 98, &o);
-        if (r != CLI_NOT_MINE) {
-            if (r != CLI_OK) {
-                return r;
-            }
-            continue;
+        int r = cli_rig_shared_opt("bench-rig", opt, optarg, 98, o);
+        if (r == CLI_NOT_MINE) {
+            r = bench_opt(opt, optarg, argv[optind - 1], b);
         }
-        switch (opt) {
-        case 'b': backend = optarg; break;
-        case 'i': iface = optarg; break;
-        case 's':
-            if (cli_arg_real("bench-rig", "--seconds", optarg, (cli_range){ 0.5, 86400.0, 0, 0, "s" }, &seconds) !=
-                CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'p': profile = optarg; break;
-        case 'F':
-            format = optarg;
-            if (strcmp(format, "csv") != 0 && strcmp(format, "md") != 0) {
-                return cli_usage_error("bench-rig", "--format must be csv or md, not '%s'", optarg);
-            }
-            break;
-        case 'h': help(); return CLI_OK;
-        default: return cli_usage_error("bench-rig", "unknown or incomplete option '%s'", argv[optind - 1]);
+        if (r != CLI_OK) {
+            return r;
         }
     }
     if (optind < argc) {
         return cli_usage_error("bench-rig", "unexpected argument '%s'", argv[optind]);
     }
-    if (strcmp(backend, "loopback") != 0 && strcmp(backend, "vcan") != 0) {
-        return cli_usage_error("bench-rig", "--backend must be loopback or vcan, not '%s'", backend);
+    if (strcmp(b->backend, "loopback") != 0 && strcmp(b->backend, "vcan") != 0) {
+        return cli_usage_error("bench-rig", "--backend must be loopback or vcan, not '%s'", b->backend);
     }
-    csv = strcmp(format, "csv") == 0;
-    if (rig_profile_load(profile, NULL, &prof, &models) != 0) {
-        fprintf(stderr, "landing bench-rig: errors in the profile %s\n", profile);
-        return CLI_FAIL;
-    }
+    return CLI_OK;
+}
+
+/* the producer (the bus) and the loop's backend; 0 or CLI_FAIL (said why) */
+static int open_backends(const bench_opts *b, const rig_profile *prof, const rig_loop_opts *o, producer *prod,
+                         hal_can **can)
+{
+    rig_cycle_config cc;
+    int loop_prio = o->fifo_priority >= 0 ? o->fifo_priority : prof->fifo_priority;
+    int r;
     memset(&cc, 0, sizeof cc);
     cc.cycle_ms = 500;
     cc.touchdown_ms = 250;
     cc.unload_ms = 400;
-    memset(&prod, 0, sizeof prod);
-    if (rig_cycle_init(&prod.cycle, &cc) != 0) {
+    memset(prod, 0, sizeof *prod);
+    if (rig_cycle_init(&prod->cycle, &cc) != 0) {
         fprintf(stderr, "landing bench-rig: bad landing cycle\n");
         return CLI_FAIL;
     }
-    prod.n_samples = (int64_t)(seconds * 1000.0 + 0.5);
-    {
-        /* the producer stands for the bus: one priority above the loop when FIFO is used */
-        int loop_prio = o.fifo_priority >= 0 ? o.fifo_priority : prof.fifo_priority;
-        prod.fifo_priority = loop_prio > 0 ? loop_prio + 1 : 0;
-    }
-    if (strcmp(backend, "loopback") == 0) {
-        r = rig_pair_open(&can, &prod.fd, 4 << 20);
-        prod.use_pair = 1;
+    prod->n_samples = (int64_t)(b->seconds * 1000.0 + 0.5);
+    /* the producer stands for the bus: one priority above the loop when FIFO is used */
+    prod->fifo_priority = loop_prio > 0 ? loop_prio + 1 : 0;
+    if (strcmp(b->backend, "loopback") == 0) {
+        r = rig_pair_open(can, &prod->fd, 4 << 20);
+        prod->use_pair = 1;
     } else {
-        r = cli_rig_open_socketcan(iface, &prof, &can);
+        r = cli_rig_open_socketcan(b->iface, prof, can);
         if (r == 0) {
-            r = hal_socketcan_open(&prod.can, iface, NULL);
+            r = hal_socketcan_open(&prod->can, b->iface, NULL);
         }
     }
     if (r != 0) {
-        fprintf(stderr, "landing bench-rig: cannot open the %s backend: %s\n", backend, strerror(-r));
-        hal_can_close(can);
+        fprintf(stderr, "landing bench-rig: cannot open the %s backend: %s\n", b->backend, strerror(-r));
+        hal_can_close(*can);
         return CLI_FAIL;
     }
-    rig_lat_reset(&lat);
-    o.can = can;
-    o.source = prod.use_pair ? "loop0" : iface;
-    o.record_iface = o.source;
-    o.live = 1;
-    o.measure = 1;
-    o.max_seconds = seconds + 0.3; /* the producer starts 20 ms late; let the last sample through */
-    memset(&st, 0, sizeof st);
-    st.lat = &lat;
+    return 0;
+}
+
+/* the loop with the producer on its own thread (signals stay with the loop) */
+static int run_bench(const rig_profile *prof, const rig_models *models, const rig_loop_opts *o, producer *prod,
+                     rig_loop_stats *st)
+{
+    pthread_t th;
+    sigset_t block;
+    sigset_t old;
+    int r;
     sigemptyset(&block);
     sigaddset(&block, SIGINT);
     sigaddset(&block, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &block, &old);
-    r = pthread_create(&th, NULL, producer_main, &prod);
+    r = pthread_create(&th, NULL, producer_main, prod);
     pthread_sigmask(SIG_SETMASK, &old, NULL);
     if (r != 0) {
         fprintf(stderr, "landing bench-rig: cannot start the producer: %s\n", strerror(r));
+        return -1;
+    }
+    r = rig_loop_run(prof, models, o, st);
+    prod->stop = 1;
+    pthread_join(th, NULL);
+    return r;
+}
+
+static void print_latency(const bench_opts *b, const rig_latency *lat, uint64_t lost)
+{
+    if (b->csv) {
+        printf("backend,samples,p50_us,p99_us,p999_us,max_us,lost\n");
+        printf("%s,%llu,%lld,%lld,%lld,%lld,%llu\n", b->backend, (unsigned long long)lat->count,
+               (long long)rig_lat_quantile(lat, 0.5), (long long)rig_lat_quantile(lat, 0.99),
+               (long long)rig_lat_quantile(lat, 0.999), (long long)lat->max_us, (unsigned long long)lost);
+    } else {
+        printf("| backend | PRED_GRF samples | p50 us | p99 us | p99.9 us | max us | lost |\n"
+               "|---|---:|---:|---:|---:|---:|---:|\n");
+        printf("| %s | %llu | %lld | %lld | %lld | %lld | %llu |\n\n", b->backend, (unsigned long long)lat->count,
+               (long long)rig_lat_quantile(lat, 0.5), (long long)rig_lat_quantile(lat, 0.99),
+               (long long)rig_lat_quantile(lat, 0.999), (long long)lat->max_us, (unsigned long long)lost);
+    }
+    fflush(stdout);
+}
+
+int cmd_bench_rig(int argc, char **argv)
+{
+    static rig_profile prof;
+    static rig_models models;
+    static rig_loop_stats st;
+    static rig_latency lat;
+    static producer prod;
+    bench_opts b;
+    rig_loop_opts o;
+    hal_can *can = NULL;
+    uint64_t lost;
+    int r = parse_opts(argc, argv, &b, &o);
+    if (r != CLI_OK) {
+        return r < 0 ? CLI_OK : r;
+    }
+    if (rig_profile_load(b.profile, NULL, &prof, &models) != 0) {
+        fprintf(stderr, "landing bench-rig: errors in the profile %s\n", b.profile);
         return CLI_FAIL;
     }
-    r = rig_loop_run(&prof, &models, &o, &st);
-    prod.stop = 1;
-    pthread_join(th, NULL);
+    if (open_backends(&b, &prof, &o, &prod, &can) != 0) {
+        return CLI_FAIL;
+    }
+    rig_lat_reset(&lat);
+    o.can = can;
+    o.source = prod.use_pair ? "loop0" : b.iface;
+    o.record_iface = o.source;
+    o.live = 1;
+    o.measure = 1;
+    o.max_seconds = b.seconds + 0.3; /* the producer starts 20 ms late; let the last sample through */
+    memset(&st, 0, sizeof st);
+    st.lat = &lat;
+    r = run_bench(&prof, &models, &o, &prod, &st);
     hal_can_close(can);
     if (prod.can != NULL) {
         hal_can_close(prod.can);
@@ -276,19 +326,7 @@ int cmd_bench_rig(int argc, char **argv)
         return CLI_FAIL;
     }
     lost = prod.lost + st.kernel_drops + st.samples_missing + st.samples_incomplete + st.tx_failed + st.recorder_lost;
-    if (csv) {
-        printf("backend,samples,p50_us,p99_us,p999_us,max_us,lost\n");
-        printf("%s,%llu,%lld,%lld,%lld,%lld,%llu\n", backend, (unsigned long long)lat.count,
-               (long long)rig_lat_quantile(&lat, 0.5), (long long)rig_lat_quantile(&lat, 0.99),
-               (long long)rig_lat_quantile(&lat, 0.999), (long long)lat.max_us, (unsigned long long)lost);
-    } else {
-        printf("| backend | PRED_GRF samples | p50 us | p99 us | p99.9 us | max us | lost |\n"
-               "|---|---:|---:|---:|---:|---:|---:|\n");
-        printf("| %s | %llu | %lld | %lld | %lld | %lld | %llu |\n\n", backend, (unsigned long long)lat.count,
-               (long long)rig_lat_quantile(&lat, 0.5), (long long)rig_lat_quantile(&lat, 0.99),
-               (long long)rig_lat_quantile(&lat, 0.999), (long long)lat.max_us, (unsigned long long)lost);
-    }
-    fflush(stdout);
-    print_extra(csv ? stderr : stdout, backend, &prod, &st, &lat, &prof);
+    print_latency(&b, &lat, lost);
+    print_extra(b.csv ? stderr : stdout, b.backend, &prod, &st, &lat, &prof);
     return st.backend_error != 0 ? CLI_FAIL : CLI_OK;
 }

@@ -78,7 +78,38 @@ static void print_eval(const rig_loop_stats *s)
     }
 }
 
-int cmd_rig(int argc, char **argv)
+typedef struct rig_cmd_opts {
+    const char *profile;
+    const char *iface;
+    const char *replay;
+    const char *offline;
+    const char *data_root;
+    int timed;
+    int32_t bases[RIG_EVAL_BASES];
+    int n_bases;
+} rig_cmd_opts;
+
+/* one of rig's own options; CLI_OK, CLI_USAGE, or -1 for --help */
+static int rig_opt(int opt, const char *arg, const char *bad, rig_cmd_opts *c, rig_loop_opts *o)
+{
+    switch (opt) {
+    case 'p': c->profile = arg; return CLI_OK;
+    case 'c': c->iface = arg; return CLI_OK;
+    case 'r': c->replay = arg; return CLI_OK;
+    case 't': c->timed = 1; return CLI_OK;
+    case 'o': c->offline = arg; return CLI_OK;
+    case 'P': o->pred_out = arg; return CLI_OK;
+    case 'n': o->lock_memory = RIG_LOCK_NO; return CLI_OK;
+    case 's': return cli_arg_real("rig", "--seconds", arg, (cli_range){ 0.0, 1e9, 1, 0, "s" }, &o->max_seconds);
+    case 'E': return cli_arg_ints("rig", "--forecast-eval", arg, 0, 10000, RIG_EVAL_BASES, c->bases, &c->n_bases);
+    case 'd': c->data_root = arg; return CLI_OK;
+    case 'h': help(); return -1;
+    default: return cli_usage_error("rig", "unknown or incomplete option '%s'", bad);
+    }
+}
+
+/* the options and their combinations; CLI_OK, CLI_USAGE, or -1 for --help */
+static int parse_opts(int argc, char **argv, rig_cmd_opts *c, rig_loop_opts *o)
 {
     static const struct option opts[] = {
         { "profile", required_argument, NULL, 'p' }, { "can", required_argument, NULL, 'c' },
@@ -89,117 +120,112 @@ int cmd_rig(int argc, char **argv)
         { "no-mlock", no_argument, NULL, 'n' },      { "seconds", required_argument, NULL, 's' },
         { "forecast-eval", required_argument, NULL, 'E' }, { "data", required_argument, NULL, 'd' },
         { "help", no_argument, NULL, 'h' },          { NULL, 0, NULL, 0 } };
-    static rig_profile prof;
-    static rig_models models;
-    static rig_loop_stats stats;
-    const char *profile = NULL;
-    const char *iface = NULL;
-    const char *replay = NULL;
-    const char *offline = NULL;
-    const char *data_root = NULL;
-    int timed = 0;
-    int32_t bases[RIG_EVAL_BASES];
-    int n_bases = 0;
-    rig_loop_opts o;
-    hal_can *can = NULL;
-    struct sigaction sa;
     int opt;
-    int r;
-    cli_rig_opts_init(&o);
+    memset(c, 0, sizeof *c);
+    cli_rig_opts_init(o);
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        r = cli_rig_shared_opt("rig", opt, optarg, 99, &o);
-        if (r != CLI_NOT_MINE) {
-            if (r != CLI_OK) {
-                return r;
-            }
-            continue;
+        int r = cli_rig_shared_opt("rig", opt, optarg, 99, o);
+        if (r == CLI_NOT_MINE) {
+            r = rig_opt(opt, optarg, argv[optind - 1], c, o);
         }
-        switch (opt) {
-        case 'p': profile = optarg; break;
-        case 'c': iface = optarg; break;
-        case 'r': replay = optarg; break;
-        case 't': timed = 1; break;
-        case 'o': offline = optarg; break;
-        case 'P': o.pred_out = optarg; break;
-        case 'n': o.lock_memory = RIG_LOCK_NO; break;
-        case 's':
-            if (cli_arg_real("rig", "--seconds", optarg, (cli_range){ 0.0, 1e9, 1, 0, "s" }, &o.max_seconds) !=
-                CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'E':
-            if (cli_arg_ints("rig", "--forecast-eval", optarg, 0, 10000, RIG_EVAL_BASES, bases, &n_bases) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'd': data_root = optarg; break;
-        case 'h': help(); return CLI_OK;
-        default: return cli_usage_error("rig", "unknown or incomplete option '%s'", argv[optind - 1]);
+        if (r != CLI_OK) {
+            return r;
         }
     }
     if (optind < argc) {
         return cli_usage_error("rig", "unexpected argument '%s'", argv[optind]);
     }
-    if (profile == NULL) {
+    if (c->profile == NULL) {
         return cli_usage_error("rig", "--profile is required");
     }
-    if ((iface != NULL) + (replay != NULL) + (offline != NULL) != 1) {
+    if ((c->iface != NULL) + (c->replay != NULL) + (c->offline != NULL) != 1) {
         return cli_usage_error("rig", "give exactly one of --can IFACE, --replay LOG, --offline LOG");
     }
-    if (timed && replay == NULL) {
+    if (c->timed && c->replay == NULL) {
         return cli_usage_error("rig", "--timed goes with --replay");
     }
-    if (n_bases > 0 && offline == NULL) {
+    if (c->n_bases > 0 && c->offline == NULL) {
         return cli_usage_error("rig", "--forecast-eval goes with --offline");
     }
-    if (rig_profile_load(profile, data_root, &prof, &models) != 0) {
-        fprintf(stderr, "landing rig: errors in the profile %s; not started\n", profile);
-        return CLI_FAIL;
-    }
-    if (iface != NULL) {
-        r = cli_rig_open_socketcan(iface, &prof, &can);
+    return CLI_OK;
+}
+
+/* the interface or the log; 0 or CLI_FAIL (said why) */
+static int open_backend(const rig_cmd_opts *c, const rig_profile *prof, rig_loop_opts *o, hal_can **can)
+{
+    int r;
+    if (c->iface != NULL) {
+        r = cli_rig_open_socketcan(c->iface, prof, can);
         if (r != 0) {
-            fprintf(stderr, "landing rig: cannot open %s: %s%s\n", iface, strerror(-r),
+            fprintf(stderr, "landing rig: cannot open %s: %s%s\n", c->iface, strerror(-r),
                     r == -EAFNOSUPPORT ? " (this kernel has no CAN; tools/rig/vm.sh runs the rig in a qemu guest)"
                                        : "");
             return CLI_FAIL;
         }
-        o.source = iface;
-        o.record_iface = iface;
-        o.live = 1;
-    } else {
-        const char *path = replay != NULL ? replay : offline;
-        r = hal_replay_open(&can, path, timed ? HAL_REPLAY_TIMED : HAL_REPLAY_FAST);
-        if (r != 0) {
-            fprintf(stderr, "landing rig: cannot open %s: %s\n", path, strerror(-r));
-            return CLI_FAIL;
-        }
-        o.source = path;
-        o.live = replay != NULL;
-        o.arrival_now = 1;
-        if (offline != NULL) {
-            o.forecast_mode = RIG_FC_SYNC;
-        }
+        o->source = c->iface;
+        o->record_iface = c->iface;
+        o->live = 1;
+        return 0;
     }
-    o.can = can;
-    o.eval_bases = bases;
-    o.n_eval = n_bases;
-    o.stop = &stop_flag;
+    r = hal_replay_open(can, c->replay != NULL ? c->replay : c->offline,
+                        c->timed ? HAL_REPLAY_TIMED : HAL_REPLAY_FAST);
+    if (r != 0) {
+        fprintf(stderr, "landing rig: cannot open %s: %s\n", c->replay != NULL ? c->replay : c->offline,
+                strerror(-r));
+        return CLI_FAIL;
+    }
+    o->source = c->replay != NULL ? c->replay : c->offline;
+    o->live = c->replay != NULL;
+    o->arrival_now = 1;
+    if (c->offline != NULL) {
+        o->forecast_mode = RIG_FC_SYNC;
+    }
+    return 0;
+}
+
+static void catch_signals(void)
+{
+    struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = 0; /* no SA_RESTART: poll() returns EINTR and the loop sees the flag */
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+}
+
+int cmd_rig(int argc, char **argv)
+{
+    static rig_profile prof;
+    static rig_models models;
+    static rig_loop_stats stats;
+    rig_cmd_opts c;
+    rig_loop_opts o;
+    hal_can *can = NULL;
+    int r = parse_opts(argc, argv, &c, &o);
+    if (r != CLI_OK) {
+        return r < 0 ? CLI_OK : r;
+    }
+    if (rig_profile_load(c.profile, c.data_root, &prof, &models) != 0) {
+        fprintf(stderr, "landing rig: errors in the profile %s; not started\n", c.profile);
+        return CLI_FAIL;
+    }
+    if (open_backend(&c, &prof, &o, &can) != 0) {
+        return CLI_FAIL;
+    }
+    o.can = can;
+    o.eval_bases = c.bases;
+    o.n_eval = c.n_bases;
+    o.stop = &stop_flag;
+    catch_signals();
     r = rig_loop_run(&prof, &models, &o, &stats);
     hal_can_close(can);
     if (r != 0) {
         return CLI_FAIL;
     }
-    if (n_bases > 0) {
+    if (c.n_bases > 0) {
         print_eval(&stats);
     }
     if (stats.backend_error != 0 || stats.io_error) {

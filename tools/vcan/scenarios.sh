@@ -16,10 +16,13 @@ step() {
     echo "VCAN-STEP $*"
     ./vcan-guest "$@" || rc=1
 }
-step roundtrip "$iface" 10000
+echo "VCAN-STEP roundtrip $iface 10000"
+./vcan-guest roundtrip "$iface" 10000 | tee "$tmp/roundtrip.out" || rc=1
+# the emulator's speed (frames/s): the timed replay keeps a pace it can hold
+speed=$(sed -n 's/^VCAN-SPEED \([0-9]*\)$/\1/p' "$tmp/roundtrip.out")
 step burst "$iface" 2000
 # the rig's configuration: a 4 MB receive buffer (SO_RCVBUFFORCE)
-step replay "$iface" trial.log timed "$tmp/recorded-timed.log" 4194304
+step replay "$iface" trial.log timed "$tmp/recorded-timed.log" 4194304 "${speed:-0}"
 # as fast as canplayer can send, default buffer: losses are expected and must all be counted
 step replay "$iface" trial.log fast "$tmp/recorded-fast.log"
 step candump "$iface" "$tmp/sent.log" 2000

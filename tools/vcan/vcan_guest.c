@@ -218,8 +218,13 @@ static int cmd_roundtrip(const char *iface, long n)
             got++;
         }
     }
-    printf("  sent %ld, received %ld, out of order %ld, bad timestamps %ld, kernel drops %llu, %lld ms\n", sent, got,
-           out_of_order, bad_ts, (unsigned long long)rx->stats.rx_dropped, (long long)((clock_mono_us() / 1000) - t0));
+    {
+        int64_t ms = (clock_mono_us() / 1000) - t0;
+        printf("  sent %ld, received %ld, out of order %ld, bad timestamps %ld, kernel drops %llu, %lld ms\n", sent,
+               got, out_of_order, bad_ts, (unsigned long long)rx->stats.rx_dropped, (long long)ms);
+        /* the emulator's speed, for the steps that must keep a pace (scenarios.sh passes it on) */
+        printf("VCAN-SPEED %lld\n", (long long)(ms > 0 ? (int64_t)got * 1000 / ms : 0));
+    }
     CHECK(sent == n && got == n);
     CHECK(out_of_order == 0 && bad_ts == 0 && rx->stats.rx_dropped == 0);
     hal_can_close(tx);
@@ -271,7 +276,95 @@ static int cmd_burst(const char *iface, long n)
 
 /* ---- canplayer -> HAL ------------------------------------------------------ */
 
-static int cmd_replay(const char *iface, const char *log, const char *mode, const char *record, int rcvbuf)
+/* The trial at a pace this emulator keeps: its frame rate (frames over
+ * the log's duration) at most 1/4 of the speed the round trip measured
+ * (speed_fps, frames/s; 0: not measured). Writes the log stretched in time
+ * to out and returns the stretch (1: the log as it is, not rewritten). A
+ * loaded machine slows the emulator, not the log: judged against the wall
+ * clock, a timed replay failed 1 run in 40 on a busy machine (issue 15). */
+static double paced_log(const char *log, long speed_fps, const char *out)
+{
+    frame_list fl;
+    double rate;
+    double stretch;
+    FILE *f;
+    long i;
+    if (speed_fps <= 0 || !read_frames(log, &fl) || fl.n < 2 || fl.f[fl.n - 1].t_us <= fl.f[0].t_us) {
+        return 1.0;
+    }
+    rate = (double)fl.n * 1e6 / (double)(fl.f[fl.n - 1].t_us - fl.f[0].t_us);
+    stretch = 4.0 * rate / (double)speed_fps;
+    printf("  pacing: the emulator moves %ld frames/s, the trial needs %.0f: played %s\n", speed_fps, rate,
+           stretch > 1.0 ? "slower (each interval stretched, 4x margin)" : "as recorded (4x margin or more)");
+    if (stretch <= 1.0 || (f = fopen(out, "w")) == NULL) {
+        free(fl.f);
+        return 1.0;
+    }
+    for (i = 0; i < fl.n; ++i) {
+        char line[CANDUMP_LINE_MAX];
+        hal_can_frame g = fl.f[i];
+        g.t_us = fl.f[0].t_us + (int64_t)((double)(fl.f[i].t_us - fl.f[0].t_us) * stretch);
+        if (candump_format_line(line, sizeof line, &g, "can0") > 0) {
+            fputs(line, f);
+        }
+    }
+    fclose(f);
+    free(fl.f);
+    printf("  pacing: stretched %.2fx into %s\n", stretch, out);
+    return stretch;
+}
+
+/* canplayer as a child; receive until it is done and the bus has been quiet
+ * for 1 s (10 min at most). Returns 1 if the child ended (its status in *status). */
+static int play_and_receive(hal_can *can, rig_input *ri, char **argv, int *status)
+{
+    int64_t t0 = clock_mono_us() / 1000;
+    int64_t last_rx = t0;
+    int child_done = 0;
+    pid_t pid = spawn(argv, NULL);
+    while (!(child_done && (clock_mono_us() / 1000) - last_rx > 1000) && (clock_mono_us() / 1000) - t0 < 600000) {
+        int r;
+        hal_can_wait(can, 20);
+        r = rig_input_poll(ri, 100000);
+        if (r > 0) {
+            last_rx = clock_mono_us() / 1000;
+        }
+        if (!child_done && waitpid(pid, status, WNOHANG) == pid) {
+            child_done = 1;
+        }
+    }
+    return child_done;
+}
+
+/* rec against src frame for frame (subsequence 0), or as a subsequence of it
+ * (frames lost, order kept; subsequence 1): the frames that do not match */
+static long count_mismatches(const frame_list *src, const frame_list *rec, int subsequence)
+{
+    long mismatches = 0;
+    long i;
+    long j = 0;
+    for (i = 0; i < rec->n; ++i) {
+        if (!subsequence) {
+            if (i >= src->n || !same_frame(&src->f[i], &rec->f[i])) {
+                if (mismatches++ < 3) {
+                    printf("  frame %ld differs (id 0x%X)\n", i, (unsigned)rec->f[i].id);
+                }
+            }
+            continue;
+        }
+        while (j < src->n && !same_frame(&src->f[j], &rec->f[i])) {
+            j++;
+        }
+        if (j == src->n) {
+            return mismatches + 1;
+        }
+        j++;
+    }
+    return mismatches;
+}
+
+static int cmd_replay(const char *iface, const char *log, const char *mode, const char *record, int rcvbuf,
+                      long speed_fps)
 {
     frame_list src;
     frame_list rec_fl;
@@ -284,13 +377,9 @@ static int cmd_replay(const char *iface, const char *log, const char *mode, cons
     char *argv_timed[] = { "canplayer", "-I", (char *)log, assign, NULL };
     char *argv_fast[] = { "canplayer", "-t", "-g", "0", "-I", (char *)log, assign, NULL };
     int fast = strcmp(mode, "fast") == 0;
-    pid_t pid;
     int status = 0;
     int child_done = 0;
     int64_t t0;
-    int64_t last_rx;
-    long i;
-    long mismatches = 0;
     unsigned long backlog0;
     unsigned long backlog;
     long received;
@@ -298,6 +387,14 @@ static int cmd_replay(const char *iface, const char *log, const char *mode, cons
     char name[64];
     snprintf(name, sizeof name, "vcan-replay-%s", mode);
     snprintf(assign, sizeof assign, "%s=can0", iface);
+    if (!fast) {
+        static char paced[256];
+        snprintf(paced, sizeof paced, "%s.paced", record);
+        if (paced_log(log, speed_fps, paced) > 1.0) {
+            log = paced;
+            argv_timed[2] = paced;
+        }
+    }
     TEST_CASE("replay: read the source log");
     CHECK(read_frames(log, &src) && src.n > 0);
     memset(&cfg, 0, sizeof cfg);
@@ -311,20 +408,7 @@ static int cmd_replay(const char *iface, const char *log, const char *mode, cons
     CHECK(rig_input_init(&ri, can, rec, NULL, iface, 10, hal_issue_print_file, stdout, NULL, NULL) == 0);
     backlog0 = backlog_drops();
     t0 = (clock_mono_us() / 1000);
-    pid = spawn(fast ? argv_fast : argv_timed, NULL);
-    last_rx = (clock_mono_us() / 1000);
-    /* receive until canplayer is done and the bus has been quiet for 1 s */
-    while (!(child_done && (clock_mono_us() / 1000) - last_rx > 1000) && (clock_mono_us() / 1000) - t0 < 600000) {
-        int r;
-        hal_can_wait(can, 20);
-        r = rig_input_poll(&ri, 100000);
-        if (r > 0) {
-            last_rx = (clock_mono_us() / 1000);
-        }
-        if (!child_done && waitpid(pid, &status, WNOHANG) == pid) {
-            child_done = 1;
-        }
-    }
+    child_done = play_and_receive(can, &ri, fast ? argv_fast : argv_timed, &status);
     rig_input_finish(&ri);
     CHECK(hal_recorder_close(rec, &rst) == 0);
     backlog = backlog_drops() - backlog0;
@@ -345,34 +429,24 @@ static int cmd_replay(const char *iface, const char *log, const char *mode, cons
     CHECK(rst.frames_lost == 0 && (long)rst.frames_written == received);
     CHECK(read_frames(record, &rec_fl) && rec_fl.n == received && rec_fl.bad_lines == 0);
     CHECK((unsigned long long)rec_fl.dropcount_notes == (unsigned long long)ri.issues.events[HAL_ISSUE_KERNEL_DROPS]);
+    TEST_CASE("replay: canplayer's stream neither restarts nor repeats: no seq restart, seq jump, duplicate or "
+              "late frame, whatever the emulator's stalls");
+    printf("  timeline: %llu stalls, %llu timestamp jumps, %llu steps back, %llu restarts, %llu discarded\n",
+           (unsigned long long)ri.assembly.stats.stalls, (unsigned long long)ri.assembly.stats.time_jumps,
+           (unsigned long long)ri.assembly.stats.time_backwards, (unsigned long long)ri.assembly.stats.seq_restarts,
+           (unsigned long long)ri.assembly.stats.discarded);
+    CHECK(ri.issues.events[HAL_ISSUE_SEQ_RESTART] == 0 && ri.issues.events[HAL_ISSUE_SEQ_JUMP] == 0 &&
+          ri.assembly.stats.duplicates == 0 && ri.assembly.stats.late == 0 &&
+          ri.issues.events[HAL_ISSUE_TIME_BACKWARDS] == 0);
     if (!fast) {
         TEST_CASE("replay (timed): every frame received, in order, nothing dropped, every sample complete");
         CHECK(received == src.n && kdrops == 0 && backlog == 0);
-        for (i = 0; i < src.n && i < rec_fl.n; ++i) {
-            if (!same_frame(&src.f[i], &rec_fl.f[i])) {
-                if (mismatches++ < 3) {
-                    printf("  frame %ld differs (id 0x%X vs 0x%X)\n", i, (unsigned)src.f[i].id, (unsigned)rec_fl.f[i].id);
-                }
-            }
-        }
-        CHECK(mismatches == 0);
+        CHECK(count_mismatches(&src, &rec_fl, 0) == 0);
         CHECK((long)ri.assembly.stats.complete * 4 == src.n && ri.assembly.stats.missing == 0 &&
               ri.assembly.stats.duplicates == 0 && ri.assembly.stats.late == 0);
     } else {
-        /* frames that got through keep their order: the received ones are a subsequence of the log */
-        long j = 0;
         TEST_CASE("replay (fast): the frames that arrived are in log order; every missing sample accounted");
-        for (i = 0; i < rec_fl.n; ++i) {
-            while (j < src.n && !same_frame(&src.f[j], &rec_fl.f[i])) {
-                j++;
-            }
-            if (j == src.n) {
-                mismatches++;
-                break;
-            }
-            j++;
-        }
-        CHECK(mismatches == 0);
+        CHECK(count_mismatches(&src, &rec_fl, 1) == 0);
         CHECK(kdrops + backlog == 0 || ri.assembly.stats.incomplete + ri.assembly.stats.missing > 0);
     }
     free(src.f);
@@ -648,8 +722,9 @@ int main(int argc, char **argv)
     if (argc == 4 && strcmp(argv[1], "burst") == 0) {
         return cmd_burst(argv[2], atol(argv[3]));
     }
-    if ((argc == 6 || argc == 7) && strcmp(argv[1], "replay") == 0) {
-        return cmd_replay(argv[2], argv[3], argv[4], argv[5], argc == 7 ? atoi(argv[6]) : 0);
+    if (argc >= 6 && argc <= 8 && strcmp(argv[1], "replay") == 0) {
+        return cmd_replay(argv[2], argv[3], argv[4], argv[5], argc >= 7 ? atoi(argv[6]) : 0,
+                          argc == 8 ? atol(argv[7]) : 0);
     }
     if (argc == 5 && strcmp(argv[1], "candump") == 0) {
         return cmd_candump(argv[2], argv[3], atol(argv[4]));
@@ -660,7 +735,7 @@ int main(int argc, char **argv)
     if (argc == 3 && strcmp(argv[1], "link") == 0) {
         return cmd_link(argv[2]);
     }
-    fprintf(stderr, "usage: vcan-guest probe | roundtrip IFACE N | burst IFACE N | replay IFACE LOG timed|fast RECORD [RCVBUF] |\n"
+    fprintf(stderr, "usage: vcan-guest probe | roundtrip IFACE N | burst IFACE N | replay IFACE LOG timed|fast RECORD [RCVBUF [SPEED]] |\n"
                     "       candump IFACE OUT N | errors IFACE | link IFACE\n");
     return 2;
 }
