@@ -305,6 +305,8 @@ static void report_change(sample_asm *sa, const sample_held *h, seq_decision d, 
                  "re-synchronised, this is sample %lld", (unsigned)(sa->tl.newest & 0xFF), h->v.seq,
                  (long long)(h->v.have_t ? h->v.e : 1), (long long)index);
         report(sa, HAL_ISSUE_SEQ_RESTART, h->line, h->f.id, (int)h->v.seq, index, 1, detail);
+    } else if (d == SEQ_TIME_STEP && h->v.a_step > SEQ_TOL_PERIODS && h->v.e < 128) {
+        /* seq jumped forward: lost samples, reported as a gap when they are passed */
     } else if (d == SEQ_TIME_STEP && h->v.e > h->v.a_step && h->v.e - h->v.a_step < 128) {
         sa->stats.stalls++; /* late on the wire, then a burst: seq says which samples they are */
     } else if (d == SEQ_TIME_STEP) {
@@ -365,7 +367,9 @@ static void take(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long 
             }
             return;
         }
-        release_alone(sa, t);
+        /* this frame keeps to the old timeline: the held ones were alone, and their
+         * stamps can be judged against its; if it agrees with neither, only seq can say */
+        release_alone(sa, v.consistent ? t : 0);
         seq_judge(&sa->tl, seq, t, &v);
     }
     if (v.consistent) {

@@ -73,7 +73,8 @@ int seq_follows(const seq_timeline *tl, const seq_view *h, unsigned seq, int64_t
         return 0;
     }
     if (t_us > 0 && h->t_us > 0) {
-        return abs64(ds - periods(t_us - h->t_us, tl->period_us)) <= SEQ_TOL_PERIODS;
+        /* the time may run ahead of seq (the sender stalled again), not behind it */
+        return periods(t_us - h->t_us, tl->period_us) >= ds - SEQ_TOL_PERIODS;
     }
     return 1;
 }
@@ -90,16 +91,21 @@ seq_decision seq_decide(const seq_timeline *tl, const seq_view *h, int64_t *inde
             return SEQ_OUTAGE;
         }
     }
-    if (h->a_step >= 0 && h->a_step <= SEQ_TOL_PERIODS) {
-        *index = h->a_index; /* seq went on as it should: the time stepped */
+    if (h->a_step >= 0) {
+        /* seq went on, or jumped forward: its samples, as seq says; a forward
+         * jump is lost samples (a gap) — a restart to a higher seq cannot be
+         * told from them: kernel drops on a sender whose pace varies look the
+         * same (measured in the vcan guest under load) */
+        *index = h->a_index;
         return SEQ_TIME_STEP;
     }
+    /* seq went back with the time going on: a restart */
     if (!h->have_t || !tl->trusted) {
         *index = tl->newest + 1; /* a restart whose time says nothing: the next sample */
         return SEQ_RESTARTED;
     }
     if (h->e < -SEQ_TOL_PERIODS) {
-        *index = h->a_index; /* the time stepped back and seq jumped: keep seq, re-anchor */
+        *index = h->a_index; /* the time stepped back and seq with it: keep seq, re-anchor */
         return SEQ_TIME_STEP;
     }
     *index = tl->newest + (h->e >= 1 ? h->e : 1);

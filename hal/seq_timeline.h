@@ -19,9 +19,13 @@
  *     delivered together agree among themselves too): the timeline itself
  *     changed (seq_decide): a long outage (the time says > 128
  *     samples and seq agrees modulo 256: the missing samples are a gap), a
- *     time step with seq continuing (reported, the time re-anchored), or a
- *     seq restart with the time continuing (reported, seq re-synchronised:
- *     later frames map through an offset).
+ *     time step with seq continuing (reported, the time re-anchored), a
+ *     forward jump of seq (lost samples: a gap), or seq going back with the
+ *     time continuing: a restart (reported, seq re-synchronised: later
+ *     frames map through an offset). A restart to a higher seq (from 200 to
+ *     0) cannot be told from lost samples — kernel drops on a sender whose
+ *     pace varies look the same (measured in the vcan guest under load) —
+ *     and is taken as a gap, reported as one.
  * A stream whose time does not run at real time (a log replayed as fast as
  * it goes; a sender slower than the node's clock, as canplayer in a loaded
  * emulator) says nothing about elapsed samples: then ("untrusted": the last
@@ -77,7 +81,8 @@ void seq_timeline_init(seq_timeline *tl, int64_t period_us);
 void seq_timeline_start(seq_timeline *tl, unsigned seq, int64_t t_us);
 void seq_judge(const seq_timeline *tl, unsigned seq, int64_t t_us, seq_view *v);
 /* Does frame (seq, t) continue after held frame h (seq forward, the time
- * agreeing)? *samples_after: how many samples after h's it is. */
+ * not behind it; ahead is a sender that stalled again)? *samples_after:
+ * how many samples after h's it is. */
 int seq_follows(const seq_timeline *tl, const seq_view *h, unsigned seq, int64_t t_us, int64_t *samples_after);
 /* A confirmed change of the timeline at held frame h: what it is and h's index. */
 seq_decision seq_decide(const seq_timeline *tl, const seq_view *h, int64_t *index);

@@ -208,14 +208,16 @@ static void test_restarts(void)
     CHECK(ri.assembly.stats.missing == 30 && ev(HAL_ISSUE_SEQ_GAP) == 1 && last[HAL_ISSUE_SEQ_GAP].sample == 300);
     CHECK(ev(HAL_ISSUE_SEQ_RESTART) == 1 && ri.assembly.stats.duplicates == 0 && accounted());
 
-    TEST_CASE("seq restarts from 200 to 0 (a step forward by seq): not a 55-sample gap, a restart");
+    TEST_CASE("seq restarts from 200 to 0 (a step forward by seq): cannot be told from 55 lost samples, "
+              "taken and reported as a gap of them (the documented limit), nothing else disturbed");
     setup();
     for (k = 0; k < 500; ++k) {
         sample((unsigned)(k <= 200 ? k : (k - 201) % 256), T0_US + k * 1000);
     }
     run();
-    CHECK(continuous(0, 500) && ri.assembly.stats.missing == 0 && accounted());
-    CHECK(ev(HAL_ISSUE_SEQ_RESTART) == 1);
+    CHECK(n_got == 500 && got_index[200] == 200 && got_index[201] == 256 && got_index[499] == 554 && accounted());
+    CHECK(ri.assembly.stats.missing == 55 && ev(HAL_ISSUE_SEQ_GAP) == 1 && last[HAL_ISSUE_SEQ_GAP].sample == 201);
+    CHECK(conditions() == 1);
 }
 
 static void test_seq_faults(void)
@@ -293,6 +295,34 @@ static void test_seq_faults(void)
               "%llu conditions (jumps %llu), %llu stalls", (unsigned long long)conditions(),
               (unsigned long long)ev(HAL_ISSUE_TIME_JUMP), (unsigned long long)ri.assembly.stats.stalls);
 
+
+    TEST_CASE("a sender that stalls twice in a row (20 ms mid-sample, then 40 ms), catching up each time: "
+              "taken by seq, nothing reported");
+    setup();
+    {
+        int64_t prev_sent = 0;
+        for (k = 0; k < 600; ++k) {
+            int p;
+            for (p = 0; p < 4; ++p) {
+                /* canplayer's way: a frame due inside a stall goes out when it ends, in order */
+                int64_t due = k * 1000 + p * 120;
+                int64_t sent = due;
+                if (due > 300000 && due < 320000) {
+                    sent = 320000;
+                } else if (due >= 320000 && due < 361000) {
+                    sent = 361000;
+                }
+                if (sent <= prev_sent) {
+                    sent = prev_sent + 2;
+                }
+                prev_sent = sent;
+                inject(ids[p], (unsigned)(k % 256), T0_US + sent);
+            }
+        }
+    }
+    run();
+    CHECK_MSG(continuous(0, 600) && accounted() && conditions() == 0, "%llu conditions, %llu time jumps",
+              (unsigned long long)conditions(), (unsigned long long)ev(HAL_ISSUE_TIME_JUMP));
 
     TEST_CASE("frames without a time: seq alone (a 40-sample gap, a late frame), all accounted");
     setup();

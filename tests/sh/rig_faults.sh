@@ -18,14 +18,15 @@ expect_status "a frame stamped +100 s in a landing: the rig runs" 0 "$LANDING" r
 expect_grep "+100 s: the landing is not aborted, its 100 samples run" "$D/stamp.ev" "landing 1 ended after 100 samples"
 expect_grep "+100 s: reported at its line" "$D/stamp.ev" "stamp.log:[0-9]+: timestamp jump: frame 0x100 seq 174 sample 430"
 expect_grep "+100 s: no samples missing" "$D/stamp.ev" "summary: input: 0 samples missing, 0 incomplete"
-# every frame's seq from sample 420 on counts again from 0 (byte 6 of the sensor frames)
-awk 'function hex2(h,  i, v) { v = 0; for (i = 1; i <= 2; i++) v = v * 16 + index("0123456789ABCDEF", substr(h, i, 1)) - 1; return v }
-     $3 ~ /^1(00|01|10|11)#/ { k = hex2(substr($3, 17, 2)); if ($1 >= "(1700000000.420000)") {
-         s = sprintf("%02X", (k - 420 % 256 + 256) % 256); $3 = substr($3, 1, 16) s substr($3, 19) } } { print }' \
-    "$D/one.log" >"$D/restart.log"
+# the node restarts at sample 420, in the landing: its seq counts again from 0. Before it,
+# seq is shifted by 152 (a node that had started at 152), so that seq goes back at the
+# restart (60 -> 0): a restart to a higher seq cannot be told from lost samples (hal/README.md)
+awk '$3 ~ /^1(00|01|10|11)#/ { k = int((substr($1, 2, 17) - 1700000000) * 1000 + 0.5);
+         s = sprintf("%02X", k < 420 ? (k + 152) % 256 : (k - 420) % 256); $3 = substr($3, 1, 16) s substr($3, 19) }
+     { print }' "$D/one.log" >"$D/restart.log"
 expect_status "seq restarts in a landing: the rig runs" 0 "$LANDING" rig --offline "$D/restart.log" \
     --profile handspring-emg --events "$D/restart.ev" --pred-out "$D/restart-pred.log"
-expect_grep "restart: reported and re-synchronised" "$D/restart.ev" "seq restart: .*this is sample 420"
+expect_grep "restart: reported and re-synchronised (sample 420 of the trial: index 572, the node began at 152)" "$D/restart.ev" "seq restart: .*seq went from 59 to 0 .*this is sample 572"
 expect_grep "restart: the landing runs its 100 samples" "$D/restart.ev" "landing 1 ended after 100 samples"
 expect_grep "restart: nothing lost or taken for a duplicate" "$D/restart.ev" "summary: input: 0 samples missing, 0 incomplete"
 if grep -q "duplicate\|late frame" "$D/restart.ev"; then fail "restart: samples taken for duplicates"
