@@ -349,6 +349,8 @@ static void summary(rig_loop *L, rig_loop_stats *s)
             log_line(L, line);
         }
     }
+    snprintf(line, sizeof line, "summary: ran %.3f s (wall), loop thread %.3f s CPU", s->wall_s, s->cpu_s);
+    log_line(L, line);
     if (s->stopped_by_signal) {
         log_line(L, "summary: stopped by a signal; logs flushed and closed");
     }

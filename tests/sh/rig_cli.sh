@@ -40,8 +40,12 @@ expect_status "live, replay at the log's pace (3 s)" 0 "$LANDING" rig --replay "
 expect_status "live timed: prediction frames bit-equal to offline" 0 "$CHECKER" compare "$D/live-timed.log" "$D/off-a.log"
 "$CHECKER" stats "$D/live-timed.log" >"$D/live-timed.stats"
 n=$(val rig_status "$D/live-timed.stats")
-if [ "$n" -ge 25 ] && [ "$n" -le 35 ]; then pass "live timed: RIG_STATUS at 10 Hz ($n in 3 s)"
-else fail "live timed: RIG_STATUS count $n in 3 s"; fi
+# judged against the run's own measured length, not a nominal 3 s: on a loaded machine
+# the timed replay takes longer (RIG_STATUS every 100 ms of it, one at the start, one at the end)
+wall=$(sed -n 's/.*summary: ran \([0-9.]*\) s (wall).*/\1/p' "$D/live-timed.ev")
+if [ -n "$wall" ] && awk -v n="$n" -v w="$wall" 'BEGIN { e = w * 10 + 2; exit !(n >= 0.9 * e - 2 && n <= e + 1) }'; then
+    pass "live timed: RIG_STATUS at 10 Hz ($n in $wall s)"
+else fail "live timed: RIG_STATUS count $n in '$wall' s"; fi
 expect_grep "live timed: memory locked (or why not) in the event log" "$D/live-timed.ev" "memory (locked|not locked)"
 
 # ---- forecast accuracy (acceptance: 10 ms within 10 %) ---------------------------------
