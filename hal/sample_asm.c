@@ -285,13 +285,28 @@ static void take_alone(sample_asm *sa, const sample_held *h, int64_t t_next)
     place(sa, &h->m, &h->f, h->line, v.a_index, 0);
 }
 
+/* The held frames were not a change of the timeline. One frame alone is
+ * judged alone (a bad stamp, a corrupt seq). Several are data of their own
+ * samples that the sender bunched or delayed (a burst from a sender whose
+ * pace varies: seen in the vcan guest under load, where judging each alone
+ * discarded good frames): taken by seq, their times not used, one stall. */
 static void release_alone(sample_asm *sa, int64_t t_next)
 {
     int i;
     int n = sa->n_held;
     sa->n_held = 0;
+    if (n == 1) {
+        take_alone(sa, &sa->held[0], t_next);
+        return;
+    }
+    if (n > 1) {
+        sa->stats.stalls++;
+    }
     for (i = 0; i < n; ++i) {
-        take_alone(sa, &sa->held[i], t_next);
+        seq_view v;
+        seq_judge(&sa->tl, sa->held[i].v.seq, sa->held[i].v.t_us, &v);
+        report_back(sa, &sa->held[i]);
+        place(sa, &sa->held[i].m, &sa->held[i].f, sa->held[i].line, v.a_index, 0);
     }
 }
 

@@ -324,6 +324,22 @@ static void test_seq_faults(void)
     CHECK_MSG(continuous(0, 600) && accounted() && conditions() == 0, "%llu conditions, %llu time jumps",
               (unsigned long long)conditions(), (unsigned long long)ev(HAL_ISSUE_TIME_JUMP));
 
+    TEST_CASE("16 samples dropped, the next two bunched early by the sender, then back on time: a 16-sample "
+              "gap, the bunched samples kept (judged alone they were discarded, in the vcan guest)");
+    setup();
+    for (k = 0; k < 600; ++k) {
+        int p;
+        for (p = 0; p < 4 && (k < 300 || k >= 316); ++p) {
+            int64_t t = (k == 316 || k == 317) ? T0_US + 300500 + (k - 316) * 40 + p * 8 : T0_US + k * 1000 + p * 120;
+            inject(ids[p], (unsigned)(k % 256), t);
+        }
+    }
+    run();
+    CHECK_MSG(n_got == 584 && ri.assembly.stats.missing == 16 && ri.assembly.stats.discarded == 0 && accounted() &&
+                  ri.assembly.stats.complete == 584,
+              "%d samples, %llu missing, %llu discarded", n_got, (unsigned long long)ri.assembly.stats.missing,
+              (unsigned long long)ri.assembly.stats.discarded);
+
     TEST_CASE("frames without a time: seq alone (a 40-sample gap, a late frame), all accounted");
     setup();
     for (k = 0; k < 300; ++k) {

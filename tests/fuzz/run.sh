@@ -13,7 +13,9 @@ for t in "$@"; do
     log=$BUILD/fuzz/fuzz_$t.log
     mkdir -p "$corpus" "$BUILD/fuzz/crashes-$t"
     [ -d "tests/fuzz/corpus/$t" ] && cp -n tests/fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null
-    "$bin" -max_total_time="$SECS" -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    # data files and profiles are longer than frame streams: their seeds are whole files
+    case $t in ini|model_spec|profile) maxlen=8192 ;; *) maxlen=4096 ;; esac
+    "$bin" -max_total_time="$SECS" -max_len="$maxlen" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$BUILD/fuzz/crashes-$t/" "$corpus" >"$log" 2>&1
     rc=$?
     execs=$(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}')
