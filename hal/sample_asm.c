@@ -258,16 +258,19 @@ static void report_back(sample_asm *sa, const sample_held *h)
 }
 
 /* A held frame judged alone: the frames after it kept to the old
- * timeline. t_next: the time of the frame that showed it (0: none). */
-static void take_alone(sample_asm *sa, const sample_held *h, int64_t t_next)
+ * timeline. t_next, next_index: the time and the sample of the frame that
+ * showed it (0 and INT64_MIN: none). */
+static void take_alone(sample_asm *sa, const sample_held *h, int64_t t_next, int64_t next_index)
 {
     seq_view v;
     char detail[128];
     seq_judge(&sa->tl, h->v.seq, h->v.t_us, &v);
-    if (v.a_step > SEQ_TOL_PERIODS) {
-        /* its seq is ahead of its own time and of the frames around it */
+    if (v.a_step > SEQ_TOL_PERIODS && next_index != INT64_MIN && next_index < v.a_index) {
+        /* its seq is ahead of its time and of the frame after it: in a stream that
+         * keeps its order that is a corrupt seq. (Ahead of its time alone is not:
+         * a sender whose pace varies bunches frames early, as in the vcan guest.) */
         sa->stats.discarded++;
-        snprintf(detail, sizeof detail, "seq %u is %lld samples ahead of its time and the frames after it: "
+        snprintf(detail, sizeof detail, "seq %u is %lld samples ahead of its time and of the frame after it: "
                  "frame discarded", h->v.seq, (long long)v.a_step);
         report(sa, HAL_ISSUE_SEQ_JUMP, h->line, h->f.id, (int)h->v.seq, v.a_index, 1, detail);
         return;
@@ -290,13 +293,13 @@ static void take_alone(sample_asm *sa, const sample_held *h, int64_t t_next)
  * samples that the sender bunched or delayed (a burst from a sender whose
  * pace varies: seen in the vcan guest under load, where judging each alone
  * discarded good frames): taken by seq, their times not used, one stall. */
-static void release_alone(sample_asm *sa, int64_t t_next)
+static void release_alone(sample_asm *sa, int64_t t_next, int64_t next_index)
 {
     int i;
     int n = sa->n_held;
     sa->n_held = 0;
     if (n == 1) {
-        take_alone(sa, &sa->held[0], t_next);
+        take_alone(sa, &sa->held[0], t_next, next_index);
         return;
     }
     if (n > 1) {
@@ -384,7 +387,7 @@ static void take(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long 
         }
         /* this frame keeps to the old timeline: the held ones were alone, and their
          * stamps can be judged against its; if it agrees with neither, only seq can say */
-        release_alone(sa, v.consistent ? t : 0);
+        release_alone(sa, v.consistent ? t : 0, v.consistent ? v.a_index : INT64_MIN);
         seq_judge(&sa->tl, seq, t, &v);
     }
     if (v.consistent) {
@@ -423,7 +426,7 @@ int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, lo
 
 void sample_asm_flush(sample_asm *sa)
 {
-    release_alone(sa, 0);
+    release_alone(sa, 0, INT64_MIN);
     if (sa->started) {
         advance_to(sa, sa->newest + 1);
         report_gap(sa);

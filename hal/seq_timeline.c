@@ -79,23 +79,36 @@ int seq_follows(const seq_timeline *tl, const seq_view *h, unsigned seq, int64_t
     return 1;
 }
 
+/* the index nearest to newest + e with seq s (mod 256) */
+static int64_t nearest_to_time(const seq_timeline *tl, unsigned s, int64_t e)
+{
+    int64_t b = tl->newest + e;
+    return b + wrap_step(s, b);
+}
+
 seq_decision seq_decide(const seq_timeline *tl, const seq_view *h, int64_t *index)
 {
     unsigned s = (h->seq + tl->offset) & 0xFFu;
+    if (h->have_t && h->e > 128 && abs64(nearest_to_time(tl, s, h->e) - (tl->newest + h->e)) <= SEQ_TOL_PERIODS) {
+        /* a long silence by the clock, and seq agrees: the samples it spans are missing */
+        *index = nearest_to_time(tl, s, h->e);
+        return SEQ_OUTAGE;
+    }
+    if (h->a_step >= 0 && h->a_step <= SEQ_TOL_PERIODS) {
+        *index = h->a_index; /* seq went on as it should: the time stepped */
+        return SEQ_TIME_STEP;
+    }
     if (h->have_t && h->e > 128) {
-        /* a long silence by the clock: the samples it spans are missing if seq agrees */
-        int64_t b = tl->newest + h->e;
-        b += wrap_step(s, b);
-        if (abs64(b - (tl->newest + h->e)) <= SEQ_TOL_PERIODS) {
-            *index = b;
-            return SEQ_OUTAGE;
-        }
+        /* more missing than seq can count, by a clock that may not run at real
+         * time (a sender whose pace varies, drops between): the nearest index
+         * seq allows to what the time says */
+        *index = nearest_to_time(tl, s, h->e);
+        return SEQ_OUTAGE;
     }
     if (h->a_step >= 0) {
-        /* seq went on, or jumped forward: its samples, as seq says; a forward
-         * jump is lost samples (a gap) — a restart to a higher seq cannot be
-         * told from them: kernel drops on a sender whose pace varies look the
-         * same (measured in the vcan guest under load) */
+        /* seq jumped forward: lost samples (a gap) — a restart to a higher seq
+         * cannot be told from them: kernel drops on a sender whose pace varies
+         * look the same (measured in the vcan guest under load) */
         *index = h->a_index;
         return SEQ_TIME_STEP;
     }

@@ -223,7 +223,8 @@ static void test_restarts(void)
 static void test_seq_faults(void)
 {
     int k;
-    TEST_CASE("one frame with a corrupt seq (60 ahead): discarded and reported; its sample flagged incomplete");
+    TEST_CASE("one frame with a corrupt seq (60 ahead of its time and of the frame after it): discarded and "
+              "reported; its sample flagged incomplete");
     setup();
     for (k = 0; k < 400; ++k) {
         int p;
@@ -237,6 +238,23 @@ static void test_seq_faults(void)
     CHECK(ri.assembly.stats.discarded == 1 && ev(HAL_ISSUE_SEQ_JUMP) == 1 &&
           last[HAL_ISSUE_SEQ_JUMP].frame_id == RIG_ID_EMG_A);
     CHECK(n_got == 400 && got_index[300] == 300 && got_parts[300] == (SAMPLE_ALL_PARTS & ~(1u << PART_EMG_A)));
+
+    TEST_CASE("a lone frame ahead of its time but followed by its own successor (a sender that bunched it early, "
+              "then stalled): taken by seq, not discarded");
+    setup();
+    for (k = 0; k < 400; ++k) {
+        int p;
+        for (p = 0; p < 4 && (k < 300 || k >= 335); ++p) {
+            /* samples 300..334 dropped; 335's EMG_B sent early (at 300's time), the rest on time */
+            int64_t t = (k == 335 && p == 3) ? T0_US + 300000 : T0_US + k * 1000 + p * 120;
+            if (k == 335 && p < 3) {
+                continue;
+            }
+            inject(ids[p], (unsigned)(k % 256), t);
+        }
+    }
+    run();
+    CHECK(accounted() && ri.assembly.stats.discarded == 0 && ri.assembly.stats.missing == 35);
 
     TEST_CASE("a stream stamped 100x faster than real time with 50 samples dropped: a 50-sample gap, no restart");
     setup();
