@@ -146,6 +146,9 @@ static int handle(rig_input *ri, const hal_can_event *ev)
         } else {
             hal_report(&ri->issues, HAL_ISSUE_KERNEL_DROPS, ev->line, -1, -1, -1, ev->dropped, detail);
         }
+        /* frames lost before the next one (the kernel's, or missing from a log): its
+         * seq step is judged against this count (sample_asm.h) */
+        sample_asm_dropped(&ri->assembly, ev->dropped);
         break;
     case HAL_EV_LINK_DOWN:
         ri->link_up = 0;

@@ -365,6 +365,29 @@ static void hold(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long 
     h->v = *v;
 }
 
+void sample_asm_dropped(sample_asm *sa, uint64_t frames)
+{
+    release_alone(sa, 0, INT64_MIN); /* held frames came before the loss */
+    sa->dropped_pending += frames;
+}
+
+/* The first frame after frames were dropped: its sample is the one with its
+ * seq nearest to what the count of lost frames says (4 a sample). */
+static void take_after_drops(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line, const seq_view *v)
+{
+    int64_t lost = (int64_t)((sa->dropped_pending + 3) / 4);
+    int64_t want = sa->tl.newest + (lost > 0 ? lost : 0);
+    int64_t index = v->a_index;
+    sa->dropped_pending = 0;
+    while (index + 128 <= want) {
+        index += 256;
+    }
+    while (index - 128 > want) {
+        index -= 256;
+    }
+    place(sa, m, f, line, index, 1);
+}
+
 /* one sensor frame after the first */
 static void take(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line)
 {
@@ -373,6 +396,10 @@ static void take(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long 
     seq_view v;
     seq_judge(&sa->tl, seq, t, &v);
     seq_timeline_saw(&sa->tl, t);
+    if (sa->dropped_pending > 0 && sa->n_held == 0) {
+        take_after_drops(sa, m, f, line, &v);
+        return;
+    }
     if (sa->n_held > 0) {
         int64_t after_first = 0;
         int64_t after_last;
@@ -413,6 +440,7 @@ int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, lo
     sa->stats.frames++;
     if (!sa->started) {
         sa->started = 1;
+        sa->dropped_pending = 0; /* losses before the first frame: it starts the count */
         seq_timeline_start(&sa->tl, seq, judged_t(f));
         sa->next_out = (int64_t)seq;
         sa->newest = (int64_t)seq;

@@ -121,6 +121,7 @@ typedef struct sample_asm {
     seq_timeline tl;          /* seq + time -> index */
     sample_held held[SAMPLE_HOLD_MAX];
     int n_held;
+    uint64_t dropped_pending; /* frames the kernel (or a log's notes) said were lost before the next frame */
     sample_asm_stats stats;
     hal_issues *issues;
     rig_sample_fn on_sample;
@@ -134,6 +135,12 @@ void sample_asm_init(sample_asm *sa, const sample_asm_config *cfg, hal_issues *i
 /* Feed one decoded sensor frame (m from rig_decode == RIG_OK). Frames of
  * other messages are ignored (returns 0); sensor frames return 1. */
 int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line);
+
+/* The kernel dropped `frames` frames before the next one (HAL_EV_DROPS, or
+ * a log's DROPCOUNT note): the next frame's seq step is judged against
+ * that count (frames / 4 samples) rather than against its time, which on a
+ * sender whose pace varies cannot count samples. */
+void sample_asm_dropped(sample_asm *sa, uint64_t frames);
 
 /* Emit everything still open (end of a trial); frames still held are
  * judged alone. */

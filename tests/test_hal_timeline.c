@@ -358,6 +358,32 @@ static void test_seq_faults(void)
               "%d samples, %llu missing, %llu discarded", n_got, (unsigned long long)ri.assembly.stats.missing,
               (unsigned long long)ri.assembly.stats.discarded);
 
+    TEST_CASE("133 samples dropped by the kernel on a sender 5x faster than real time (more than seq can count, "
+              "a time that cannot): the drop count says which samples follow, a 133-sample gap, no restart");
+    setup();
+    for (k = 0; k < 600; ++k) {
+        int p;
+        if (k >= 300 && k < 433) {
+            continue;
+        }
+        if (k == 433) {
+            hal_can_event dev;
+            memset(&dev, 0, sizeof dev);
+            dev.kind = HAL_EV_DROPS;
+            dev.dropped = 133 * 4;
+            dev.drops_total = 133 * 4;
+            CHECK(hal_loopback_inject_event(can, &dev) == 0);
+        }
+        for (p = 0; p < 4; ++p) {
+            inject(ids[p], (unsigned)(k % 256), T0_US + k * 200 + p * 20);
+        }
+    }
+    run();
+    CHECK_MSG(n_got == 467 && got_index[300] == 433 && ri.assembly.stats.missing == 133 && accounted() &&
+                  ev(HAL_ISSUE_SEQ_RESTART) == 0,
+              "%d samples, [300] = %lld, %llu missing, %llu restarts", n_got, (long long)got_index[300],
+              (unsigned long long)ri.assembly.stats.missing, (unsigned long long)ev(HAL_ISSUE_SEQ_RESTART));
+
     TEST_CASE("frames without a time: seq alone (a 40-sample gap, a late frame), all accounted");
     setup();
     for (k = 0; k < 300; ++k) {
