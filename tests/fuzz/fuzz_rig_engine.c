@@ -1,15 +1,17 @@
 /*
  * fuzz_rig_engine.c — libFuzzer target: the live rig's engine
  * (host/rig/engine.c) behind the HAL's receive pipeline, on the
- * handspring-emg profile (forecasts every 20 samples, 60-sample landings,
- * to keep each input short). Every input starts with 320 quiet samples (the
+ * handspring-emg profile (forecasts every 15 samples, 30-sample landings,
+ * at most 3 landing records an input: a landing is ~100 model steps under
+ * the sanitizers, and the inputs must stay many per second). Every input starts with 320 quiet samples (the
  * plate zeroes), then 6-byte records:
  *   kind 0-3  one sample: Fz = a*64 + b counts (0.5 N), EMG from c; seq
  *             advances by d & 3 (0: repeated), d & 0x80 restarts it at e;
  *             the time steps by e (s < 0xF0: s x 100 us; as fuzz_decode else)
- *   kind 4    TD_BODY, TD_ANGLES, TD_RATES from a..e
+ *   kind 4    TD_BODY, TD_ANGLES, TD_RATES from a..e (the first 4 only: each builds a
+ *             model and its onset)
  *   kind 5    RIG_CMD a % 6, argument b % 10
- *   kind 6-7  a landing: a % 80 samples of 4000 N, then quiet
+ *   kind 6-7  a landing (the first 3 only): a % 80 samples of 4000 N
  * Invariants: PRED_GRF only in the landing state, one per sample with
  * consecutive samples in a landing, at most landing_ms of them; the
  * engine's counters agree with the frames it sent; every frame is
@@ -37,6 +39,8 @@ typedef struct ctx {
     long in_landing;
     int64_t t_us;
     unsigned seq;
+    int landing_records;
+    int td_records;
 } ctx;
 
 static rig_profile prof;
@@ -135,7 +139,7 @@ static void record(ctx *x, const uint8_t *r)
         x->seq = (r[4] & 0x80u) ? r[5] : (x->seq + (r[4] & 3u)) & 0xFFu;
         x->t_us = step_time(x->t_us, r[5]);
         sample(x, r[1] * 64 + r[2], r[3]);
-    } else if (kind == 4) {
+    } else if (kind == 4 && x->td_records++ < 4) {
         uint8_t d[8] = { r[1], r[2], r[3], r[4], r[5], r[1], r[2], r[3] };
         inject(x, RIG_ID_TD_BODY, d);
         inject(x, RIG_ID_TD_ANGLES, d);
@@ -143,7 +147,7 @@ static void record(ctx *x, const uint8_t *r)
     } else if (kind == 5) {
         uint8_t d[8] = { (uint8_t)(r[1] % 6u), (uint8_t)(r[2] % 10u), 0, 0, 0, 0, 0, 0 };
         inject(x, RIG_ID_RIG_CMD, d);
-    } else {
+    } else if (x->landing_records++ < 3) {
         for (k = 0; k < r[1] % 80; ++k) {
             x->seq = (x->seq + 1) & 0xFFu;
             x->t_us += 600; /* 4 frames x 100 us above: 1 ms a sample */
@@ -163,8 +167,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             abort();
         }
         fuzz_quiet_end();
-        prof.landing_samples = 60;
-        prof.forecast_every = 20;
+        prof.landing_samples = 30;
+        prof.forecast_every = 15;
     }
     memset(&c, 0, sizeof c);
     c.t_us = 1700000000000000ll;
