@@ -89,6 +89,7 @@ TEST_SRC  := $(wildcard tests/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
 .PHONY: all test test-unit check reproduce clean deps layers
+.DEFAULT_GOAL := all
 .DELETE_ON_ERROR:
 
 all: $(BUILD)/landing $(LIBS)
