@@ -1,18 +1,34 @@
 /*
  * forceplate.h — force-plate conditioning for a landing: offset zeroing
- * from a pre-touchdown window and touchdown detection with the samples
- * before it kept.
+ * from the quiet samples before the trigger and touchdown detection with
+ * the samples before it kept.
  *
  * Zeroing: until touchdown, the offset of each of the six channels is the
- * mean of the `zero_window` samples that end `pretrigger` samples before
+ * mean of up to `zero_window` samples that end `pretrigger` samples before
  * the current one — a sliding window over the unloaded plate that stays
- * clear of the onset of the landing. At touchdown the offset is frozen for
- * the rest of the trial. No touchdown is declared before the window is
- * full (the plate is not zeroed yet).
+ * clear of the onset of the landing. The window adapts to the data that
+ * exists: once `zero_min` samples lie before the guard (the current
+ * sample's `pretrigger` predecessors, which are the samples kept at
+ * touchdown) the offset is the mean of however many do (zero_min ..
+ * zero_window).
+ * At touchdown the offset is frozen for the rest of the trial, and
+ * `zero_used` says how many samples it averaged.
  *
- * Touchdown: the first sample whose zeroed Fz reaches threshold_n (25 N by
- * docs/RIG-BUS.md). The `pretrigger` samples before it are kept (raw and
- * zeroed with the frozen offset) so the landing's onset is not lost.
+ * Touchdown: the first sample whose Fz reaches threshold_n (25 N by
+ * docs/RIG-BUS.md) above the offset as of the sample before it. The
+ * `pretrigger` samples before it are kept (raw and zeroed with the frozen
+ * offset) so the landing's onset is not lost.
+ *
+ * Too little quiet data: a recording may start only shortly before the
+ * impact. Before the guarded window has zero_min samples, the trigger is
+ * looked for against the mean of every sample so far (the only baseline
+ * there is; the 25 N test runs before a sample joins the mean, so the
+ * impact cannot hide itself). A trigger found there cannot be zeroed
+ * without the impact's onset entering the offset, so no touchdown is
+ * declared: `zero_failed` is set with the trigger's sample and the number
+ * of samples that were available, and detection stops until the plate is
+ * initialised again (forceplate_init, as the rig does on re-arming). The
+ * caller reports it (hal/rig_input.c: HAL_ISSUE_ZERO_WINDOW).
  *
  * Missing samples (seq gaps) are skipped, not invented: the windows count
  * samples received.
@@ -29,8 +45,9 @@
 
 typedef struct forceplate_config { /* a zero field means its default */
     double threshold_n;   /* touchdown threshold on zeroed Fz (default 25) */
-    int zero_window;      /* samples averaged for the offset (default 200, max 2000) */
-    int pretrigger;       /* samples kept before touchdown (default 100, max 1000) */
+    int zero_window;      /* most samples averaged for the offset (default 200, max 2000) */
+    int pretrigger;       /* samples kept before touchdown and kept out of the offset (default 100, max 1000) */
+    int zero_min;         /* fewest samples an offset may average (default 20, at most zero_window) */
 } forceplate_config;
 
 typedef struct fp_kept {
@@ -42,16 +59,21 @@ typedef struct fp_kept {
 
 typedef struct forceplate {
     forceplate_config cfg;
-    double ring[FP_MAX_WINDOW + FP_MAX_PRETRIGGER][6];   /* last raw channel values */
-    int64_t ring_index[FP_MAX_WINDOW + FP_MAX_PRETRIGGER];
-    int64_t ring_t_us[FP_MAX_WINDOW + FP_MAX_PRETRIGGER];
-    int ring_len;         /* zero_window + pretrigger */
+    double ring[FP_MAX_WINDOW + FP_MAX_PRETRIGGER + 1][6];   /* last raw channel values */
+    int64_t ring_index[FP_MAX_WINDOW + FP_MAX_PRETRIGGER + 1];
+    int64_t ring_t_us[FP_MAX_WINDOW + FP_MAX_PRETRIGGER + 1];
+    int ring_len;         /* zero_window + pretrigger + 1 */
     int64_t n_seen;       /* samples received (with force and moment) */
+    double start_sum[6];  /* sum of every sample so far while the guarded window is short */
     double offset[6];     /* Fx Fy Fz Mx My Mz */
-    int zeroed;           /* the offset window is full */
+    int zeroed;           /* the guarded window holds at least zero_min samples */
+    int zero_used;        /* samples in the offset (frozen at touchdown) */
     int touched_down;
     int64_t touchdown_index;
     int64_t touchdown_t_us;
+    int zero_failed;      /* a trigger came before zero_min quiet samples existed */
+    int64_t fail_index;   /* its sample */
+    int64_t fail_available;  /* samples received before it */
     fp_kept kept[FP_MAX_PRETRIGGER];   /* the pretrigger samples, oldest first */
     int n_kept;
 } forceplate;
@@ -60,7 +82,8 @@ void forceplate_init(forceplate *fp, const forceplate_config *cfg);
 
 /* Process one sample (needs its FP_FORCE and FP_MOMENT parts; others are
  * ignored and return 0). Writes the zeroed force/moment (offset as of
- * now). Returns 1 if this sample is the touchdown. */
+ * now). Returns 1 if this sample is the touchdown, -1 if it is a trigger
+ * that could not be zeroed (zero_failed was set by it), else 0. */
 int forceplate_step(forceplate *fp, const rig_sample *s, double force_n[3], double moment_nm[3]);
 
 #endif

@@ -9,7 +9,7 @@ static const char *const names[HAL_ISSUE_COUNT] = {
     "malformed line", "unknown id", "wrong DLC", "remote request (RTR)", "error frame", "CAN FD frame",
     "29-bit id", "kernel dropped frames", "recorder overflow", "link down", "link up", "seq gap",
     "incomplete sample", "duplicate frame", "late frame", "out-of-order frame", "saturated channel",
-    "EMG lead-off", "send failed", "no touchdown",
+    "EMG lead-off", "send failed", "no touchdown", "plate not zeroed",
 };
 
 void hal_issues_init(hal_issues *is, const char *source, unsigned print_limit, hal_issue_printer printer,

@@ -35,6 +35,7 @@ typedef enum hal_issue_kind {
     HAL_ISSUE_LEAD_OFF,         /* sample with an EMG electrode off */
     HAL_ISSUE_TX_FAILED,        /* a send was refused */
     HAL_ISSUE_NO_TOUCHDOWN,     /* trial ended without touchdown / before zeroing */
+    HAL_ISSUE_ZERO_WINDOW,      /* a plate trigger with too few quiet samples before it to zero the plate */
     HAL_ISSUE_COUNT
 } hal_issue_kind;
 

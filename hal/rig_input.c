@@ -7,15 +7,37 @@
 #include <stdio.h>
 #include <string.h>
 
+/* A trigger came before the plate could be zeroed without the impact in
+ * the offset (forceplate.h): say where, what the window needs and what
+ * was there. */
+static void report_zero_failed(rig_input *ri, const rig_sample *s)
+{
+    const forceplate *fp = &ri->plate;
+    char detail[256];
+    snprintf(detail, sizeof detail,
+             "Fz reached %.1f N above the plate at sample %lld with only %lld sample(s) before it; the zero window "
+             "needs %d sample(s) ending %d (pretrigger) before the trigger, %d in all: no touchdown "
+             "(record longer before the landing, or lower the pretrigger)",
+             fp->cfg.threshold_n, (long long)s->index, (long long)fp->fail_available, fp->cfg.zero_min,
+             fp->cfg.pretrigger, fp->cfg.zero_min + fp->cfg.pretrigger);
+    hal_report(&ri->issues, HAL_ISSUE_ZERO_WINDOW, s->line, -1, s->seq, s->index, 1, detail);
+}
+
 static void on_assembled(void *ctx, const rig_sample *s)
 {
     rig_input *ri = ctx;
     rig_processed p;
     int c;
+    int r;
     memset(&p, 0, sizeof p);
     p.sample = s;
-    p.touchdown = forceplate_step(&ri->plate, s, p.force_n, p.moment_nm);
+    r = forceplate_step(&ri->plate, s, p.force_n, p.moment_nm);
+    p.touchdown = r == 1;
+    if (r < 0) {
+        report_zero_failed(ri, s);
+    }
     p.plate_zeroed = ri->plate.zeroed;
+    p.plate_zero_failed = ri->plate.zero_failed;
     for (c = 0; c < RIG_N_EMG; ++c) {
         int part = c < 3 ? PART_EMG_A : PART_EMG_B;
         if (s->parts & (1u << part)) {
@@ -203,11 +225,18 @@ int rig_input_send(rig_input *ri, const hal_can_frame *f)
     return r;
 }
 
+const char *rig_input_no_touchdown_why(const forceplate *fp)
+{
+    if (fp->zero_failed) {
+        return "the plate could not be zeroed before its trigger (see 'plate not zeroed')";
+    }
+    return fp->zeroed ? "Fz never reached the threshold" : "fewer samples than pretrigger + the smallest zero window";
+}
+
 void rig_input_finish(rig_input *ri)
 {
     sample_asm_flush(&ri->assembly);
     if (!ri->plate.touched_down) {
-        hal_report(&ri->issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1,
-                   ri->plate.zeroed ? "Fz never reached the threshold" : "fewer samples than the zeroing window");
+        hal_report(&ri->issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1, rig_input_no_touchdown_why(&ri->plate));
     }
 }

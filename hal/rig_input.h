@@ -38,7 +38,8 @@ typedef struct rig_processed {
     double moment_nm[3];          /* zeroed Mx, My, Mz */
     double emg_env_uv[RIG_N_EMG]; /* linear envelope, µV */
     double emg_pct_mvc[RIG_N_EMG];/* envelope, % MVC (NaN without MVC) */
-    int plate_zeroed;             /* the offset window was full */
+    int plate_zeroed;             /* the offset window holds at least zero_min samples */
+    int plate_zero_failed;        /* a trigger came before the plate could be zeroed (forceplate.h) */
     int touchdown;                /* this sample is the touchdown */
 } rig_processed;
 
@@ -90,5 +91,8 @@ int rig_input_send(rig_input *ri, const hal_can_frame *f);
 
 /* End of a trial: emit the samples still open; report a missing touchdown. */
 void rig_input_finish(rig_input *ri);
+
+/* Why a plate has no touchdown, in words (for the "no touchdown" reports). */
+const char *rig_input_no_touchdown_why(const forceplate *fp);
 
 #endif

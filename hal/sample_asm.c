@@ -41,6 +41,7 @@ void sample_asm_init(sample_asm *sa, const sample_asm_config *cfg, hal_issues *i
     for (i = 0; i < SAMPLE_ASM_MAX_WINDOW; ++i) {
         sa->slots[i].index = -1;
     }
+    sa->stats.emg_first_index = -1;
     sa->issues = issues;
     sa->on_sample = on_sample;
     sa->ctx = ctx;
@@ -78,12 +79,27 @@ static void report_gap(sample_asm *sa)
     sa->gap_len = 0;
 }
 
+#define PLATE_PARTS ((1u << PART_FP_FORCE) | (1u << PART_FP_MOMENT))
+#define EMG_PARTS ((1u << PART_EMG_A) | (1u << PART_EMG_B))
+
+unsigned sample_asm_expected(const sample_asm *sa)
+{
+    return PLATE_PARTS | (sa->seen_parts & EMG_PARTS);
+}
+
+/* Whether the stream's set of parts is known: `window` samples seen. */
+static int parts_settled(const sample_asm *sa)
+{
+    return sa->newest - sa->first_index >= sa->cfg.window;
+}
+
 static void finish(sample_asm *sa, rig_sample *s)
 {
     static const char *const part_names[N_PARTS] = { "FP_FORCE", "FP_MOMENT", "EMG_A", "EMG_B" };
     int p;
     int c;
     report_gap(sa);
+    s->missing = (uint8_t)(sample_asm_expected(sa) & ~(unsigned)s->parts);
     for (c = 0; c < 3; ++c) {
         s->force_n[c] = s->raw[PART_FP_FORCE][c] * 0.5;     /* 0.5 N per count (docs/RIG-BUS.md) */
         s->moment_nm[c] = s->raw[PART_FP_MOMENT][c] * 0.1;  /* 0.1 N·m per count */
@@ -91,15 +107,18 @@ static void finish(sample_asm *sa, rig_sample *s)
         s->emg_uv[3 + c] = s->raw[PART_EMG_B][c];
     }
     sa->stats.samples++;
-    if (s->parts == SAMPLE_ALL_PARTS) {
+    if (s->missing == 0) {
         sa->stats.complete++;
+        if (!(s->parts & EMG_PARTS)) {
+            sa->stats.without_emg++;
+        }
     } else {
         char detail[64];
         size_t o = 0;
         sa->stats.incomplete++;
         detail[0] = '\0';
         for (p = 0; p < N_PARTS; ++p) {
-            if (!(s->parts & (1u << p))) {
+            if (s->missing & (1u << p)) {
                 int n = snprintf(detail + o, sizeof detail - o, "%s%s", o ? ", " : "missing ", part_names[p]);
                 if (n > 0 && (size_t)n < sizeof detail - o) {
                     o += (size_t)n;
@@ -153,10 +172,18 @@ static void advance_to(sample_asm *sa, int64_t target)
     }
 }
 
+/* A sample that can go now: all four frames, or every expected one once
+ * the stream's parts are known. */
+static int ready(const sample_asm *sa, const rig_sample *s)
+{
+    unsigned need = sample_asm_expected(sa);
+    return s->parts == SAMPLE_ALL_PARTS || (parts_settled(sa) && (s->parts & need) == need);
+}
+
 /* Emit complete samples at the head of the window. */
 static void emit_ready(sample_asm *sa)
 {
-    while (occupied(sa, sa->next_out) && slot_for(sa, sa->next_out)->parts == SAMPLE_ALL_PARTS) {
+    while (occupied(sa, sa->next_out) && ready(sa, slot_for(sa, sa->next_out))) {
         finish(sa, slot_for(sa, sa->next_out));
         sa->next_out++;
     }
@@ -195,9 +222,14 @@ int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, lo
         sa->next_out = index;
         sa->newest = index;
         sa->newest_t_us = f->t_us;
+        sa->first_index = index;
     } else {
         index = unwrap(sa, seq, f->t_us);
     }
+    if (((1u << part) & EMG_PARTS) != 0 && (sa->seen_parts & EMG_PARTS) == 0) {
+        sa->stats.emg_first_index = index;
+    }
+    sa->seen_parts |= (uint8_t)(1u << part);
     if (index < sa->next_out) {
         int64_t h = index % SAMPLE_HISTORY;
         if (index >= 0 && sa->history_index[h] == index && (sa->history_parts[h] & (1u << part))) {

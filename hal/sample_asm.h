@@ -12,7 +12,16 @@
  * Samples stay open for `window` samples so that late and out-of-order
  * frames can still join them; a complete sample is emitted at once (in
  * index order). A sample that is still incomplete when the window moves
- * past it is emitted with its missing parts flagged. Counted and reported
+ * past it is emitted with its missing parts flagged.
+ *
+ * EMG is optional: a recording of the plate alone (FP_FORCE and FP_MOMENT,
+ * as most labs have) is complete. A sample needs the plate's two frames
+ * and the EMG frames the stream carries: EMG_A / EMG_B are expected from
+ * the first frame of theirs on. Until the first `window` samples have been
+ * seen nobody knows yet whether EMG is coming, so those samples wait for
+ * all four frames or for the window; after that a plate-only stream's
+ * samples are emitted at once, complete. `stats.without_emg` counts the
+ * samples emitted with no EMG because the stream had none (yet). Counted and reported
  * (issues.h), each with the frame id, seq, sample index and log line:
  *   seq gap       no frame of a sample arrived (amount = samples)
  *   incomplete    a sample emitted with parts missing
@@ -46,6 +55,7 @@ typedef struct rig_sample {
     int64_t index;            /* sample number (unwrapped seq) */
     uint8_t seq;              /* index mod 256, as on the bus */
     uint8_t parts;            /* which frames arrived (bit PART_*) */
+    uint8_t missing;          /* parts expected but not arrived (0: complete) */
     int64_t t_us;             /* timestamp of the sample's first frame */
     long line;                /* log line of the sample's first frame (replay) */
     int16_t raw[N_PARTS][3];  /* channel values as sent */
@@ -68,8 +78,10 @@ typedef struct sample_asm_config {
 typedef struct sample_asm_stats {
     uint64_t frames;          /* sensor frames accepted */
     uint64_t samples;         /* samples emitted */
-    uint64_t complete;        /* emitted with all four frames */
+    uint64_t complete;        /* emitted with every expected frame */
     uint64_t incomplete;
+    uint64_t without_emg;     /* of the complete, emitted without EMG: the stream had none (yet) */
+    int64_t emg_first_index;  /* sample of the first EMG frame, -1 none */
     uint64_t missing;         /* samples with no frame at all (seq gaps) */
     uint64_t gap_events;
     uint64_t duplicates;
@@ -90,6 +102,8 @@ typedef struct sample_asm {
     int64_t newest_t_us;
     int64_t gap_start;        /* the current run of missing samples, reported when it ends */
     int64_t gap_len;
+    int64_t first_index;      /* the first sample seen */
+    uint8_t seen_parts;       /* parts any frame so far carried */
     sample_asm_stats stats;
     hal_issues *issues;
     rig_sample_fn on_sample;
@@ -103,6 +117,9 @@ void sample_asm_init(sample_asm *sa, const sample_asm_config *cfg, hal_issues *i
 /* Feed one decoded sensor frame (m from rig_decode == RIG_OK). Frames of
  * other messages are ignored (returns 0); sensor frames return 1. */
 int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line);
+
+/* Parts a sample needs now: the plate's two, and EMG once the stream carried it. */
+unsigned sample_asm_expected(const sample_asm *sa);
 
 /* Emit everything still open (end of a trial). */
 void sample_asm_flush(sample_asm *sa);

@@ -327,6 +327,65 @@ static void test_undecodable(void)
     can = NULL;
 }
 
+static void test_plate_only(void)
+{
+    int i;
+    int ok = 1;
+    unsigned emg = (1u << PART_EMG_A) | (1u << PART_EMG_B);
+    TEST_CASE("plate-only stream (FP_FORCE + FP_MOMENT, no EMG): every sample complete, none waits after the first window");
+    setup();
+    for (i = 0; i < 300; ++i) {
+        inject_sample(i, emg);
+        pump();
+        /* after the first `window` (8) samples the stream's parts are known: a sample goes out at once */
+        if (i >= 20 && n_got != i + 1) {
+            ok = 0;
+        }
+    }
+    rig_input_finish(&ri);
+    CHECK(ok);
+    CHECK(n_got == 300 && ri.assembly.stats.complete == 300 && ri.assembly.stats.incomplete == 0);
+    CHECK(ri.assembly.stats.without_emg == 300 && ri.assembly.stats.emg_first_index == -1);
+    CHECK(ri.issues.events[HAL_ISSUE_INCOMPLETE] == 0);
+    CHECK(n_got == 300 && got[150].missing == 0 && got[150].parts == 3u && got[150].index == 150);
+
+    TEST_CASE("plate-only stream: a lost FP_MOMENT frame is still an incomplete sample, located");
+    setup();
+    for (i = 0; i < 100; ++i) {
+        inject_sample(i, emg | (i == 50 ? (1u << PART_FP_MOMENT) : 0u));
+    }
+    pump();
+    rig_input_finish(&ri);
+    CHECK(n_got == 100 && ri.assembly.stats.incomplete == 1 && got[50].missing == (1u << PART_FP_MOMENT));
+    CHECK(last_issue[HAL_ISSUE_INCOMPLETE].sample == 50 && strstr(last_detail[HAL_ISSUE_INCOMPLETE], "FP_MOMENT"));
+
+    TEST_CASE("EMG from sample 100 on: expected from then; sample 100 went out with its plate frames (EMG not known "
+              "yet: its two EMG frames are late, counted); a later gap flagged");
+    setup();
+    for (i = 0; i < 200; ++i) {
+        unsigned skip = i < 100 ? emg : 0u;
+        if (i == 150) {
+            skip = 1u << PART_EMG_A;
+        }
+        inject_sample(i, skip);
+    }
+    pump();
+    rig_input_finish(&ri);
+    CHECK(n_got == 200 && ri.assembly.stats.without_emg == 101 && ri.assembly.stats.emg_first_index == 100);
+    CHECK(ri.assembly.stats.late == 2 && last_issue[HAL_ISSUE_LATE].sample == 100);
+    CHECK(ri.assembly.stats.incomplete == 1 && n_got == 200 && got[150].missing == (1u << PART_EMG_A));
+
+    TEST_CASE("a full stream is unchanged: a sample missing EMG_A after the first window is incomplete");
+    setup();
+    for (i = 0; i < 60; ++i) {
+        inject_sample(i, i == 30 ? (1u << PART_EMG_A) : 0u);
+    }
+    pump();
+    rig_input_finish(&ri);
+    CHECK(n_got == 60 && ri.assembly.stats.incomplete == 1 && ri.assembly.stats.without_emg == 0);
+    CHECK(n_got == 60 && got[30].missing == (1u << PART_EMG_A) && got[29].missing == 0);
+}
+
 int main(void)
 {
     (void)check_rand_uniform;
@@ -337,5 +396,6 @@ int main(void)
     test_long_outage();
     test_flags();
     test_undecodable();
+    test_plate_only();
     return test_summary("test_hal_assembly");
 }

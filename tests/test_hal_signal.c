@@ -102,10 +102,74 @@ static rig_sample plate_sample(int64_t k, double fz_n)
     return s;
 }
 
+/* a plate reading 12.5 N unloaded, impact ramping 200 N per sample from sample `onset` */
+static int run_plate(forceplate *fp, const forceplate_config *cfg, int64_t onset, int64_t n, int64_t *td_at,
+                     int *failed_at)
+{
+    int64_t k;
+    double f[3];
+    double m[3];
+    int td = 0;
+    forceplate_init(fp, cfg);
+    *td_at = -1;
+    *failed_at = -1;
+    for (k = 0; k < n; ++k) {
+        double fz = 12.5 + 0.3 * sin(1.3 * (double)k) + (k >= onset ? 200.0 * (double)(k - onset + 1) : 0.0);
+        rig_sample s = plate_sample(k, fz);
+        int r = forceplate_step(fp, &s, f, m);
+        if (r == 1) {
+            td++;
+            *td_at = k;
+        } else if (r < 0) {
+            *failed_at = (int)k;
+        }
+    }
+    return td;
+}
+
+static void test_zero_window(void)
+{
+    static forceplate fp;
+    forceplate_config cfg = { 25.0, 200, 100, 20 };
+    int64_t td_at;
+    int failed_at;
+    double mean = 0.0;
+    int64_t k;
+    TEST_CASE("plate: 200 quiet samples before the impact: touchdown at its first sample, offset from the 100 quiet "
+              "samples before the pretrigger guard");
+    CHECK(run_plate(&fp, &cfg, 200, 400, &td_at, &failed_at) == 1);
+    CHECK(td_at == 200 && failed_at < 0 && fp.zero_used == 100);
+    for (k = 0; k < 100; ++k) {
+        mean += 12.5 + 0.3 * sin(1.3 * (double)k);
+    }
+    CHECK_NEAR(fp.offset[2], mean / 100.0, 1e-9); /* no impact sample in it */
+    CHECK(fp.n_kept == 100 && fp.kept[0].index == 100 && fp.kept[99].index == 199);
+    CHECK_NEAR(fp.kept[0].force_n[2], 12.5 + 0.3 * sin(130.0) - mean / 100.0, 1e-9);
+
+    TEST_CASE("plate: with 2000 quiet samples the window is its full 200 (the old behaviour)");
+    CHECK(run_plate(&fp, &cfg, 2000, 2100, &td_at, &failed_at) == 1);
+    CHECK(td_at == 2000 && fp.zero_used == 200);
+
+    TEST_CASE("plate: 119 quiet samples (< zero_min + pretrigger): no touchdown, the failure located at the trigger");
+    CHECK(run_plate(&fp, &cfg, 119, 400, &td_at, &failed_at) == 0);
+    CHECK(fp.zero_failed && failed_at == 119 && fp.fail_index == 119 && fp.fail_available == 119 && td_at < 0);
+
+    TEST_CASE("plate: 120 quiet samples is just enough (20 averaged)");
+    CHECK(run_plate(&fp, &cfg, 120, 400, &td_at, &failed_at) == 1);
+    CHECK(td_at == 120 && fp.zero_used == 20 && !fp.zero_failed);
+
+    TEST_CASE("plate: a smaller pretrigger lets a short recording zero (50 quiet samples, pretrigger 20)");
+    {
+        forceplate_config c2 = { 25.0, 200, 20, 20 };
+        CHECK(run_plate(&fp, &c2, 50, 300, &td_at, &failed_at) == 1);
+        CHECK(td_at == 50 && fp.zero_used == 30 && fp.n_kept == 20);
+    }
+}
+
 static void test_forceplate(void)
 {
     forceplate fp;
-    forceplate_config cfg = { 25.0, 200, 100 };
+    forceplate_config cfg = { 25.0, 200, 100, 0 };
     int64_t k;
     int td_count = 0;
     int64_t td_at = -1;
@@ -136,14 +200,15 @@ static void test_forceplate(void)
     CHECK(fp.kept[0].index == 503 && fp.kept[99].index == 602);
     CHECK_NEAR(fp.kept[99].force_n[2], 20.0, 1e-9);
     CHECK_NEAR(fp.kept[0].force_n[2], 0.0, 1e-9);
-    TEST_CASE("plate: no touchdown before the zeroing window is full");
+    TEST_CASE("plate: a recording loaded from its first sample never triggers (a raw plate cannot tell load from bias)");
     forceplate_init(&fp, &cfg);
     td_count = 0;
     for (k = 0; k < 250; ++k) {
         rig_sample s = plate_sample(k, 500.0); /* loaded from the start */
-        td_count += forceplate_step(&fp, &s, f, m);
+        td_count += forceplate_step(&fp, &s, f, m) != 0;
     }
-    CHECK(td_count == 0 && !fp.zeroed);
+    CHECK(td_count == 0 && !fp.zero_failed);
+    test_zero_window();
 }
 
 int main(void)

@@ -108,13 +108,79 @@ static double rel_ms(int64_t t_us, int64_t ref_us)
     return (double)(t_us - ref_us) / 1000.0;
 }
 
+/* the plate: its offset, the touchdown and the peaks (or why there is none) */
+static void print_plate(const rig_input *ri, const replay_summary *rs)
+{
+    const forceplate *fp = &ri->plate;
+    static const char *const axis[3] = { "Fx", "Fy", "Fz" };
+    int c;
+    if (fp->zero_failed) {
+        printf("plate:    not zeroed (the mean of the %d sample(s) before the trigger is no offset: the impact's "
+               "onset is in it)\n", fp->zero_used);
+    } else {
+        printf("plate:    offset Fx %.2f N, Fy %.2f N, Fz %.2f N (mean of %d samples ending %d samples before the "
+               "trigger; the window takes %d to %d)\n",
+               fp->offset[0], fp->offset[1], fp->offset[2], fp->zero_used, fp->cfg.pretrigger, fp->cfg.zero_min,
+               fp->cfg.zero_window);
+    }
+    if (fp->touched_down) {
+        printf("touchdown: sample %lld (seq %lld) at %.3f s from the first sample (Fz >= %.1f N zeroed); "
+               "%d pre-trigger samples kept\n",
+               (long long)rs->touchdown_index, (long long)(rs->touchdown_index % 256),
+               rel_ms(rs->touchdown_t_us, rs->first_t_us) / 1000.0, fp->cfg.threshold_n, fp->n_kept);
+        for (c = 0; c < 3; ++c) {
+            printf("peak %s:  %.1f N at %+.1f ms from touchdown\n", axis[c], rs->peak_n[c],
+                   rel_ms(rs->peak_t_us[c], rs->touchdown_t_us));
+        }
+        return;
+    }
+    if (fp->zero_failed) {
+        printf("touchdown: none: the plate could not be zeroed: its trigger at sample %lld came after only %lld "
+               "sample(s); the zero window needs %d ending %d before the trigger\n",
+               (long long)fp->fail_index, (long long)fp->fail_available, fp->cfg.zero_min, fp->cfg.pretrigger);
+        return; /* zeroed against the impact's own onset: no peak printed is a peak */
+    }
+    printf("touchdown: none (%s)\n", rig_input_no_touchdown_why(fp));
+    for (c = 0; c < 3; ++c) {
+        if (rs->peak_t_us[c] != 0 || rs->peak_n[c] != 0.0) {
+            printf("peak %s:  %.1f N at %.3f s from the first sample\n", axis[c], rs->peak_n[c],
+                   rel_ms(rs->peak_t_us[c], rs->first_t_us) / 1000.0);
+        }
+    }
+}
+
+/* EMG envelope peaks, or that the recording has no EMG */
+static void print_emg(const rig_input *ri, const replay_summary *rs)
+{
+    const sample_asm_stats *a = &ri->assembly.stats;
+    const forceplate *fp = &ri->plate;
+    int c;
+    if (a->emg_first_index < 0) {
+        printf("EMG:      none in this recording (plate only, %llu samples): no envelopes\n",
+               (unsigned long long)a->samples);
+        return;
+    }
+    if (a->without_emg > 0) {
+        printf("EMG:      from sample %lld on; %llu earlier sample(s) had none\n", (long long)a->emg_first_index,
+               (unsigned long long)a->without_emg);
+    }
+    for (c = 0; c < RIG_N_EMG; ++c) {
+        int64_t ref = fp->touched_down ? rs->touchdown_t_us : rs->first_t_us;
+        printf("EMG %-18s envelope peak %7.1f uV", rig_emg_names[c], rs->peak_env_uv[c]);
+        if (!isnan(rs->peak_env_pct[c])) {
+            printf(" = %6.1f %% MVC", rs->peak_env_pct[c]);
+        }
+        if (rs->peak_env_t_us[c] != 0) {
+            printf(" at %+.1f ms from %s", rel_ms(rs->peak_env_t_us[c], ref), fp->touched_down ? "touchdown" : "start");
+        }
+        printf("\n");
+    }
+}
+
 static void print_summary(const char *path, const rig_input *ri, const replay_summary *rs)
 {
     const sample_asm_stats *a = &ri->assembly.stats;
     const hal_issues *is = &ri->issues;
-    const forceplate *fp = &ri->plate;
-    static const char *const axis[3] = { "Fx", "Fy", "Fz" };
-    int c;
     printf("trial %s\n", path);
     printf("frames:   %llu received, %llu decoded (%llu sensor, %llu touchdown-state, %llu command, %llu controller output)\n",
            (unsigned long long)ri->stats.frames, (unsigned long long)ri->stats.decoded,
@@ -130,32 +196,8 @@ static void print_summary(const char *path, const rig_input *ri, const replay_su
     printf("losses:   %llu frame(s) dropped before reading (log notes), %llu not logged (recorder overflow notes)\n",
            (unsigned long long)is->amount[HAL_ISSUE_KERNEL_DROPS],
            (unsigned long long)is->amount[HAL_ISSUE_RECORDER_OVERFLOW]);
-    printf("plate:    offset Fx %.2f N, Fy %.2f N, Fz %.2f N (mean of %d samples before the %d pre-trigger samples)\n",
-           fp->offset[0], fp->offset[1], fp->offset[2], fp->cfg.zero_window, fp->cfg.pretrigger);
-    if (fp->touched_down) {
-        printf("touchdown: sample %lld (seq %lld) at %.3f s from the first sample (Fz >= %.1f N zeroed); "
-               "%d pre-trigger samples kept\n",
-               (long long)rs->touchdown_index, (long long)(rs->touchdown_index % 256),
-               rel_ms(rs->touchdown_t_us, rs->first_t_us) / 1000.0, fp->cfg.threshold_n, fp->n_kept);
-        for (c = 0; c < 3; ++c) {
-            printf("peak %s:  %.1f N at %+.1f ms from touchdown\n", axis[c], rs->peak_n[c],
-                   rel_ms(rs->peak_t_us[c], rs->touchdown_t_us));
-        }
-    } else {
-        printf("touchdown: none (Fz never reached %.1f N above the offset)\n", fp->cfg.threshold_n);
-        for (c = 0; c < 3; ++c) {
-            printf("peak %s:  %.1f N at %.3f s from the first sample\n", axis[c], rs->peak_n[c],
-                   rel_ms(rs->peak_t_us[c], rs->first_t_us) / 1000.0);
-        }
-    }
-    for (c = 0; c < RIG_N_EMG; ++c) {
-        int64_t ref = fp->touched_down ? rs->touchdown_t_us : rs->first_t_us;
-        printf("EMG %-18s envelope peak %7.1f uV", rig_emg_names[c], rs->peak_env_uv[c]);
-        if (!isnan(rs->peak_env_pct[c])) {
-            printf(" = %6.1f %% MVC", rs->peak_env_pct[c]);
-        }
-        printf(" at %+.1f ms from %s\n", rel_ms(rs->peak_env_t_us[c], ref), fp->touched_down ? "touchdown" : "start");
-    }
+    print_plate(ri, rs);
+    print_emg(ri, rs);
     printf("conditions: %llu\n", (unsigned long long)hal_issues_total(is));
     hal_issues_summary(is, stdout);
 }
@@ -163,7 +205,7 @@ static void print_summary(const char *path, const rig_input *ri, const replay_su
 static void help(void)
 {
     printf("usage: landing replay LOG [--csv FILE] [--record FILE] [--timed] [--mvc-uv A,B,C,D,E,F]\n"
-           "                      [--threshold-n N] [--zero-window N] [--pretrigger N]\n"
+           "                      [--threshold-n N] [--zero-window N] [--zero-min N] [--pretrigger N]\n"
            "                      [--max-reports N] [--strict]\n\n"
            "Reads a recorded trial (a candump -l log, '-' = stdin) through the HAL's receive\n"
            "pipeline and summarises it: frames, samples, seq gaps, duplicates, late and\n"
@@ -178,12 +220,17 @@ static void help(void)
            "                    tibialis anterior, biceps femoris, vastus lateralis, rectus femoris,\n"
            "                    gluteus maximus); without it envelopes are in uV only\n"
            "  --threshold-n N   touchdown threshold on zeroed Fz (default 25)\n"
-           "  --zero-window N   samples averaged for the plate offset (default 200)\n"
-           "  --pretrigger N    samples kept before touchdown (default 100)\n"
+           "  --zero-window N   most samples averaged for the plate offset (default 200)\n"
+           "  --zero-min N      fewest samples the offset may average when the recording has less quiet\n"
+           "                    data before the trigger (default 20); with fewer the command stops\n"
+           "  --pretrigger N    samples kept before touchdown and kept out of the offset (default 100)\n"
            "  --max-reports N   print at most N conditions of each kind (default 20)\n"
            "  --strict          exit 1 if any condition was found\n\n"
+           "A recording without EMG frames (force plate only) is complete; its EMG is reported as\n"
+           "absent. The plate offset is the mean of the quiet samples before the trigger (the\n"
+           "window adapts to what the recording has and the summary says how many it used).\n\n"
            "Exit status: 0 read (conditions are reported, not failures, unless --strict),\n"
-           "1 unreadable log or write error, 2 usage error.\n");
+           "1 unreadable log, write error or a plate that could not be zeroed, 2 usage error.\n");
 }
 
 int cmd_replay(int argc, char **argv)
@@ -193,6 +240,7 @@ int cmd_replay(int argc, char **argv)
         { "timed", no_argument, NULL, 't' },             { "mvc-uv", required_argument, NULL, 'm' },
         { "threshold-n", required_argument, NULL, 'T' }, { "zero-window", required_argument, NULL, 'z' },
         { "pretrigger", required_argument, NULL, 'p' },  { "max-reports", required_argument, NULL, 'n' },
+        { "zero-min", required_argument, NULL, 'Z' },
         { "strict", no_argument, NULL, 's' },            { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
     const char *csv_path = NULL;
@@ -233,6 +281,11 @@ int cmd_replay(int argc, char **argv)
             break;
         case 'z':
             if (cli_arg_int("replay", "--zero-window", optarg, 1, FP_MAX_WINDOW, &cfg.plate.zero_window) != CLI_OK) {
+                return CLI_USAGE;
+            }
+            break;
+        case 'Z':
+            if (cli_arg_int("replay", "--zero-min", optarg, 1, FP_MAX_WINDOW, &cfg.plate.zero_min) != CLI_OK) {
                 return CLI_USAGE;
             }
             break;
@@ -316,6 +369,14 @@ int cmd_replay(int argc, char **argv)
     if (rc == CLI_OK) {
         print_summary(argv[optind], &ri, &rs);
         if (strict && hal_issues_total(&ri.issues) > 0) {
+            rc = CLI_FAIL;
+        }
+        if (ri.plate.zero_failed) {
+            /* the trial cannot be read as a landing: an error, not a condition */
+            fprintf(stderr, "landing replay: %s: the plate could not be zeroed before its trigger at sample %lld "
+                            "(%lld sample(s) before it; the zero window needs %d ending --pretrigger %d before it)\n",
+                    argv[optind], (long long)ri.plate.fail_index, (long long)ri.plate.fail_available,
+                    ri.plate.cfg.zero_min, ri.plate.cfg.pretrigger);
             rc = CLI_FAIL;
         }
     }

@@ -205,5 +205,11 @@ int cmd_rig(int argc, char **argv)
     if (stats.backend_error != 0 || stats.io_error) {
         return CLI_FAIL;
     }
+    if (offline != NULL && stats.hal_issues[HAL_ISSUE_ZERO_WINDOW] > 0) {
+        fprintf(stderr, "landing rig: %s: the plate could not be zeroed before %llu trigger(s) (too few quiet samples "
+                        "before them; the event log names each sample and the window)\n",
+                offline, (unsigned long long)stats.hal_issues[HAL_ISSUE_ZERO_WINDOW]);
+        return CLI_FAIL;
+    }
     return CLI_OK;
 }

@@ -230,6 +230,54 @@ static void report_base(FILE *out, const diag_options *o, diag_trial *trials, in
             o->materiality);
 }
 
+/* EMG envelopes against the model's neural activation; a plate-only
+ * recording has none, and the comparison says it is skipped. */
+static void report_emg(FILE *out, diag_trial *trials, int n_trials)
+{
+    int n_emg;
+    int i;
+    int k;
+    n_emg = 0;
+    for (i = 0; i < n_trials; ++i) {
+        n_emg += trials[i].data->samples_with_emg > 0;
+    }
+    if (trials[0].base.kind == EFFECT_LANDING && n_emg == 0) {
+        fprintf(out, "EMG: no recording carries EMG frames (plate only): the EMG comparison is skipped.\n\n");
+    } else if (trials[0].base.kind == EFFECT_LANDING) {
+        fprintf(out, "EMG envelopes against the model's (neural) activation: RMS difference in %% MVC over the "
+                     "window, and in brackets what the envelope's own noise explains (its relative spread before "
+                     "touchdown at the level the model predicts):\n\n");
+        fprintf(out, "| trial |");
+        for (k = 0; k < TRIAL_N_EMG; ++k) {
+            fprintf(out, " %s |", emg_label[k]);
+        }
+        fprintf(out, "\n|---|");
+        for (k = 0; k < TRIAL_N_EMG; ++k) {
+            fprintf(out, "---:|");
+        }
+        fprintf(out, "\n");
+        for (i = 0; i < n_trials; ++i) {
+            double rms[TRIAL_N_EMG], noise[TRIAL_N_EMG], lag[TRIAL_N_EMG];
+            diag_emg(&trials[i], NULL, 0, rms, noise, lag);
+            fprintf(out, "| %s |", trials[i].data->name);
+            if (trials[i].data->samples_with_emg == 0) {
+                fprintf(out, " no EMG in the recording (plate only): skipped |\n");
+                continue;
+            }
+            for (k = 0; k < TRIAL_N_EMG; ++k) {
+                if (isnan(rms[k])) {
+                    fprintf(out, " - |");
+                } else {
+                    fprintf(out, " %.1f (%.1f) |", rms[k], noise[k]);
+                }
+            }
+            fprintf(out, "\n");
+        }
+        fprintf(out, "\nWhere the EMG agrees but the forces do not, the activation timing is not the problem: what "
+                     "the muscles do with it is (strength, tendon, delay of force after EMG).\n\n");
+    }
+}
+
 static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, const diag_result *res, sim_record *rec)
 {
     diag_shape all[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
@@ -298,35 +346,7 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
     }
     (void)by_pct_desc;
     fprintf(out, "\n");
-    if (trials[0].base.kind == EFFECT_LANDING) {
-        fprintf(out, "EMG envelopes against the model's (neural) activation: RMS difference in %% MVC over the "
-                     "window, and in brackets what the envelope's own noise explains (its relative spread before "
-                     "touchdown at the level the model predicts):\n\n");
-        fprintf(out, "| trial |");
-        for (k = 0; k < TRIAL_N_EMG; ++k) {
-            fprintf(out, " %s |", emg_label[k]);
-        }
-        fprintf(out, "\n|---|");
-        for (k = 0; k < TRIAL_N_EMG; ++k) {
-            fprintf(out, "---:|");
-        }
-        fprintf(out, "\n");
-        for (i = 0; i < n_trials; ++i) {
-            double rms[TRIAL_N_EMG], noise[TRIAL_N_EMG], lag[TRIAL_N_EMG];
-            diag_emg(&trials[i], NULL, 0, rms, noise, lag);
-            fprintf(out, "| %s |", trials[i].data->name);
-            for (k = 0; k < TRIAL_N_EMG; ++k) {
-                if (isnan(rms[k])) {
-                    fprintf(out, " - |");
-                } else {
-                    fprintf(out, " %.1f (%.1f) |", rms[k], noise[k]);
-                }
-            }
-            fprintf(out, "\n");
-        }
-        fprintf(out, "\nWhere the EMG agrees but the forces do not, the activation timing is not the problem: what "
-                     "the muscles do with it is (strength, tendon, delay of force after EMG).\n\n");
-    }
+    report_emg(out, trials, n_trials);
 }
 
 static void report_round(FILE *out, const diag_options *o, int r, const diag_round *rd, const diag_result *res,

@@ -257,8 +257,11 @@ int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rm
     int c;
     int k;
     int n = 0;
-    if (t->kind != EFFECT_LANDING) {
-        return 0;
+    for (c = 0; c < TRIAL_N_EMG; ++c) {
+        rms_pct[c] = noise_pct[c] = lag_ms[c] = NAN;
+    }
+    if (t->kind != EFFECT_LANDING || t->samples_with_emg == 0) {
+        return 0; /* a drop, or a plate-only recording: nothing to compare */
     }
     for (k = 0; k < TRIAL_MAX_SAMPLES; ++k) {
         pred[k] = 0.0;

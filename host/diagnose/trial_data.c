@@ -128,8 +128,11 @@ static void on_sample(void *vctx, const rig_processed *p)
         c->have_first = 1;
         c->first_t_us = s->t_us;
     }
-    if (s->parts != SAMPLE_ALL_PARTS) {
+    if (s->missing != 0) {
         t->samples_incomplete++;
+    }
+    if (s->parts & ((1u << PART_EMG_A) | (1u << PART_EMG_B))) {
+        t->samples_with_emg++;
     }
     if (s->saturated & 0x3Fu) {
         t->samples_saturated++;
@@ -212,6 +215,14 @@ int trial_read(const char *log_path, trial_data *t, char *err, size_t err_size)
         }
     }
     rig_input_finish(ri);
+    if (r >= 0 && ri->plate.zero_failed) {
+        snprintf(err, err_size,
+                 "%s: the plate could not be zeroed: its trigger at sample %lld came after only %lld sample(s); "
+                 "the zero window needs %d ending %d before the trigger (record longer before the landing)",
+                 log_path, (long long)ri->plate.fail_index, (long long)ri->plate.fail_available,
+                 ri->plate.cfg.zero_min, ri->plate.cfg.pretrigger);
+        r = -1;
+    }
     t->conditions = hal_issues_total(&ri->issues);
     t->samples_missing = (long)ri->assembly.stats.missing;
     free(ri);

@@ -55,6 +55,7 @@ typedef struct trial_data {
     double plate_touchdown_t_s;            /* the plate's own 25 N detection, after the kinematic touchdown */
     int plate_touched_down;
     long samples_total, samples_incomplete, samples_saturated, samples_missing;
+    long samples_with_emg;                 /* 0: a plate-only recording (the EMG comparison is skipped) */
     unsigned long long conditions;         /* HAL conditions counted */
 } trial_data;
 

@@ -428,12 +428,33 @@ static void burst_check(rig_engine *e, int64_t t_us, int64_t index)
     e->last_t_us = t_us;
 }
 
+/* After a landing (or a plate that could not be zeroed): armed again,
+ * with the plate re-zeroed, once it has been unloaded long enough. */
+static void rearm_when_unloaded(rig_engine *e, int have_fz, int64_t index)
+{
+    if (have_fz && e->last_fz_n < e->prof->unload_threshold_n) {
+        if (++e->unloaded_run >= e->prof->rearm_unloaded_samples) {
+            e->state = RIG_ARMED;
+            e->unloaded_run = 0;
+            e->want_plate_reset = 1;
+            note(e, "plate unloaded for %d samples at sample %lld: armed (plate re-zeroing)",
+                 e->prof->rearm_unloaded_samples, (long long)index);
+        }
+    } else {
+        e->unloaded_run = 0;
+    }
+}
+
 void rig_engine_sample(rig_engine *e, const rig_processed *p)
 {
     const rig_sample *s = p->sample;
     int64_t index = s->index;
     int have_fz = (s->parts & (1u << PART_FP_FORCE)) != 0;
-    int complete = s->parts == SAMPLE_ALL_PARTS;
+    /* EMG is optional in a recording (hal/sample_asm.h) but is an input of
+     * an EMG-driven profile: without it that profile's sample is held */
+    int emg_needed = e->prof->act.source == RIG_ACT_EMG;
+    unsigned emg_parts = (1u << PART_EMG_A) | (1u << PART_EMG_B);
+    int complete = s->missing == 0 && (!emg_needed || (s->parts & emg_parts) == emg_parts);
     int saturated = s->saturated != 0;
     if (e->next_index >= 0 && index > e->next_index) {
         handle_gap(e, e->next_index, index - e->next_index);
@@ -456,8 +477,16 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
     rig_act_step(&e->act, p->emg_pct_mvc);
     switch (e->state) {
     case RIG_ARMED:
-        if (p->touchdown) {
+        if (p->plate_zero_failed) {
+            /* a trigger the plate could not be zeroed for (hal/forceplate.h): zero again once it is unloaded */
+            rearm_when_unloaded(e, have_fz, index);
+        } else if (p->touchdown) {
             landing_start(e, index);
+            if (emg_needed && (s->parts & emg_parts) != emg_parts) {
+                note(e, "landing %u: no EMG in this sample (a plate-only recording?): the EMG-driven activation has "
+                        "no input, its samples are held (flag bit 2); a profile with activation = ramps needs none",
+                     (unsigned)e->landing_id);
+            }
             landing_sample(e, index, !complete, saturated);
         }
         break;
@@ -466,16 +495,7 @@ void rig_engine_sample(rig_engine *e, const rig_processed *p)
         break;
     case RIG_DONE:
     case RIG_FAULT:
-        if (have_fz && e->last_fz_n < e->prof->unload_threshold_n) {
-            if (++e->unloaded_run >= e->prof->rearm_unloaded_samples) {
-                e->state = RIG_ARMED;
-                e->want_plate_reset = 1;
-                note(e, "plate unloaded for %d samples at sample %lld: armed (plate re-zeroing)", e->unloaded_run,
-                     (long long)index);
-            }
-        } else {
-            e->unloaded_run = 0;
-        }
+        rearm_when_unloaded(e, have_fz, index);
         break;
     default:
         break;

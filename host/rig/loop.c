@@ -241,6 +241,7 @@ static int open_all(rig_loop *L, const rig_profile *p, const rig_models *ms, con
     cfg.plate.threshold_n = p->plate_threshold_n;
     cfg.plate.zero_window = p->plate_zero_window;
     cfg.plate.pretrigger = p->plate_pretrigger;
+    cfg.plate.zero_min = p->plate_zero_min;
     for (c = 0; c < RIG_N_EMG; ++c) {
         cfg.mvc_uv[c] = p->mvc_uv[c];
     }
@@ -459,8 +460,7 @@ int rig_loop_run(const rig_profile *p, const rig_models *ms, const rig_loop_opts
      * end would be wrong) */
     sample_asm_flush(&L->ri.assembly);
     if (L->eng.n.landings == 0) {
-        hal_report(&L->ri.issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1,
-                   L->ri.plate.zeroed ? "Fz never reached the threshold" : "fewer samples than the zeroing window");
+        hal_report(&L->ri.issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1, rig_input_no_touchdown_why(&L->ri.plate));
     }
     if (o->live) {
         send_status(L, clock_real_us());

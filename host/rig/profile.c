@@ -215,6 +215,7 @@ static void read_rig(ini_doc *d, rig_profile *p)
     p->plate_threshold_n = get_num(d, "plate", "threshold_n", 1.0, 1000.0, 25.0);
     p->plate_zero_window = get_int(d, "plate", "zero_window", 1, 2000, 200);
     p->plate_pretrigger = get_int(d, "plate", "pretrigger", 1, 1000, 100);
+    p->plate_zero_min = get_int(d, "plate", "zero_min", 1, 2000, 20);
     p->lock_memory = get_enum(d, "realtime", "lock_memory", locks, RIG_LOCK_YES);
     p->fifo_priority = get_int(d, "realtime", "sched_fifo_priority", 0, 99, 0);
     p->rcvbuf_bytes = get_int(d, "realtime", "rcvbuf_bytes", 0, 1 << 30, 4 << 20);

@@ -65,6 +65,7 @@ typedef struct rig_profile {
     double plate_threshold_n;
     int plate_zero_window;
     int plate_pretrigger;
+    int plate_zero_min;                  /* fewest quiet samples the plate offset may average (hal/forceplate.h) */
     /* real time */
     int lock_memory;                     /* enum rig_lock_mode */
     int fifo_priority;                   /* 0 = normal scheduling, 1..99 SCHED_FIFO */
