@@ -14,7 +14,7 @@
 # the layers below it (tools/layers.sh checks includes and symbols):
 #
 #   core  hal  host/model  host/opt  host/plot  host/ch3  host/reproduce
-#   host/diagnose  host/rig  host/cli
+#   host/diagnose  host/rig  host/io  host/cli
 #
 # The core (core/*.c but fx.c) is compiled twice: fixed point (the product,
 # suffix _q) and double (the reference, -DLM_REAL_DOUBLE, suffix _d). The
@@ -49,6 +49,7 @@ CH3_SRC          := $(wildcard host/ch3/*.c)
 REPRO_SRC        := $(wildcard host/reproduce/*.c)
 DIAG_SRC         := $(wildcard host/diagnose/*.c host/diagnose/effects/*.c)
 RIG_SRC          := $(wildcard host/rig/*.c)
+IO_SRC           := $(wildcard host/io/*.c)
 CLI_SRC          := $(filter-out host/cli/main.c,$(wildcard host/cli/*.c))
 DATA_FILES       := $(sort $(filter-out data/trials/recorded/%,$(wildcard data/*/*.ini data/*/*/*.ini)))
 
@@ -62,6 +63,7 @@ LIB_CH3       := $(LIBDIR)/libch3.a
 LIB_REPRO     := $(LIBDIR)/libreproduce.a
 LIB_DIAG      := $(LIBDIR)/libdiagnose.a
 LIB_RIG       := $(LIBDIR)/librig.a
+LIB_IO        := $(LIBDIR)/libio.a
 LIB_CLI       := $(LIBDIR)/libcli.a
 MAIN_OBJ      := $(call once,host/cli/main.c)
 
@@ -76,13 +78,14 @@ $(LIB_CH3):   $(call once,$(CH3_SRC))
 $(LIB_REPRO): $(call once,$(REPRO_SRC))
 $(LIB_DIAG):  $(call once,$(DIAG_SRC))
 $(LIB_RIG):   $(call once,$(RIG_SRC))
+$(LIB_IO):    $(call once,$(IO_SRC))
 $(LIB_CLI):   $(call once,$(CLI_SRC))
 
 # link order: top layer first (a static archive only resolves what the
 # objects before it ask for). LIBS_MODEL is what a program that only runs
 # models needs; LIBS is everything.
 LIBS_MODEL := $(LIB_MODEL) $(LIB_CORE)
-LIBS       := $(LIB_CLI) $(LIB_RIG) $(LIB_DIAG) $(LIB_REPRO) $(LIB_CH3) $(LIB_PLOT) $(LIB_OPT) \
+LIBS       := $(LIB_CLI) $(LIB_RIG) $(LIB_IO) $(LIB_DIAG) $(LIB_REPRO) $(LIB_CH3) $(LIB_PLOT) $(LIB_OPT) \
               $(LIB_MODEL) $(LIB_HAL) $(LIB_CORE)
 
 TEST_SRC  := $(wildcard tests/test_*.c)
@@ -91,6 +94,7 @@ TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 .PHONY: all test test-unit check reproduce clean deps layers
 .DELETE_ON_ERROR:
 
+.DEFAULT_GOAL := all
 all: $(BUILD)/landing $(LIBS)
 
 $(BUILD)/obj/1/%.o: %.c

@@ -48,7 +48,8 @@ host/ch3: host/model host/plot hal
 host/reproduce: host/model host/opt host/plot
 host/diagnose: host/model host/opt host/plot hal
 host/rig: host/model hal
-host/cli: host/ch3 host/reproduce host/diagnose host/rig
+host/io: host/model hal
+host/cli: host/ch3 host/reproduce host/diagnose host/rig host/io
 '
 # archive of each layer (build/lib/lib<name>.a)
 archive_layer() {
@@ -56,7 +57,7 @@ archive_layer() {
     libcore.a) echo core ;; libhal.a) echo hal ;; libmodel.a) echo host/model ;;
     libopt.a) echo host/opt ;; libplot.a) echo host/plot ;; libch3.a) echo host/ch3 ;;
     libreproduce.a) echo host/reproduce ;; libdiagnose.a) echo host/diagnose ;;
-    librig.a) echo host/rig ;; libcli.a) echo host/cli ;; *) echo "" ;;
+    librig.a) echo host/rig ;; libio.a) echo host/io ;; libcli.a) echo host/cli ;; *) echo "" ;;
     esac
 }
 

@@ -14,6 +14,7 @@
 #include "hal/can_if.h"
 #include "hal/recorder.h"
 #include "hal/rig_input.h"
+#include "host/model/ini.h"
 #include "args.h"
 #include "cli.h"
 
@@ -26,6 +27,8 @@ typedef struct replay_summary {
     int64_t touchdown_t_us;
     double peak_n[3];           /* max |zeroed force| after zeroing, signed value kept */
     int64_t peak_t_us[3];
+    double body_weight_n;       /* --body-weight-n, or the sidecar's [recording] body_weight_n; 0 none */
+    char body_weight_from[64];
     double peak_env_uv[RIG_N_EMG];
     double peak_env_pct[RIG_N_EMG];
     int64_t peak_env_t_us[RIG_N_EMG];
@@ -129,8 +132,16 @@ static void print_plate(const rig_input *ri, const replay_summary *rs)
                (long long)rs->touchdown_index, (long long)(rs->touchdown_index % 256),
                rel_ms(rs->touchdown_t_us, rs->first_t_us) / 1000.0, fp->cfg.threshold_n, fp->n_kept);
         for (c = 0; c < 3; ++c) {
-            printf("peak %s:  %.1f N at %+.1f ms from touchdown\n", axis[c], rs->peak_n[c],
-                   rel_ms(rs->peak_t_us[c], rs->touchdown_t_us));
+            if (rs->peak_t_us[c] == 0) {
+                printf("peak %s:  none (0 N throughout: the recording may not have this channel)\n", axis[c]);
+                continue;
+            }
+            printf("peak %s:  %.1f N", axis[c], rs->peak_n[c]);
+            if (c == 2 && rs->body_weight_n > 0.0) {
+                printf(" = %.4f BW (body weight %.2f N, %s)", rs->peak_n[c] / rs->body_weight_n, rs->body_weight_n,
+                       rs->body_weight_from);
+            }
+            printf(" at %+.1f ms from touchdown\n", rel_ms(rs->peak_t_us[c], rs->touchdown_t_us));
         }
         return;
     }
@@ -202,11 +213,31 @@ static void print_summary(const char *path, const rig_input *ri, const replay_su
     hal_issues_summary(is, stdout);
 }
 
+/* the sidecar's body weight (an imported trial's [recording] body_weight_n), if there is one */
+static void sidecar_body_weight(const char *log_path, replay_summary *rs)
+{
+    char side[600];
+    FILE *f;
+    ini_doc d;
+    double bw = 0.0;
+    snprintf(side, sizeof side, "%s.ini", log_path);
+    f = fopen(side, "r");
+    if (f == NULL) {
+        return;
+    }
+    fclose(f);
+    if (ini_load_file(&d, side) == 0 && ini_get_number(&d, "recording", "body_weight_n", 0, 1.0, 1e5, &bw)) {
+        rs->body_weight_n = bw;
+        snprintf(rs->body_weight_from, sizeof rs->body_weight_from, "the sidecar");
+    }
+    ini_free(&d);
+}
+
 static void help(void)
 {
     printf("usage: landing replay LOG [--csv FILE] [--record FILE] [--timed] [--mvc-uv A,B,C,D,E,F]\n"
            "                      [--threshold-n N] [--zero-window N] [--zero-min N] [--pretrigger N]\n"
-           "                      [--max-reports N] [--strict]\n\n"
+           "                      [--max-reports N] [--strict] [--body-weight-n N]\n\n"
            "Reads a recorded trial (a candump -l log, '-' = stdin) through the HAL's receive\n"
            "pipeline and summarises it: frames, samples, seq gaps, duplicates, late and\n"
            "out-of-order frames, saturation and lead-off, drops noted in the log, plate offset,\n"
@@ -225,7 +256,9 @@ static void help(void)
            "                    data before the trigger (default 20); with fewer the command stops\n"
            "  --pretrigger N    samples kept before touchdown and kept out of the offset (default 100)\n"
            "  --max-reports N   print at most N conditions of each kind (default 20)\n"
-           "  --strict          exit 1 if any condition was found\n\n"
+           "  --strict          exit 1 if any condition was found\n"
+           "  --body-weight-n N state the vertical peak in body weights too (default: the sidecar's\n"
+           "                    [recording] body_weight_n, as `landing import` writes it)\n\n"
            "A recording without EMG frames (force plate only) is complete; its EMG is reported as\n"
            "absent. The plate offset is the mean of the quiet samples before the trigger (the\n"
            "window adapts to what the recording has and the summary says how many it used).\n\n"
@@ -240,7 +273,7 @@ int cmd_replay(int argc, char **argv)
         { "timed", no_argument, NULL, 't' },             { "mvc-uv", required_argument, NULL, 'm' },
         { "threshold-n", required_argument, NULL, 'T' }, { "zero-window", required_argument, NULL, 'z' },
         { "pretrigger", required_argument, NULL, 'p' },  { "max-reports", required_argument, NULL, 'n' },
-        { "zero-min", required_argument, NULL, 'Z' },
+        { "zero-min", required_argument, NULL, 'Z' },      { "body-weight-n", required_argument, NULL, 'B' },
         { "strict", no_argument, NULL, 's' },            { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
     const char *csv_path = NULL;
@@ -284,6 +317,13 @@ int cmd_replay(int argc, char **argv)
                 return CLI_USAGE;
             }
             break;
+        case 'B':
+            if (cli_arg_real("replay", "--body-weight-n", optarg, (cli_range){ 0.0, 1e5, 1, 0, "N" },
+                             &rs.body_weight_n) != CLI_OK) {
+                return CLI_USAGE;
+            }
+            snprintf(rs.body_weight_from, sizeof rs.body_weight_from, "--body-weight-n");
+            break;
         case 'Z':
             if (cli_arg_int("replay", "--zero-min", optarg, 1, FP_MAX_WINDOW, &cfg.plate.zero_min) != CLI_OK) {
                 return CLI_USAGE;
@@ -309,6 +349,9 @@ int cmd_replay(int argc, char **argv)
     }
     if (optind + 1 < argc) {
         return cli_usage_error("replay", "unexpected argument '%s'", argv[optind + 1]);
+    }
+    if (rs.body_weight_n <= 0.0 && strcmp(argv[optind], "-") != 0) {
+        sidecar_body_weight(argv[optind], &rs);
     }
     r = hal_replay_open(&can, argv[optind], timed ? HAL_REPLAY_TIMED : HAL_REPLAY_FAST);
     if (r < 0) {

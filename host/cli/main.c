@@ -17,6 +17,7 @@ static const cli_command commands[] = {
     { "rig", cmd_rig, "live rig mode: stream GRF predictions over CAN from touchdown on (or --offline)" },
     { "bench-rig", cmd_bench_rig, "latency of the rig loop at 1 kHz (loopback or vcan), CPU time per sample" },
     { "diagnose", cmd_diagnose, "find the effect the model is missing from recorded trials; --self-test" },
+    { "import", cmd_import, "a lab's recording (C3D, CSV/text, OpenSim .mot) into the rig's trial form (log + sidecar)" },
     { "synth", cmd_synth, "write a SYNTHETIC recorded trial from the model with chosen effects hidden" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
