@@ -22,6 +22,10 @@ test|check|all)
     [ -x /bin/busybox ] || [ -x /usr/bin/busybox ] || need="$need busybox-static"
     want valgrind valgrind
     want clang clang # tests/sh/target.sh: the determinism test builds with clang too
+    # tests/sh/import.sh and tests/sh/interop.sh: Debian's python3 with these modules (never the product's)
+    [ -x /usr/bin/python3 ] || need="$need python3"
+    /usr/bin/python3 -c 'import xlrd' 2>/dev/null || need="$need python3-xlrd"
+    /usr/bin/python3 -c 'import can' 2>/dev/null || need="$need python3-can"
     ;;
 esac
 case "$mode" in

@@ -35,6 +35,7 @@ static void help(void)
            "  --sign S         auto (default: the loaded vertical force made positive, the reaction),\n"
            "                   keep, or flip\n"
            "  --start S, --end S  keep only this part (seconds after the file's first sample)\n"
+           "  --analog FILE    C3D: every analog channel in physical units (CSV, the file's rate)\n"
            "  --info           C3D: print the header and every parameter, write nothing\n\n"
            "Exit status: 0 written, 1 a bad or unreadable file (file:line or byte offset given),\n"
            "2 usage error.\n");
@@ -44,6 +45,7 @@ typedef struct import_args {
     const char *in;
     const char *out;
     const char *csv;
+    const char *analog;
     int info;
     io_import_opts o;
 } import_args;
@@ -71,6 +73,7 @@ static int parse(int argc, char **argv, import_args *a)
         { "forward", required_argument, NULL, 'f' }, { "sign", required_argument, NULL, 's' },
         { "start", required_argument, NULL, 'S' }, { "end", required_argument, NULL, 'E' },
         { "info", no_argument, NULL, 'i' },        { "help", no_argument, NULL, 'h' },
+        { "analog", required_argument, NULL, 'a' },
         { NULL, 0, NULL, 0 } };
     static const char *const signs[] = { "auto", "keep", "flip", NULL };
     int opt;
@@ -81,6 +84,7 @@ static int parse(int argc, char **argv, import_args *a)
         switch (opt) {
         case 'o': a->out = optarg; break;
         case 'c': a->csv = optarg; break;
+        case 'a': a->analog = optarg; break;
         case 'i': a->info = 1; break;
         case 'r': r = cli_arg_real("import", "--rate", optarg, (cli_range){ 0.0, 1e6, 1, 0, "Hz" }, &a->o.rate_hz); break;
         case 'p': r = parse_plate(optarg, &a->o.plate); break;
@@ -102,8 +106,8 @@ static int parse(int argc, char **argv, import_args *a)
         return cli_usage_error("import", "unexpected argument '%s'", argv[optind + 1]);
     }
     a->in = argv[optind];
-    if (!a->info && a->out == NULL && a->csv == NULL) {
-        return cli_usage_error("import", "give --out LOG (or --csv FILE, or --info)");
+    if (!a->info && a->out == NULL && a->csv == NULL && a->analog == NULL) {
+        return cli_usage_error("import", "give --out LOG (or --csv FILE, --analog FILE, or --info)");
     }
     if (a->o.end_s > 0.0 && a->o.end_s <= a->o.start_s) {
         return cli_usage_error("import", "--end must come after --start");
@@ -124,6 +128,24 @@ static int write_csv(const char *path, const io_recording *r)
                 r->ch[IO_FY][k], r->ch[IO_FZ][k], r->ch[IO_MX][k], r->ch[IO_MY][k], r->ch[IO_MZ][k]);
     }
     return fclose(f) == 0 ? 0 : -1;
+}
+
+static int write_analog(const char *in, const char *path)
+{
+    c3d_file f;
+    char err[640];
+    int r;
+    if (c3d_open(in, &f, err, sizeof err) != 0) {
+        fprintf(stderr, "landing import: %s (--analog reads C3D files)\n", err);
+        return CLI_FAIL;
+    }
+    r = c3d_write_analog_csv(&f, path, err, sizeof err);
+    c3d_close(&f);
+    if (r != 0) {
+        fprintf(stderr, "landing import: %s\n", err);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
 }
 
 static void command_line(int argc, char **argv, char *out, size_t size)
@@ -177,6 +199,12 @@ int cmd_import(int argc, char **argv)
             fprintf(stderr, "landing import: %s\n", err);
             return CLI_FAIL;
         }
+        return CLI_OK;
+    }
+    if (a.analog != NULL && write_analog(a.in, a.analog) != CLI_OK) {
+        return CLI_FAIL;
+    }
+    if (a.out == NULL && a.csv == NULL) {
         return CLI_OK;
     }
     if (io_import_file(a.in, &a.o, &r, err, sizeof err) != 0) {

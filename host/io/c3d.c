@@ -129,12 +129,31 @@ static int open_sections(c3d_file *f, long *pstart, long *pend, char *err, size_
     }
     f->proc = (int)proc;
     *pend = *pstart + (long)f->buf[*pstart + 2] * BLOCK;
+    f->param_end = *pend;
     if (f->buf[*pstart + 2] == 0) {
         return c3d_fail(f, err, err_size, *pstart + 2, "the parameter section has 0 blocks");
     }
     if (*pend > f->len) {
         return c3d_fail(f, err, err_size, *pstart + 2, "the parameter section's %u blocks end at byte %ld, beyond "
                         "the file's %ld bytes (truncated?)", f->buf[*pstart + 2], *pend, f->len);
+    }
+    {
+        long data_block0 = (long)(c3d_i16(f, 16) & 0xFFFF);
+        if (data_block0 > pb && *pend > (data_block0 - 1) * BLOCK) {
+            return c3d_fail(f, err, err_size, *pstart + 2, "the parameter section's %u blocks from block %ld run "
+                            "into the data section at block %ld", f->buf[*pstart + 2], pb, data_block0);
+        }
+    }
+    {
+        /* Some writers understate the block count; the records may then run on up to the data
+         * section (header word 9), which is still a bound every record is checked against. */
+        long data_block = (long)(c3d_i16(f, 16) & 0xFFFF);
+        long data_at = (data_block - 1) * BLOCK;
+        if (data_at > *pend && data_at <= f->len) {
+            f->param_limit = data_at;
+        } else {
+            f->param_limit = *pend;
+        }
     }
     return 0;
 }
@@ -248,12 +267,17 @@ static int read_params(c3d_file *f, long at, long end, char *err, size_t err_siz
         }
         at = next_field + next;
     }
+    if (at > f->param_end && !f->param_overrun) {
+        f->param_overrun = 1;
+    }
     for (gid = 0; gid < f->n_params; ++gid) {
         c3d_param *p = &f->params[gid];
         int id = atoi(p->group + 1) & 127;
         if (gnames[id][0] == '\0') {
-            return c3d_fail(f, err, err_size, p->record, "parameter %s belongs to group %d, which is not defined",
-                            p->name, id);
+            /* harmless for what is read here, but said: the name stays "#N" and no lookup finds it */
+            fprintf(stderr, "%s: byte offset %ld: parameter %s belongs to group %d, which is not defined (kept as "
+                            "#%d)\n", f->path, p->record, p->name, id, id);
+            continue;
         }
         snprintf(p->group, sizeof p->group, "%s", gnames[id]);
     }
@@ -309,18 +333,48 @@ void c3d_param_str(const c3d_file *f, const c3d_param *p, long i, char *out, siz
     out[o] = '\0';
 }
 
-int c3d_open(const char *path, c3d_file *f, char *err, size_t err_size)
+/* the checks after the bytes are in memory */
+static int parse(c3d_file *f, char *err, size_t err_size)
 {
     long pstart = 0;
     long pend = 0;
-    memset(f, 0, sizeof *f);
-    snprintf(f->path, sizeof f->path, "%s", path);
-    if (read_file(f, err, err_size) != 0 || open_sections(f, &pstart, &pend, err, err_size) != 0 ||
-        read_params(f, pstart + 4, pend, err, err_size) != 0 || c3d_layout(f, err, err_size) != 0) {
+    if (open_sections(f, &pstart, &pend, err, err_size) != 0 ||
+        read_params(f, pstart + 4, f->param_limit, err, err_size) != 0 || c3d_layout(f, err, err_size) != 0) {
         c3d_close(f);
         return -1;
     }
     return 0;
+}
+
+int c3d_open(const char *path, c3d_file *f, char *err, size_t err_size)
+{
+    memset(f, 0, sizeof *f);
+    snprintf(f->path, sizeof f->path, "%s", path);
+    if (read_file(f, err, err_size) != 0) {
+        c3d_close(f);
+        return -1;
+    }
+    return parse(f, err, err_size);
+}
+
+int c3d_open_buffer(const unsigned char *data, long len, const char *name, c3d_file *f, char *err, size_t err_size)
+{
+    memset(f, 0, sizeof *f);
+    snprintf(f->path, sizeof f->path, "%s", name);
+    if (len < 0 || len > C3D_MAX_BYTES) {
+        snprintf(err, err_size, "%s: %ld bytes: not a size this reader takes", name, len);
+        return -1;
+    }
+    f->buf = malloc(len > 0 ? (size_t)len : 1u);
+    if (f->buf == NULL) {
+        snprintf(err, err_size, "%s: out of memory", name);
+        return -1;
+    }
+    if (len > 0) {
+        memcpy(f->buf, data, (size_t)len);
+    }
+    f->len = len;
+    return parse(f, err, err_size);
 }
 
 void c3d_close(c3d_file *f)

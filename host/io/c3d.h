@@ -21,7 +21,8 @@
  * Checked, each failure reported with the byte offset it is at: the file
  * at least one block; the header key; the parameter block inside the
  * file; the processor byte; every record inside the parameter section
- * and the file, moving forward, with a valid type, at most 7 dims, a
+ * (by its block count, or up to the data section when a writer
+ * understated the count: said in the import's notes) and the file, moving forward, with a valid type, at most 7 dims, a
  * printable name; every parameter the reader uses present with the type
  * and element count it needs; the data section's start and its size
  * (frames x frame bytes) inside the file; analog values per frame a
@@ -73,11 +74,16 @@ typedef struct c3d_file {
     long frame_bytes;
     int is_float;
     int analog_unsigned; /* ANALOG:FORMAT = UNSIGNED: integer analog values are 0..65535 */
+    long param_end;      /* the parameter section's end by its block count */
+    long param_limit;    /* the bound records are checked against: that, or the data section's start if later */
+    int param_overrun;   /* records ran past param_end (an understated block count) */
 } c3d_file;
 
 /* Open and check path (header, parameters, data section size). Returns 0,
  * or -1 with "FILE: byte offset N: what" in err. */
 int c3d_open(const char *path, c3d_file *f, char *err, size_t err_size);
+/* The same on bytes in memory (copied; name is for the messages). */
+int c3d_open_buffer(const unsigned char *data, long len, const char *name, c3d_file *f, char *err, size_t err_size);
 void c3d_close(c3d_file *f);
 
 /* the parameter GROUP:NAME (case-insensitive), or NULL */
@@ -98,6 +104,12 @@ int c3d_points(const c3d_file *f, float *xyz, char *err, size_t err_size);
 
 /* The importer (import.h): plates (TYPE 2, 3, 4) into the recording. */
 int io_c3d_import(const char *path, const io_import_opts *o, io_recording *r, char *err, size_t err_size);
+/* The same from an open file. */
+int c3d_read_plates(const c3d_file *f, const io_import_opts *o, io_recording *r, char *err, size_t err_size);
+
+/* Every analog channel in physical units as CSV (t_s, then one column a
+ * channel named by ANALOG:LABELS). Returns 0 or -1 with err. */
+int c3d_write_analog_csv(const c3d_file *f, const char *path, char *err, size_t err_size);
 
 /* `landing import --info`: the header, parameters and plates, in words. */
 int c3d_print_info(const char *path, FILE *out, char *err, size_t err_size);

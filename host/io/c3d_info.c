@@ -3,6 +3,7 @@
  * and the parameters' story in words (c3d.h).
  */
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "c3d.h"
 
@@ -57,5 +58,61 @@ int c3d_print_info(const char *path, FILE *out, char *err, size_t err_size)
         print_param(&f, &f.params[i], out);
     }
     c3d_close(&f);
+    return 0;
+}
+
+int c3d_write_analog_csv(const c3d_file *f, const char *path, char *err, size_t err_size)
+{
+    const c3d_param *pl = c3d_param_find(f, "ANALOG", "LABELS");
+    long n = f->n_frames * f->analog_per_frame;
+    double *v;
+    FILE *out;
+    long k;
+    int c;
+    if (f->n_analog <= 0 || n <= 0) {
+        snprintf(err, err_size, "%s: no analog data", f->path);
+        return -1;
+    }
+    v = malloc((size_t)n * (size_t)f->n_analog * sizeof(double));
+    if (v == NULL) {
+        snprintf(err, err_size, "%s: out of memory", f->path);
+        return -1;
+    }
+    for (c = 0; c < f->n_analog; ++c) {
+        if (c3d_analog(f, c, v + (size_t)c * (size_t)n, err, err_size) != 0) {
+            free(v);
+            return -1;
+        }
+    }
+    out = fopen(path, "w");
+    if (out == NULL) {
+        free(v);
+        snprintf(err, err_size, "%s: cannot write it", path);
+        return -1;
+    }
+    fprintf(out, "t_s");
+    for (c = 0; c < f->n_analog; ++c) {
+        char s[64];
+        c3d_param_str(f, pl, c, s, sizeof s);
+        for (char *q = s; *q; ++q) {
+            if (*q == ',' || *q == '"') {
+                *q = '_';
+            }
+        }
+        fprintf(out, ",%s", s[0] ? s : "channel");
+    }
+    fprintf(out, "\n");
+    for (k = 0; k < n; ++k) {
+        fprintf(out, "%.9f", (double)(f->first_frame - 1) / f->point_rate_hz + (double)k / f->analog_rate_hz);
+        for (c = 0; c < f->n_analog; ++c) {
+            fprintf(out, ",%.9g", v[(size_t)c * (size_t)n + (size_t)k]);
+        }
+        fprintf(out, "\n");
+    }
+    free(v);
+    if (fclose(out) != 0) {
+        snprintf(err, err_size, "%s: write error", path);
+        return -1;
+    }
     return 0;
 }

@@ -334,8 +334,6 @@ static int lab_up(const c3d_file *f)
     return code != 0 ? code : 3;
 }
 
-static int c3d_plates_read(const c3d_file *f, const io_import_opts *o, io_recording *r, char *err, size_t err_size);
-
 int io_c3d_import(const char *path, const io_import_opts *o, io_recording *r, char *err, size_t err_size)
 {
     c3d_file f;
@@ -343,7 +341,7 @@ int io_c3d_import(const char *path, const io_import_opts *o, io_recording *r, ch
     if (c3d_open(path, &f, err, err_size) != 0) {
         return -1;
     }
-    rc = c3d_plates_read(&f, o, r, err, err_size);
+    rc = c3d_read_plates(&f, o, r, err, err_size);
     c3d_close(&f);
     return rc;
 }
@@ -402,9 +400,8 @@ static void fill(const c3d_file *f, plate *pl, int n_pl, const io_import_opts *o
     for (d = 0; d < IO_NCH; ++d) {
         r->have[d] = 1;
     }
-    io_note(r->axes, "plate frames turned into the lab's by their CORNERS; the lab's %s forward and %s up (%s) made "
-            "the bus's y and z, x = forward x up", io_axis_name(ax.forward), io_axis_name(ax.up),
-            c3d_param_find(f, "POINT", "Y_SCREEN") != NULL ? "POINT:Y_SCREEN" : "no POINT:Y_SCREEN: +z");
+    io_note(r->axes, "plates turned to the lab by CORNERS; lab %s forward, %s up (%s) = bus y, z", io_axis_name(ax.forward), io_axis_name(ax.up),
+            c3d_param_find(f, "POINT", "Y_SCREEN") != NULL ? "POINT:Y_SCREEN" : "default");
     io_note(r->moment_ref, "the mean of the chosen plates' surface centres, lab (%.4f, %.4f, %.4f) m", q[0], q[1],
             q[2]);
 }
@@ -479,7 +476,7 @@ static int choose_plates(const c3d_file *f, const io_import_opts *o, plate *pl, 
     return used;
 }
 
-static int c3d_plates_read(const c3d_file *f, const io_import_opts *o, io_recording *r, char *err, size_t err_size)
+int c3d_read_plates(const c3d_file *f, const io_import_opts *o, io_recording *r, char *err, size_t err_size)
 {
     plate pl[MAX_PLATES];
     long n = f->n_frames * f->analog_per_frame;
@@ -490,6 +487,10 @@ static int c3d_plates_read(const c3d_file *f, const io_import_opts *o, io_record
     memset(pl, 0, sizeof pl);
     if (n < 2) {
         return c3d_fail(f, err, err_size, 4, "%ld analog samples: no plate data", n);
+    }
+    if (f->param_overrun) {
+        io_note(r->notes, "%sthe parameter records run past the section's stated %ld bytes (up to the data "
+                "section): read", r->notes[0] ? "; " : "", f->param_end);
     }
     used = choose_plates(f, o, pl, &n_pl, err, err_size);
     if (used < 0) {

@@ -11,8 +11,9 @@
 #include "c3d.h"
 #include "text_import.h"
 
-/* a C3D file: header key 0x50 in byte 1, and the processor byte of the
- * parameter block it names is 84..86 (text such as "FP1" has 'P' there too) */
+/* a C3D file: header key 0x50 in byte 1, and binary (a NUL in the first
+ * block) or the processor byte of the parameter block it names is 84..86
+ * (text such as "FP1" has 'P' there too) */
 static int is_c3d(const char *path)
 {
     unsigned char h[2];
@@ -22,9 +23,14 @@ static int is_c3d(const char *path)
     if (f == NULL) {
         return 0;
     }
-    if (fread(h, 1, 2, f) == 2 && h[1] == 0x50 && h[0] >= 2 && fseek(f, ((long)h[0] - 1) * 512L, SEEK_SET) == 0 &&
-        fread(proc, 1, 4, f) == 4) {
-        yes = proc[3] >= 84 && proc[3] <= 86;
+    if (fread(h, 1, 2, f) == 2 && h[1] == 0x50) {
+        unsigned char head[510];
+        size_t n = fread(head, 1, sizeof head, f);
+        /* a binary file with the C3D key: the C3D reader says what is wrong with it (text has no NUL) */
+        yes = memchr(head, 0, n) != NULL;
+        if (!yes && h[0] >= 2 && fseek(f, ((long)h[0] - 1) * 512L, SEEK_SET) == 0 && fread(proc, 1, 4, f) == 4) {
+            yes = proc[3] >= 84 && proc[3] <= 86;
+        }
     }
     fclose(f);
     return yes;
@@ -69,9 +75,8 @@ static void apply_sign(io_recording *r, const io_import_opts *o)
             }
         }
     }
-    io_note(r->axes, "%sforce and moment %s (%s: the vertical force's largest value was %.1f N)",
-            r->axes[0] ? "; " : "", flip ? "negated" : "as in the file",
-            o->sign == IO_SIGN_AUTO ? "--sign auto, the reaction is positive up" : o->sign == IO_SIGN_FLIP ? "--sign flip" : "--sign keep",
+    io_note(r->axes, "%s%s (--sign %s, largest Fz %.1f N)", r->axes[0] ? "; " : "",
+            flip ? "negated" : "sign kept", o->sign == IO_SIGN_AUTO ? "auto" : o->sign == IO_SIGN_FLIP ? "flip" : "keep",
             most);
 }
 

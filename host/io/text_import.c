@@ -43,7 +43,7 @@ static int find_rate(const text_table *t, int tcol, const io_import_opts *o, io_
         r->t0_s = 0.0;
         return 0;
     }
-    dt = (cell(t, t->n_rows - 1, tcol) - cell(t, 0, tcol)) / (double)(t->n_rows - 1);
+    dt = cell(t, 1, tcol) - cell(t, 0, tcol); /* the first step; every other must be the same */
     if (!(dt > 0.0)) {
         snprintf(err, err_size, "%s:%ld: the time column does not increase", r->source, t->line[1]);
         return -1;
@@ -51,11 +51,12 @@ static int find_rate(const text_table *t, int tcol, const io_import_opts *o, io_
     for (k = 1; k < t->n_rows; ++k) {
         double d = cell(t, k, tcol) - cell(t, k - 1, tcol);
         if (fabs(d - dt) > 1e-3 * dt) {
-            snprintf(err, err_size, "%s:%ld: time step %.9g s, the file's mean is %.9g s: not a uniform series",
-                     r->source, t->line[k], d, dt);
+            snprintf(err, err_size, "%s:%ld: time step %.9g s, the first was %.9g s: not a uniform series (a gap, "
+                     "or a repeated or missing row)", r->source, t->line[k], d, dt);
             return -1;
         }
     }
+    dt = (cell(t, t->n_rows - 1, tcol) - cell(t, 0, tcol)) / (double)(t->n_rows - 1);
     r->rate_hz = 1.0 / dt;
     if (o->rate_hz > 0.0 && fabs(o->rate_hz - r->rate_hz) > 1e-3 * o->rate_hz) {
         snprintf(err, err_size, "%s: --rate %.6g Hz, but its time column says %.6g Hz", r->source, o->rate_hz,
