@@ -16,6 +16,7 @@
 #include "host/diagnose/selftest.h"
 #include "host/diagnose/sizes.h"
 #include "host/diagnose/setup.h"
+#include "diag_export.h"
 
 static void help(void)
 {
@@ -42,7 +43,11 @@ static void help(void)
            "  --list            the effect library\n"
            "  --effect-sizes    each effect's size against the noise floor over its self-test range\n"
            "  --keep DIR        self-test: keep the synthesised trials and each case's report in DIR\n"
-           "  --only TEXT       self-test: only the rows whose name contains TEXT\n");
+           "  --only TEXT       self-test: only the rows whose name contains TEXT\n"
+           "  --opensim DIR     also write, per trial, the measured ground reaction and the base and\n"
+           "                    extended models' landings as OpenSim .mot files and CSV (docs/OPENSIM.md)\n\n"
+           "A trial without EMG frames (force plate only) is read as complete; the EMG comparison\n"
+           "is then skipped and the report says so.\n");
 }
 
 static void list_effects(void)
@@ -99,6 +104,7 @@ int cmd_diagnose(int argc, char **argv)
     static const struct option opts[] = {
         { "trial", required_argument, NULL, 't' },     { "base", required_argument, NULL, 'b' },
         { "out", required_argument, NULL, 'o' },       { "window", required_argument, NULL, 'w' },
+        { "opensim", required_argument, NULL, 'X' },
         { "fit-base", required_argument, NULL, 'k' },  { "materiality", required_argument, NULL, 'm' },
         { "rounds", required_argument, NULL, 'r' },    { "threads", required_argument, NULL, 'j' },
         { "no-heldout", no_argument, NULL, 'H' },      { "self-test", no_argument, NULL, 'S' },
@@ -111,6 +117,7 @@ int cmd_diagnose(int argc, char **argv)
     int n_logs = 0;
     const char *base_path = NULL;
     const char *out_dir = NULL;
+    const char *opensim_dir = NULL;
     const char *format = "md";
     const char *keep_dir = NULL;
     const char *only = NULL;
@@ -143,6 +150,7 @@ int cmd_diagnose(int argc, char **argv)
             break;
         case 'b': base_path = optarg; break;
         case 'o': out_dir = optarg; break;
+        case 'X': opensim_dir = optarg; break;
         case 'w':
             if (cli_arg_real("diagnose", "--window", optarg, (cli_range){ 0.01, 0.5, 0, 0, "s" }, &window) != CLI_OK) {
                 return CLI_USAGE;
@@ -251,6 +259,9 @@ int cmd_diagnose(int argc, char **argv)
     memset(&files, 0, sizeof files);
     files.dir = out_dir;
     rc = diag_report(stdout, &o, trials, n_logs, res, &spec, &files);
+    if (rc == 0 && opensim_dir != NULL && diag_export_opensim(opensim_dir, trials, n_logs, res) != 0) {
+        rc = -1;
+    }
     free(res);
     return rc == 0 ? CLI_OK : CLI_FAIL;
 }

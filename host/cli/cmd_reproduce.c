@@ -16,13 +16,14 @@
 
 #include "args.h"
 #include "cli.h"
+#include "opensim_landing.h"
 #include "host/reproduce/repro.h"
 #include "host/ch3/report.h"
 #include "hal/clock.h"
 
 static void help(void)
 {
-    printf("usage: landing reproduce [--out DIR] [--threads N] [--evals N] [--quick] [--data DIR]\n\n"
+    printf("usage: landing reproduce [--out DIR] [--threads N] [--evals N] [--quick] [--data DIR] [--opensim]\n\n"
            "Reproduces the thesis's evaluations and optimisations on our model and writes\n"
            "  DIR/report.md     every table of Chapters 3, 5 and 6 (headed 'Table N.M'):\n"
            "                    thesis | ours | difference\n"
@@ -41,7 +42,9 @@ static void help(void)
            "  --evals N     simplex evaluations per evaluation fit (default 4500; strategy\n"
            "                optimisations get 2/3 of it, mat optimisations 1/3)\n"
            "  --quick       small budgets (for tests): the same pipeline, worse fits\n"
-           "  --data DIR    read DIR/data/... instead of the embedded copy of data/\n");
+           "  --data DIR    read DIR/data/... instead of the embedded copy of data/\n"
+           "  --opensim     also write OUT/opensim/: the four landings with models 1-3 (the thesis's\n"
+           "                activations) as OpenSim .mot and CSV (docs/OPENSIM.md)\n");
 }
 
 static int make_dir(const char *path)
@@ -99,14 +102,39 @@ static void summary(const repro_state *st, const report_ch3_result *r3, const ch
            report, plots, total_s, st->eval_wall_s, st->ch6_wall_s, st->sens_wall_s);
 }
 
+/* --opensim: OUT/opensim/TRIAL_modelN_{kinematics,grf}.{mot,csv}, the four landings with models 1-3 */
+static int export_opensim(const char *out_dir, const char *data_root)
+{
+    static const char *const trials[] = { "back-somersault", "front-somersault", "handspring", "tsukahara" };
+    char dir[1100];
+    char prefix[1300];
+    int t;
+    int m;
+    snprintf(dir, sizeof dir, "%s/opensim", out_dir);
+    if (make_dir(dir) != 0) {
+        return -1;
+    }
+    for (t = 0; t < 4; ++t) {
+        for (m = 1; m <= 3; ++m) {
+            snprintf(prefix, sizeof prefix, "%s/%s_model%d", dir, trials[t], m);
+            if (cli_export_landing("reproduce", data_root, trials[t], m, prefix) != 0) {
+                return -1;
+            }
+        }
+    }
+    printf("OpenSim files: %s (the four landings with models 1-3, the thesis's activations; docs/OPENSIM.md)\n", dir);
+    return 0;
+}
+
 int cmd_reproduce(int argc, char **argv)
 {
     static const struct option opts[] = {
         { "out", required_argument, NULL, 'o' }, { "threads", required_argument, NULL, 't' },
         { "evals", required_argument, NULL, 'e' }, { "quick", no_argument, NULL, 'q' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
-        { NULL, 0, NULL, 0 } };
+        { "opensim", no_argument, NULL, 'O' }, { NULL, 0, NULL, 0 } };
     repro_state *st;
+    int opensim = 0;
     const char *out_dir = "reproduce-out";
     const char *data_root = NULL;
     int threads = 0;
@@ -136,6 +164,7 @@ int cmd_reproduce(int argc, char **argv)
             }
             break;
         case 'q': quick = 1; break;
+        case 'O': opensim = 1; break;
         case 'd': data_root = optarg; break;
         case 'h': help(); return CLI_OK;
         default: return cli_usage_error("reproduce", "unknown or incomplete option '%s'", argv[optind - 1]);
@@ -145,6 +174,9 @@ int cmd_reproduce(int argc, char **argv)
         return cli_usage_error("reproduce", "unexpected argument '%s'", argv[optind]);
     }
     if (make_dir(out_dir) != 0) {
+        return CLI_FAIL;
+    }
+    if (opensim && export_opensim(out_dir, data_root) != 0) {
         return CLI_FAIL;
     }
     st = calloc(1, sizeof *st);

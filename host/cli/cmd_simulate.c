@@ -14,6 +14,7 @@
 #include "host/model/gm_summary.h"
 #include "host/model/gm_run.h"
 #include "host/model/touchdown.h"
+#include "host/io/landing_export.h"
 
 /* the quantities the summary prints, in order (the first 15 are the
  * issue's required set) */
@@ -30,6 +31,7 @@ typedef struct sim_ctx {
     gm_summary summary;
     FILE *trace;
     int trace_error;
+    io_landing *opensim;  /* --opensim: the landing kept for OpenSim files, else NULL */
 } sim_ctx;
 
 /* the trace: every output of core/gm_output_list.h, then the total energy
@@ -65,6 +67,9 @@ static void on_sample(void *vctx, const gm_sample *s)
 {
     sim_ctx *c = vctx;
     gm_summary_add(&c->summary, s);
+    if (c->opensim != NULL) {
+        io_landing_add(c->opensim, s);
+    }
     if (c->trace != NULL && trace_row(c->trace, s) != 0) {
         c->trace_error = 1;
     }
@@ -81,9 +86,26 @@ static void help(void)
            "beside the thesis's values for that skill and model and what was measured.\n\n"
            "  --format md     Markdown (default); csv: quantity,thesis,ours\n"
            "  --trace FILE    write every step's outputs as CSV\n"
+           "  --opensim PREFIX  also write OpenSim files: PREFIX_kinematics.mot (joint angles in\n"
+           "                  degrees), PREFIX_grf.mot (external loads), and the same as .csv\n"
+           "                  (docs/OPENSIM.md: how to load them, the coordinate names)\n"
            "  --number T      fixed (default, the product) or double (the reference)\n"
            "  --duration S    simulated time (default: the trial's, 0.1 s)\n"
            "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n");
+}
+
+static int write_opensim(io_landing *l, const char *prefix, const char *trial, int model)
+{
+    char name[160];
+    char err[700];
+    int r;
+    snprintf(name, sizeof name, "landing simulate %s model %d", trial, model);
+    r = io_landing_write(l, prefix, name, err, sizeof err);
+    io_landing_free(l);
+    if (r != 0) {
+        fprintf(stderr, "landing simulate: %s\n", err);
+    }
+    return r;
 }
 
 static void print_value(char *buf, size_t n, int has, double v)
@@ -102,8 +124,10 @@ int cmd_simulate(int argc, char **argv)
         { "format", required_argument, NULL, 'f' }, { "trace", required_argument, NULL, 'o' },
         { "number", required_argument, NULL, 'n' }, { "duration", required_argument, NULL, 'u' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
-        { NULL, 0, NULL, 0 } };
+        { "opensim", required_argument, NULL, 'O' }, { NULL, 0, NULL, 0 } };
     const char *trial = NULL;
+    const char *opensim_prefix = NULL;
+    static io_landing exported;
     const char *format = "md";
     const char *trace_path = NULL;
     const char *data_root = NULL;
@@ -147,6 +171,7 @@ int cmd_simulate(int argc, char **argv)
             }
             break;
         case 'd': data_root = optarg; break;
+        case 'O': opensim_prefix = optarg; break;
         case 'h': help(); return CLI_OK;
         default: return cli_usage_error("simulate", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
@@ -175,10 +200,18 @@ int cmd_simulate(int argc, char **argv)
         }
         trace_header(ctx.trace);
     }
+    if (opensim_prefix != NULL) {
+        io_landing_init(&exported);
+        exported.horiz_sign = spec.td.travel_forward ? 1.0 : -1.0;
+        ctx.opensim = &exported;
+    }
     if (use_double) {
         gm_run_d(&spec, duration, on_sample, &ctx, &info);
     } else {
         gm_run_q(&spec, duration, on_sample, &ctx, &info);
+    }
+    if (opensim_prefix != NULL && write_opensim(&exported, opensim_prefix, spec.td.name, model) != 0) {
+        return CLI_FAIL;
     }
     if (ctx.trace != NULL && (fclose(ctx.trace) != 0 || ctx.trace_error)) {
         fprintf(stderr, "landing simulate: error writing %s\n", trace_path);

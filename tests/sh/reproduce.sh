@@ -5,7 +5,13 @@
 . "$(dirname "$0")/lib.inc"
 
 out="$T_TMP/r"
-expect_status "reproduce --quick exits 0" 0 "$LANDING" reproduce --quick --out "$out"
+expect_status "reproduce --quick exits 0" 0 "$LANDING" reproduce --quick --opensim --out "$out"
+n_os=$(ls "$out"/opensim/*.mot 2>/dev/null | wc -l)
+if [ "$n_os" -eq 24 ]; then pass "reproduce --opensim: 24 .mot files (4 landings x 3 models x kinematics + loads)"
+else fail "reproduce --opensim: .mot files" "$n_os"; fi
+if out_os=$(/usr/bin/python3 tests/sh/opensim/storage_check.py "$out/opensim/tsukahara_model2_kinematics.mot" --in-degrees yes \
+    --csv "$out/opensim/tsukahara_model2_kinematics.csv" 2>&1); then pass "reproduce --opensim: a kinematics .mot parses ($out_os)"
+else fail "reproduce --opensim: storage check" "$out_os"; fi
 cp "$T_TMP/out" "$T_TMP/summary"
 expect_grep "one-screen summary names the report" "$T_TMP/summary" "Report: .*report.md"
 expect_grep "summary lists the findings" "$T_TMP/summary" "\(e\) joint reaction forces"
