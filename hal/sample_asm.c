@@ -204,6 +204,15 @@ static int64_t unwrap(sample_asm *sa, unsigned seq, int64_t t_us)
     return expected + d;
 }
 
+/* the parts the stream carries (EMG expected from its first frame on) */
+static void note_part(sample_asm *sa, int part, int64_t index)
+{
+    if (((1u << part) & EMG_PARTS) != 0 && (sa->seen_parts & EMG_PARTS) == 0) {
+        sa->stats.emg_first_index = index;
+    }
+    sa->seen_parts |= (uint8_t)(1u << part);
+}
+
 int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long line)
 {
     int part = part_of(f->id);
@@ -226,10 +235,7 @@ int sample_asm_push(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, lo
     } else {
         index = unwrap(sa, seq, f->t_us);
     }
-    if (((1u << part) & EMG_PARTS) != 0 && (sa->seen_parts & EMG_PARTS) == 0) {
-        sa->stats.emg_first_index = index;
-    }
-    sa->seen_parts |= (uint8_t)(1u << part);
+    note_part(sa, part, index);
     if (index < sa->next_out) {
         int64_t h = index % SAMPLE_HISTORY;
         if (index >= 0 && sa->history_index[h] == index && (sa->history_parts[h] & (1u << part))) {

@@ -250,6 +250,7 @@ static int read_params(c3d_file *f, long at, long end, char *err, size_t err_siz
             memset(p, 0, sizeof *p);
             p->record = at;
             snprintf(p->name, sizeof p->name, "%s", name);
+            p->group_id = gid;
             snprintf(p->group, sizeof p->group, "#%d", gid); /* named below: a group may follow its parameters */
             if (read_param_body(f, p, next_field + 2, end, err, err_size) != 0) {
                 return -1;
@@ -272,7 +273,7 @@ static int read_params(c3d_file *f, long at, long end, char *err, size_t err_siz
     }
     for (gid = 0; gid < f->n_params; ++gid) {
         c3d_param *p = &f->params[gid];
-        int id = atoi(p->group + 1) & 127;
+        int id = p->group_id & 127;
         if (gnames[id][0] == '\0') {
             /* harmless for what is read here, but said: the name stays "#N" and no lookup finds it */
             fprintf(stderr, "%s: byte offset %ld: parameter %s belongs to group %d, which is not defined (kept as "

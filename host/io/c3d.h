@@ -53,6 +53,7 @@ typedef struct c3d_param {
     long count;          /* elements (product of dims; 1 for a scalar) */
     long offset;         /* byte offset of its data in the file */
     long record;         /* byte offset of its record (for messages) */
+    int group_id;        /* the record's group number */
 } c3d_param;
 
 typedef struct c3d_file {

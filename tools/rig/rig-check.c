@@ -14,7 +14,16 @@
  *       RIG_STATUS error bits (OR), states seen and the largest counters,
  *       and the forecasts published in each landing
  *
- * Other frames (the sensor frames candump also saw) are ignored.
+ *   rig-check bus
+ *       the bus table of hal/rig_bus.c as CSV (message, signal, start bit,
+ *       length, byte order, sign, scale, offset, unit): what
+ *       tests/sh/interop.sh checks cantools' reading of the DBC against
+ *   rig-check decode LOG
+ *       every frame of LOG on the bus decoded by rig_decode, one CSV line a
+ *       frame: line, id, then each signal's physical value
+ *
+ * Other frames (the sensor frames candump also saw) are ignored by
+ * compare and stats.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -213,14 +222,63 @@ static int stats(const char *path)
     return o.bad_lines == 0 ? 0 : 1;
 }
 
+static int bus_table(void)
+{
+    int i;
+    int k;
+    printf("message,id,dlc,signal,start_bit,length,little_endian,signed,scale,offset,unit\n");
+    for (i = 0; i < rig_n_messages; ++i) {
+        const rig_message *m = &rig_messages[i];
+        for (k = 0; k < m->n_signals; ++k) {
+            const rig_signal *g = &m->signals[k];
+            printf("%s,%u,%u,%s,%u,%u,%u,%u,%.17g,%.17g,%s\n", m->name, (unsigned)m->id, (unsigned)m->dlc, g->name,
+                   (unsigned)g->start_bit, (unsigned)g->length, (unsigned)g->little_endian, (unsigned)g->is_signed,
+                   g->scale, g->offset, g->unit);
+        }
+    }
+    return 0;
+}
+
+static int decode_log(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    candump_reader rd;
+    candump_entry e;
+    if (fp == NULL) {
+        perror(path);
+        return 1;
+    }
+    candump_reader_init(&rd, fp);
+    while (candump_reader_next(&rd, &e) == 1) {
+        rig_msg m;
+        int k;
+        if (e.kind != CANDUMP_FRAME || rig_decode(&e.frame, &m) != RIG_OK) {
+            continue;
+        }
+        printf("%ld,%u", rd.line_no, (unsigned)e.frame.id);
+        for (k = 0; k < m.msg->n_signals; ++k) {
+            printf(",%.17g", rig_phys(&m, k));
+        }
+        printf("\n");
+    }
+    fclose(fp);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 2 && strcmp(argv[1], "bus") == 0) {
+        return bus_table();
+    }
+    if (argc == 3 && strcmp(argv[1], "decode") == 0) {
+        return decode_log(argv[2]);
+    }
     if (argc == 4 && strcmp(argv[1], "compare") == 0) {
         return compare(argv[2], argv[3]);
     }
     if (argc == 3 && strcmp(argv[1], "stats") == 0) {
         return stats(argv[2]);
     }
-    fprintf(stderr, "usage: rig-check compare A.log B.log | rig-check stats LOG\n");
+    fprintf(stderr, "usage: rig-check compare A.log B.log | rig-check stats LOG | rig-check bus | rig-check decode LOG\n");
     return 2;
 }
