@@ -117,7 +117,19 @@ static void print_value(char *buf, size_t n, int has, double v)
     }
 }
 
-int cmd_simulate(int argc, char **argv)
+typedef struct sim_args {
+    const char *trial;
+    const char *format;
+    const char *trace_path;
+    const char *data_root;
+    const char *opensim_prefix;
+    int use_double;
+    int model;
+    double duration;
+} sim_args;
+
+/* the options; returns CLI_OK, CLI_USAGE, or -1 after --help */
+static int parse_args(int argc, char **argv, sim_args *a)
 {
     static const struct option opts[] = {
         { "trial", required_argument, NULL, 't' }, { "model", required_argument, NULL, 'm' },
@@ -125,133 +137,149 @@ int cmd_simulate(int argc, char **argv)
         { "number", required_argument, NULL, 'n' }, { "duration", required_argument, NULL, 'u' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
         { "opensim", required_argument, NULL, 'O' }, { NULL, 0, NULL, 0 } };
-    const char *trial = NULL;
-    const char *opensim_prefix = NULL;
-    static io_landing exported;
-    const char *format = "md";
-    const char *trace_path = NULL;
-    const char *data_root = NULL;
-    int use_double = 0;
-    int model = 0;
-    double duration = -1.0;
     int opt;
-    gm_spec spec;
-    gm_trial_refs refs;
-    sim_ctx ctx;
-    gm_run_info info;
-    int q;
-    int i;
+    memset(a, 0, sizeof *a);
+    a->format = "md";
+    a->duration = -1.0;
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
         switch (opt) {
-        case 't': trial = optarg; break;
+        case 't': a->trial = optarg; break;
         case 'm':
-            if (cli_arg_int("simulate", "--model", optarg, 1, 3, &model) != CLI_OK) {
+            if (cli_arg_int("simulate", "--model", optarg, 1, 3, &a->model) != CLI_OK) {
                 return CLI_USAGE;
             }
             break;
         case 'f':
-            format = optarg;
-            if (strcmp(format, "md") != 0 && strcmp(format, "csv") != 0) {
+            a->format = optarg;
+            if (strcmp(a->format, "md") != 0 && strcmp(a->format, "csv") != 0) {
                 return cli_usage_error("simulate", "--format must be md or csv, not '%s'", optarg);
             }
             break;
-        case 'o': trace_path = optarg; break;
+        case 'o': a->trace_path = optarg; break;
         case 'n':
             if (strcmp(optarg, "fixed") != 0 && strcmp(optarg, "double") != 0) {
                 return cli_usage_error("simulate", "--number must be fixed or double, not '%s'", optarg);
             }
-            use_double = strcmp(optarg, "double") == 0;
+            a->use_double = strcmp(optarg, "double") == 0;
             break;
         case 'u':
-            if (cli_arg_real("simulate", "--duration", optarg, (cli_range){ 0.0, 10.0, 1, 0, "s" }, &duration) !=
+            if (cli_arg_real("simulate", "--duration", optarg, (cli_range){ 0.0, 10.0, 1, 0, "s" }, &a->duration) !=
                 CLI_OK) {
                 return CLI_USAGE;
             }
             break;
-        case 'd': data_root = optarg; break;
-        case 'O': opensim_prefix = optarg; break;
-        case 'h': help(); return CLI_OK;
+        case 'd': a->data_root = optarg; break;
+        case 'O': a->opensim_prefix = optarg; break;
+        case 'h': help(); return -1;
         default: return cli_usage_error("simulate", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
     }
     if (optind < argc) {
         return cli_usage_error("simulate", "unexpected argument '%s'", argv[optind]);
     }
-    if (trial == NULL || model == 0) {
+    if (a->trial == NULL || a->model == 0) {
         return cli_usage_error("simulate", "--trial and --model are required");
     }
-    if (gm_load(data_root, trial, model, &spec, &refs) != 0) {
+    return CLI_OK;
+}
+
+static void print_csv(const gm_trial_refs *refs, int model, const sim_ctx *ctx)
+{
+    int i;
+    printf("quantity,thesis,ours\n");
+    for (i = 0; i < N_SHOWN; ++i) {
+        int q = shown[i];
+        if (refs->thesis[model].has[q]) {
+            printf("%s,%.6g,%.6g\n", gm_quantity_names[q], refs->thesis[model].v[q], ctx->summary.v[q]);
+        } else {
+            printf("%s,,%.6g\n", gm_quantity_names[q], ctx->summary.v[q]);
+        }
+    }
+}
+
+static void print_md(const gm_spec *spec, const gm_trial_refs *refs, const sim_args *a, double duration,
+                     const sim_ctx *ctx, const gm_run_info *info)
+{
+    const double deg = 180.0 / 3.14159265358979323846;
+    int model = a->model;
+    int i;
+    printf("# %s, model %d (%s build)\n\n", spec->td.name, model, a->use_double ? "double" : "fixed-point");
+    printf("Touchdown (Tables 4.18-4.20): %.2f m/s down, %.2f m/s %s. Estimated (not in the text): trunk "
+           "%.1f deg from the vertical (CoM over the MP joint), whole-body angular momentum 0 -> common "
+           "rotation %.1f deg/s. Duration %.3f s, dt %.2g s, %ld steps.\n\n",
+           spec->td.v_down_mps, spec->td.v_horiz_mps, spec->td.travel_forward ? "forward" : "backward",
+           90.0 - spec->q0[6] * deg, spec->qd0[6] * deg, duration, spec->dt_s, info->steps);
+    printf("| quantity | thesis (model %d) | measured | ours | ours vs thesis %% |\n|---|---:|---:|---:|---:|\n", model);
+    for (i = 0; i < N_SHOWN; ++i) {
+        char th[32];
+        char me[32];
+        char df[32] = "-";
+        int q = shown[i];
+        print_value(th, sizeof th, refs->thesis[model].has[q], refs->thesis[model].v[q]);
+        print_value(me, sizeof me, refs->measured.has[q], refs->measured.v[q]);
+        if (refs->thesis[model].has[q] && refs->thesis[model].v[q] != 0.0) {
+            snprintf(df, sizeof df, "%+.1f", 100.0 * (ctx->summary.v[q] - refs->thesis[model].v[q]) /
+                                                 fabs(refs->thesis[model].v[q]));
+        }
+        printf("| %s | %s | %s | %.4g | %s |\n", gm_quantity_labels[q], th, me, ctx->summary.v[q], df);
+    }
+    printf("\nFlags: model 0x%x (1 muscle solve residual, 2 foot slip, 8 singular mass matrix), "
+           "fixed-point 0x%x (%u saturating events). State hash %016llx.\n",
+           info->model_flags, info->num_flags, info->num_events, (unsigned long long)info->state_hash);
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+    static io_landing exported;
+    static gm_spec spec;
+    sim_args a;
+    gm_trial_refs refs;
+    sim_ctx ctx;
+    gm_run_info info;
+    double duration;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != CLI_OK) {
+        return rc < 0 ? CLI_OK : rc;
+    }
+    if (gm_load(a.data_root, a.trial, a.model, &spec, &refs) != 0) {
         fprintf(stderr, "landing simulate: errors in the data; nothing simulated\n");
         return CLI_FAIL;
     }
     gm_touchdown_d(&spec);
-    if (duration < 0.0) {
-        duration = spec.td.duration_s;
-    }
+    duration = a.duration < 0.0 ? spec.td.duration_s : a.duration;
     memset(&ctx, 0, sizeof ctx);
     gm_summary_init(&ctx.summary);
-    if (trace_path != NULL) {
-        ctx.trace = fopen(trace_path, "w");
+    if (a.trace_path != NULL) {
+        ctx.trace = fopen(a.trace_path, "w");
         if (ctx.trace == NULL) {
-            perror(trace_path);
+            perror(a.trace_path);
             return CLI_FAIL;
         }
         trace_header(ctx.trace);
     }
-    if (opensim_prefix != NULL) {
+    if (a.opensim_prefix != NULL) {
         io_landing_init(&exported);
         exported.horiz_sign = spec.td.travel_forward ? 1.0 : -1.0;
         ctx.opensim = &exported;
     }
-    if (use_double) {
+    if (a.use_double) {
         gm_run_d(&spec, duration, on_sample, &ctx, &info);
     } else {
         gm_run_q(&spec, duration, on_sample, &ctx, &info);
     }
-    if (opensim_prefix != NULL && write_opensim(&exported, opensim_prefix, spec.td.name, model) != 0) {
+    if (a.opensim_prefix != NULL && write_opensim(&exported, a.opensim_prefix, spec.td.name, a.model) != 0) {
         return CLI_FAIL;
     }
     if (ctx.trace != NULL && (fclose(ctx.trace) != 0 || ctx.trace_error)) {
-        fprintf(stderr, "landing simulate: error writing %s\n", trace_path);
+        fprintf(stderr, "landing simulate: error writing %s\n", a.trace_path);
         return CLI_FAIL;
     }
-    if (strcmp(format, "csv") == 0) {
-        printf("quantity,thesis,ours\n");
-        for (i = 0; i < N_SHOWN; ++i) {
-            q = shown[i];
-            if (refs.thesis[model].has[q]) {
-                printf("%s,%.6g,%.6g\n", gm_quantity_names[q], refs.thesis[model].v[q], ctx.summary.v[q]);
-            } else {
-                printf("%s,,%.6g\n", gm_quantity_names[q], ctx.summary.v[q]);
-            }
-        }
+    if (strcmp(a.format, "csv") == 0) {
+        print_csv(&refs, a.model, &ctx);
     } else {
-        const double deg = 180.0 / 3.14159265358979323846;
-        printf("# %s, model %d (%s build)\n\n", spec.td.name, model, use_double ? "double" : "fixed-point");
-        printf("Touchdown (Tables 4.18-4.20): %.2f m/s down, %.2f m/s %s. Estimated (not in the text): trunk "
-               "%.1f deg from the vertical (CoM over the MP joint), whole-body angular momentum 0 -> common "
-               "rotation %.1f deg/s. Duration %.3f s, dt %.2g s, %ld steps.\n\n",
-               spec.td.v_down_mps, spec.td.v_horiz_mps, spec.td.travel_forward ? "forward" : "backward",
-               90.0 - spec.q0[6] * deg, spec.qd0[6] * deg, duration, spec.dt_s, info.steps);
-        printf("| quantity | thesis (model %d) | measured | ours | ours vs thesis %% |\n|---|---:|---:|---:|---:|\n", model);
-        for (i = 0; i < N_SHOWN; ++i) {
-            char th[32];
-            char me[32];
-            char df[32] = "-";
-            q = shown[i];
-            print_value(th, sizeof th, refs.thesis[model].has[q], refs.thesis[model].v[q]);
-            print_value(me, sizeof me, refs.measured.has[q], refs.measured.v[q]);
-            if (refs.thesis[model].has[q] && refs.thesis[model].v[q] != 0.0) {
-                snprintf(df, sizeof df, "%+.1f", 100.0 * (ctx.summary.v[q] - refs.thesis[model].v[q]) /
-                                                     fabs(refs.thesis[model].v[q]));
-            }
-            printf("| %s | %s | %s | %.4g | %s |\n", gm_quantity_labels[q], th, me, ctx.summary.v[q], df);
-        }
-        printf("\nFlags: model 0x%x (1 muscle solve residual, 2 foot slip, 8 singular mass matrix), "
-               "fixed-point 0x%x (%u saturating events). State hash %016llx.\n",
-               info.model_flags, info.num_flags, info.num_events, (unsigned long long)info.state_hash);
+        print_md(&spec, &refs, &a, duration, &ctx, &info);
     }
     return CLI_OK;
 }
