@@ -26,6 +26,11 @@ test|check|all)
     [ -x /usr/bin/python3 ] || need="$need python3"
     /usr/bin/python3 -c 'import xlrd' 2>/dev/null || need="$need python3-xlrd"
     /usr/bin/python3 -c 'import can' 2>/dev/null || need="$need python3-can"
+    # the pinned cantools copy (tests/vendor/python/README.md) needs these from Debian
+    for m in bitstruct:python3-bitstruct diskcache:python3-diskcache crccheck:python3-crccheck \
+             typing_extensions:python3-typing-extensions; do
+        /usr/bin/python3 -c "import ${m%%:*}" 2>/dev/null || need="$need ${m#*:}"
+    done
     ;;
 esac
 case "$mode" in

@@ -219,6 +219,11 @@ static int first_line(reader *rd, text_table *t, char *s, long *cap, char *err, 
     int c;
     int numbers = 1;
     t->delim = strchr(s, '\t') != NULL ? '\t' : strchr(s, ',') != NULL ? ',' : ' ';
+    if (strlen(s) >= sizeof copy) {
+        snprintf(err, err_size, "%s:%ld: the first line is longer than %zu characters", rd->path, rd->line,
+                 sizeof copy - 1);
+        return -1;
+    }
     snprintf(copy, sizeof copy, "%s", s);
     n = split(copy, t->delim, field, TT_MAX_COLS);
     if (n <= 0) {

@@ -9,7 +9,10 @@
 expect_status "make layers: the tree keeps the rule" 0 sh tools/layers.sh
 cp "$T_TMP/out" "$T_TMP/real.txt"
 expect_grep "... includes checked" "$T_TMP/real.txt" '^ok   includes: every include of [0-9]+ files'
-expect_grep "... symbols checked" "$T_TMP/real.txt" '^ok   symbols: every symbol taken across the 10 archives'
+n_lib=$(ls "$BUILD"/lib/lib*.a | wc -l)
+expect_grep "... symbols checked (all $n_lib archives)" "$T_TMP/real.txt" "^ok   symbols: every symbol taken across the $n_lib archives"
+if [ "$n_lib" -ge 11 ]; then pass "... 11 layers built (core hal model opt plot ch3 reproduce diagnose rig io cli)"
+else fail "archives built" "$n_lib"; fi
 
 # a copy of the sources (only what the include and helper checks read)
 copy_tree() {
