@@ -85,7 +85,11 @@ int c3d_layout(c3d_file *f, char *err, size_t err_size)
         return c3d_fail(f, err, err_size, 6, "frames %ld to %ld", f->first_frame, f->last_frame);
     }
     f->n_frames = f->last_frame - f->first_frame + 1;
-    start_block = (long)param_or(f, "POINT", "DATA_START", (double)(c3d_i16(f, 16) & 0xFFFF));
+    /* POINT:DATA_START (16-bit unsigned) unless it is 0 or 1 (some writers leave it 0): then the header's */
+    start_block = (long)param_or(f, "POINT", "DATA_START", 0.0) & 0xFFFF;
+    if (start_block < 2) {
+        start_block = (long)(c3d_i16(f, 16) & 0xFFFF);
+    }
     f->data_offset = (start_block - 1) * BLOCK;
     f->frame_bytes = (4L * f->n_points + analog_values) * (f->is_float ? 4L : 2L);
     if (start_block < 2 || f->data_offset > f->len) {
