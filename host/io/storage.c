@@ -54,7 +54,8 @@ static void write_rows(FILE *f, const io_table *t, char sep)
 
 static int finish(FILE *f, const char *path, char *err, size_t err_size)
 {
-    if (ferror(f) || fclose(f) != 0) {
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad) {
         snprintf(err, err_size, "%s: write error", path);
         return -1;
     }
