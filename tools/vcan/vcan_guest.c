@@ -505,10 +505,11 @@ static int cmd_errors(const char *iface)
         "cansend %s 20000004#0004000000000000",    /* error frame: controller problem */
         "cansend %s 111##1001122334455667788990011", /* CAN FD, 12 bytes */
         "cansend %s 12345678#00",                  /* 29-bit id */
-        "cansend %s 100#0000000000000700",         /* then one good sample: 4 frames */
-        "cansend %s 101#0000000000000700",
-        "cansend %s 110#0000000000000700",
-        "cansend %s 111#0000000000000700",
+        /* then one good sample: its 4 frames from one shell line, close together as a node
+         * sends them (each spawned from this process, they can come > 128 ms apart under the
+         * emulator, which the seq unwrap rightly reads as samples 256 later) */
+        "cansend %s 100#0000000000000700; cansend %s 101#0000000000000700; "
+        "cansend %s 110#0000000000000700; cansend %s 111#0000000000000700",
     };
     hal_can *can = NULL;
     static rig_input ri;
