@@ -15,6 +15,7 @@
 #include "hal/can_if.h"
 #include "hal/recorder.h"
 #include "hal/rig_input.h"
+#include "host/model/ini.h"
 #include "args.h"
 #include "cli.h"
 
@@ -32,6 +33,8 @@ typedef struct replay_summary {
     double peak_n[3];           /* max |zeroed force| after zeroing, signed value kept */
     int64_t peak_index[3];
     int peak_saturated[3];      /* the peak sample had that channel at full scale */
+    double body_weight_n;       /* --body-weight-n, or the sidecar's [recording] body_weight_n; 0 none */
+    char body_weight_from[64];
     int have_env[RIG_N_EMG];
     double peak_env_uv[RIG_N_EMG];
     double peak_env_pct[RIG_N_EMG];  /* NaN without an MVC */
@@ -173,15 +176,30 @@ static void print_peak(const replay_summary *rs, int c, int64_t ref, const char 
     } else if (rs->peak_n[c] == 0.0) {
         printf("peak %s:  0.0 N (the channel stayed at 0 after zeroing)\n", axis[c]);
     } else {
-        printf("peak %s:  %.1f N at %+.1f ms from %s%s\n", axis[c], rs->peak_n[c],
-               rel_ms(rs, rs->peak_index[c], ref), from,
+        printf("peak %s:  %.1f N", axis[c], rs->peak_n[c]);
+        if (c == 2 && rs->body_weight_n > 0.0) {
+            printf(" = %.4f BW (body weight %.2f N, %s)", rs->peak_n[c] / rs->body_weight_n, rs->body_weight_n,
+                   rs->body_weight_from);
+        }
+        printf(" at %+.1f ms from %s%s\n", rel_ms(rs, rs->peak_index[c], ref), from,
                rs->peak_saturated[c] ? " (saturated: the channel was at full scale, the true peak may be higher)" : "");
     }
 }
 
-static void print_emg(const replay_summary *rs, const rig_input_config *cfg, int64_t ref, const char *from)
+static void print_emg(const rig_input *ri, const replay_summary *rs, const rig_input_config *cfg, int64_t ref,
+                      const char *from)
 {
+    const sample_asm_stats *a = &ri->assembly.stats;
     int c;
+    if (a->emg_first_index < 0) {
+        printf("EMG:      none in this recording (plate only, %llu samples): no envelopes\n",
+               (unsigned long long)a->samples);
+        return;
+    }
+    if (a->without_emg > 0) {
+        printf("EMG:      from sample %lld on; %llu earlier sample(s) had none\n", (long long)a->emg_first_index,
+               (unsigned long long)a->without_emg);
+    }
     for (c = 0; c < RIG_N_EMG; ++c) {
         if (!rs->have_env[c]) {
             printf("EMG %-18s none\n", rig_emg_names[c]);
@@ -196,28 +214,54 @@ static void print_emg(const replay_summary *rs, const rig_input_config *cfg, int
     }
 }
 
-static void print_summary(const char *path, const rig_input *ri, const rig_input_config *cfg,
-                          const replay_summary *rs)
+/* the plate's offset: the quiet samples before the trigger it averaged, or that it could not be zeroed */
+static void print_offset(const forceplate *fp)
 {
-    const hal_issues *is = &ri->issues;
+    if (fp->zero_failed) {
+        printf("plate:    not zeroed (the mean of the %d sample(s) before the trigger is no offset: the impact's "
+               "onset is in it)\n", fp->zero_used);
+        return;
+    }
+    printf("plate:    offset Fx %.2f N, Fy %.2f N, Fz %.2f N (mean of %d samples ending %d samples before the "
+           "trigger; the window takes %d to %d)\n",
+           fp->offset[0], fp->offset[1], fp->offset[2], fp->zero_used, fp->cfg.pretrigger, fp->cfg.zero_min,
+           fp->cfg.zero_window);
+}
+
+/* the plate: its offset, the touchdown and the peaks (or why there is none) */
+static void print_plate(const rig_input *ri, const replay_summary *rs)
+{
     const forceplate *fp = &ri->plate;
     int c;
-    print_counts(path, ri);
-    printf("plate:    offset Fx %.2f N, Fy %.2f N, Fz %.2f N (mean of %d samples before the %d pre-trigger samples)\n",
-           fp->offset[0], fp->offset[1], fp->offset[2], fp->cfg.zero_window, fp->cfg.pretrigger);
+    print_offset(fp);
     if (fp->touched_down) {
         printf("touchdown: sample %lld (seq %lld) at %.3f s from the first sample (Fz >= %.1f N zeroed); "
                "%d pre-trigger samples kept\n",
                (long long)rs->touchdown_index, (long long)(rs->touchdown_index % 256),
                rel_ms(rs, rs->touchdown_index, rs->first_index) / 1000.0, fp->cfg.threshold_n, fp->n_kept);
+    } else if (fp->zero_failed) {
+        printf("touchdown: none: the plate could not be zeroed: its trigger at sample %lld came after only %lld "
+               "sample(s); the zero window needs %d ending %d before the trigger\n",
+               (long long)fp->fail_index, (long long)fp->fail_available, fp->cfg.zero_min, fp->cfg.pretrigger);
+        return; /* zeroed against the impact's own onset: no peak printed would be a peak */
     } else {
-        printf("touchdown: none (Fz never reached %.1f N above the offset)\n", fp->cfg.threshold_n);
+        printf("touchdown: none (%s)\n", rig_input_no_touchdown_why(fp));
     }
     for (c = 0; c < 3; ++c) {
         print_peak(rs, c, fp->touched_down ? rs->touchdown_index : rs->first_index,
                    fp->touched_down ? "touchdown" : "the first sample");
     }
-    print_emg(rs, cfg, fp->touched_down ? rs->touchdown_index : rs->first_index, fp->touched_down ? "touchdown" : "start");
+}
+
+static void print_summary(const char *path, const rig_input *ri, const rig_input_config *cfg,
+                          const replay_summary *rs)
+{
+    const hal_issues *is = &ri->issues;
+    const forceplate *fp = &ri->plate;
+    print_counts(path, ri);
+    print_plate(ri, rs);
+    print_emg(ri, rs, cfg, fp->touched_down ? rs->touchdown_index : rs->first_index,
+              fp->touched_down ? "touchdown" : "start");
     printf("conditions: %llu\n", (unsigned long long)hal_issues_total(is));
     hal_issues_summary(is, stdout);
 }
@@ -225,8 +269,8 @@ static void print_summary(const char *path, const rig_input *ri, const rig_input
 static void help(void)
 {
     printf("usage: landing replay LOG [--csv FILE] [--record FILE] [--timed] [--mvc-uv A,B,C,D,E,F]\n"
-           "                      [--threshold-n N] [--zero-window N] [--pretrigger N]\n"
-           "                      [--max-reports N] [--strict]\n\n"
+           "                      [--threshold-n N] [--zero-window N] [--zero-min N] [--pretrigger N]\n"
+           "                      [--max-reports N] [--strict] [--body-weight-n N]\n\n"
            "Reads a recorded trial (a candump -l log, '-' = stdin) through the HAL's receive\n"
            "pipeline and summarises it: frames, samples, seq gaps, duplicates, late and\n"
            "out-of-order frames, saturation and lead-off, drops noted in the log, plate offset,\n"
@@ -240,12 +284,19 @@ static void help(void)
            "                    tibialis anterior, biceps femoris, vastus lateralis, rectus femoris,\n"
            "                    gluteus maximus); without it envelopes are in uV only\n"
            "  --threshold-n N   touchdown threshold on zeroed Fz (default 25)\n"
-           "  --zero-window N   samples averaged for the plate offset (default 200)\n"
-           "  --pretrigger N    samples kept before touchdown (default 100)\n"
+           "  --zero-window N   most samples averaged for the plate offset (default 200)\n"
+           "  --zero-min N      fewest samples the offset may average when the recording has less quiet\n"
+           "                    data before the trigger (default 20); with fewer the command stops\n"
+           "  --pretrigger N    samples kept before touchdown and kept out of the offset (default 100)\n"
            "  --max-reports N   print at most N conditions of each kind (default 20)\n"
-           "  --strict          exit 1 if any condition was found\n\n"
+           "  --strict          exit 1 if any condition was found\n"
+           "  --body-weight-n N state the vertical peak in body weights too (default: the sidecar's\n"
+           "                    [recording] body_weight_n, as `landing import` writes it)\n\n"
+           "A recording without EMG frames (force plate only) is complete; its EMG is reported as\n"
+           "absent. The plate offset is the mean of the quiet samples before the trigger (the\n"
+           "window adapts to what the recording has and the summary says how many it used).\n\n"
            "Exit status: 0 read (conditions are reported, not failures, unless --strict),\n"
-           "1 unreadable log or write error, 2 usage error.\n");
+           "1 unreadable log, write error or a plate that could not be zeroed, 2 usage error.\n");
 }
 
 typedef struct replay_opts {
@@ -255,6 +306,7 @@ typedef struct replay_opts {
     int timed;
     int strict;
     long max_reports;
+    double body_weight_n;  /* --body-weight-n; 0 = the sidecar's, if any */
     rig_input_config cfg;
 } replay_opts;
 
@@ -273,6 +325,9 @@ static int replay_opt(int opt, const char *arg, const char *bad, replay_opts *o)
         return cli_arg_real("replay", "--threshold-n", arg, (cli_range){ 0.0, 1e5, 1, 1, "N" },
                             &o->cfg.plate.threshold_n);
     case 'z': return cli_arg_int("replay", "--zero-window", arg, 1, FP_MAX_WINDOW, &o->cfg.plate.zero_window);
+    case 'Z': return cli_arg_int("replay", "--zero-min", arg, 1, FP_MAX_WINDOW, &o->cfg.plate.zero_min);
+    case 'B':
+        return cli_arg_real("replay", "--body-weight-n", arg, (cli_range){ 0.0, 1e5, 1, 0, "N" }, &o->body_weight_n);
     case 'p': return cli_arg_int("replay", "--pretrigger", arg, 1, FP_MAX_PRETRIGGER, &o->cfg.plate.pretrigger);
     case 'n': return cli_arg_long("replay", "--max-reports", arg, 0, 1000000, &o->max_reports);
     case 'h': help(); return -1;
@@ -287,6 +342,7 @@ static int parse_opts(int argc, char **argv, replay_opts *o)
         { "timed", no_argument, NULL, 't' },             { "mvc-uv", required_argument, NULL, 'm' },
         { "threshold-n", required_argument, NULL, 'T' }, { "zero-window", required_argument, NULL, 'z' },
         { "pretrigger", required_argument, NULL, 'p' },  { "max-reports", required_argument, NULL, 'n' },
+        { "zero-min", required_argument, NULL, 'Z' },    { "body-weight-n", required_argument, NULL, 'B' },
         { "strict", no_argument, NULL, 's' },            { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
     int opt;
@@ -308,6 +364,37 @@ static int parse_opts(int argc, char **argv, replay_opts *o)
     }
     o->log = argv[optind];
     return CLI_OK;
+}
+
+/* the sidecar's body weight (an imported trial's [recording] body_weight_n), if there is one */
+static void sidecar_body_weight(const char *log_path, replay_summary *rs)
+{
+    char side[600];
+    FILE *f;
+    ini_doc d;
+    double bw = 0.0;
+    snprintf(side, sizeof side, "%s.ini", log_path);
+    f = fopen(side, "r");
+    if (f == NULL) {
+        return;
+    }
+    fclose(f);
+    if (ini_load_file(&d, side) == 0 && ini_get_number(&d, "recording", "body_weight_n", 0, 1.0, 1e5, &bw)) {
+        rs->body_weight_n = bw;
+        snprintf(rs->body_weight_from, sizeof rs->body_weight_from, "the sidecar");
+    }
+    ini_free(&d);
+}
+
+/* where the summary's body weight comes from: the option, else the sidecar */
+static void body_weight(const replay_opts *o, replay_summary *rs)
+{
+    if (o->body_weight_n > 0.0) {
+        rs->body_weight_n = o->body_weight_n;
+        snprintf(rs->body_weight_from, sizeof rs->body_weight_from, "--body-weight-n");
+    } else if (strcmp(o->log, "-") != 0) {
+        sidecar_body_weight(o->log, rs);
+    }
 }
 
 /* the log, the CSV (with its header) and the recorder; CLI_OK or CLI_FAIL (all closed) */
@@ -411,6 +498,7 @@ int cmd_replay(int argc, char **argv)
     }
     memset(&rs, 0, sizeof rs);
     replay_stop = 0;
+    body_weight(&o, &rs);
     if (open_io(&o, &can, &rs, &rec) != CLI_OK) {
         return CLI_FAIL;
     }
@@ -438,6 +526,14 @@ int cmd_replay(int argc, char **argv)
                    (unsigned long long)can->stats.time_jumps, HAL_REPLAY_MAX_PAUSE_US / 1000000);
         }
         if (o.strict && hal_issues_total(&ri.issues) > 0) {
+            rc = CLI_FAIL;
+        }
+        if (ri.plate.zero_failed) {
+            /* the trial cannot be read as a landing: an error, not a condition */
+            fprintf(stderr, "landing replay: %s: the plate could not be zeroed before its trigger at sample %lld "
+                            "(%lld sample(s) before it; the zero window needs %d ending --pretrigger %d before it)\n",
+                    o.log, (long long)ri.plate.fail_index, (long long)ri.plate.fail_available,
+                    ri.plate.cfg.zero_min, ri.plate.cfg.pretrigger);
             rc = CLI_FAIL;
         }
         /* a full disk or a closed pipe must not pass for a summary written */

@@ -15,6 +15,7 @@
 #include "host/model/invariants.h"
 #include "host/model/gm_run.h"
 #include "host/model/touchdown.h"
+#include "host/io/landing_export.h"
 
 /* the quantities the summary prints, in order (the first 15 are the
  * issue's required set) */
@@ -32,6 +33,7 @@ typedef struct sim_ctx {
     gm_invariants inv;
     FILE *trace;
     int trace_error;
+    io_landing *opensim;  /* --opensim: the landing kept for OpenSim files, else NULL */
 } sim_ctx;
 
 /* the trace: every output of core/gm_output_list.h, then the total energy
@@ -68,6 +70,9 @@ static void on_sample(void *vctx, const gm_sample *s)
     sim_ctx *c = vctx;
     gm_summary_add(&c->summary, s);
     gm_inv_add(&c->inv, s);
+    if (c->opensim != NULL) {
+        io_landing_add(c->opensim, s);
+    }
     if (c->trace != NULL && trace_row(c->trace, s) != 0) {
         c->trace_error = 1;
     }
@@ -76,7 +81,8 @@ static void on_sample(void *vctx, const gm_sample *s)
 static void help(void)
 {
     printf("usage: landing simulate --trial NAME|FILE --model 1|2|3 [--format md|csv] [--trace FILE]\n"
-           "                        [--number fixed|double] [--duration S] [--data DIR] [--check-invariants]\n\n"
+           "                        [--number fixed|double] [--duration S] [--data DIR] [--check-invariants]\n"
+           "                        [--opensim PREFIX]\n\n"
            "Simulates one vault landing (NAME: back-somersault, front-somersault, handspring,\n"
            "tsukahara, or the path of a trial .ini file) with thesis model 1 (torque generators),\n"
            "2 (contractile + rotational series elastic component) or 3 (lumped linear muscles),\n"
@@ -85,6 +91,9 @@ static void help(void)
            "  --format md     Markdown (default); csv: quantity,thesis,ours\n"
            "  --trace FILE    write every step's outputs as CSV: the state at t and the forces,\n"
            "                  torques and powers that acted over [t, t + dt] (Runge-Kutta means)\n"
+           "  --opensim PREFIX  also write OpenSim files: PREFIX_kinematics.mot (joint angles in\n"
+           "                  degrees), PREFIX_grf.mot (external loads), and the same as .csv\n"
+           "                  (docs/OPENSIM.md: how to load them, the coordinate names)\n"
            "  --number T      fixed (default, the product) or double (the reference)\n"
            "  --duration S    simulated time (default: the trial's, 0.1 s)\n"
            "  --data DIR      read DIR/data/... instead of the embedded copy of data/\n"
@@ -92,6 +101,20 @@ static void help(void)
            "                  (impulse = change of momentum per axis, angular impulse about the CoM\n"
            "                  = change of H, energy balance with muscle and passive work); exit 1\n"
            "                  if one exceeds its tolerance\n");
+}
+
+static int write_opensim(io_landing *l, const char *prefix, const char *trial, int model)
+{
+    char name[160];
+    char err[700];
+    int r;
+    snprintf(name, sizeof name, "landing simulate %s model %d", trial, model);
+    r = io_landing_write(l, prefix, name, err, sizeof err);
+    io_landing_free(l);
+    if (r != 0) {
+        fprintf(stderr, "landing simulate: %s\n", err);
+    }
+    return r;
 }
 
 static void print_value(char *buf, size_t n, int has, double v)
@@ -103,139 +126,179 @@ static void print_value(char *buf, size_t n, int has, double v)
     }
 }
 
-int cmd_simulate(int argc, char **argv)
+typedef struct sim_args {
+    const char *trial;
+    const char *format;
+    const char *trace_path;
+    const char *data_root;
+    const char *opensim_prefix;
+    int use_double;
+    int check_invariants;
+    int model;
+    double duration;
+} sim_args;
+
+/* the options; returns CLI_OK, CLI_USAGE, or -1 after --help */
+static int parse_args(int argc, char **argv, sim_args *a)
 {
     static const struct option opts[] = {
         { "trial", required_argument, NULL, 't' }, { "model", required_argument, NULL, 'm' },
         { "format", required_argument, NULL, 'f' }, { "trace", required_argument, NULL, 'o' },
         { "number", required_argument, NULL, 'n' }, { "duration", required_argument, NULL, 'u' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
-        { "check-invariants", no_argument, NULL, 'i' },
+        { "opensim", required_argument, NULL, 'O' }, { "check-invariants", no_argument, NULL, 'i' },
         { NULL, 0, NULL, 0 } };
-    const char *trial = NULL;
-    const char *format = "md";
-    const char *trace_path = NULL;
-    const char *data_root = NULL;
-    int use_double = 0;
-    int check_invariants = 0;
-    int model = 0;
-    double duration = -1.0;
     int opt;
-    gm_spec spec;
-    gm_trial_refs refs;
-    sim_ctx ctx;
-    gm_run_info info;
-    int q;
-    int i;
+    memset(a, 0, sizeof *a);
+    a->format = "md";
+    a->duration = -1.0;
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
         switch (opt) {
-        case 't': trial = optarg; break;
+        case 't': a->trial = optarg; break;
         case 'm':
-            if (cli_arg_int("simulate", "--model", optarg, 1, 3, &model) != CLI_OK) {
+            if (cli_arg_int("simulate", "--model", optarg, 1, 3, &a->model) != CLI_OK) {
                 return CLI_USAGE;
             }
             break;
         case 'f':
-            format = optarg;
-            if (strcmp(format, "md") != 0 && strcmp(format, "csv") != 0) {
+            a->format = optarg;
+            if (strcmp(a->format, "md") != 0 && strcmp(a->format, "csv") != 0) {
                 return cli_usage_error("simulate", "--format must be md or csv, not '%s'", optarg);
             }
             break;
-        case 'o': trace_path = optarg; break;
+        case 'o': a->trace_path = optarg; break;
         case 'n':
             if (strcmp(optarg, "fixed") != 0 && strcmp(optarg, "double") != 0) {
                 return cli_usage_error("simulate", "--number must be fixed or double, not '%s'", optarg);
             }
-            use_double = strcmp(optarg, "double") == 0;
+            a->use_double = strcmp(optarg, "double") == 0;
             break;
         case 'u':
-            if (cli_arg_real("simulate", "--duration", optarg, (cli_range){ 0.0, 10.0, 1, 0, "s" }, &duration) !=
+            if (cli_arg_real("simulate", "--duration", optarg, (cli_range){ 0.0, 10.0, 1, 0, "s" }, &a->duration) !=
                 CLI_OK) {
                 return CLI_USAGE;
             }
             break;
-        case 'd': data_root = optarg; break;
-        case 'i': check_invariants = 1; break;
-        case 'h': help(); return CLI_OK;
+        case 'd': a->data_root = optarg; break;
+        case 'O': a->opensim_prefix = optarg; break;
+        case 'i': a->check_invariants = 1; break;
+        case 'h': help(); return -1;
         default: return cli_usage_error("simulate", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
     }
     if (optind < argc) {
         return cli_usage_error("simulate", "unexpected argument '%s'", argv[optind]);
     }
-    if (trial == NULL || model == 0) {
+    if (a->trial == NULL || a->model == 0) {
         return cli_usage_error("simulate", "--trial and --model are required");
     }
-    if (gm_load(data_root, trial, model, &spec, &refs) != 0) {
+    return CLI_OK;
+}
+
+static void print_csv(const gm_trial_refs *refs, int model, const sim_ctx *ctx)
+{
+    int i;
+    printf("quantity,thesis,ours\n");
+    for (i = 0; i < N_SHOWN; ++i) {
+        int q = shown[i];
+        if (refs->thesis[model].has[q]) {
+            printf("%s,%.6g,%.6g\n", gm_quantity_names[q], refs->thesis[model].v[q], ctx->summary.v[q]);
+        } else {
+            printf("%s,,%.6g\n", gm_quantity_names[q], ctx->summary.v[q]);
+        }
+    }
+}
+
+static void print_md(const gm_spec *spec, const gm_trial_refs *refs, const sim_args *a, double duration,
+                     const sim_ctx *ctx, const gm_run_info *info)
+{
+    const double deg = 180.0 / 3.14159265358979323846;
+    int model = a->model;
+    int i;
+    printf("# %s, model %d (%s build)\n\n", spec->td.name, model, a->use_double ? "double" : "fixed-point");
+    printf("Touchdown (Tables 4.18-4.20): %.2f m/s down, %.2f m/s %s. Estimated (not in the text): trunk "
+           "%.1f deg from the vertical (CoM over the MP joint), whole-body angular momentum 0 -> common "
+           "rotation %.1f deg/s. Duration %.3f s, dt %.2g s, %ld steps.\n\n",
+           spec->td.v_down_mps, spec->td.v_horiz_mps, spec->td.travel_forward ? "forward" : "backward",
+           90.0 - spec->q0[6] * deg, spec->qd0[6] * deg, duration, spec->dt_s, info->steps);
+    printf("| quantity | thesis (model %d) | measured | ours | ours vs thesis %% |\n|---|---:|---:|---:|---:|\n", model);
+    for (i = 0; i < N_SHOWN; ++i) {
+        char th[32];
+        char me[32];
+        char df[32] = "-";
+        int q = shown[i];
+        print_value(th, sizeof th, refs->thesis[model].has[q], refs->thesis[model].v[q]);
+        print_value(me, sizeof me, refs->measured.has[q], refs->measured.v[q]);
+        if (refs->thesis[model].has[q] && refs->thesis[model].v[q] != 0.0) {
+            snprintf(df, sizeof df, "%+.1f", 100.0 * (ctx->summary.v[q] - refs->thesis[model].v[q]) /
+                                                 fabs(refs->thesis[model].v[q]));
+        }
+        printf("| %s | %s | %s | %.4g | %s |\n", gm_quantity_labels[q], th, me, ctx->summary.v[q], df);
+    }
+    printf("\nFlags: model 0x%x (1 muscle solve residual, 2 foot slip, 8 singular mass matrix), "
+           "fixed-point 0x%x (%u saturating events). State hash %016llx.\n",
+           info->model_flags, info->num_flags, info->num_events, (unsigned long long)info->state_hash);
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+    static io_landing exported;
+    static gm_spec spec;
+    sim_args a;
+    gm_trial_refs refs;
+    sim_ctx ctx;
+    gm_run_info info;
+    double duration;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != CLI_OK) {
+        return rc < 0 ? CLI_OK : rc;
+    }
+    if (gm_load(a.data_root, a.trial, a.model, &spec, &refs) != 0) {
         fprintf(stderr, "landing simulate: errors in the data; nothing simulated\n");
         return CLI_FAIL;
     }
     gm_touchdown_d(&spec);
-    if (duration < 0.0) {
-        duration = spec.td.duration_s;
-    }
+    duration = a.duration < 0.0 ? spec.td.duration_s : a.duration;
     memset(&ctx, 0, sizeof ctx);
     gm_summary_init(&ctx.summary);
     gm_inv_init(&ctx.inv, &spec);
-    if (trace_path != NULL) {
-        ctx.trace = fopen(trace_path, "w");
+    if (a.trace_path != NULL) {
+        ctx.trace = fopen(a.trace_path, "w");
         if (ctx.trace == NULL) {
-            perror(trace_path);
+            perror(a.trace_path);
             return CLI_FAIL;
         }
         trace_header(ctx.trace);
     }
-    if (use_double) {
+    if (a.opensim_prefix != NULL) {
+        io_landing_init(&exported);
+        exported.horiz_sign = spec.td.travel_forward ? 1.0 : -1.0;
+        ctx.opensim = &exported;
+    }
+    if (a.use_double) {
         gm_run_d(&spec, duration, on_sample, &ctx, &info);
     } else {
         gm_run_q(&spec, duration, on_sample, &ctx, &info);
     }
-    if (ctx.trace != NULL && (fclose(ctx.trace) != 0 || ctx.trace_error)) {
-        fprintf(stderr, "landing simulate: error writing %s\n", trace_path);
+    if (a.opensim_prefix != NULL && write_opensim(&exported, a.opensim_prefix, spec.td.name, a.model) != 0) {
         return CLI_FAIL;
     }
-    if (check_invariants) {
-        printf("# %s, model %d (%s build): invariants\n\n", spec.td.name, model, use_double ? "double" : "fixed-point");
+    if (ctx.trace != NULL && (fclose(ctx.trace) != 0 || ctx.trace_error)) {
+        fprintf(stderr, "landing simulate: error writing %s\n", a.trace_path);
+        return CLI_FAIL;
+    }
+    if (a.check_invariants) {
+        printf("# %s, model %d (%s build): invariants\n\n", spec.td.name, a.model,
+               a.use_double ? "double" : "fixed-point");
         gm_inv_print(stdout, &ctx.inv);
         return gm_inv_ok(&ctx.inv) ? CLI_OK : CLI_FAIL;
     }
-    if (strcmp(format, "csv") == 0) {
-        printf("quantity,thesis,ours\n");
-        for (i = 0; i < N_SHOWN; ++i) {
-            q = shown[i];
-            if (refs.thesis[model].has[q]) {
-                printf("%s,%.6g,%.6g\n", gm_quantity_names[q], refs.thesis[model].v[q], ctx.summary.v[q]);
-            } else {
-                printf("%s,,%.6g\n", gm_quantity_names[q], ctx.summary.v[q]);
-            }
-        }
+    if (strcmp(a.format, "csv") == 0) {
+        print_csv(&refs, a.model, &ctx);
     } else {
-        const double deg = 180.0 / 3.14159265358979323846;
-        printf("# %s, model %d (%s build)\n\n", spec.td.name, model, use_double ? "double" : "fixed-point");
-        printf("Touchdown (Tables 4.18-4.20): %.2f m/s down, %.2f m/s %s. Estimated (not in the text): trunk "
-               "%.1f deg from the vertical (CoM over the MP joint), whole-body angular momentum 0 -> common "
-               "rotation %.1f deg/s. Duration %.3f s, dt %.2g s, %ld steps.\n\n",
-               spec.td.v_down_mps, spec.td.v_horiz_mps, spec.td.travel_forward ? "forward" : "backward",
-               90.0 - spec.q0[6] * deg, spec.qd0[6] * deg, duration, spec.dt_s, info.steps);
-        printf("| quantity | thesis (model %d) | measured | ours | ours vs thesis %% |\n|---|---:|---:|---:|---:|\n", model);
-        for (i = 0; i < N_SHOWN; ++i) {
-            char th[32];
-            char me[32];
-            char df[32] = "-";
-            q = shown[i];
-            print_value(th, sizeof th, refs.thesis[model].has[q], refs.thesis[model].v[q]);
-            print_value(me, sizeof me, refs.measured.has[q], refs.measured.v[q]);
-            if (refs.thesis[model].has[q] && refs.thesis[model].v[q] != 0.0) {
-                snprintf(df, sizeof df, "%+.1f", 100.0 * (ctx.summary.v[q] - refs.thesis[model].v[q]) /
-                                                     fabs(refs.thesis[model].v[q]));
-            }
-            printf("| %s | %s | %s | %.4g | %s |\n", gm_quantity_labels[q], th, me, ctx.summary.v[q], df);
-        }
-        printf("\nFlags: model 0x%x (1 muscle solve residual, 2 foot slip, 8 singular mass matrix), "
-               "fixed-point 0x%x (%u saturating events). State hash %016llx.\n",
-               info.model_flags, info.num_flags, info.num_events, (unsigned long long)info.state_hash);
+        print_md(&spec, &refs, &a, duration, &ctx, &info);
     }
     return CLI_OK;
 }

@@ -280,6 +280,7 @@ static int open_all(rig_loop *L, const rig_profile *p, const rig_models *ms, con
     cfg.plate.threshold_n = p->plate_threshold_n;
     cfg.plate.zero_window = p->plate_zero_window;
     cfg.plate.pretrigger = p->plate_pretrigger;
+    cfg.plate.zero_min = p->plate_zero_min;
     for (c = 0; c < RIG_N_EMG; ++c) {
         cfg.mvc_uv[c] = p->mvc_uv[c];
     }
@@ -501,8 +502,7 @@ static void finish_input(rig_loop *L, const rig_loop_opts *o)
     rig_engine_finish(&L->eng);
     /* the plate re-zeroes after each landing, so its own "no touchdown" at the end would be wrong */
     if (L->eng.n.landings == 0) {
-        hal_report(&L->ri.issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1,
-                   L->ri.plate.zeroed ? "Fz never reached the threshold" : "fewer samples than the zeroing window");
+        hal_report(&L->ri.issues, HAL_ISSUE_NO_TOUCHDOWN, 0, -1, -1, -1, 1, rig_input_no_touchdown_why(&L->ri.plate));
     }
     if (o->live) {
         send_status(L);
