@@ -219,28 +219,26 @@ static void write_touchdown(FILE *f, const gm_spec_touchdown *t, int with_error)
     fprintf(f, "duration_s = %.4f %s\n", t->duration_s, SRC);
 }
 
-static int write_sidecar(const char *path, const char *log_path, const trial_model *truth, const trial_model *stated,
-                         const synth_sensor *sens, const synth_meta *meta, int64_t td_us, long n_samples,
-                         long frames, long saturated)
+/* what the sidecar says besides the truth */
+typedef struct sidecar_info {
+    const char *log_path;
+    const trial_model *truth;
+    const trial_model *stated;
+    const synth_sensor *sens;
+    const synth_meta *meta;
+    const synth_alter *alt;       /* may be NULL */
+    int64_t td_us;                /* the touchdown the sidecar states */
+    long n_samples, frames, saturated;
+} sidecar_info;
+
+static void write_sidecar_synthetic(FILE *f, const sidecar_info *si)
 {
-    FILE *f = fopen(path, "w");
-    const char *base_log = strrchr(log_path, '/');
+    const trial_model *truth = si->truth;
+    const synth_meta *meta = si->meta;
     effect_base eb = trial_model_base(truth);
     int n_effects = 0;
     int i;
     int k;
-    if (f == NULL) {
-        return -1;
-    }
-    base_log = base_log ? base_log + 1 : log_path;
-    fprintf(f, "# SYNTHETIC DATA - NOT A MEASUREMENT.\n"
-               "# %s was written by `landing synth` (host/diagnose/synth.c) from the gymnast-mat model: no\n"
-               "# gymnast, rig or mat was involved, and no number in it describes a real landing.\n"
-               "# The sections say which effects, parameters, seed and sensor model made it.\n",
-            base_log);
-    if (meta->command != NULL) {
-        fprintf(f, "# command: %s\n", meta->command);
-    }
     fprintf(f, "\n[synthetic]\n");
     fprintf(f, "note = SYNTHETIC DATA - NOT A MEASUREMENT %s\n", SRC);
     fprintf(f, "generator = landing synth (host/diagnose/synth.c) %s\n", SRC);
@@ -255,12 +253,21 @@ static int write_sidecar(const char *path, const char *log_path, const trial_mod
                 truth->gm.wobble_on ? "yes" : "no", SRC);
     }
     fprintf(f, "effects = ");
+    if (si->alt != NULL && si->alt->hidden_id != NULL) {
+        fprintf(f, "%s", si->alt->hidden_id);
+        n_effects++;
+    }
     for (i = 0; i < truth->n_uses; ++i) {
         char id[64];
         effect_id(id, sizeof id, truth->use[i].def, truth->use[i].variant);
         fprintf(f, "%s%s", n_effects++ ? "," : "", id);
     }
     fprintf(f, "%s %s (hidden in this trial; none = the base model alone)\n", n_effects ? "" : "none", SRC);
+    if (si->alt != NULL && si->alt->hidden_note != NULL) {
+        fprintf(f, "\n[synthetic.independent]\n");
+        fprintf(f, "generator = host/diagnose/alt_*.c, not the effect library %s\n", SRC);
+        fprintf(f, "hidden = %s %s\n", si->alt->hidden_note, SRC);
+    }
     for (i = 0; i < truth->n_uses; ++i) {
         const effect_use *u = &truth->use[i];
         char id[64];
@@ -274,19 +281,26 @@ static int write_sidecar(const char *path, const char *log_path, const trial_mod
         }
         fprintf(f, "described = %s %s\n", desc, SRC);
     }
+}
+
+static void write_sidecar_recording(FILE *f, const sidecar_info *si, const char *base_log)
+{
+    const trial_model *truth = si->truth;
+    const synth_sensor *sens = si->sens;
+    int i;
     fprintf(f, "\n[recording]\n");
     fprintf(f, "kind = %s %s\n", truth->kind == EFFECT_LANDING ? "landing" : "drop", SRC);
-    if (truth->kind == EFFECT_LANDING && meta->base_name != NULL) {
+    if (truth->kind == EFFECT_LANDING && si->meta->base_name != NULL) {
         fprintf(f, "data_trial = %s %s (data/trials: the gymnast and the activations of this landing)\n",
-                meta->base_name, SRC);
+                si->meta->base_name, SRC);
     }
     fprintf(f, "log = %s %s (candump -l; interface name 'synthetic')\n", base_log, SRC);
-    fprintf(f, "samples = %ld %s\nframes = %ld %s\nsaturated_frames = %ld %s\n", n_samples, SRC, frames, SRC,
-            saturated, SRC);
+    fprintf(f, "samples = %ld %s\nframes = %ld %s\nsaturated_frames = %ld %s\n", si->n_samples, SRC, si->frames, SRC,
+            si->saturated, SRC);
     fprintf(f, "sample_rate_hz = 1000 %s\n", SRC);
     fprintf(f, "first_sample_t_us = %lld %s\n", (long long)T0_US, SRC);
     fprintf(f, "touchdown_t_us = %lld %s (kinematic touchdown: the contact reaches the mat surface)\n",
-            (long long)td_us, SRC);
+            (long long)si->td_us, SRC);
     fprintf(f, "pre_touchdown_s = %.4f %s\nduration_s = %.4f %s (after touchdown)\n", sens->pre_touchdown_s, SRC,
             truth->duration_s, SRC);
     fprintf(f, "plate_y_axis = facing %s (Fy and the centre of pressure along the way the gymnast faces)\n", SRC);
@@ -303,12 +317,33 @@ static int write_sidecar(const char *path, const char *log_path, const trial_mod
     fprintf(f, "sigma_angle_deg = %.4g %s (stated uncertainty of the touchdown angles)\n", sens->sigma_angle_deg, SRC);
     fprintf(f, "sigma_rate_dps = %.4g %s\nsigma_velocity_mps = %.4g %s\nsigma_position_m = %.4g %s\n",
             sens->sigma_rate_dps, SRC, sens->sigma_velocity_mps, SRC, sens->sigma_position_m, SRC);
-    if (truth->kind == EFFECT_LANDING) {
-        write_touchdown(f, &stated->gm.td, sens->add_kinematic_error);
+}
+
+static int write_sidecar(const char *path, const sidecar_info *si)
+{
+    FILE *f = fopen(path, "w");
+    const char *base_log = strrchr(si->log_path, '/');
+    if (f == NULL) {
+        return -1;
+    }
+    base_log = base_log ? base_log + 1 : si->log_path;
+    fprintf(f, "# SYNTHETIC DATA - NOT A MEASUREMENT.\n"
+               "# %s was written by `landing synth` (host/diagnose/synth.c) from the gymnast-mat model: no\n"
+               "# gymnast, rig or mat was involved, and no number in it describes a real landing.\n"
+               "# The sections say which effects, parameters, seed and sensor model made it.\n",
+            base_log);
+    if (si->meta->command != NULL) {
+        fprintf(f, "# command: %s\n", si->meta->command);
+    }
+    write_sidecar_synthetic(f, si);
+    write_sidecar_recording(f, si, base_log);
+    if (si->truth->kind == EFFECT_LANDING) {
+        write_touchdown(f, &si->stated->gm.td, si->sens->add_kinematic_error);
     } else {
-        const drop_spec *d = &stated->drop;
+        const drop_spec *d = &si->stated->drop;
         fprintf(f, "\n[drop]\n");
-        fprintf(f, "mat_model = %s %s (data/mat/ch3-models.ini)\n", meta->base_name ? meta->base_name : "-", SRC);
+        fprintf(f, "mat_model = %s %s (data/mat/ch3-models.ini)\n", si->meta->base_name ? si->meta->base_name : "-",
+                SRC);
         fprintf(f, "impactor_mass_kg = %.4f %s\n", d->impactor_mass_kg, SRC);
         fprintf(f, "v_down_mps = %.6f %s (impact velocity as the video gave it)\n", d->v_down_mps, SRC);
         fprintf(f, "v_horiz_mps = %.6f %s\n", d->v_horiz_mps, SRC);
@@ -340,98 +375,225 @@ static void stated_touchdown(trial_model *m, const synth_sensor *s, rng *r)
     }
 }
 
-int synth_write(const trial_model *truth, const synth_sensor *sens, const synth_meta *meta, const char *log_path,
-                char *err, size_t err_size)
-{
-    static const double td_frac_max = 0.999; /* touchdown phase within its millisecond */
-    sim_record *rec;
-    gm_spec eff;
-    trial_model stated = *truth;
+/* ------------------------------------------------------ the writer --- */
+
+/* everything one log needs, built in steps */
+typedef struct synth_job {
+    const trial_model *truth;
+    const synth_sensor *sens;
+    const synth_alter *alt;       /* may be NULL */
+    sim_record *rec;              /* the plate series after touchdown */
+    const sim_record *plate;      /* rec, or the alteration's */
+    gm_spec neural;               /* landing: the ramps the EMG follows */
+    trial_model stated;
     rng r;
-    FILE *out;
-    char side[1024];
-    long pre = (long)(sens->pre_touchdown_s * 1000.0 + 0.5);
-    long n_after = (long)(truth->duration_s * 1000.0 + 0.5) + 1;
-    long n = pre + n_after;
-    long k;
-    long frames = 0;
-    long saturated = 0;
-    int64_t td_us;
+    long pre, n;
+    int64_t td_us;                /* the true touchdown on the bus clock */
     double rest_w;
-    int td_sent = 0;
-    int rc = 0;
-    r.s = meta->seed * 0x2545F4914F6CDD1Dull + 0x1234567ull;
-    rec = malloc(sizeof *rec);
-    if (rec == NULL) {
+    double *block;                /* one allocation for the series below */
+    double *tau_s;
+    double *load_fz;              /* the load alone (the trigger bit) */
+    double *emg[SYNTH_N_EMG];
+    synth_raw raw;
+    long frames, saturated;
+} synth_job;
+
+static int job_plate_series(synth_job *j, char *err, size_t err_size)
+{
+    const trial_model *truth = j->truth;
+    if (j->alt != NULL && j->alt->rec != NULL) {
+        j->plate = j->alt->rec;
+    } else {
+        j->rec = malloc(sizeof *j->rec);
+        if (j->rec == NULL) {
+            snprintf(err, err_size, "out of memory");
+            return -1;
+        }
+        if (trial_model_run(truth, j->rec) != 0) {
+            snprintf(err, err_size, "the model run failed (non-finite output): nothing written");
+            return -1;
+        }
+        j->plate = j->rec;
+    }
+    memset(&j->neural, 0, sizeof j->neural);
+    if (truth->kind == EFFECT_LANDING) {
+        if (j->alt != NULL && j->alt->neural != NULL) {
+            j->neural = *j->alt->neural;
+        } else {
+            trial_model_gm_spec(truth, &j->neural);
+        }
+    }
+    return 0;
+}
+
+static int job_alloc(synth_job *j, char *err, size_t err_size)
+{
+    /* tau, the load, 6 plate channels, 6 EMG channels */
+    const int n_series = 2 + SYNTH_N_PLATE + SYNTH_N_EMG;
+    int c;
+    j->block = malloc(sizeof(double) * (size_t)j->n * (size_t)n_series);
+    if (j->block == NULL) {
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    if (trial_model_run(truth, rec) != 0) {
-        snprintf(err, err_size, "the model run failed (non-finite output): nothing written");
-        free(rec);
-        return -1;
+    j->tau_s = j->block;
+    j->load_fz = j->block + j->n;
+    for (c = 0; c < SYNTH_N_PLATE; ++c) {
+        j->raw.plate[c] = j->block + (size_t)(2 + c) * (size_t)j->n;
     }
-    if (truth->kind == EFFECT_LANDING) {
-        trial_model_gm_spec(truth, &eff);
-    } else {
-        memset(&eff, 0, sizeof eff);
+    for (c = 0; c < SYNTH_N_EMG; ++c) {
+        j->emg[c] = j->block + (size_t)(2 + SYNTH_N_PLATE + c) * (size_t)j->n;
     }
-    rest_w = rest_plate_n(truth);
-    td_us = T0_US + (int64_t)pre * SAMPLE_US + (int64_t)(rng_uniform(&r) * td_frac_max * SAMPLE_US);
-    stated_touchdown(&stated, sens, &r);
-    out = fopen(log_path, "w");
-    if (out == NULL) {
-        snprintf(err, err_size, "%s: cannot write: %s", log_path, strerror(errno));
-        free(rec);
-        return -1;
-    }
-    for (k = 0; k < n && rc == 0; ++k) {
+    j->raw.n = j->n;
+    j->raw.dt_s = SAMPLE_US * 1e-6;
+    j->raw.tau_s = j->tau_s;
+    j->raw.zero_n = 100;
+    return 0;
+}
+
+/* the plate's outputs and the EMG, sample by sample (the noise drawn in
+ * the order the log's frames carry it) */
+static void job_fill(synth_job *j)
+{
+    const synth_sensor *sens = j->sens;
+    const sim_record *rec = j->plate;
+    long k;
+    int c;
+    for (k = 0; k < j->n; ++k) {
         int64_t t_us = T0_US + (int64_t)k * SAMPLE_US;
-        double tau = (double)(t_us - td_us) * 1e-6; /* time since touchdown */
+        double tau = (double)(t_us - j->td_us) * 1e-6; /* time since touchdown */
         double fz = 0.0, fy = 0.0, mfz = 0.0;
-        double ch[3];
-        double emg[SYNTH_N_EMG];
-        unsigned seq = (unsigned)(k % 256);
-        int c;
-        if (!td_sent && tau >= -TD_FRAMES_BEFORE_S && truth->kind == EFFECT_LANDING) {
-            /* the kinematics system's touchdown frames, just before contact */
-            rc = write_td_frames(out, &stated.gm, t_us - 600);
-            frames += 3;
-            td_sent = 1;
-        }
         if (tau >= 0.0) {
             fz = rec_at(rec, rec->fz_n, tau);
             fy = rec_at(rec, rec->fy_n, tau);
             mfz = rec_at(rec, rec->mfz_nm, tau);
         }
+        j->tau_s[k] = tau;
+        j->load_fz[k] = fz;
         /* FP_FORCE: Fx, Fy, Fz as the plate reads them (mat weight, bias, noise) */
-        ch[0] = sens->bias_force_n[0] + sens->noise_force_n * rng_gauss(&r);
-        ch[1] = fy + sens->bias_force_n[1] + sens->noise_force_n * rng_gauss(&r);
-        ch[2] = fz + rest_w + sens->bias_force_n[2] + sens->noise_force_n * rng_gauss(&r);
-        rc |= put_sensor(out, RIG_ID_FP_FORCE, ch, seq, fz > 25.0, k < 100, t_us, &saturated);
+        j->raw.plate[0][k] = sens->bias_force_n[0] + sens->noise_force_n * rng_gauss(&j->r);
+        j->raw.plate[1][k] = fy + sens->bias_force_n[1] + sens->noise_force_n * rng_gauss(&j->r);
+        j->raw.plate[2][k] = fz + j->rest_w + sens->bias_force_n[2] + sens->noise_force_n * rng_gauss(&j->r);
         /* FP_MOMENT: Mx = -Fz y_cop, y_cop = MP's plate y + the model's CoP offset */
-        ch[0] = -(mfz + fz * sens->mp_on_plate_y_m) + sens->bias_moment_nm[0] + sens->noise_moment_nm * rng_gauss(&r);
-        ch[1] = sens->bias_moment_nm[1] + sens->noise_moment_nm * rng_gauss(&r);
-        ch[2] = sens->bias_moment_nm[2] + sens->noise_moment_nm * rng_gauss(&r);
-        rc |= put_sensor(out, RIG_ID_FP_MOMENT, ch, seq, fz > 25.0, k < 100, t_us + 120, &saturated);
+        j->raw.plate[3][k] = -(mfz + fz * sens->mp_on_plate_y_m) + sens->bias_moment_nm[0] +
+                             sens->noise_moment_nm * rng_gauss(&j->r);
+        j->raw.plate[4][k] = sens->bias_moment_nm[1] + sens->noise_moment_nm * rng_gauss(&j->r);
+        j->raw.plate[5][k] = sens->bias_moment_nm[2] + sens->noise_moment_nm * rng_gauss(&j->r);
         for (c = 0; c < SYNTH_N_EMG; ++c) {
-            double a = (truth->kind == EFFECT_LANDING) ? synth_neural_activation(&eff, emg_muscle[c], tau) : 0.0;
-            emg[c] = synth_emg_sigma_uv(sens, c, a) * rng_gauss(&r);
+            double a = (j->truth->kind == EFFECT_LANDING) ? synth_neural_activation(&j->neural, emg_muscle[c], tau)
+                                                          : 0.0;
+            j->emg[c][k] = synth_emg_sigma_uv(sens, c, a) * rng_gauss(&j->r);
         }
-        rc |= put_sensor(out, RIG_ID_EMG_A, emg, seq, 0, 0, t_us + 240, &saturated);
-        rc |= put_sensor(out, RIG_ID_EMG_B, emg + 3, seq, 0, 0, t_us + 360, &saturated);
-        frames += 4;
     }
-    if (fclose(out) != 0 || rc != 0) {
-        snprintf(err, err_size, "%s: write error", log_path);
-        free(rec);
+}
+
+static int job_write_log(synth_job *j, FILE *out)
+{
+    int td_sent = 0;
+    int rc = 0;
+    long k;
+    for (k = 0; k < j->n && rc == 0; ++k) {
+        int64_t t_us = T0_US + (int64_t)k * SAMPLE_US;
+        double ch[3];
+        unsigned seq = (unsigned)(k % 256);
+        int trigger = j->load_fz[k] > 25.0;
+        int zeroing = k < j->raw.zero_n;
+        int c;
+        if (!td_sent && j->tau_s[k] >= -TD_FRAMES_BEFORE_S && j->truth->kind == EFFECT_LANDING) {
+            /* the kinematics system's touchdown frames, just before contact */
+            rc = write_td_frames(out, &j->stated.gm, t_us - 600);
+            j->frames += 3;
+            td_sent = 1;
+        }
+        for (c = 0; c < 3; ++c) {
+            ch[c] = j->raw.plate[c][k];
+        }
+        rc |= put_sensor(out, RIG_ID_FP_FORCE, ch, seq, trigger, zeroing, t_us, &j->saturated);
+        for (c = 0; c < 3; ++c) {
+            ch[c] = j->raw.plate[3 + c][k];
+        }
+        rc |= put_sensor(out, RIG_ID_FP_MOMENT, ch, seq, trigger, zeroing, t_us + 120, &j->saturated);
+        rc |= put_sensor(out, RIG_ID_EMG_A, (const double[3]){ j->emg[0][k], j->emg[1][k], j->emg[2][k] }, seq, 0, 0,
+                         t_us + 240, &j->saturated);
+        rc |= put_sensor(out, RIG_ID_EMG_B, (const double[3]){ j->emg[3][k], j->emg[4][k], j->emg[5][k] }, seq, 0, 0,
+                         t_us + 360, &j->saturated);
+        j->frames += 4;
+    }
+    return rc;
+}
+
+static int job_setup(synth_job *j, const synth_meta *meta, char *err, size_t err_size)
+{
+    static const double td_frac_max = 0.999; /* touchdown phase within its millisecond */
+    long n_after = (long)(j->truth->duration_s * 1000.0 + 0.5) + 1;
+    j->pre = (long)(j->sens->pre_touchdown_s * 1000.0 + 0.5);
+    j->n = j->pre + n_after;
+    j->r.s = meta->seed * 0x2545F4914F6CDD1Dull + 0x1234567ull;
+    if (job_plate_series(j, err, err_size) != 0 || job_alloc(j, err, err_size) != 0) {
         return -1;
     }
-    free(rec);
-    snprintf(side, sizeof side, "%s.ini", log_path);
-    if (write_sidecar(side, log_path, truth, &stated, sens, meta, td_us, n, frames, saturated) != 0) {
-        snprintf(err, err_size, "%s: write error", side);
-        return -1;
+    j->rest_w = rest_plate_n(j->truth);
+    j->td_us = T0_US + (int64_t)j->pre * SAMPLE_US + (int64_t)(rng_uniform(&j->r) * td_frac_max * SAMPLE_US);
+    j->stated = *j->truth;
+    stated_touchdown(&j->stated, j->sens, &j->r);
+    if (j->alt != NULL && j->alt->stated != NULL) {
+        j->stated = *j->alt->stated;
     }
     return 0;
+}
+
+int synth_write_alt(const trial_model *truth, const synth_sensor *sens, const synth_meta *meta,
+                    const synth_alter *alt, const char *log_path, char *err, size_t err_size)
+{
+    synth_job j;
+    sidecar_info si;
+    FILE *out;
+    char side[1024];
+    int rc;
+    memset(&j, 0, sizeof j);
+    j.truth = truth;
+    j.sens = sens;
+    j.alt = alt;
+    rc = job_setup(&j, meta, err, err_size);
+    if (rc == 0) {
+        job_fill(&j);
+        if (alt != NULL && alt->chain != NULL) {
+            alt->chain(alt->chain_ctx, &j.raw);
+        }
+        out = fopen(log_path, "w");
+        if (out == NULL) {
+            snprintf(err, err_size, "%s: cannot write: %s", log_path, strerror(errno));
+            rc = -1;
+        } else if ((job_write_log(&j, out) != 0) | (fclose(out) != 0)) {
+            snprintf(err, err_size, "%s: write error", log_path);
+            rc = -1;
+        }
+    }
+    if (rc == 0) {
+        memset(&si, 0, sizeof si);
+        si.log_path = log_path;
+        si.truth = truth;
+        si.stated = &j.stated;
+        si.sens = sens;
+        si.meta = meta;
+        si.alt = alt;
+        si.td_us = j.td_us + (int64_t)llround((alt != NULL ? alt->stated_td_offset_s : 0.0) * 1e6);
+        si.n_samples = j.n;
+        si.frames = j.frames;
+        si.saturated = j.saturated;
+        snprintf(side, sizeof side, "%s.ini", log_path);
+        if (write_sidecar(side, &si) != 0) {
+            snprintf(err, err_size, "%s: write error", side);
+            rc = -1;
+        }
+    }
+    free(j.rec);
+    free(j.block);
+    return rc;
+}
+
+int synth_write(const trial_model *truth, const synth_sensor *sens, const synth_meta *meta, const char *log_path,
+                char *err, size_t err_size)
+{
+    return synth_write_alt(truth, sens, meta, NULL, log_path, err, err_size);
 }

@@ -70,6 +70,37 @@ typedef struct synth_meta {
 int synth_write(const trial_model *truth, const synth_sensor *sens, const synth_meta *meta, const char *log_path,
                 char *err, size_t err_size);
 
+/* What the plate's electronics put out, sample by sample over the whole
+ * log (1 kHz from its first sample): the load, the mat's resting weight,
+ * the bias and the noise, before the bus's quantisation and int16 range.
+ * A sensor chain (synth_alter.chain) may change it in place. */
+#define SYNTH_N_PLATE 6
+typedef struct synth_raw {
+    long n;                         /* samples */
+    double dt_s;                    /* 0.001 */
+    const double *tau_s;            /* time since the true touchdown, per sample */
+    double *plate[SYNTH_N_PLATE];   /* Fx Fy Fz (N), Mx My Mz (N m) */
+    long zero_n;                    /* samples the plate's zeroing bit is set for (the first ones) */
+} synth_raw;
+
+/* How an independent generator (alt_*.c) changes what is written, without
+ * going through the effect library: every field may be left zero / NULL. */
+typedef struct synth_alter {
+    const sim_record *rec;          /* the plate series after touchdown (NULL: the truth's run) */
+    const gm_spec *neural;          /* the ramps the EMG follows (NULL: the truth's own) */
+    void (*chain)(void *ctx, synth_raw *raw); /* the sensor chain, on the raw plate channels */
+    void *chain_ctx;
+    const trial_model *stated;      /* the touchdown state / drop velocities the sidecar states
+                                       (NULL: the truth's, with the sensor's kinematic error if asked) */
+    double stated_td_offset_s;      /* the sidecar's touchdown_t_us minus the true touchdown (a clock offset) */
+    const char *hidden_id;          /* sidecar "effects =": what is hidden (NULL: the truth's effect uses) */
+    const char *hidden_note;        /* a sentence on how it is hidden, with its parameters */
+} synth_alter;
+
+/* synth_write with an alteration (alt may be NULL: synth_write). */
+int synth_write_alt(const trial_model *truth, const synth_sensor *sens, const synth_meta *meta,
+                    const synth_alter *alt, const char *log_path, char *err, size_t err_size);
+
 /* The muscle (gm_spec.mus index) behind EMG channel c (RIG-BUS order:
  * gastrocnemius, tibialis anterior, biceps femoris, vastus lateralis,
  * rectus femoris, gluteus maximus). */
