@@ -32,9 +32,11 @@ static trial_model base_landing(const char *trial, int model)
     return tm;
 }
 
+/* b holds a's samples bit for bit (b may run longer: an effect that moves
+ * the record earlier runs the model past the window, effect.h) */
 static int records_equal(const sim_record *a, const sim_record *b)
 {
-    return a->n == b->n && memcmp(a->fz_n, b->fz_n, sizeof(double) * (size_t)a->n) == 0 &&
+    return b->n >= a->n && memcmp(a->fz_n, b->fz_n, sizeof(double) * (size_t)a->n) == 0 &&
            memcmp(a->fy_n, b->fy_n, sizeof(double) * (size_t)a->n) == 0 &&
            memcmp(a->mfz_nm, b->mfz_nm, sizeof(double) * (size_t)a->n) == 0;
 }

@@ -37,7 +37,9 @@
 enum effect_kind_bits {
     EFFECT_LANDING = 1u, /* applies to the gymnast–mat landing */
     EFFECT_DROP = 2u,    /* applies to an impactor drop test */
-    EFFECT_KNOB = 4u     /* a base-model knob, not a candidate */
+    EFFECT_KNOB = 4u,    /* a base-model knob, not a candidate */
+    EFFECT_INPUT = 8u    /* a misstated input (touchdown state, plate calibration, clock), fitted
+                            like an effect and reported as "the input looks wrong" */
 };
 
 typedef struct effect_param {
@@ -81,6 +83,17 @@ typedef struct effect_def {
     int post_order;         /* 10: through the mat (delay), 20: the plate's own chain */
     /* "ankle plantar-flexor T0 ×1.85 (138 → 255 N·m)"; may be NULL */
     void (*describe)(char *buf, size_t n, const effect_base *base, int variant, const double *p);
+    /* evidence outside the fitted plate channels (run.c's discrimination):
+     * the model must run this much past the compared window (a post that
+     * moves the record earlier needs it) */
+    double run_extra_s;
+    /* the lag (ms, + = the recorded EMG later than the model's activation)
+     * the effect predicts for the EMG, which rides on the plate's clock;
+     * NULL: none */
+    double (*emg_lag_ms)(const double *p);
+    /* 1: the effect acts in the plate's own chain (what the plate reports),
+     * so it filters the plate's noise too; 0: in the mat or the body */
+    int in_plate_chain;
 } effect_def;
 
 /* One effect in use: which, which variant, its parameter values. */

@@ -24,6 +24,13 @@ extern const effect_def effect_joint_damping;
 extern const effect_def effect_bone;
 extern const effect_def effect_emd;
 extern const effect_def effect_plate_lowpass;
+extern const effect_def input_velocity;
+extern const effect_def input_angle;
+extern const effect_def input_rate;
+extern const effect_def input_com;
+extern const effect_def input_plate_gain;
+extern const effect_def input_plate_offset;
+extern const effect_def input_clock_offset;
 extern const effect_def knob_activation;
 extern const effect_def knob_mat_stiffness;
 
@@ -40,6 +47,14 @@ const effect_def *const effect_table[] = {
     &effect_bone,          /* section 4.2.12 */
     &effect_emd,           /* section 2.3.3 */
     &effect_plate_lowpass, /* section 3.5.1 */
+    /* misstated inputs, fitted like effects (EFFECT_INPUT) */
+    &input_velocity,
+    &input_angle,
+    &input_rate,
+    &input_com,
+    &input_plate_gain,
+    &input_plate_offset,
+    &input_clock_offset,
 };
 const int effect_count = (int)(sizeof effect_table / sizeof effect_table[0]);
 

@@ -534,11 +534,10 @@ static int job_setup(synth_job *j, const synth_meta *meta, char *err, size_t err
     }
     j->rest_w = rest_plate_n(j->truth);
     j->td_us = T0_US + (int64_t)j->pre * SAMPLE_US + (int64_t)(rng_uniform(&j->r) * td_frac_max * SAMPLE_US);
-    j->stated = *j->truth;
+    /* what the kinematics state: the truth, or the alteration's misstated
+     * inputs, with the sensor's random error on top if asked for */
+    j->stated = (j->alt != NULL && j->alt->stated != NULL) ? *j->alt->stated : *j->truth;
     stated_touchdown(&j->stated, j->sens, &j->r);
-    if (j->alt != NULL && j->alt->stated != NULL) {
-        j->stated = *j->alt->stated;
-    }
     return 0;
 }
 

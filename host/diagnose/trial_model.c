@@ -3,6 +3,7 @@
  */
 #include "trial_model.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "host/model/touchdown.h"
@@ -57,23 +58,28 @@ void trial_model_drop_spec(const trial_model *tm, drop_spec *out)
 
 int trial_model_run(const trial_model *tm, sim_record *rec)
 {
+    double duration_s = tm->duration_s;
     int order;
     int i;
+    /* an effect that moves the record earlier needs the model past the window */
+    for (i = 0; i < tm->n_uses; ++i) {
+        duration_s = fmax(duration_s, tm->duration_s + tm->use[i].def->run_extra_s);
+    }
     if (tm->kind == EFFECT_LANDING) {
         gm_spec s;
         trial_model_gm_spec(tm, &s);
         if (tm->use_double) {
-            gm_record_d(&s, tm->duration_s, rec);
+            gm_record_d(&s, duration_s, rec);
         } else {
-            gm_record_q(&s, tm->duration_s, rec);
+            gm_record_q(&s, duration_s, rec);
         }
     } else {
         drop_spec s;
         trial_model_drop_spec(tm, &s);
         if (tm->use_double) {
-            drop_record_d(&s, tm->duration_s, rec);
+            drop_record_d(&s, duration_s, rec);
         } else {
-            drop_record_q(&s, tm->duration_s, rec);
+            drop_record_q(&s, duration_s, rec);
         }
     }
     /* what the plate reports: post-processing effects, lowest order first */

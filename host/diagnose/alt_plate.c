@@ -1,0 +1,238 @@
+/*
+ * alt_plate.c — the plate's effect and the misstated inputs in other
+ * forms than the library's candidates (alt.h).
+ *
+ * Plate low-pass: in the plate's electronics, on all six raw channels
+ * (the noise, the bias and the mat's weight included), causal filters of
+ * order 4 and 2 with their phase lag, or a centred moving average (the
+ * library's candidate: a zero-phase 2nd-order Butterworth on the load).
+ * Misstated inputs: a camera scale error (every velocity and the CoM
+ * placement off by one factor) or trial-by-trial velocity errors of one
+ * sign (the candidate: one additive offset); the vertical channel's gain
+ * alone or a load-dependent sensitivity (the candidate: one gain on every
+ * channel); a drifting amplifier or a load on the plate while it was
+ * zeroed (the candidate: a constant offset); a clock offset with jitter or
+ * drifting from trial to trial (the candidate: one constant offset).
+ */
+#include "alt.h"
+
+#include <math.h>
+
+/* ------------------------------------------------------ low-pass --- */
+
+static void butter4_chain(synth_raw *raw, const double *p)
+{
+    int c;
+    for (c = 0; c < SYNTH_N_PLATE; ++c) {
+        alt_butter_causal(raw->plate[c], raw->n, raw->dt_s, p[0], 4);
+    }
+}
+
+static void butter2_chain(synth_raw *raw, const double *p)
+{
+    int c;
+    for (c = 0; c < SYNTH_N_PLATE; ++c) {
+        alt_butter_causal(raw->plate[c], raw->n, raw->dt_s, p[0], 2);
+    }
+}
+
+static void average_chain(synth_raw *raw, const double *p)
+{
+    int c;
+    for (c = 0; c < SYNTH_N_PLATE; ++c) {
+        alt_moving_average(raw->plate[c], raw->n, raw->dt_s, p[0] * 1e-3);
+    }
+}
+
+const alt_form alt_lowpass_butter4 = {
+    "plate_lowpass", "butter4_causal",
+    "a causal 4th-order Butterworth in the plate's amplifier (phase lag), on all six channels with their noise",
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "cutoff_hz", 15.0, 45.0, 1, 0 } },
+    NULL, NULL, NULL, butter4_chain, NULL
+};
+
+const alt_form alt_lowpass_butter2 = {
+    "plate_lowpass", "butter2_causal",
+    "a causal 2nd-order Butterworth in the plate's amplifier (phase lag), on all six channels with their noise",
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "cutoff_hz", 15.0, 50.0, 1, 0 } },
+    NULL, NULL, NULL, butter2_chain, NULL
+};
+
+const alt_form alt_lowpass_average = {
+    "plate_lowpass", "moving_average",
+    "a centred moving average (zero lag, sinc response) applied to the recorded channels",
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "width_ms", 12.0, 40.0, 1, 0 } },
+    NULL, NULL, NULL, average_chain, NULL
+};
+
+/* ------------------------------------------- per-trial draws --- */
+
+static double trial_unit(const alt_where *w, int salt)
+{
+    unsigned long long z = w->seed * 0x9E3779B97F4A7C15ull + (unsigned long long)(w->trial * 131 + salt) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
+}
+
+/* --------------------------------------------- touchdown velocity --- */
+
+static void camera_scale_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
+{
+    double f = 1.0 + p[0];
+    (void)td_offset_s;
+    (void)w;
+    if (m->kind == EFFECT_LANDING) {
+        m->gm.td.v_down_mps *= f;
+        m->gm.td.v_horiz_mps *= f;
+        m->gm.td.com_ahead_of_mp_m *= f;
+    } else {
+        m->drop.v_down_mps *= f;
+        m->drop.v_horiz_mps *= f;
+    }
+}
+
+static void per_trial_velocity_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
+{
+    /* each trial its own error, all of one sign: 0.6-1.4 x |p| */
+    double d = p[0] * (0.6 + 0.8 * trial_unit(w, 1));
+    (void)td_offset_s;
+    if (m->kind == EFFECT_LANDING) {
+        m->gm.td.v_down_mps += d;
+    } else {
+        m->drop.v_down_mps += d;
+    }
+}
+
+const alt_form alt_velocity_scale = {
+    "td_velocity:vertical", "camera_scale",
+    "a camera scale error: every stated velocity and the CoM placement off by one factor",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "scale_error", 0.04, 0.12, 0, 1 } },
+    NULL, NULL, NULL, NULL, camera_scale_misstate
+};
+
+const alt_form alt_velocity_per_trial = {
+    "td_velocity:vertical", "per_trial",
+    "each trial's stated vertical velocity off by its own amount (0.6-1.4 x the size), all in one direction",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "velocity_error_mps", 0.2, 0.6, 0, 1 } },
+    NULL, NULL, NULL, NULL, per_trial_velocity_misstate
+};
+
+/* ----------------------------------------------------- plate gain --- */
+
+static void gain_fz_chain(synth_raw *raw, const double *p)
+{
+    long k;
+    for (k = 0; k < raw->n; ++k) {
+        raw->plate[2][k] *= 1.0 + p[0];
+    }
+}
+
+#define GAIN_LOAD_REF_N 2000.0
+
+/* the load cells' sensitivity rises (or falls) with the load: every
+ * channel scaled by 1 + e Fz_load / 2 kN */
+static void gain_load_chain(synth_raw *raw, const double *p)
+{
+    double zero = 0.0;
+    long nz = raw->zero_n > 0 ? raw->zero_n : 1;
+    long k;
+    int c;
+    for (k = 0; k < nz && k < raw->n; ++k) {
+        zero += raw->plate[2][k];
+    }
+    zero /= (double)nz;
+    for (k = 0; k < raw->n; ++k) {
+        double g = 1.0 + p[0] * (raw->plate[2][k] - zero) / GAIN_LOAD_REF_N;
+        for (c = 0; c < SYNTH_N_PLATE; ++c) {
+            raw->plate[c][k] *= g;
+        }
+    }
+}
+
+const alt_form alt_gain_fz = {
+    "plate_gain", "fz_channel",
+    "the vertical channel's calibration off (its whole output, noise and bias too); the other channels right",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "gain_error", 0.05, 0.2, 0, 1 } },
+    NULL, NULL, NULL, gain_fz_chain, NULL
+};
+
+const alt_form alt_gain_load = {
+    "plate_gain", "load_dependent",
+    "a load-dependent sensitivity of every channel: 1 + e x Fz / 2 kN (the candidate: one constant gain)",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "error_per_2kn", 0.04, 0.15, 0, 1 } },
+    NULL, NULL, NULL, gain_load_chain, NULL
+};
+
+/* --------------------------------------------------- plate offset --- */
+
+static void drift_chain(synth_raw *raw, const double *p)
+{
+    /* charge amplifiers drift, each channel at its own rate */
+    static const double rate[SYNTH_N_PLATE] = { 0.3, -0.3, 1.0, 0.02, -0.02, 0.01 };
+    long k;
+    int c;
+    for (k = 0; k < raw->n; ++k) {
+        double t = (double)k * raw->dt_s;
+        for (c = 0; c < SYNTH_N_PLATE; ++c) {
+            raw->plate[c][k] += rate[c] * p[0] * t;
+        }
+    }
+}
+
+#define BAD_ZERO_SAMPLES 250 /* longer than the HAL's zero window (200 samples) */
+#define BAD_ZERO_Y_M 0.30    /* where on the plate the hand rested */
+
+static void bad_zero_chain(synth_raw *raw, const double *p)
+{
+    long k;
+    for (k = 0; k < BAD_ZERO_SAMPLES && k < raw->n; ++k) {
+        raw->plate[2][k] += p[0];
+        raw->plate[3][k] -= p[0] * BAD_ZERO_Y_M;
+    }
+}
+
+const alt_form alt_offset_drift = {
+    "plate_offset", "drift",
+    "the amplifiers drifting (each channel at its own rate) from the start of the log, so the zero goes stale",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "fz_drift_n_per_s", 60.0, 200.0, 0, 1 } },
+    NULL, NULL, NULL, drift_chain, NULL
+};
+
+const alt_form alt_offset_bad_zero = {
+    "plate_offset", "bad_zero",
+    "a load on the plate (a hand on the mat) while it was zeroed, gone before touchdown: the zero is wrong",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "load_while_zeroing_n", 25.0, 90.0, 0, 0 } },
+    NULL, NULL, NULL, bad_zero_chain, NULL
+};
+
+/* --------------------------------------------------- clock offset --- */
+
+static void clock_jitter_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
+{
+    (void)m;
+    /* the sync pulse found with up to 2 ms of jitter */
+    *td_offset_s = 1e-3 * (p[0] + 4.0 * (trial_unit(w, 2) - 0.5));
+}
+
+static void clock_drift_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
+{
+    (void)m;
+    /* synchronised once, the clocks drifting apart from trial to trial */
+    *td_offset_s = 1e-3 * p[0] * (0.5 + 0.5 * (double)w->trial);
+}
+
+const alt_form alt_clock_jitter = {
+    "clock_offset", "jitter",
+    "the kinematics' clock off the plate's by a constant plus up to 2 ms of jitter per trial",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "offset_ms", 4.0, 12.0, 0, 1 } },
+    NULL, NULL, NULL, NULL, clock_jitter_misstate
+};
+
+const alt_form alt_clock_drift = {
+    "clock_offset", "drift",
+    "the clocks drifting apart over the session: trial j off by (0.5 + 0.5 j) x the offset",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "offset_ms", 4.0, 12.0, 0, 1 } },
+    NULL, NULL, NULL, NULL, clock_drift_misstate
+};

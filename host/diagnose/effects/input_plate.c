@@ -1,0 +1,126 @@
+/*
+ * input_plate.c — misstated inputs of the force plate: its calibration
+ * (gain) and its zero (an offset left in the compared window), and the
+ * clock offset between the kinematics and the plate.
+ */
+#include <stdio.h>
+
+#include "host/diagnose/effect.h"
+#include "host/model/series.h"
+
+static void gain_post(sim_record *r, int variant, const double *p)
+{
+    int i;
+    (void)variant;
+    /* the plate reads g x the load: every channel (the moment is Fz x CoP) */
+    for (i = 0; i < r->n; ++i) {
+        r->fz_n[i] *= p[0];
+        r->fy_n[i] *= p[0];
+        r->mfz_nm[i] *= p[0];
+    }
+}
+
+static void gain_describe(char *buf, size_t n, const effect_base *b, int variant, const double *p)
+{
+    (void)b;
+    (void)variant;
+    snprintf(buf, n, "the plate reads x%.3f of the load: its calibration looks %.1f %% %s", p[0],
+             100.0 * (p[0] >= 1.0 ? p[0] - 1.0 : 1.0 - p[0]), p[0] >= 1.0 ? "high" : "low");
+}
+
+const effect_def input_plate_gain = {
+    "plate_gain",
+    "force-plate calibration misstated (input)",
+    "The plate's calibration (its sensitivity, N per volt) is off: every force and moment it reports is "
+    "scaled by one factor.",
+    "every channel too high or low by one factor, in every phase, with no shift",
+    "section 3.3 (force plate, its calibration), section 4.2.23 (plate data)",
+    EFFECT_LANDING | EFFECT_DROP | EFFECT_INPUT,
+    1,
+    { { "gain_factor", "plate reading / load", 0.7, 1.4, 1.05, 1.2, 1.0, 1.0, 0 } },
+    0, { NULL },
+    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0
+};
+
+static void offset_post(sim_record *r, int variant, const double *p)
+{
+    int i;
+    (void)variant;
+    /* the vertical channel's zero is off: the moment's Fz term would move
+     * with it by the MP's plate position, which the record does not know */
+    for (i = 0; i < r->n; ++i) {
+        r->fz_n[i] += p[0];
+    }
+}
+
+static void offset_describe(char *buf, size_t n, const effect_base *b, int variant, const double *p)
+{
+    (void)b;
+    (void)variant;
+    snprintf(buf, n, "the plate's vertical zero looks %.0f N off (it reads %+.0f N with no load)", p[0], p[0]);
+}
+
+const effect_def input_plate_offset = {
+    "plate_offset",
+    "force-plate zero misstated (input)",
+    "The vertical force's zero in the compared window is not the unloaded plate's: the plate was zeroed "
+    "under a load, or its amplifier drifted since.",
+    "the vertical force too high or low by a constant, before touchdown as after",
+    "section 3.3 (the plate zeroed with the mat on it), section 4.2.23",
+    EFFECT_LANDING | EFFECT_DROP | EFFECT_INPUT,
+    1,
+    { { "offset_n", "plate zero error", -200.0, 200.0, -90.0, -25.0, 0.0, 0.0, 0 } },
+    0, { NULL },
+    NULL, NULL, NULL, offset_post, 30, offset_describe, 0.0, NULL, 0
+};
+
+#define CLOCK_MAX_MS 20.0
+
+static void clock_post(sim_record *r, int variant, const double *p)
+{
+    /* the record on the plate's clock: model(t - d), d may be negative
+     * (the model ran CLOCK_MAX_MS longer for that) */
+    double s = p[0] * 1e-3 / r->dt_s;
+    double buf[SIMREC_MAX];
+    double *ch[3] = { r->fz_n, r->fy_n, r->mfz_nm };
+    int c;
+    int i;
+    (void)variant;
+    for (c = 0; c < 3; ++c) {
+        for (i = 0; i < r->n; ++i) {
+            double x = (double)i - s;
+            buf[i] = x < 0.0 ? (x > -1.0 ? (1.0 + x) * ch[c][0] : 0.0) : series_at(ch[c], r->n, 1.0, x);
+        }
+        for (i = 0; i < r->n; ++i) {
+            ch[c][i] = buf[i];
+        }
+    }
+}
+
+static double clock_emg_lag(const double *p)
+{
+    /* the EMG rides on the plate's clock: it moves with the plate */
+    return p[0];
+}
+
+static void clock_describe(char *buf, size_t n, const effect_base *b, int variant, const double *p)
+{
+    (void)b;
+    (void)variant;
+    snprintf(buf, n, "the plate's clock looks %.1f ms %s the kinematics' (the touchdown time is off by that much)",
+             p[0] >= 0.0 ? p[0] : -p[0], p[0] >= 0.0 ? "behind" : "ahead of");
+}
+
+const effect_def input_clock_offset = {
+    "clock_offset",
+    "clock offset between kinematics and plate (input)",
+    "The touchdown instant taken from the kinematics is not the same instant on the plate's clock: the two "
+    "systems' synchronisation is off. Plate force and EMG shift together.",
+    "the whole plate record shifted against the kinematic touchdown, and the EMG shifted by the same amount",
+    "section 4.2.23 (plate data taken from 6 ms before detection), section 3.5.3 (touchdown by video)",
+    EFFECT_LANDING | EFFECT_DROP | EFFECT_INPUT,
+    1,
+    { { "plate_late_ms", "plate record later than the kinematics say", -CLOCK_MAX_MS, CLOCK_MAX_MS, 4.0, 12.0, 0.0, 0.0, 0 } },
+    0, { NULL },
+    NULL, NULL, NULL, clock_post, 10, clock_describe, CLOCK_MAX_MS * 1e-3, clock_emg_lag, 0
+};
