@@ -22,7 +22,8 @@ static void help(void)
     printf("usage: landing diagnose --trial LOG [--trial LOG]... [--base SPEC] [--out DIR]\n"
            "                        [--window S] [--fit-base KNOB,...] [--materiality K]\n"
            "                        [--rounds N] [--threads N] [--no-heldout]\n"
-           "       landing diagnose --self-test [--full] [--format md|csv] [--cases N] [--threads N]\n"
+           "       landing diagnose --self-test [--independent] [--full] [--format md|csv] [--cases N]\n"
+           "                        [--threads N] [--only TEXT] [--keep DIR]\n"
            "       landing diagnose --list | --effect-sizes\n\n"
            "Compares the base model with recorded trials (candump -l logs with their LOG.ini\n"
            "sidecars), says where and how they disagree, fits every candidate effect of the\n"
@@ -38,9 +39,12 @@ static void help(void)
            "  --materiality K   an effect must close K x the noise floor (default 1.5)\n"
            "  --rounds N        add at most N effects (default 3)\n"
            "  --self-test       the hidden-effect matrix (reduced; --full for every seed)\n"
+           "  --independent     self-test: hide every effect and misstated input in the forms of the\n"
+           "                    independent generator (host/diagnose/alt.h), not the library's own\n"
            "  --format csv      self-test: the CSV table only\n"
            "  --list            the effect library\n"
            "  --effect-sizes    each effect's size against the noise floor over its self-test range\n"
+           "                    (with --independent: the independent generator's forms)\n"
            "  --keep DIR        self-test: keep the synthesised trials and each case's report in DIR\n"
            "  --only TEXT       self-test: only the rows whose name contains TEXT\n");
 }
@@ -94,7 +98,52 @@ static int parse_knobs(const char *arg, diag_options *o)
     return 1;
 }
 
-int cmd_diagnose(int argc, char **argv)
+typedef struct diag_cli {
+    const char *logs[DIAG_MAX_TRIALS];
+    int n_logs;
+    const char *base_path, *out_dir, *keep_dir, *only;
+    int csv, self_test, independent, sizes, full, cases;
+    double window;
+    diag_options o;
+} diag_cli;
+
+/* one option; CLI_OK, CLI_USAGE, or -1 for --help / --list (done) */
+static int parse_one(int opt, const char *arg, diag_cli *c)
+{
+    static const char *const formats[] = { "md", "csv", NULL };
+    switch (opt) {
+    case 't':
+        if (c->n_logs >= DIAG_MAX_TRIALS) {
+            return cli_usage_error("diagnose", "at most %d trials", DIAG_MAX_TRIALS);
+        }
+        c->logs[c->n_logs++] = arg;
+        return CLI_OK;
+    case 'b': c->base_path = arg; return CLI_OK;
+    case 'o': c->out_dir = arg; return CLI_OK;
+    case 'w': return cli_arg_real("diagnose", "--window", arg, (cli_range){ 0.01, 0.5, 0, 0, "s" }, &c->window);
+    case 'k':
+        return parse_knobs(arg, &c->o) ? CLI_OK
+                                       : cli_usage_error("diagnose", "--fit-base: unknown knob in '%s' (see --list)", arg);
+    case 'm':
+        return cli_arg_real("diagnose", "--materiality", arg, (cli_range){ 0.0, 100.0, 0, 0, "" }, &c->o.materiality);
+    case 'r': return cli_arg_int("diagnose", "--rounds", arg, 0, DIAG_MAX_ROUNDS, &c->o.max_rounds);
+    case 'j': return cli_arg_int("diagnose", "--threads", arg, 1, 16, &c->o.threads);
+    case 'H': c->o.heldout = 0; return CLI_OK;
+    case 'S': c->self_test = 1; return CLI_OK;
+    case 'I': c->independent = 1; return CLI_OK;
+    case 'F': c->full = 1; return CLI_OK;
+    case 'f': return cli_arg_choice("diagnose", "--format", arg, formats, &c->csv);
+    case 'c': return cli_arg_int("diagnose", "--cases", arg, 1, 1000, &c->cases);
+    case 'K': c->keep_dir = arg; return CLI_OK;
+    case 'O': c->only = arg; return CLI_OK;
+    case 'l': list_effects(); return -1;
+    case 'Z': c->sizes = 1; return CLI_OK;
+    case 'h': help(); return -1;
+    default: return cli_usage_error("diagnose", "unknown or incomplete option '%s'", arg ? arg : "?");
+    }
+}
+
+static int parse_args(int argc, char **argv, diag_cli *c)
 {
     static const struct option opts[] = {
         { "trial", required_argument, NULL, 't' },     { "base", required_argument, NULL, 'b' },
@@ -102,155 +151,121 @@ int cmd_diagnose(int argc, char **argv)
         { "fit-base", required_argument, NULL, 'k' },  { "materiality", required_argument, NULL, 'm' },
         { "rounds", required_argument, NULL, 'r' },    { "threads", required_argument, NULL, 'j' },
         { "no-heldout", no_argument, NULL, 'H' },      { "self-test", no_argument, NULL, 'S' },
-        { "full", no_argument, NULL, 'F' },            { "format", required_argument, NULL, 'f' },
-        { "cases", required_argument, NULL, 'c' },     { "list", no_argument, NULL, 'l' },
-        { "keep", required_argument, NULL, 'K' },      { "only", required_argument, NULL, 'O' },
-        { "effect-sizes", no_argument, NULL, 'Z' },
+        { "independent", no_argument, NULL, 'I' },     { "full", no_argument, NULL, 'F' },
+        { "format", required_argument, NULL, 'f' },    { "cases", required_argument, NULL, 'c' },
+        { "list", no_argument, NULL, 'l' },            { "keep", required_argument, NULL, 'K' },
+        { "only", required_argument, NULL, 'O' },      { "effect-sizes", no_argument, NULL, 'Z' },
         { "help", no_argument, NULL, 'h' },            { NULL, 0, NULL, 0 } };
-    const char *logs[DIAG_MAX_TRIALS];
-    int n_logs = 0;
-    const char *base_path = NULL;
-    const char *out_dir = NULL;
-    const char *format = "md";
-    const char *keep_dir = NULL;
-    const char *only = NULL;
-    double window = 0.0;
-    int self_test = 0;
-    int sizes = 0;
-    int full = 0;
-    int cases = 0;
-    diag_options o;
-    model_spec spec;
-    static trial_data data[DIAG_MAX_TRIALS];
-    static diag_trial trials[DIAG_MAX_TRIALS];
-    diag_result *res;
-    diag_report_files files;
-    char err[600];
     int opt;
-    int i;
-    int rc;
-    diag_options_defaults(&o);
-    o.progress = NULL;
+    memset(c, 0, sizeof *c);
+    diag_options_defaults(&c->o);
+    c->o.progress = NULL;
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        switch (opt) {
-        case 't':
-            if (n_logs >= DIAG_MAX_TRIALS) {
-                return cli_usage_error("diagnose", "at most %d trials", DIAG_MAX_TRIALS);
-            }
-            logs[n_logs++] = optarg;
-            break;
-        case 'b': base_path = optarg; break;
-        case 'o': out_dir = optarg; break;
-        case 'w':
-            if (cli_arg_real("diagnose", "--window", optarg, (cli_range){ 0.01, 0.5, 0, 0, "s" }, &window) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'k':
-            if (!parse_knobs(optarg, &o)) {
-                return cli_usage_error("diagnose", "--fit-base: unknown knob in '%s' (see --list)", optarg);
-            }
-            break;
-        case 'm':
-            if (cli_arg_real("diagnose", "--materiality", optarg, (cli_range){ 0.0, 100.0, 0, 0, "" },
-                             &o.materiality) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'r':
-            if (cli_arg_int("diagnose", "--rounds", optarg, 0, DIAG_MAX_ROUNDS, &o.max_rounds) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'j':
-            if (cli_arg_int("diagnose", "--threads", optarg, 1, 16, &o.threads) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'H': o.heldout = 0; break;
-        case 'S': self_test = 1; break;
-        case 'F': full = 1; break;
-        case 'f':
-            if (strcmp(optarg, "md") != 0 && strcmp(optarg, "csv") != 0) {
-                return cli_usage_error("diagnose", "--format must be md or csv, not '%s'", optarg);
-            }
-            format = optarg;
-            break;
-        case 'c':
-            if (cli_arg_int("diagnose", "--cases", optarg, 1, 1000, &cases) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'K': keep_dir = optarg; break;
-        case 'O': only = optarg; break;
-        case 'l': list_effects(); return CLI_OK;
-        case 'Z': sizes = 1; break;
-        case 'h': help(); return CLI_OK;
-        default: return cli_usage_error("diagnose", "unknown or incomplete option '%s'", argv[optind - 1]);
+        int rc = parse_one(opt, opt == '?' ? argv[optind - 1] : optarg, c);
+        if (rc != CLI_OK) {
+            return rc;
         }
     }
     if (optind < argc) {
         return cli_usage_error("diagnose", "unexpected argument '%s'", argv[optind]);
     }
-    if (sizes) {
-        return diag_effect_sizes(stdout, o.materiality, o.threads) == 0 ? CLI_OK : CLI_FAIL;
+    if (c->independent && !c->self_test && !c->sizes) {
+        return cli_usage_error("diagnose", "--independent is an option of --self-test and --effect-sizes");
     }
-    if (self_test) {
-        diag_selftest_options so;
-        diag_selftest_defaults(&so);
-        so.full = full;
-        so.csv = strcmp(format, "csv") == 0;
-        so.cases_per_row = cases;
-        so.threads = o.threads;
-        so.keep_dir = keep_dir;
-        so.only = only;
-        so.diag = o;
-        return diag_selftest_run(&so, stdout) == 0 ? CLI_OK : CLI_FAIL;
-    }
-    if (n_logs == 0) {
-        return cli_usage_error("diagnose", "give at least one --trial LOG (or --self-test)");
-    }
-    for (i = 0; i < n_logs; ++i) {
-        if (trial_read(logs[i], &data[i], err, sizeof err) != 0) {
+    return CLI_OK;
+}
+
+static int run_self_test(const diag_cli *c)
+{
+    diag_selftest_options so;
+    diag_selftest_defaults(&so);
+    so.full = c->full;
+    so.independent = c->independent;
+    so.csv = c->csv;
+    so.cases_per_row = c->cases;
+    so.threads = c->o.threads;
+    so.keep_dir = c->keep_dir;
+    so.only = c->only;
+    so.diag = c->o;
+    return diag_selftest_run(&so, stdout) == 0 ? CLI_OK : CLI_FAIL;
+}
+
+/* the recordings, the base spec, the comparison's trials */
+static int prepare(const diag_cli *c, trial_data *data, diag_trial *trials, model_spec *spec)
+{
+    char err[600];
+    int i;
+    for (i = 0; i < c->n_logs; ++i) {
+        if (trial_read(c->logs[i], &data[i], err, sizeof err) != 0) {
             fprintf(stderr, "landing diagnose: %s\n", err);
             return CLI_FAIL;
         }
     }
-    if (base_path != NULL) {
-        if (model_spec_read(base_path, &spec) != 0) {
-            fprintf(stderr, "landing diagnose: errors in %s\n", base_path);
+    if (c->base_path != NULL) {
+        if (model_spec_read(c->base_path, spec) != 0) {
+            fprintf(stderr, "landing diagnose: errors in %s\n", c->base_path);
             return CLI_FAIL;
         }
-    } else if (diag_default_spec(&data[0], &spec, err, sizeof err) != 0) {
+    } else if (diag_default_spec(&data[0], spec, err, sizeof err) != 0) {
         fprintf(stderr, "landing diagnose: %s\n", err);
         return CLI_FAIL;
     }
-    for (i = 0; i < n_logs; ++i) {
-        if (diag_setup_trial(&trials[i], &data[i], &spec, window, err, sizeof err) != 0) {
+    for (i = 0; i < c->n_logs; ++i) {
+        if (diag_setup_trial(&trials[i], &data[i], spec, c->window, err, sizeof err) != 0) {
             fprintf(stderr, "landing diagnose: %s\n", err);
             return CLI_FAIL;
         }
     }
-    if (out_dir != NULL && mkdir(out_dir, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "landing diagnose: %s: %s\n", out_dir, strerror(errno));
+    if (c->out_dir != NULL && mkdir(c->out_dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "landing diagnose: %s: %s\n", c->out_dir, strerror(errno));
         return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+int cmd_diagnose(int argc, char **argv)
+{
+    static trial_data data[DIAG_MAX_TRIALS];
+    static diag_trial trials[DIAG_MAX_TRIALS];
+    diag_cli c;
+    model_spec spec;
+    diag_result *res;
+    diag_report_files files;
+    int rc = parse_args(argc, argv, &c);
+    if (rc != CLI_OK) {
+        return rc < 0 ? CLI_OK : rc;
+    }
+    if (c.sizes) {
+        rc = c.independent ? diag_alt_sizes(stdout, c.o.materiality, c.o.threads)
+                           : diag_effect_sizes(stdout, c.o.materiality, c.o.threads);
+        return rc == 0 ? CLI_OK : CLI_FAIL;
+    }
+    if (c.self_test) {
+        return run_self_test(&c);
+    }
+    if (c.n_logs == 0) {
+        return cli_usage_error("diagnose", "give at least one --trial LOG (or --self-test)");
+    }
+    rc = prepare(&c, data, trials, &spec);
+    if (rc != CLI_OK) {
+        return rc;
     }
     res = malloc(sizeof *res);
     if (res == NULL) {
         fprintf(stderr, "landing diagnose: out of memory\n");
         return CLI_FAIL;
     }
-    o.progress = stderr;
-    if (diag_run(&o, trials, n_logs, res) != 0) {
+    c.o.progress = stderr;
+    if (diag_run(&c.o, trials, c.n_logs, res) != 0) {
         fprintf(stderr, "landing diagnose: nothing could be compared\n");
         free(res);
         return CLI_FAIL;
     }
     memset(&files, 0, sizeof files);
-    files.dir = out_dir;
-    rc = diag_report(stdout, &o, trials, n_logs, res, &spec, &files);
+    files.dir = c.out_dir;
+    rc = diag_report(stdout, &c.o, trials, c.n_logs, res, &spec, &files);
     free(res);
     return rc == 0 ? CLI_OK : CLI_FAIL;
 }

@@ -111,6 +111,9 @@ void alt_moving_average(double *y, long n, double dt_s, double width_s);
 /* cascade of `stages` first-order lags of total mean delay delay_s (a
  * gamma-distributed delay: a dispersive wave), from y = 0 */
 void alt_dispersive_delay(double *y, long n, double dt_s, double delay_s, int stages);
+/* `stages` first-order RC low-passes at corner fc_hz (exact discretisation
+ * of each), started settled on y[0] */
+void alt_rc_causal(double *y, long n, double dt_s, double fc_hz, int stages);
 /* y(t - delay_s) by linear interpolation, 0 before the start */
 void alt_pure_delay(double *y, long n, double dt_s, double delay_s);
 

@@ -42,14 +42,14 @@ static void damped_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_wobble_per_segment = {
     "wobble", "per_segment",
     "the soft tissue freed with a different coupling stiffness per segment (shank x s, thigh x 3s, trunk x 0.3s)",
-    EFFECT_LANDING, 0, 1, { { "shank_stiffness_scale", 0.15, 0.6, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "shank_stiffness_scale", 0.12, 0.5, 1, 0 } },
     per_segment_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_wobble_damped = {
     "wobble", "damped",
-    "the soft tissue freed with its damping changed too (Table 4.17's damping x 1.5-4), not only its stiffness",
-    EFFECT_LANDING, 0, 2, { { "stiffness_scale", 0.2, 0.7, 1, 0 }, { "damping_scale", 1.5, 4.0, 1, 0 } },
+    "the soft tissue freed with its damping changed too (Table 4.17's damping x 1.5-3), not only its stiffness",
+    EFFECT_LANDING, 0, 2, { { "stiffness_scale", 0.12, 0.3, 1, 0 }, { "damping_scale", 1.5, 3.0, 1, 0 } },
     damped_gm, NULL, NULL, NULL, NULL
 };
 
@@ -136,28 +136,28 @@ static void knee_biarticular_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_ankle_angle_curve = {
     "strength:ankle", "angle_curve",
     "the ankle extensors weaker away from their optimum angle: the angle-torque curvature x f (the library scales T0)",
-    EFFECT_LANDING, 0, 1, { { "curvature_factor", 3.0, 12.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "curvature_factor", 12.0, 30.0, 1, 0 } },
     ankle_curve_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_ankle_biarticular = {
     "strength:ankle", "biarticular",
     "a weaker gastrocnemius: ankle extensor T0 x f and the knee flexor it also is by half as much",
-    EFFECT_LANDING, 0, 1, { { "t0_factor", 0.4, 0.7, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "t0_factor", 0.4, 0.65, 0, 0 } },
     ankle_biarticular_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_knee_angle_curve = {
     "strength:knee", "angle_curve",
     "the knee extensors weaker away from their optimum angle: the angle-torque curvature x f (the library scales T0)",
-    EFFECT_LANDING, 0, 1, { { "curvature_factor", 3.0, 12.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "curvature_factor", 15.0, 40.0, 1, 0 } },
     knee_curve_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_knee_biarticular = {
     "strength:knee", "biarticular",
     "a weaker rectus femoris: knee extensor T0 x f and the hip flexor it also is by half as much",
-    EFFECT_LANDING, 0, 1, { { "t0_factor", 0.4, 0.7, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "t0_factor", 0.4, 0.65, 0, 0 } },
     knee_biarticular_gm, NULL, NULL, NULL, NULL
 };
 
@@ -189,7 +189,7 @@ static void heel_cubic_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_heel_linear = {
     "heel_pad", "linear",
     "a linear heel pad without damper (the library: eq. 4.3's polynomial with its damper)",
-    EFFECT_LANDING, 0, 1, { { "pad_stiffness_kn_per_m", 6.0, 30.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "pad_stiffness_kn_per_m", 40.0, 200.0, 1, 0 } },
     heel_linear_gm, NULL, NULL, NULL, NULL
 };
 
@@ -219,14 +219,14 @@ static void muscle_viscosity_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_damping_knee_hip = {
     "joint_damping", "knee_hip_only",
     "passive damping at the knee and hip only, none at the ankle (the library: the same at all three)",
-    EFFECT_LANDING, 0, 1, { { "damping_nms_per_rad", 8.0, 35.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "damping_nms_per_rad", 3.0, 12.0, 0, 0 } },
     knee_hip_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_damping_muscle = {
     "joint_damping", "muscle_viscosity",
     "the damping inside the muscle-tendon units (the series elastic component's damper, time constant 1 ms in the model) instead of at the joints",
-    EFFECT_LANDING, 0, 1, { { "sec_damping_time_ms", 4.0, 20.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "sec_damping_time_ms", 12.0, 40.0, 1, 0 } },
     muscle_viscosity_gm, NULL, NULL, NULL, NULL
 };
 
@@ -267,14 +267,14 @@ static void stiffening_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_bone_forefoot = {
     "bone", "forefoot",
     "the leg's compliance at the MP and toe contacts only (the library spreads it over the three by their load shares)",
-    EFFECT_LANDING, 0, 1, { { "leg_stiffness_kn_per_m", 25.0, 120.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "leg_stiffness_kn_per_m", 60.0, 250.0, 1, 0 } },
     forefoot_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_bone_stiffening = {
     "bone", "stiffening",
     "a leg compliance that stiffens with load (linear plus cubic, doubling its stiffness at 5 mm) instead of a linear one",
-    EFFECT_LANDING, 0, 1, { { "leg_stiffness_kn_per_m", 20.0, 100.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "leg_stiffness_kn_per_m", 40.0, 200.0, 1, 0 } },
     stiffening_gm, NULL, NULL, NULL, NULL
 };
 
@@ -305,13 +305,13 @@ static void latency_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_emd_slow = {
     "emd", "slow_activation",
     "slower activation dynamics: every ramp stretched by 2 tau (its midpoint tau later, its start at once) instead of a pure delay",
-    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 15.0, 45.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 12.0, 40.0, 0, 0 } },
     slow_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_emd_latency = {
     "emd", "latency_and_dynamics",
     "a third of the delay a latency, the rest slower activation dynamics (the ramps' midpoints tau later)",
-    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 15.0, 45.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 12.0, 40.0, 0, 0 } },
     latency_gm, NULL, NULL, NULL, NULL
 };

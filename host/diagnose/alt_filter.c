@@ -65,6 +65,24 @@ void alt_butter_causal(double *y, long n, double dt_s, double fc_hz, int order)
     }
 }
 
+void alt_rc_causal(double *y, long n, double dt_s, double fc_hz, int stages)
+{
+    /* dy/dt = (x - y) / RC, RC = 1 / (2 pi fc); exact for x held over a step */
+    double a = exp(-2.0 * M_PI * fc_hz * dt_s);
+    int m;
+    long k;
+    if (n < 1 || !(fc_hz > 0.0)) {
+        return;
+    }
+    for (m = 0; m < stages; ++m) {
+        double state = y[0];
+        for (k = 0; k < n; ++k) {
+            state = a * state + (1.0 - a) * y[k];
+            y[k] = state;
+        }
+    }
+}
+
 void alt_moving_average(double *y, long n, double dt_s, double width_s)
 {
     long half = (long)(0.5 * width_s / dt_s + 0.5);

@@ -25,11 +25,11 @@ extern const alt_form alt_damping_knee_hip, alt_damping_muscle;
 extern const alt_form alt_bone_forefoot, alt_bone_stiffening;
 extern const alt_form alt_emd_slow, alt_emd_latency;
 /* the plate */
-extern const alt_form alt_lowpass_butter4, alt_lowpass_butter2, alt_lowpass_average;
+extern const alt_form alt_lowpass_butter4, alt_lowpass_rc2, alt_lowpass_average;
 /* misstated inputs */
 extern const alt_form alt_velocity_scale, alt_velocity_per_trial;
 extern const alt_form alt_gain_fz, alt_gain_load;
-extern const alt_form alt_offset_drift, alt_offset_bad_zero;
+extern const alt_form alt_offset_bad_zero, alt_offset_creep;
 extern const alt_form alt_clock_jitter, alt_clock_drift;
 
 const alt_form *const alt_forms[] = {
@@ -44,10 +44,10 @@ const alt_form *const alt_forms[] = {
     &alt_damping_knee_hip, &alt_damping_muscle,
     &alt_bone_forefoot, &alt_bone_stiffening,
     &alt_emd_slow, &alt_emd_latency,
-    &alt_lowpass_butter4, &alt_lowpass_butter2, &alt_lowpass_average,
+    &alt_lowpass_butter4, &alt_lowpass_rc2, &alt_lowpass_average,
     &alt_velocity_scale, &alt_velocity_per_trial,
     &alt_gain_fz, &alt_gain_load,
-    &alt_offset_drift, &alt_offset_bad_zero,
+    &alt_offset_bad_zero, &alt_offset_creep,
     &alt_clock_jitter, &alt_clock_drift,
 };
 const int alt_form_count = (int)(sizeof alt_forms / sizeof alt_forms[0]);

@@ -109,14 +109,14 @@ static void foam_third_drop(drop_spec *s, const double *p)
 const alt_form alt_mat_mass_lower_layer = {
     "mat_mass", "lower_layer",
     "the extra mass in the mat's lower layer, loading the plate through the bottom spring only (the library adds it under the foot)",
-    EFFECT_LANDING, 0, 1, { { "added_mass_kg", 3.0, 10.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "added_mass_kg", 7.0, 15.0, 0, 0 } },
     lower_layer_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_mat_mass_foam_split = {
     "mat_mass", "foam_split",
     "the foam's own mass: a spring cut in half with the mass between the halves (the library adds it to a layer, or to the impactor)",
-    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "added_mass_kg", 2.0, 8.0, 0, 0 } },
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "added_mass_kg", 4.0, 10.0, 0, 0 } },
     foam_split_gm, foam_split_drop, NULL, NULL, NULL
 };
 
@@ -193,7 +193,7 @@ const alt_form alt_mat_layer_split_top = {
     "mat_layer", "split_top",
     "the cover cut out of the top layer: a mass on a stiff spring, the foam below stiffened so the mat's static stiffness is unchanged",
     EFFECT_LANDING | EFFECT_DROP, 0, 2,
-    { { "surface_mass_kg", 0.6, 2.5, 1, 0 }, { "surface_stiffness_n_per_m", 1.2e5, 5e5, 1, 0 } },
+    { { "surface_mass_kg", 1.0, 3.0, 1, 0 }, { "surface_stiffness_n_per_m", 2e5, 6e5, 1, 0 } },
     split_top_gm, split_top_drop, NULL, NULL, NULL
 };
 
@@ -273,14 +273,14 @@ static void shear_slower_post(sim_record *r, const double *p)
 const alt_form alt_shock_dispersive = {
     "shock_delay", "dispersive",
     "a dispersive wave (four first-order lags of the same mean delay) instead of a pure delay",
-    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "mean_delay_ms", 3.0, 10.0, 0, 0 } },
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "mean_delay_ms", 4.0, 12.0, 0, 0 } },
     NULL, NULL, dispersive_post, NULL, NULL
 };
 
 const alt_form alt_shock_load_dependent = {
     "shock_delay", "load_dependent",
     "a delay that shrinks as the foam is compressed (wave speed doubling at 3 kN) instead of a constant one",
-    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "unloaded_delay_ms", 4.0, 14.0, 0, 0 } },
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "unloaded_delay_ms", 6.0, 16.0, 0, 0 } },
     NULL, NULL, load_dependent_post, NULL, NULL
 };
 

@@ -3,15 +3,17 @@
  * forms than the library's candidates (alt.h).
  *
  * Plate low-pass: in the plate's electronics, on all six raw channels
- * (the noise, the bias and the mat's weight included), causal filters of
- * order 4 and 2 with their phase lag, or a centred moving average (the
- * library's candidate: a zero-phase 2nd-order Butterworth on the load).
+ * (the noise, the bias and the mat's weight included), a causal 4th-order
+ * Butterworth, two first-order RC stages, or a centred moving average (the
+ * library's candidates: a 2nd-order Butterworth on the load, zero-phase or
+ * causal; a causal 2nd-order Butterworth form was dropped from here when
+ * the library gained that candidate — the forms must differ from it).
  * Misstated inputs: a camera scale error (every velocity and the CoM
  * placement off by one factor) or trial-by-trial velocity errors of one
  * sign (the candidate: one additive offset); the vertical channel's gain
  * alone or a load-dependent sensitivity (the candidate: one gain on every
- * channel); a drifting amplifier or a load on the plate while it was
- * zeroed (the candidate: a constant offset); a clock offset with jitter or
+ * channel); a load on the plate while it was zeroed or the mat
+ * settling onto it (the candidate: a constant offset); a clock offset with jitter or
  * drifting from trial to trial (the candidate: one constant offset).
  */
 #include "alt.h"
@@ -28,11 +30,11 @@ static void butter4_chain(synth_raw *raw, const double *p)
     }
 }
 
-static void butter2_chain(synth_raw *raw, const double *p)
+static void rc2_chain(synth_raw *raw, const double *p)
 {
     int c;
     for (c = 0; c < SYNTH_N_PLATE; ++c) {
-        alt_butter_causal(raw->plate[c], raw->n, raw->dt_s, p[0], 2);
+        alt_rc_causal(raw->plate[c], raw->n, raw->dt_s, p[0], 2);
     }
 }
 
@@ -51,17 +53,17 @@ const alt_form alt_lowpass_butter4 = {
     NULL, NULL, NULL, butter4_chain, NULL
 };
 
-const alt_form alt_lowpass_butter2 = {
-    "plate_lowpass", "butter2_causal",
-    "a causal 2nd-order Butterworth in the plate's amplifier (phase lag), on all six channels with their noise",
-    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "cutoff_hz", 15.0, 50.0, 1, 0 } },
-    NULL, NULL, NULL, butter2_chain, NULL
+const alt_form alt_lowpass_rc2 = {
+    "plate_lowpass", "rc2_causal",
+    "two first-order RC stages at one corner (an amplifier's and the ADC's: Q = 0.5, phase lag), on all six channels",
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "corner_hz", 20.0, 70.0, 1, 0 } },
+    NULL, NULL, NULL, rc2_chain, NULL
 };
 
 const alt_form alt_lowpass_average = {
     "plate_lowpass", "moving_average",
     "a centred moving average (zero lag, sinc response) applied to the recorded channels",
-    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "width_ms", 12.0, 40.0, 1, 0 } },
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "width_ms", 18.0, 45.0, 1, 0 } },
     NULL, NULL, NULL, average_chain, NULL
 };
 
@@ -108,14 +110,14 @@ static void per_trial_velocity_misstate(trial_model *m, double *td_offset_s, con
 const alt_form alt_velocity_scale = {
     "td_velocity:vertical", "camera_scale",
     "a camera scale error: every stated velocity and the CoM placement off by one factor",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "scale_error", 0.04, 0.12, 0, 1 } },
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "scale_error", 0.07, 0.15, 0, 1 } },
     NULL, NULL, NULL, NULL, camera_scale_misstate
 };
 
 const alt_form alt_velocity_per_trial = {
     "td_velocity:vertical", "per_trial",
     "each trial's stated vertical velocity off by its own amount (0.6-1.4 x the size), all in one direction",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "velocity_error_mps", 0.2, 0.6, 0, 1 } },
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "velocity_error_mps", 0.45, 0.9, 0, 1 } },
     NULL, NULL, NULL, NULL, per_trial_velocity_misstate
 };
 
@@ -154,57 +156,60 @@ static void gain_load_chain(synth_raw *raw, const double *p)
 const alt_form alt_gain_fz = {
     "plate_gain", "fz_channel",
     "the vertical channel's calibration off (its whole output, noise and bias too); the other channels right",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "gain_error", 0.05, 0.2, 0, 1 } },
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "gain_error", 0.15, 0.3, 0, 1 } },
     NULL, NULL, NULL, gain_fz_chain, NULL
 };
 
 const alt_form alt_gain_load = {
     "plate_gain", "load_dependent",
     "a load-dependent sensitivity of every channel: 1 + e x Fz / 2 kN (the candidate: one constant gain)",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "error_per_2kn", 0.04, 0.15, 0, 1 } },
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "error_per_2kn", 0.08, 0.2, 0, 1 } },
     NULL, NULL, NULL, gain_load_chain, NULL
 };
 
 /* --------------------------------------------------- plate offset --- */
 
-static void drift_chain(synth_raw *raw, const double *p)
-{
-    /* charge amplifiers drift, each channel at its own rate */
-    static const double rate[SYNTH_N_PLATE] = { 0.3, -0.3, 1.0, 0.02, -0.02, 0.01 };
-    long k;
-    int c;
-    for (k = 0; k < raw->n; ++k) {
-        double t = (double)k * raw->dt_s;
-        for (c = 0; c < SYNTH_N_PLATE; ++c) {
-            raw->plate[c][k] += rate[c] * p[0] * t;
-        }
-    }
-}
-
-#define BAD_ZERO_SAMPLES 250 /* longer than the HAL's zero window (200 samples) */
-#define BAD_ZERO_Y_M 0.30    /* where on the plate the hand rested */
+/* The HAL zeroes the plate from a window sliding until the trigger (the
+ * 200 samples ending 100 before it: about 0.3-0.1 s before touchdown,
+ * hal/forceplate.h), so a constant offset never survives: only a load that
+ * changes between the zero window and the landing does. At a landing's
+ * peaks (4-10 kN) against its noise floor (4-9 %) such an offset is not
+ * identifiable; the forms are drawn for drops (floor 0.5-0.7 %). */
+#define BAD_ZERO_UNTIL_S -0.12 /* the load lifted 120 ms before touchdown */
+#define BAD_ZERO_Y_M 0.30      /* where on the plate it rested */
 
 static void bad_zero_chain(synth_raw *raw, const double *p)
 {
     long k;
-    for (k = 0; k < BAD_ZERO_SAMPLES && k < raw->n; ++k) {
+    for (k = 0; k < raw->n && raw->tau_s[k] < BAD_ZERO_UNTIL_S; ++k) {
         raw->plate[2][k] += p[0];
         raw->plate[3][k] -= p[0] * BAD_ZERO_Y_M;
     }
 }
 
-const alt_form alt_offset_drift = {
-    "plate_offset", "drift",
-    "the amplifiers drifting (each channel at its own rate) from the start of the log, so the zero goes stale",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "fz_drift_n_per_s", 60.0, 200.0, 0, 1 } },
-    NULL, NULL, NULL, drift_chain, NULL
-};
+#define CREEP_TAU_S 0.25 /* the mat settling onto the plate after it was put down */
+
+static void creep_chain(synth_raw *raw, const double *p)
+{
+    long k;
+    for (k = 0; k < raw->n; ++k) {
+        double t = (double)k * raw->dt_s;
+        raw->plate[2][k] += p[0] * exp(-t / CREEP_TAU_S);
+    }
+}
 
 const alt_form alt_offset_bad_zero = {
     "plate_offset", "bad_zero",
-    "a load on the plate (a hand on the mat) while it was zeroed, gone before touchdown: the zero is wrong",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "load_while_zeroing_n", 25.0, 90.0, 0, 0 } },
+    "a load on the plate (a hand on the mat) while it was zeroed, lifted 120 ms before touchdown: the zero is wrong",
+    EFFECT_DROP, 1, 1, { { "load_while_zeroing_n", 60.0, 200.0, 1, 0 } },
     NULL, NULL, NULL, bad_zero_chain, NULL
+};
+
+const alt_form alt_offset_creep = {
+    "plate_offset", "creep",
+    "the mat still settling onto the plate (a load decaying over 0.25 s from the log's start): the zero goes stale",
+    EFFECT_DROP, 1, 1, { { "settling_load_n", 300.0, 900.0, 1, 0 } },
+    NULL, NULL, NULL, creep_chain, NULL
 };
 
 /* --------------------------------------------------- clock offset --- */

@@ -22,8 +22,19 @@
  * (BIC with the residuals' effective sample count), (2) it closes at least
  * `materiality` × the noise floor of the gap, and (3) fitted without a
  * trial it still closes that trial's gap (held-out check, with two or more
- * trials), on average by at least half its in-sample gain. The best such
- * candidate is added and the search repeats.
+ * trials), on average by at least half its in-sample gain.
+ *
+ * Rivals are fitted side by side (run.c, rivals.c): of the candidates that
+ * pay, the best is named only when every other leaves at least
+ * `rival_margin` x the noise floor more of the gap (the gaps' difference
+ * in quadrature, sqrt(gap_B^2 - gap_A^2)), and only when no evidence
+ * outside the fit contradicts it (the EMG's timing, the colour of the
+ * plate's own noise, an input error within its stated uncertainty).
+ * Otherwise the round says "A or B: these trials cannot tell them apart"
+ * and names the trial that would, with the difference the two predict;
+ * nothing is added. After the rounds, an added effect that no longer pays
+ * once the others are in the model is taken out again (a second effect
+ * must not just soak up the misfit of a misnamed first).
  */
 #ifndef LM_DIAGNOSE_DIAG_H
 #define LM_DIAGNOSE_DIAG_H
@@ -55,6 +66,7 @@ typedef struct diag_options {
     int refine_evals_per_dim; /* Nelder-Mead evaluations per free parameter (40) */
     int heldout;              /* 1: held-out check when there are >= 2 trials */
     int pair_top;             /* when no single effect pays: pairs of the best N singles (6; 0 = off) */
+    double rival_margin;      /* a rival within this x the floor (in quadrature) leaves it undecided (1.0) */
     int n_knobs;
     const effect_def *knobs[DIAG_MAX_KNOBS]; /* base knobs re-fitted with every candidate */
     FILE *progress;           /* one line per step, or NULL */
@@ -107,6 +119,12 @@ typedef struct diag_candidate {
     double heldout_gain;       /* mean over folds of the held-out trial's gain */
     double heldout_in_gain;    /* mean in-sample gain of the same trials */
     int pays;                  /* 1: meets every criterion */
+    int contender;             /* pays on BIC and materiality, and nothing outside the fit contradicts it */
+    char contra[160];          /* what contradicts it ("": nothing) */
+    double sigmas;             /* an input: its fitted error / the stated uncertainty (0: none stated) */
+    double phase_gap[DIAG_N_CH]; /* its vertical force's gap left per phase (impact, loading, unloading), % */
+    double resid_lag_ms;       /* the time shift its residual still shows (vertical force) */
+    double peak_err_pct;       /* its vertical peak against the measured, % (mean over trials) */
     char verdict[160];
 } diag_candidate;
 
@@ -120,8 +138,22 @@ typedef struct diag_round {
     double null_gap;
     diag_gap null_trial[DIAG_MAX_TRIALS];
     double neff;               /* effective sample count of the null residuals */
+    int n_rivals;              /* undecided: the winner and these rivals explain the trials alike */
+    int rival[3];
+    char tell_apart[600];      /* undecided: the trial that would tell them apart */
     char reason[256];
 } diag_round;
+
+/* evidence outside the fitted plate channels (rivals.c) */
+typedef struct diag_evidence {
+    int emg_channels;          /* trial x channel envelopes compared (0: no EMG) */
+    double emg_lag_ms;         /* the recorded EMG's lag behind the base model's activation (+: later) */
+    double emg_lag_se_ms;      /* its standard error (spread of the channels' own lags) */
+    int noise_samples;         /* plate noise samples before touchdown (Fz and Fy) */
+    double noise_rho1;         /* their lag-1 autocorrelation, detrended (white noise: 0) */
+    double noise_rho1_se;
+    double noise_var_n2;       /* their variance */
+} diag_evidence;
 
 typedef struct diag_result {
     int n_rounds;
@@ -134,6 +166,12 @@ typedef struct diag_result {
     double gap_before, gap_after;
     double floor;                       /* set-level noise floor */
     int within_noise;                   /* the base's gap was within materiality x floor */
+    int n_undecided;                    /* the last round's rivals it could not tell apart */
+    char undecided[4][64];
+    char tell_apart[600];
+    int n_pruned;                       /* added, then taken out: no longer paid with the others in */
+    char pruned[2][64];
+    diag_evidence ev;
     long sims;
     double seconds;
 } diag_result;
@@ -158,6 +196,13 @@ double diag_set_gap(const diag_gap *g, int n);
 /* --- run.c --- */
 /* The whole workflow. Returns 0, or -1 when nothing could be compared. */
 int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res);
+
+/* --- rivals.c --- */
+/* The evidence outside the plate channels, against the base model. */
+void diag_measure_evidence(const diag_trial *trials, int n, diag_evidence *ev);
+/* The lag-1 autocorrelation a plate-chain effect predicts for the plate's
+ * noise (white noise of variance var_n2 plus the bus's quantisation). */
+double diag_predicted_rho1(const effect_use *u, double var_n2);
 
 /* --- shape.c: what the disagreement looks like --- */
 typedef struct diag_shape {
@@ -188,6 +233,12 @@ int diag_shapes(const diag_trial *dt, const sim_record *r, diag_shape out[DIAG_N
  * best shift. Returns the number of channels compared. */
 int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rms_pct[TRIAL_N_EMG],
              double noise_pct[TRIAL_N_EMG], double lag_ms[TRIAL_N_EMG]);
+/* The envelope (% MVC) the model predicts for EMG channel c at the trial's
+ * samples (pred[0..t->n)); 0 when the channel has no MVC / no EMG. */
+int diag_emg_predict(const diag_trial *dt, const effect_use *uses, int n_uses, int c, double *pred);
+/* mean squared difference of the recorded envelope and pred shifted by j
+ * samples (the recording j ms later), over the compared window */
+double diag_emg_misfit(const diag_trial *dt, int c, const double *pred, int j);
 
 /* --- report.c --- */
 struct model_spec;

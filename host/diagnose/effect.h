@@ -132,5 +132,8 @@ void effect_delay_record(sim_record *r, double delay_s);
  * every plate channel at fc_hz; the end is padded by holding the last
  * value for 50 ms so the backward pass starts settled. */
 void effect_lowpass_record(sim_record *r, double fc_hz);
+/* The same filter run forward only (causal, as an amplifier's), from the
+ * plate's unloaded state at touchdown. */
+void effect_lowpass_causal_record(sim_record *r, double fc_hz);
 
 #endif

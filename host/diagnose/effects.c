@@ -228,6 +228,31 @@ static void filtfilt(double *y, int n, double fc_hz, double fs_hz, int pad)
     }
 }
 
+static void forward(double *y, int n, double fc_hz, double fs_hz)
+{
+    biquad f;
+    int i;
+    if (n < 1 || !biquad_butter_lowpass(&f, fc_hz, fs_hz)) {
+        return;
+    }
+    /* the record starts at touchdown with the plate unloaded (0): the
+     * filter, running since before touchdown, is settled at 0 */
+    for (i = 0; i < n; ++i) {
+        y[i] = biquad_step(&f, y[i]);
+    }
+}
+
+void effect_lowpass_causal_record(sim_record *r, double fc_hz)
+{
+    double fs = 1.0 / r->dt_s;
+    if (!(fc_hz > 0.0) || fc_hz >= 0.45 * fs) {
+        return;
+    }
+    forward(r->fz_n, r->n, fc_hz, fs);
+    forward(r->fy_n, r->n, fc_hz, fs);
+    forward(r->mfz_nm, r->n, fc_hz, fs);
+}
+
 void effect_lowpass_record(sim_record *r, double fc_hz)
 {
     double fs = 1.0 / r->dt_s;

@@ -329,34 +329,33 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
     }
 }
 
-static void report_round(FILE *out, const diag_options *o, int r, const diag_round *rd, const diag_result *res,
-                         const effect_base *eb)
+static void candidate_params(char *params, size_t n, const diag_candidate *c)
+{
+    const effect_use *u = cand_use(c);
+    params[0] = '\0';
+    if (c->is_pair && c->n_uses >= 2) {
+        char a[150], b[150];
+        fmt_params(a, sizeof a, &c->uses[c->n_uses - 2]);
+        fmt_params(b, sizeof b, &c->uses[c->n_uses - 1]);
+        snprintf(params, n, "%s; %s", a, b);
+    } else if (u != NULL) {
+        fmt_params(params, n, u);
+    }
+}
+
+static void report_candidates(FILE *out, const diag_round *rd)
 {
     int i;
-    double need = o->materiality * res->floor;
-    fprintf(out, "## %d. Candidate effects, round %d\n\n", r + 2, r + 1);
-    fprintf(out, "Before this round the model's gap is %.2f %% (noise floor %.2f %%): a candidate must close at least "
-                 "%.2f %% points, lower the BIC (%.0f effective samples in the residuals) and, with several trials, "
-                 "close held-out trials' gaps too.\n\n",
-            rd->null_gap, res->floor, need, rd->neff);
+    int first = 1;
     fprintf(out, "| effect | fitted | gap left | closes | BIC change | held-out | verdict |\n");
     fprintf(out, "|---|---|---:|---:|---:|---:|---|\n");
     for (i = 0; i < rd->n_cand; ++i) {
         const diag_candidate *c = &rd->cand[i];
-        const effect_use *u = cand_use(c);
         char params[320];
         if (c->why_not != NULL) {
             continue; /* listed below the table */
         }
-        params[0] = '\0';
-        if (c->is_pair && c->n_uses >= 2) {
-            char a[150], b[150];
-            fmt_params(a, sizeof a, &c->uses[c->n_uses - 2]);
-            fmt_params(b, sizeof b, &c->uses[c->n_uses - 1]);
-            snprintf(params, sizeof params, "%s; %s", a, b);
-        } else if (u != NULL) {
-            fmt_params(params, sizeof params, u);
-        }
+        candidate_params(params, sizeof params, c);
         fprintf(out, "| %s%s%s | %s | %.2f %% | %.2f | %+.1f | ", c->pays ? "**" : "", c->id, c->pays ? "**" : "", params,
                 c->gap, c->gain, c->dbic);
         if (c->heldout_folds > 0) {
@@ -366,67 +365,140 @@ static void report_round(FILE *out, const diag_options *o, int r, const diag_rou
         }
         fprintf(out, "%s |\n", c->verdict);
     }
-    {
-        int first = 1;
-        for (i = 0; i < rd->n_cand; ++i) {
-            if (rd->cand[i].why_not != NULL) {
-                fprintf(out, "%s%s (%s)", first ? "\nNot applicable to this base: " : "; ", rd->cand[i].id,
-                        rd->cand[i].why_not);
-                first = 0;
-            }
+    for (i = 0; i < rd->n_cand; ++i) {
+        if (rd->cand[i].why_not != NULL) {
+            fprintf(out, "%s%s (%s)", first ? "\nNot applicable to this base: " : "; ", rd->cand[i].id,
+                    rd->cand[i].why_not);
+            first = 0;
         }
-        fprintf(out, "%s\n", first ? "" : ".\n");
     }
-    if (rd->accepted) {
-        const diag_candidate *w = &rd->cand[rd->winner];
-        int m;
-        if (w->is_pair) {
-            fprintf(out, "**Added together: %s.** Neither alone closed enough of the gap; fitted together they do, "
-                         "and the pair closes more than its better member by the same margin.\n\n",
-                    w->id);
+    fprintf(out, "%s\n", first ? "" : ".\n");
+}
+
+static int cmp_refined(const void *a, const void *b)
+{
+    const diag_candidate *x = *(const diag_candidate *const *)a;
+    const diag_candidate *y = *(const diag_candidate *const *)b;
+    return (x->gap > y->gap) - (x->gap < y->gap);
+}
+
+/* the refined rivals ranked, with what in the signal sets them apart */
+static void report_rivals(FILE *out, const diag_options *o, const diag_round *rd, const diag_result *res)
+{
+    const diag_candidate *c[DIAG_MAX_CAND];
+    double margin = o->rival_margin * res->floor;
+    int n = 0;
+    int i;
+    for (i = 0; i < rd->n_cand; ++i) {
+        if (rd->cand[i].refined && !rd->cand[i].is_pair) {
+            c[n++] = &rd->cand[i];
         }
-        for (m = w->is_pair ? 2 : 1; m >= 1; --m) {
-            const effect_use *u = &w->uses[w->n_uses - m];
-            char desc[256] = "";
-            effect_describe_use(desc, sizeof desc, u, eb);
+    }
+    if (n == 0) {
+        return;
+    }
+    qsort(c, (size_t)n, sizeof c[0], cmp_refined);
+    fprintf(out, "The rivals side by side (each refitted with every parameter free), best first. A candidate is named "
+                 "only when every other that pays leaves at least %.1f x the noise floor more (%.2f %% in quadrature: "
+                 "sqrt(gap_B^2 - gap_A^2)) and nothing outside the fit contradicts it. Vertical force left per phase "
+                 "(impact 0-30 ms / loading / unloading), the time shift its residual still shows, its peak against "
+                 "the measured:\n\n",
+            o->rival_margin, margin);
+    fprintf(out, "| rank | candidate | gap left | beyond the best | impact / loading / unloading | residual shift | "
+                 "peak | outside the fit |\n|---:|---|---:|---:|---|---:|---:|---|\n");
+    for (i = 0; i < n; ++i) {
+        double d2 = c[i]->gap * c[i]->gap - c[0]->gap * c[0]->gap;
+        fprintf(out, "| %d | %s | %.2f %% | %.2f %% | %.1f / %.1f / %.1f %% | %+.1f ms | %+.1f %% | %s |\n", i + 1,
+                c[i]->id, c[i]->gap, sqrt(d2 > 0.0 ? d2 : 0.0), c[i]->phase_gap[0], c[i]->phase_gap[1],
+                c[i]->phase_gap[2], c[i]->resid_lag_ms, c[i]->peak_err_pct,
+                c[i]->contra[0] ? c[i]->contra : (c[i]->sigmas > 0.0 ? "input error outside its uncertainty" : "-"));
+    }
+    fprintf(out, "\n");
+}
+
+static void report_added(FILE *out, const diag_round *rd, const diag_result *res, const effect_base *eb)
+{
+    const diag_candidate *w = &rd->cand[rd->winner];
+    int m;
+    if (w->is_pair) {
+        fprintf(out, "**Added together: %s.** Neither alone closed enough of the gap; fitted together they do, "
+                     "and the pair closes more than its better member by the same margin.\n\n",
+                w->id);
+    }
+    for (m = w->is_pair ? 2 : 1; m >= 1; --m) {
+        const effect_use *u = &w->uses[w->n_uses - m];
+        char desc[256] = "";
+        effect_describe_use(desc, sizeof desc, u, eb);
+        if (u->def->kinds & EFFECT_INPUT) {
+            fprintf(out, "**The input looks wrong: %s** — %s%s.\n\n", u->def->title, desc,
+                    w->sigmas > 0.0 ? "" : " (no uncertainty stated for it)");
+        } else {
             fprintf(out, "**Added: %s** — %s.\n\n", u->def->title, desc);
-            fprintf(out, "- What it is: %s\n- What to look for in the data: %s.\n- Thesis: %s.\n\n", u->def->physics,
-                    u->def->evidence, u->def->thesis_ref);
         }
-        fprintf(out, "- Evidence: it closes the gap from %.2f %% to %.2f %% (%.1f x the noise floor closed), the BIC "
-                     "falls by %.1f",
-                rd->null_gap, w->gap, w->gain / (res->floor > 0 ? res->floor : 1), -w->dbic);
-        if (w->heldout_folds > 0) {
-            fprintf(out, ", and fitted without each trial in turn it still closes %.2f %% points of the left-out "
-                         "trial's gap (%.2f in-sample)",
-                    w->heldout_gain, w->heldout_in_gain);
-        }
-        fprintf(out, ".\n\n");
+        fprintf(out, "- What it is: %s\n- What to look for in the data: %s.\n- Thesis: %s.\n\n", u->def->physics,
+                u->def->evidence, u->def->thesis_ref);
+    }
+    fprintf(out, "- Evidence: it closes the gap from %.2f %% to %.2f %% (%.1f x the noise floor closed), the BIC "
+                 "falls by %.1f",
+            rd->null_gap, w->gap, w->gain / (res->floor > 0 ? res->floor : 1), -w->dbic);
+    if (w->sigmas > 0.0) {
+        fprintf(out, ", the input is off by %.1f x its stated uncertainty", w->sigmas);
+    }
+    if (w->heldout_folds > 0) {
+        fprintf(out, ", and fitted without each trial in turn it still closes %.2f %% points of the left-out "
+                     "trial's gap (%.2f in-sample)",
+                w->heldout_gain, w->heldout_in_gain);
+    }
+    fprintf(out, ".\n\n");
+}
+
+static void report_round(FILE *out, const diag_options *o, int r, const diag_round *rd, const diag_result *res,
+                         const effect_base *eb)
+{
+    double need = o->materiality * res->floor;
+    fprintf(out, "## %d. Candidate effects, round %d\n\n", r + 2, r + 1);
+    fprintf(out, "Before this round the model's gap is %.2f %% (noise floor %.2f %%): a candidate must close at least "
+                 "%.2f %% points, lower the BIC (%.0f effective samples in the residuals) and, with several trials, "
+                 "close held-out trials' gaps too.\n\n",
+            rd->null_gap, res->floor, need, rd->neff);
+    report_candidates(out, rd);
+    report_rivals(out, o, rd, res);
+    if (rd->accepted) {
+        report_added(out, rd, res, eb);
+    } else if (rd->n_rivals > 0) {
+        fprintf(out, "**Undecided: %s.** %s%s.\n\n", rd->reason, rd->tell_apart[0] ? "What would tell them apart: " : "",
+                rd->tell_apart);
     } else {
         fprintf(out, "Nothing more is added: %s.\n\n", rd->reason);
     }
 }
 
-int diag_report(FILE *out, const diag_options *o, diag_trial *trials, int n_trials, const diag_result *res,
-                const model_spec *base_spec, const diag_report_files *files)
+/* what the diagnosis saw outside the plate channels */
+static void report_evidence(FILE *out, const diag_result *res)
 {
-    sim_record *base = malloc(sizeof *base);
-    sim_record *fin = malloc(sizeof *fin);
-    effect_base eb = trial_model_base(&trials[0].base);
+    const diag_evidence *ev = &res->ev;
+    fprintf(out, "Outside the fitted channels: ");
+    if (ev->noise_samples > 0) {
+        fprintf(out, "the plate's noise before touchdown (%d samples, detrended) has a lag-1 autocorrelation of "
+                     "%.2f +- %.2f (white: 0; a filter in the plate's chain raises it)",
+                ev->noise_samples, ev->noise_rho1, ev->noise_rho1_se);
+    } else {
+        fprintf(out, "no quiet plate data before touchdown");
+    }
+    if (ev->emg_channels > 0) {
+        fprintf(out, "; the EMG envelopes (%d channels) are %.1f +- %.1f ms late against the base model's activation "
+                     "(0 unless the plate's clock, which the EMG shares, is off the kinematics')",
+                ev->emg_channels, ev->emg_lag_ms, ev->emg_lag_se_ms);
+    } else {
+        fprintf(out, "; no EMG to time against the model");
+    }
+    fprintf(out, ".\n\n");
+}
+
+static void report_before_after(FILE *out, diag_trial *trials, int n_trials, const diag_result *res)
+{
     int i;
     int ch;
-    int r;
-    int rc = 0;
-    if (base == NULL || fin == NULL) {
-        free(base);
-        free(fin);
-        return -1;
-    }
-    report_base(out, o, trials, n_trials, base_spec);
-    report_disagreement(out, trials, n_trials, res, base);
-    for (r = 0; r < res->n_rounds; ++r) {
-        report_round(out, o, r, &res->round[r], res, &eb);
-    }
     fprintf(out, "## %d. Before and after\n\n", res->n_rounds + 2);
     fprintf(out, "| trial | channel | base model | extended model | noise floor |\n|---|---|---:|---:|---:|\n");
     for (i = 0; i < n_trials; ++i) {
@@ -439,102 +511,166 @@ int diag_report(FILE *out, const diag_options *o, diag_trial *trials, int n_tria
         }
     }
     fprintf(out, "| all | combined | %.2f %% | %.2f %% | %.2f %% |\n\n", res->gap_before, res->gap_after, res->floor);
-    fprintf(out, "## Conclusion\n\n");
-    if (res->n_added == 0) {
-        if (res->within_noise) {
-            fprintf(out, "Nothing is missing beyond noise: the base model's gap (%.2f %%) is within %.1f x what the "
-                         "plate noise and the touchdown's measurement uncertainty produce (%.2f %%).",
-                    res->gap_before, o->materiality, res->floor);
-        } else {
-            fprintf(out, "No effect of the library pays for itself (%s); the remaining gap of %.2f %% is something "
-                         "the library does not describe.",
-                    res->round[0].reason, res->gap_before);
-        }
-        if (res->n_rounds > 0 && res->round[0].winner >= 0) {
-            const diag_candidate *w = &res->round[0].cand[res->round[0].winner];
-            const effect_use *u = cand_use(w);
-            char desc[256] = "";
-            if (u != NULL) {
-                effect_describe_use(desc, sizeof desc, u, &eb);
-            }
-            fprintf(out, " The candidate that explains most is %s (%s): it would close %.2f of the %.2f %% points, "
-                         "but %s — so it does not pay for itself: %s.",
-                    w->def->title, desc, w->gain, res->round[0].null_gap,
-                    w->gain < o->materiality * res->floor
-                        ? "what it changes is smaller than what the touchdown measurement's own uncertainty could "
-                          "produce"
-                        : "it fails another test",
-                    w->verdict);
-        }
-        fprintf(out, "\n\n");
+}
+
+static void conclude_nothing(FILE *out, const diag_options *o, const diag_result *res, const effect_base *eb)
+{
+    const diag_round *r0 = &res->round[0];
+    if (res->within_noise) {
+        fprintf(out, "Nothing is missing beyond noise: the base model's gap (%.2f %%) is within %.1f x what the "
+                     "plate noise and the touchdown's measurement uncertainty produce (%.2f %%).",
+                res->gap_before, o->materiality, res->floor);
+    } else if (res->n_undecided > 0) {
+        fprintf(out, "Undecided: %s. Each would close the gap (%.2f %%) beyond the noise, but neither beats the other "
+                     "by the margin. %s.",
+                r0->reason, res->gap_before, res->tell_apart);
     } else {
-        fprintf(out, "Missing from the base model, in the order found:\n\n");
-        for (i = 0; i < res->n_final_uses; ++i) {
-            const effect_use *u = &res->final_uses[i];
-            char desc[256];
-            if (u->def->kinds & EFFECT_KNOB) {
-                continue;
-            }
-            effect_describe_use(desc, sizeof desc, u, &eb);
-            fprintf(out, "- **%s**: %s (%s)\n", u->def->title, desc, u->def->thesis_ref);
+        fprintf(out, "No effect of the library pays for itself (%s); the remaining gap of %.2f %% is something "
+                     "the library does not describe.",
+                r0->reason, res->gap_before);
+    }
+    if (res->n_rounds > 0 && r0->winner >= 0 && res->n_undecided == 0) {
+        const diag_candidate *w = &r0->cand[r0->winner];
+        const effect_use *u = cand_use(w);
+        char desc[256] = "";
+        if (u != NULL) {
+            effect_describe_use(desc, sizeof desc, u, eb);
         }
-        fprintf(out, "\n%s the gap from %.2f %% to %.2f %% (noise floor %.2f %%); after %s, %s.\n\n",
-                res->n_added > 1 ? "Together they close" : "It closes", res->gap_before, res->gap_after, res->floor,
-                res->n_added > 1 ? "them" : "it", res->round[res->n_rounds - 1].reason);
+        fprintf(out, " The candidate that explains most is %s (%s): it would close %.2f of the %.2f %% points, "
+                     "but %s — so it does not pay for itself: %s.",
+                w->def->title, desc, w->gain, r0->null_gap,
+                w->gain < o->materiality * res->floor
+                    ? "what it changes is smaller than what the touchdown measurement's own uncertainty could produce"
+                    : "it fails another test",
+                w->verdict);
+    }
+    fprintf(out, "\n\n");
+}
+
+static void conclude_added(FILE *out, const diag_result *res, const effect_base *eb)
+{
+    int i;
+    fprintf(out, "Missing from the base model, or wrong in its inputs, in the order found:\n\n");
+    for (i = 0; i < res->n_final_uses; ++i) {
+        const effect_use *u = &res->final_uses[i];
+        char desc[256];
+        if (u->def->kinds & EFFECT_KNOB) {
+            continue;
+        }
+        effect_describe_use(desc, sizeof desc, u, eb);
+        fprintf(out, "- %s**%s**: %s (%s)\n", (u->def->kinds & EFFECT_INPUT) ? "the input looks wrong — " : "",
+                u->def->title, desc, u->def->thesis_ref);
+    }
+    fprintf(out, "\n%s the gap from %.2f %% to %.2f %% (noise floor %.2f %%); after %s, %s.\n\n",
+            res->n_added > 1 ? "Together they close" : "It closes", res->gap_before, res->gap_after, res->floor,
+            res->n_added > 1 ? "them" : "it", res->round[res->n_rounds - 1].reason);
+    for (i = 0; i < res->n_pruned; ++i) {
+        fprintf(out, "Taken out again: %s — once the effects after it were in the model it no longer paid for "
+                     "itself (it had soaked up part of their misfit).\n\n",
+                res->pruned[i]);
+    }
+}
+
+static void report_conclusion(FILE *out, const diag_options *o, const diag_result *res, const effect_base *eb)
+{
+    int i;
+    fprintf(out, "## Conclusion\n\n");
+    report_evidence(out, res);
+    if (res->n_added == 0) {
+        conclude_nothing(out, o, res, eb);
+    } else {
+        conclude_added(out, res, eb);
     }
     for (i = 0; i < res->n_final_uses; ++i) {
         const effect_use *u = &res->final_uses[i];
         if (u->def->kinds & EFFECT_KNOB) {
             char desc[128];
-            effect_describe_use(desc, sizeof desc, u, &eb);
+            effect_describe_use(desc, sizeof desc, u, eb);
             fprintf(out, "Base knob refitted: %s.\n", desc);
         }
     }
     fprintf(out, "\nCost: %ld model runs in %.1f s.\n", res->sims, res->seconds);
-    if (files != NULL && files->dir != NULL) {
-        char path[1024];
-        fprintf(out, "\nFiles:\n");
-        for (i = 0; i < n_trials; ++i) {
-            run_model(&trials[i], NULL, 0, base);
-            run_model(&trials[i], res->final_uses, res->n_final_uses, fin);
-            snprintf(path, sizeof path, "%s/overlay-%d-%s.svg", files->dir, i + 1, trials[i].data->name);
-            if (write_overlay(path, &trials[i], base, fin, res->n_final_uses > 0) != 0) {
-                fprintf(stderr, "landing diagnose: cannot write %s\n", path);
-                rc = -1;
-            } else {
-                fprintf(out, "- `%s`: measured, base and extended model\n", path);
-            }
-        }
-        snprintf(path, sizeof path, "%s/gaps.svg", files->dir);
-        if (write_gap_chart(path, trials, n_trials, res) == 0) {
-            fprintf(out, "- `%s`: gap per trial and channel, before and after\n", path);
-        } else {
+}
+
+static int write_extended(FILE *out, diag_trial *trials, int n_trials, const diag_result *res,
+                          const model_spec *base_spec, const diag_report_files *files)
+{
+    model_spec ext = *base_spec;
+    char header[512];
+    char path[1024];
+    int i;
+    for (i = 0; i < res->n_final_uses && ext.n_uses < TM_MAX_USES; ++i) {
+        ext.use[ext.n_uses++] = res->final_uses[i];
+    }
+    if (files->spec_path != NULL) {
+        snprintf(path, sizeof path, "%s", files->spec_path);
+    } else {
+        snprintf(path, sizeof path, "%s/extended.ini", files->dir);
+    }
+    snprintf(header, sizeof header,
+             "# The base model extended by `landing diagnose` (%d effect(s) added; gap %.2f %% -> %.2f %%).\n"
+             "# Fitted to %d trial(s)%s.\n\n",
+             res->n_added, res->gap_before, res->gap_after, n_trials, trials[0].data->synthetic ? ", SYNTHETIC" : "");
+    if (model_spec_write(path, &ext, header) != 0) {
+        fprintf(stderr, "landing diagnose: cannot write %s\n", path);
+        return -1;
+    }
+    fprintf(out, "- `%s`: the extended model spec (`landing diagnose --base %s ...` re-runs with it)\n", path, path);
+    return 0;
+}
+
+static int report_files(FILE *out, diag_trial *trials, int n_trials, const diag_result *res,
+                        const model_spec *base_spec, const diag_report_files *files, sim_record *base, sim_record *fin)
+{
+    char path[1024];
+    int rc = 0;
+    int i;
+    fprintf(out, "\nFiles:\n");
+    for (i = 0; i < n_trials; ++i) {
+        run_model(&trials[i], NULL, 0, base);
+        run_model(&trials[i], res->final_uses, res->n_final_uses, fin);
+        snprintf(path, sizeof path, "%s/overlay-%d-%s.svg", files->dir, i + 1, trials[i].data->name);
+        if (write_overlay(path, &trials[i], base, fin, res->n_final_uses > 0) != 0) {
+            fprintf(stderr, "landing diagnose: cannot write %s\n", path);
             rc = -1;
+        } else {
+            fprintf(out, "- `%s`: measured, base and extended model\n", path);
         }
-        if (base_spec != NULL) {
-            model_spec ext = *base_spec;
-            char header[512];
-            for (i = 0; i < res->n_final_uses && ext.n_uses < TM_MAX_USES; ++i) {
-                ext.use[ext.n_uses++] = res->final_uses[i];
-            }
-            if (files->spec_path != NULL) {
-                snprintf(path, sizeof path, "%s", files->spec_path);
-            } else {
-                snprintf(path, sizeof path, "%s/extended.ini", files->dir);
-            }
-            snprintf(header, sizeof header,
-                     "# The base model extended by `landing diagnose` (%d effect(s) added; gap %.2f %% -> %.2f %%).\n"
-                     "# Fitted to %d trial(s)%s.\n\n",
-                     res->n_added, res->gap_before, res->gap_after, n_trials,
-                     trials[0].data->synthetic ? ", SYNTHETIC" : "");
-            if (model_spec_write(path, &ext, header) == 0) {
-                fprintf(out, "- `%s`: the extended model spec (`landing diagnose --base %s ...` re-runs with it)\n",
-                        path, path);
-            } else {
-                fprintf(stderr, "landing diagnose: cannot write %s\n", path);
-                rc = -1;
-            }
-        }
+    }
+    snprintf(path, sizeof path, "%s/gaps.svg", files->dir);
+    if (write_gap_chart(path, trials, n_trials, res) == 0) {
+        fprintf(out, "- `%s`: gap per trial and channel, before and after\n", path);
+    } else {
+        rc = -1;
+    }
+    if (base_spec != NULL && write_extended(out, trials, n_trials, res, base_spec, files) != 0) {
+        rc = -1;
+    }
+    return rc;
+}
+
+int diag_report(FILE *out, const diag_options *o, diag_trial *trials, int n_trials, const diag_result *res,
+                const model_spec *base_spec, const diag_report_files *files)
+{
+    sim_record *base = malloc(sizeof *base);
+    sim_record *fin = malloc(sizeof *fin);
+    effect_base eb = trial_model_base(&trials[0].base);
+    int r;
+    int rc = 0;
+    if (base == NULL || fin == NULL) {
+        free(base);
+        free(fin);
+        return -1;
+    }
+    report_base(out, o, trials, n_trials, base_spec);
+    report_disagreement(out, trials, n_trials, res, base);
+    for (r = 0; r < res->n_rounds; ++r) {
+        report_round(out, o, r, &res->round[r], res, &eb);
+    }
+    report_before_after(out, trials, n_trials, res);
+    report_conclusion(out, o, res, &eb);
+    if (files != NULL && files->dir != NULL) {
+        rc = report_files(out, trials, n_trials, res, base_spec, files, base, fin);
     }
     free(base);
     free(fin);

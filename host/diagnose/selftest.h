@@ -16,10 +16,18 @@
  *                 the heel pad of eq. 4.3 at the thesis's values hidden:
  *                 it must be judged negligible (nothing named), as in
  *                 section 4.2.20
+ *   INPUT         (own form) a misstated input hidden through the library's
+ *                 input candidate: it must be named as that input
+ * With `independent` the rows hide every effect of the library, and the
+ * misstated inputs, in the forms of the independent generator (alt.h):
+ *   EFFECT@FORM   e.g. plate_lowpass@butter4_causal, drop:mat_mass@foam_split
+ *   none, none:kinematic_error, drop:none   as above
  * named_correctly counts the expected verdict (for none and the heel pad:
  * nothing named); named_other any other set of named effects;
- * nothing_named, trials where nothing was named. median_gap_left_pct: the
- * final gap over the base's, for the correctly named trials.
+ * nothing_named, trials where nothing was named; undecided, trials where
+ * the diagnosis named nothing because rivals explained the trials equally
+ * well ("A or B"). median_gap_left_pct: the final gap over the base's, for
+ * the correctly named trials.
  */
 #ifndef LM_DIAGNOSE_SELFTEST_H
 #define LM_DIAGNOSE_SELFTEST_H
@@ -30,6 +38,7 @@
 
 typedef struct diag_selftest_options {
     int full;             /* the full matrix (more seeds, every pair) */
+    int independent;      /* the rows of the independent generator (alt.h) */
     int csv;              /* CSV table only */
     int cases_per_row;    /* 0: 2 (reduced) / 10 (full) */
     int threads;          /* cases run in parallel (0: online processors) */

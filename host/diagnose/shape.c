@@ -246,22 +246,19 @@ int diag_shapes(const diag_trial *dt, const sim_record *r, diag_shape out[DIAG_N
     return n_out;
 }
 
-int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rms_pct[TRIAL_N_EMG],
-             double noise_pct[TRIAL_N_EMG], double lag_ms[TRIAL_N_EMG])
+int diag_emg_predict(const diag_trial *dt, const effect_use *uses, int n_uses, int c, double *pred)
 {
     const trial_data *t = dt->data;
     trial_model tm = dt->base;
     gm_spec eff;
     synth_sensor sens;
-    double pred[TRIAL_MAX_SAMPLES];
-    int c;
+    emg_envelope env;
+    double tt;
+    int m = synth_emg_muscle(c);
+    int j;
     int k;
-    int n = 0;
-    if (t->kind != EFFECT_LANDING) {
+    if (t->kind != EFFECT_LANDING || !(t->mvc_uv[c] > 0.0) || !emg_envelope_init(&env, t->mvc_uv[c], 6.0, 1000.0)) {
         return 0;
-    }
-    for (k = 0; k < TRIAL_MAX_SAMPLES; ++k) {
-        pred[k] = 0.0;
     }
     for (k = 0; k < n_uses; ++k) {
         trial_model_add(&tm, uses[k].def, uses[k].variant, uses[k].p);
@@ -269,80 +266,95 @@ int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rm
     trial_model_gm_spec(&tm, &eff);
     synth_sensor_defaults(&sens);
     sens.emg_noise_uv = t->emg_noise_uv;
+    sens.emg_mvc_uv[c] = t->mvc_uv[c];
+    /* the filter runs from the log's first sample, as the rig's did, on
+     * the rectified signal's expected value */
+    j = 0;
+    for (tt = t->first_sample_t_s; j < t->n; tt += 1e-3) {
+        double a = synth_neural_activation(&eff, m, tt);
+        double pct = emg_envelope_step(&env, sqrt(2.0 / M_PI) * synth_emg_sigma_uv(&sens, c, a), 0);
+        while (j < t->n && t->t_s[j] <= tt + 0.5e-3) {
+            pred[j++] = pct;
+        }
+        if (tt > t->t_s[t->n - 1] + 0.01) {
+            break;
+        }
+    }
+    for (; j < t->n; ++j) {
+        pred[j] = pred[j > 0 ? j - 1 : 0];
+    }
+    return 1;
+}
+
+/* the envelope's own noise: its relative spread where the activation is
+ * steady (before touchdown) scaled to the level the model predicts in the
+ * window (the noise grows with the EMG) */
+static double emg_noise(const diag_trial *dt, int c, const double *pred)
+{
+    const trial_data *t = dt->data;
+    double s1 = 0.0, s2 = 0.0, lvl = 0.0, pm = 0.0;
+    int np = 0;
+    int nl = 0;
+    int k;
+    for (k = 0; k < dt->i0; ++k) {
+        if (t->t_s[k] < -0.005 && !isnan(t->emg_pct[c][k])) {
+            double d = t->emg_pct[c][k] - pred[k];
+            s1 += d;
+            s2 += d * d;
+            pm += pred[k];
+            np++;
+        }
+    }
+    for (k = dt->i0; k < dt->i0 + dt->n; ++k) {
+        lvl += pred[k] * pred[k];
+        nl++;
+    }
+    pm = np > 0 ? pm / np : 0.0;
+    lvl = nl > 0 ? sqrt(lvl / nl) : 0.0;
+    return (np > 1 && pm > 0.0) ? sqrt(fmax(s2 / np - (s1 / np) * (s1 / np), 0.0)) / pm * lvl : NAN;
+}
+
+/* the recorded envelope against the predicted one shifted by j ms: mean
+ * squared difference over the window (NAN: nothing to compare) */
+double diag_emg_misfit(const diag_trial *dt, int c, const double *pred, int j)
+{
+    const trial_data *t = dt->data;
+    double e = 0.0;
+    int ne = 0;
+    int k;
+    for (k = dt->i0; k < dt->i0 + dt->n; ++k) {
+        int kk = k - j;
+        if (kk >= 0 && kk < t->n && !isnan(t->emg_pct[c][k])) {
+            double d = t->emg_pct[c][k] - pred[kk];
+            e += d * d;
+            ne++;
+        }
+    }
+    return ne > 0 ? e / ne : NAN;
+}
+
+int diag_emg(const diag_trial *dt, const effect_use *uses, int n_uses, double rms_pct[TRIAL_N_EMG],
+             double noise_pct[TRIAL_N_EMG], double lag_ms[TRIAL_N_EMG])
+{
+    double pred[TRIAL_MAX_SAMPLES];
+    int c;
+    int n = 0;
     for (c = 0; c < TRIAL_N_EMG; ++c) {
-        emg_envelope env;
-        double tt;
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-        int np = 0;
+        double best = INFINITY;
         int j;
-        double best;
-        int m = synth_emg_muscle(c);
         rms_pct[c] = noise_pct[c] = lag_ms[c] = NAN;
-        if (!(t->mvc_uv[c] > 0.0) || !emg_envelope_init(&env, t->mvc_uv[c], 6.0, 1000.0)) {
+        if (!diag_emg_predict(dt, uses, n_uses, c, pred)) {
             continue;
         }
-        sens.emg_mvc_uv[c] = t->mvc_uv[c];
-        /* the filter runs from the log's first sample, as the rig's did,
-         * on the rectified signal's expected value */
-        j = 0;
-        for (tt = t->first_sample_t_s; j < t->n; tt += 1e-3) {
-            double a = synth_neural_activation(&eff, m, tt);
-            double pct = emg_envelope_step(&env, sqrt(2.0 / M_PI) * synth_emg_sigma_uv(&sens, c, a), 0);
-            while (j < t->n && t->t_s[j] <= tt + 0.5e-3) {
-                pred[j++] = pct;
-            }
-            if (tt > t->t_s[t->n - 1] + 0.01) {
-                break;
-            }
-        }
-        for (; j < t->n; ++j) {
-            pred[j] = pred[j > 0 ? j - 1 : 0];
-        }
-        /* the envelope's own noise: its relative spread where the
-         * activation is steady (before touchdown) scaled to the level the
-         * model predicts in the window (the noise grows with the EMG) */
-        {
-            double lvl = 0.0;
-            double pm = 0.0;
-            int nl = 0;
-            for (k = 0; k < dt->i0; ++k) {
-                if (t->t_s[k] < -0.005 && !isnan(t->emg_pct[c][k])) {
-                    double d = t->emg_pct[c][k] - pred[k];
-                    s1 += d;
-                    s2 += d * d;
-                    pm += pred[k];
-                    np++;
-                }
-            }
-            for (k = dt->i0; k < dt->i0 + dt->n; ++k) {
-                lvl += pred[k] * pred[k];
-                nl++;
-            }
-            pm = np > 0 ? pm / np : 0.0;
-            lvl = nl > 0 ? sqrt(lvl / nl) : 0.0;
-            noise_pct[c] = (np > 1 && pm > 0.0) ? sqrt(fmax(s2 / np - (s1 / np) * (s1 / np), 0.0)) / pm * lvl : NAN;
-        }
-        best = INFINITY;
+        noise_pct[c] = emg_noise(dt, c, pred);
         for (j = -30; j <= 30; ++j) {
-            double e = 0.0;
-            int ne = 0;
-            for (k = dt->i0; k < dt->i0 + dt->n; ++k) {
-                int kk = k - j;
-                if (kk >= 0 && kk < t->n && !isnan(t->emg_pct[c][k])) {
-                    double d = t->emg_pct[c][k] - pred[kk];
-                    e += d * d;
-                    ne++;
-                }
-            }
-            if (ne > 0 && e / ne < best) {
-                best = e / ne;
+            double e = diag_emg_misfit(dt, c, pred, j);
+            if (isfinite(e) && e < best) {
+                best = e;
                 lag_ms[c] = (double)j;
             }
-            if (j == 0) {
-                s0 = ne > 0 ? sqrt(e / ne) : NAN;
-            }
         }
-        rms_pct[c] = s0;
+        rms_pct[c] = sqrt(diag_emg_misfit(dt, c, pred, 0));
         n++;
     }
     return n;

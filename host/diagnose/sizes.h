@@ -10,5 +10,7 @@
 #include "diag.h"
 
 int diag_effect_sizes(FILE *out, double materiality, int threads);
+/* the same for the forms of the independent generator (alt_sizes.c) */
+int diag_alt_sizes(FILE *out, double materiality, int threads);
 
 #endif

@@ -159,7 +159,9 @@ static void on_sample(void *vctx, const rig_processed *p)
     t->mmp_nm[k] = -p->moment_nm[0] - p->force_n[2] * t->mp_on_plate_y_m;
     t->valid[k] = plate && p->plate_zeroed && !(s->saturated & 0x3Fu);
     for (int c6 = 0; c6 < TRIAL_N_EMG; ++c6) {
+        unsigned part = c6 < 3 ? (1u << PART_EMG_A) : (1u << PART_EMG_B);
         t->emg_pct[c6][k] = p->emg_pct_mvc[c6];
+        t->emg_uv[c6][k] = (s->parts & part) && !(s->saturated & (1u << (6 + c6))) ? s->emg_uv[c6] : NAN;
     }
 }
 

@@ -47,6 +47,8 @@ typedef struct trial_data {
     double mmp_nm[TRIAL_MAX_SAMPLES];      /* vertical force's moment about the MP's touchdown point,
                                               = -Mx - Fz y_mp (facing direction) */
     double emg_pct[TRIAL_N_EMG][TRIAL_MAX_SAMPLES]; /* envelopes, % MVC */
+    double emg_uv[TRIAL_N_EMG][TRIAL_MAX_SAMPLES];  /* the raw EMG (NaN where its frame is missing):
+                                                       its timing, run.c's evidence */
     unsigned char valid[TRIAL_MAX_SAMPLES];/* 0: sample incomplete / saturated (not compared) */
     /* the envelope filter ran from the log's first sample: */
     double first_sample_t_s;               /* time of the log's first sample after touchdown (< 0) */

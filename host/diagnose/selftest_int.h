@@ -1,0 +1,83 @@
+/*
+ * selftest_int.h — what the self-test's files share (selftest.h is the
+ * interface): its rows (selftest_rows.c), one case (selftest_case.c), the
+ * tables and the acceptance (selftest.c).
+ */
+#ifndef LM_DIAGNOSE_SELFTEST_INT_H
+#define LM_DIAGNOSE_SELFTEST_INT_H
+
+#include "alt.h"
+#include "selftest.h"
+
+enum {
+    ROW_EFFECT = 0,   /* the library's form */
+    ROW_NONE,
+    ROW_NONE_KIN,
+    ROW_PAIR,
+    ROW_THESIS_ANKLE,
+    ROW_THESIS_HEEL,
+    ROW_INPUT,        /* the library's input candidate hidden (own form) */
+    ROW_ALT,          /* an effect in a form of the independent generator */
+    ROW_ALT_INPUT     /* a misstated input in a form of the independent generator */
+};
+enum { V_CORRECT = 0, V_OTHER, V_NOTHING, V_UNDECIDED, V_ERROR, V_COUNT };
+
+#define ST_TRIALS 3
+#define ST_MAX_ROWS 96
+#define ST_MAX_CASES 1200
+#define ST_MAX_NAMED 4
+#define THESIS_T0_BASE 138.0 /* Table 4.10 (one leg) */
+#define THESIS_T0_TRUE 255.0 /* section 5.2.2 (force plate) */
+/* drops: the single spring-damper of section 3.7.1 as the base */
+#define ST_DROP_BASE "model.1"
+
+typedef struct st_row {
+    char name[96];
+    int kind;
+    int drop;             /* 1: drop tests on ST_DROP_BASE instead of landings */
+    int n_hidden;
+    const effect_def *def[2];
+    int variant[2];
+    const alt_form *form; /* ROW_ALT, ROW_ALT_INPUT */
+    char expect[64];      /* the id that must be named (ROW_ALT*: the form's hides) */
+    int n_cases;
+} st_row;
+
+typedef struct st_case {
+    int row;
+    int index;
+    unsigned long long seed;
+    double p[2][EFFECT_MAX_PARAMS];
+    int verdict;
+    int n_named;
+    char named[ST_MAX_NAMED][64];
+    double named_p0[ST_MAX_NAMED];
+    int n_undecided;      /* rivals left undecided (the diagnosis's "A or B") */
+    char undecided[ST_MAX_NAMED][64];
+    double gap_before, gap_after, floor;
+    double seconds;
+    long sims;
+    char error[256];
+} st_case;
+
+typedef struct st_job {
+    const diag_selftest_options *o;
+    const char *dir;
+    const st_row *rows;
+    st_case *cases;
+} st_job;
+
+/* selftest_rows.c: the rows of the matrix; returns their number */
+int st_build_rows(const diag_selftest_options *o, st_row *rows);
+/* the cases of the rows, with their seeds and hidden parameters */
+int st_build_cases(const diag_selftest_options *o, const st_row *rows, int n_rows, st_case *cases);
+/* a row without anything hidden, or the heel pad the thesis found negligible */
+int st_row_expects_nothing(const st_row *r);
+/* a row that hides a single effect (own form or independent, not an input) */
+int st_row_is_single(const st_row *r);
+int st_row_is_input(const st_row *r);
+
+/* selftest_case.c: diag_parallel task: synthesise, read back, diagnose, classify */
+void st_run_case(void *vjob, int index);
+
+#endif
