@@ -49,7 +49,7 @@ const alt_form alt_wobble_per_segment = {
 const alt_form alt_wobble_damped = {
     "wobble", "damped",
     "the soft tissue freed with its damping changed too (Table 4.17's damping x 1.5-3), not only its stiffness",
-    EFFECT_LANDING, 0, 2, { { "stiffness_scale", 0.12, 0.3, 1, 0 }, { "damping_scale", 1.5, 3.0, 1, 0 } },
+    EFFECT_LANDING, 0, 2, { { "stiffness_scale", 0.08, 0.22, 1, 0 }, { "damping_scale", 1.5, 3.0, 1, 0 } },
     damped_gm, NULL, NULL, NULL, NULL
 };
 
@@ -83,14 +83,14 @@ static void per_joint_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_tendon_extensors = {
     "tendon", "extensors_only",
     "only the extensors' series elastic components more compliant (the library softens every muscle's)",
-    EFFECT_LANDING, 0, 1, { { "extensor_stiffness_scale", 0.15, 0.45, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "extensor_stiffness_scale", 0.12, 0.4, 1, 0 } },
     extensors_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_tendon_per_joint = {
     "tendon", "per_joint",
     "the ankle's tendons x s, the knee's x sqrt(s), the hip's and shoulder's as modelled (the library: one factor for all)",
-    EFFECT_LANDING, 0, 1, { { "ankle_stiffness_scale", 0.12, 0.4, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "ankle_stiffness_scale", 0.1, 0.35, 1, 0 } },
     per_joint_gm, NULL, NULL, NULL, NULL
 };
 
@@ -150,7 +150,7 @@ const alt_form alt_ankle_biarticular = {
 const alt_form alt_knee_angle_curve = {
     "strength:knee", "angle_curve",
     "the knee extensors weaker away from their optimum angle: the angle-torque curvature x f (the library scales T0)",
-    EFFECT_LANDING, 0, 1, { { "curvature_factor", 15.0, 40.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "curvature_factor", 20.0, 50.0, 1, 0 } },
     knee_curve_gm, NULL, NULL, NULL, NULL
 };
 
@@ -189,7 +189,7 @@ static void heel_cubic_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_heel_linear = {
     "heel_pad", "linear",
     "a linear heel pad without damper (the library: eq. 4.3's polynomial with its damper)",
-    EFFECT_LANDING, 0, 1, { { "pad_stiffness_kn_per_m", 40.0, 200.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "pad_stiffness_kn_per_m", 30.0, 120.0, 1, 0 } },
     heel_linear_gm, NULL, NULL, NULL, NULL
 };
 
@@ -219,14 +219,14 @@ static void muscle_viscosity_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_damping_knee_hip = {
     "joint_damping", "knee_hip_only",
     "passive damping at the knee and hip only, none at the ankle (the library: the same at all three)",
-    EFFECT_LANDING, 0, 1, { { "damping_nms_per_rad", 3.0, 12.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "damping_nms_per_rad", 4.0, 12.0, 0, 0 } },
     knee_hip_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_damping_muscle = {
     "joint_damping", "muscle_viscosity",
     "the damping inside the muscle-tendon units (the series elastic component's damper, time constant 1 ms in the model) instead of at the joints",
-    EFFECT_LANDING, 0, 1, { { "sec_damping_time_ms", 12.0, 40.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "sec_damping_time_ms", 15.0, 50.0, 1, 0 } },
     muscle_viscosity_gm, NULL, NULL, NULL, NULL
 };
 
@@ -267,7 +267,7 @@ static void stiffening_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_bone_forefoot = {
     "bone", "forefoot",
     "the leg's compliance at the MP and toe contacts only (the library spreads it over the three by their load shares)",
-    EFFECT_LANDING, 0, 1, { { "leg_stiffness_kn_per_m", 60.0, 250.0, 1, 0 } },
+    EFFECT_LANDING, 0, 1, { { "leg_stiffness_kn_per_m", 50.0, 200.0, 1, 0 } },
     forefoot_gm, NULL, NULL, NULL, NULL
 };
 
@@ -305,13 +305,13 @@ static void latency_gm(gm_spec *s, gm_spec *neural, const double *p)
 const alt_form alt_emd_slow = {
     "emd", "slow_activation",
     "slower activation dynamics: every ramp stretched by 2 tau (its midpoint tau later, its start at once) instead of a pure delay",
-    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 12.0, 40.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 15.0, 40.0, 0, 0 } },
     slow_gm, NULL, NULL, NULL, NULL
 };
 
 const alt_form alt_emd_latency = {
     "emd", "latency_and_dynamics",
     "a third of the delay a latency, the rest slower activation dynamics (the ramps' midpoints tau later)",
-    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 12.0, 40.0, 0, 0 } },
+    EFFECT_LANDING, 0, 1, { { "midpoint_delay_ms", 15.0, 40.0, 0, 0 } },
     latency_gm, NULL, NULL, NULL, NULL
 };

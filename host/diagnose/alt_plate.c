@@ -63,7 +63,7 @@ const alt_form alt_lowpass_rc2 = {
 const alt_form alt_lowpass_average = {
     "plate_lowpass", "moving_average",
     "a centred moving average (zero lag, sinc response) applied to the recorded channels",
-    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "width_ms", 18.0, 45.0, 1, 0 } },
+    EFFECT_LANDING | EFFECT_DROP, 0, 1, { { "width_ms", 20.0, 45.0, 1, 0 } },
     NULL, NULL, NULL, average_chain, NULL
 };
 
@@ -110,7 +110,7 @@ static void per_trial_velocity_misstate(trial_model *m, double *td_offset_s, con
 const alt_form alt_velocity_scale = {
     "td_velocity:vertical", "camera_scale",
     "a camera scale error: every stated velocity and the CoM placement off by one factor",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "scale_error", 0.07, 0.15, 0, 1 } },
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "scale_error", 0.08, 0.16, 0, 1 } },
     NULL, NULL, NULL, NULL, camera_scale_misstate
 };
 
