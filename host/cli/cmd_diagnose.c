@@ -46,7 +46,8 @@ static void help(void)
            "  --effect-sizes    each effect's size against the noise floor over its self-test range\n"
            "                    (with --independent: the independent generator's forms)\n"
            "  --keep DIR        self-test: keep the synthesised trials and each case's report in DIR\n"
-           "  --only TEXT       self-test: only the rows whose name contains TEXT\n");
+           "  --only TEXT       self-test and --effect-sizes --independent: only the rows whose name\n"
+           "                    contains TEXT\n");
 }
 
 static void list_effects(void)
@@ -238,7 +239,7 @@ int cmd_diagnose(int argc, char **argv)
         return rc < 0 ? CLI_OK : rc;
     }
     if (c.sizes) {
-        rc = c.independent ? diag_alt_sizes(stdout, c.o.materiality, c.o.threads)
+        rc = c.independent ? diag_alt_sizes(stdout, c.o.materiality, c.o.threads, c.only)
                            : diag_effect_sizes(stdout, c.o.materiality, c.o.threads);
         return rc == 0 ? CLI_OK : CLI_FAIL;
     }

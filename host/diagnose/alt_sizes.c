@@ -146,7 +146,7 @@ static void print_sizes(FILE *out, const size_job *j, double materiality)
     }
 }
 
-int diag_alt_sizes(FILE *out, double materiality, int threads)
+int diag_alt_sizes(FILE *out, double materiality, int threads, const char *only)
 {
     size_job *j = calloc(1, sizeof *j);
     char dir[512];
@@ -164,7 +164,12 @@ int diag_alt_sizes(FILE *out, double materiality, int threads)
     for (kind = 0; kind < 2; ++kind) {
         for (i = 0; i < alt_form_count && j->n_rows + 3 <= 256; ++i) {
             int lvl;
-            if (!(alt_forms[i]->kinds & (kind ? EFFECT_DROP : EFFECT_LANDING))) {
+            char name[112];
+            char id[96];
+            alt_form_id(id, sizeof id, alt_forms[i]);
+            snprintf(name, sizeof name, "%s%s", kind ? "drop:" : "", id);
+            if (!(alt_forms[i]->kinds & (kind ? EFFECT_DROP : EFFECT_LANDING)) ||
+                (only != NULL && strstr(name, only) == NULL)) {
                 continue;
             }
             for (lvl = 0; lvl < 3; ++lvl) {

@@ -186,7 +186,7 @@ static int perturb_landing(trial_model *tm, const trial_data *t, int i)
     }
 }
 
-#define FLOOR_INPUTS 11
+#define FLOOR_INPUTS DIAG_FLOOR_INPUTS
 
 static void floor_one(void *vctx, int index)
 {
@@ -233,6 +233,9 @@ static void floor_one(void *vctx, int index)
             int k;
             for (k = 0; k < dt->n; ++k) {
                 double d = diag_sim_at(dt, rec, ch, dt->i0 + k) - diag_sim_at(dt, b, ch, dt->i0 + k);
+                if (k < DIAG_SENS_MAX) {
+                    dt->td_sens[input][ch][k] = d; /* this task's own slice */
+                }
                 ss += d * d;
                 n++;
             }

@@ -25,10 +25,12 @@
  * trials), on average by at least half its in-sample gain.
  *
  * Rivals are fitted side by side (run.c, rivals.c): of the candidates that
- * pay, the best is named only when every other leaves at least
- * `rival_margin` x the noise floor more of the gap (the gaps' difference
- * in quadrature, sqrt(gap_B^2 - gap_A^2)), and only when no evidence
- * outside the fit contradicts it (the EMG's timing, the colour of the
+ * pay, the best (A) is named only when every other (B) leaves more of the
+ * gap by a margin — gap_B^2 - gap_A^2 at least `rival_margin` (2) standard
+ * deviations of how much a touchdown within its stated uncertainty, and
+ * the plate's noise, could move that difference (first order, from the
+ * floor's one-sigma runs) — and only when no evidence outside the fit
+ * contradicts it (the EMG's timing, the colour of the
  * plate's own noise, an input error within its stated uncertainty).
  * Otherwise the round says "A or B: these trials cannot tell them apart"
  * and names the trial that would, with the difference the two predict;
@@ -53,6 +55,8 @@
 #define DIAG_MAX_KNOBS 4
 
 enum { DIAG_FZ = 0, DIAG_FY = 1, DIAG_MP = 2 };
+#define DIAG_FLOOR_INPUTS 11   /* touchdown inputs moved by one sigma for the floor */
+#define DIAG_SENS_MAX 512      /* compared samples whose sensitivities are kept (0.5 s at 1 kHz) */
 extern const char *const diag_channel_names[DIAG_N_CH];
 extern const char *const diag_channel_units[DIAG_N_CH];
 
@@ -66,7 +70,9 @@ typedef struct diag_options {
     int refine_evals_per_dim; /* Nelder-Mead evaluations per free parameter (40) */
     int heldout;              /* 1: held-out check when there are >= 2 trials */
     int pair_top;             /* when no single effect pays: pairs of the best N singles (6; 0 = off) */
-    double rival_margin;      /* a rival within this x the floor (in quadrature) leaves it undecided (1.0) */
+    double rival_margin;      /* z: a rival whose gap^2 exceeds the best's by less than z standard deviations
+                                 of what the touchdown's stated uncertainty could do to that difference
+                                 leaves the round undecided (2.0) */
     int n_knobs;
     const effect_def *knobs[DIAG_MAX_KNOBS]; /* base knobs re-fitted with every candidate */
     FILE *progress;           /* one line per step, or NULL */
@@ -91,6 +97,11 @@ typedef struct diag_trial {
     double floor_ch[DIAG_N_CH];/* noise floor per channel, % */
     double floor;              /* combined */
     double noise_pct;          /* the plate noise alone, combined % */
+    /* what each touchdown input, moved by one sigma, does to the base
+     * model's plate series at the compared samples (N, N m): how far a
+     * touchdown within its stated uncertainty could move a comparison
+     * (rivals.c) */
+    double td_sens[DIAG_FLOOR_INPUTS][DIAG_N_CH][DIAG_SENS_MAX];
 } diag_trial;
 
 typedef struct diag_gap {
@@ -125,6 +136,8 @@ typedef struct diag_candidate {
     double phase_gap[DIAG_N_CH]; /* its vertical force's gap left per phase (impact, loading, unloading), % */
     double resid_lag_ms;       /* the time shift its residual still shows (vertical force) */
     double peak_err_pct;       /* its vertical peak against the measured, % (mean over trials) */
+    double rival_sd;           /* a contender after the best: the standard deviation of gap^2 - best gap^2
+                                  under the touchdown's uncertainty (%^2) */
     char verdict[160];
 } diag_candidate;
 

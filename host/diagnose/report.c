@@ -383,10 +383,9 @@ static int cmp_refined(const void *a, const void *b)
 }
 
 /* the refined rivals ranked, with what in the signal sets them apart */
-static void report_rivals(FILE *out, const diag_options *o, const diag_round *rd, const diag_result *res)
+static void report_rivals(FILE *out, const diag_options *o, const diag_round *rd)
 {
     const diag_candidate *c[DIAG_MAX_CAND];
-    double margin = o->rival_margin * res->floor;
     int n = 0;
     int i;
     for (i = 0; i < rd->n_cand; ++i) {
@@ -398,19 +397,24 @@ static void report_rivals(FILE *out, const diag_options *o, const diag_round *rd
         return;
     }
     qsort(c, (size_t)n, sizeof c[0], cmp_refined);
-    fprintf(out, "The rivals side by side (each refitted with every parameter free), best first. A candidate is named "
-                 "only when every other that pays leaves at least %.1f x the noise floor more (%.2f %% in quadrature: "
-                 "sqrt(gap_B^2 - gap_A^2)) and nothing outside the fit contradicts it. Vertical force left per phase "
+    fprintf(out, "The rivals side by side (each refitted with every parameter free), best first. The best is named "
+                 "only when every other that pays leaves more of the gap by %.1f standard deviations of what a "
+                 "touchdown within its stated uncertainty (and the plate noise) could do to the difference (gap_B^2 - "
+                 "gap_A^2, in %%^2), and nothing outside the fit contradicts it. Vertical force left per phase "
                  "(impact 0-30 ms / loading / unloading), the time shift its residual still shows, its peak against "
                  "the measured:\n\n",
-            o->rival_margin, margin);
-    fprintf(out, "| rank | candidate | gap left | beyond the best | impact / loading / unloading | residual shift | "
-                 "peak | outside the fit |\n|---:|---|---:|---:|---|---:|---:|---|\n");
+            o->rival_margin);
+    fprintf(out, "| rank | candidate | gap left | gap^2 beyond the best (sd) | impact / loading / unloading | residual "
+                 "shift | peak | outside the fit |\n|---:|---|---:|---:|---|---:|---:|---|\n");
     for (i = 0; i < n; ++i) {
         double d2 = c[i]->gap * c[i]->gap - c[0]->gap * c[0]->gap;
-        fprintf(out, "| %d | %s | %.2f %% | %.2f %% | %.1f / %.1f / %.1f %% | %+.1f ms | %+.1f %% | %s |\n", i + 1,
-                c[i]->id, c[i]->gap, sqrt(d2 > 0.0 ? d2 : 0.0), c[i]->phase_gap[0], c[i]->phase_gap[1],
-                c[i]->phase_gap[2], c[i]->resid_lag_ms, c[i]->peak_err_pct,
+        char sd[32] = "";
+        if (i > 0 && c[i]->rival_sd > 0.0) {
+            snprintf(sd, sizeof sd, " (%.2f)", c[i]->rival_sd);
+        }
+        fprintf(out, "| %d | %s | %.2f %% | %.2f%s | %.1f / %.1f / %.1f %% | %+.1f ms | %+.1f %% | %s |\n", i + 1,
+                c[i]->id, c[i]->gap, d2, sd, c[i]->phase_gap[0], c[i]->phase_gap[1], c[i]->phase_gap[2],
+                c[i]->resid_lag_ms, c[i]->peak_err_pct,
                 c[i]->contra[0] ? c[i]->contra : (c[i]->sigmas > 0.0 ? "input error outside its uncertainty" : "-"));
     }
     fprintf(out, "\n");
@@ -462,7 +466,7 @@ static void report_round(FILE *out, const diag_options *o, int r, const diag_rou
                  "close held-out trials' gaps too.\n\n",
             rd->null_gap, res->floor, need, rd->neff);
     report_candidates(out, rd);
-    report_rivals(out, o, rd, res);
+    report_rivals(out, o, rd);
     if (rd->accepted) {
         report_added(out, rd, res, eb);
     } else if (rd->n_rivals > 0) {

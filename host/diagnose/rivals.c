@@ -14,12 +14,16 @@
  *                (by more than 3 ms and 3 standard errors) is contradicted.
  *   plate noise  a filter in the plate's chain filters its noise too: the
  *                zeroed plate before touchdown (80 ms, detrended, Fz and
- *                Fy) is white (lag-1 autocorrelation ~0) unless it does. A
- *                plate-chain candidate predicting another autocorrelation
- *                (by more than 0.2 and 3 standard errors) is contradicted.
+ *                Fy) is white (lag-1 autocorrelation ~0) unless it does.
+ *                White noise contradicts a plate-chain candidate whose
+ *                filter would colour it (predicted >= 0.5); noise coloured
+ *                beyond 0.5 (a filter below ~100 Hz at 1 kHz) contradicts a
+ *                model without a plate-chain effect: it cannot be the whole
+ *                explanation. The form of the filter may differ from the
+ *                candidate's, so the size of the colour is not matched.
  *                This relies on the plate's own noise being broadband,
- *                which an amplifier's is; a plate with an anti-alias filter
- *                well above 100 Hz stays near 0.
+ *                which an amplifier's is; an anti-alias filter well above
+ *                100 Hz keeps it below 0.5.
  *   inputs       a misstated touchdown quantity is named only when it is
  *                off by at least 2 x the uncertainty the sidecar states.
  */
@@ -37,7 +41,8 @@
 #define NOISE_T1_S -0.02
 #define EMG_LAG_MAX_MS 25
 #define EMG_LAG_TOL_MS 3.0
-#define NOISE_RHO_TOL 0.2
+#define NOISE_WHITE 0.2        /* below (and within 3 standard errors of 0): white */
+#define NOISE_COLOURED 0.5     /* above (and 3 standard errors from 0): a filter in the chain */
 #define EVIDENCE_SE 3.0        /* standard errors a contradiction needs */
 #define INPUT_MIN_SIGMAS 2.0
 
@@ -366,16 +371,31 @@ static int contradicted_by_emg(diag_candidate *cd, const diag_evidence *ev)
 static int contradicted_by_noise(diag_candidate *cd, const diag_evidence *ev)
 {
     const effect_use *u = own_use(cd);
-    double pred;
-    if (u == NULL || !u->def->in_plate_chain || ev->noise_samples < 40) {
+    double se3 = EVIDENCE_SE * ev->noise_rho1_se;
+    int white = ev->noise_rho1 < fmax(NOISE_WHITE, se3);
+    int coloured = ev->noise_rho1 > NOISE_COLOURED && ev->noise_rho1 > se3;
+    int chain = 0;
+    int i;
+    if (u == NULL || ev->noise_samples < 40) {
         return 0;
     }
-    pred = diag_predicted_rho1(u, ev->noise_var_n2);
-    if (fabs(ev->noise_rho1 - pred) > fmax(NOISE_RHO_TOL, EVIDENCE_SE * ev->noise_rho1_se)) {
+    for (i = 0; i < cd->n_uses; ++i) {
+        chain |= cd->uses[i].def->in_plate_chain;
+    }
+    if (u->def->in_plate_chain && white) {
+        double pred = diag_predicted_rho1(u, ev->noise_var_n2);
+        if (pred >= NOISE_COLOURED) {
+            snprintf(cd->contra, sizeof cd->contra,
+                     "the plate's noise before touchdown is white (lag-1 autocorrelation %.2f); a filter like this in "
+                     "its chain would colour it (%.2f)",
+                     ev->noise_rho1, pred);
+            return 1;
+        }
+    } else if (!chain && coloured) {
         snprintf(cd->contra, sizeof cd->contra,
-                 "the plate's noise before touchdown has a lag-1 autocorrelation of %.2f; a filter like this in its "
-                 "chain would make it %.2f",
-                 ev->noise_rho1, pred);
+                 "the plate's noise before touchdown is coloured (lag-1 autocorrelation %.2f): its chain filters, "
+                 "which a model without a plate filter does not explain",
+                 ev->noise_rho1);
         return 1;
     }
     return 0;
@@ -603,17 +623,73 @@ static int contenders(diag_round *rd, diag_trial *trials, int n_trials, const di
     return n;
 }
 
-/* a and the contenders after it that it does not beat by the margin */
-static int rivals_of(diag_candidate **c, int n, int a, double margin_pct, int *rival, int max)
+/* How much a touchdown within its stated uncertainty (and the plate's
+ * noise) could move the comparison of two fitted models: the difference of
+ * their set gaps^2 changes, to first order, by (2/T) sum over the samples of
+ * w (a - b) delta when the data move by delta, w the gap's weight of the
+ * sample ((100 / peak)^2 / (samples x channels)). Each of the trial's 11
+ * one-sigma inputs is an independent delta (diag_trial.td_sens), each trial
+ * its own; the noise is white. Returns the standard deviation, in %^2. */
+static double spread_of_difference(const diag_candidate *a, const diag_candidate *b, const diag_trial *trials,
+                                   int n_trials, sim_record *ra, sim_record *rb)
 {
+    double var = 0.0;
+    int t;
+    for (t = 0; t < n_trials; ++t) {
+        const diag_trial *dt = &trials[t];
+        const trial_data *d = dt->data;
+        const double noise[DIAG_N_CH] = { d->noise_fz_n, d->noise_fy_n, d->noise_m_nm };
+        double proj[DIAG_FLOOR_INPUTS];
+        diag_gap g;
+        int nch = 0;
+        int ch, i, k;
+        diag_eval_uses(dt, a->uses, a->n_uses, &g, ra);
+        diag_eval_uses(dt, b->uses, b->n_uses, &g, rb);
+        for (ch = 0; ch < DIAG_N_CH; ++ch) {
+            nch += dt->scale[ch] > 0.0;
+        }
+        memset(proj, 0, sizeof proj);
+        for (ch = 0; ch < DIAG_N_CH && nch > 0; ++ch) {
+            int n = dt->n < DIAG_SENS_MAX ? dt->n : DIAG_SENS_MAX;
+            double w = dt->scale[ch] > 0.0 ? 1e4 / (dt->scale[ch] * dt->scale[ch] * n * nch) : 0.0;
+            for (k = 0; k < n && w > 0.0; ++k) {
+                double diff = diag_sim_at(dt, ra, ch, dt->i0 + k) - diag_sim_at(dt, rb, ch, dt->i0 + k);
+                if (!d->valid[dt->i0 + k]) {
+                    continue;
+                }
+                for (i = 0; i < DIAG_FLOOR_INPUTS; ++i) {
+                    proj[i] += w * diff * dt->td_sens[i][ch][k];
+                }
+                var += (2.0 * w * diff * noise[ch] / n_trials) * (2.0 * w * diff * noise[ch] / n_trials);
+            }
+        }
+        for (i = 0; i < DIAG_FLOOR_INPUTS; ++i) {
+            var += (2.0 * proj[i] / n_trials) * (2.0 * proj[i] / n_trials);
+        }
+    }
+    return sqrt(var);
+}
+
+/* a and the contenders after it that it does not beat: their gap^2 exceeds
+ * a's by less than z standard deviations of what the touchdown's stated
+ * uncertainty could do to that difference */
+static int rivals_of(diag_candidate **c, int n, int a, double z, const diag_trial *trials, int n_trials, int *rival,
+                     int max)
+{
+    sim_record *ra = malloc(sizeof *ra);
+    sim_record *rb = malloc(sizeof *rb);
     int m = 0;
     int i;
-    for (i = a + 1; i < n && m < max; ++i) {
+    for (i = a + 1; i < n && m < max && ra != NULL && rb != NULL; ++i) {
         double d2 = c[i]->gap * c[i]->gap - c[a]->gap * c[a]->gap;
-        if (sqrt(d2 > 0.0 ? d2 : 0.0) < margin_pct) {
+        double sd = spread_of_difference(c[a], c[i], trials, n_trials, ra, rb);
+        c[i]->rival_sd = sd;
+        if (d2 < z * sd) {
             rival[m++] = i;
         }
     }
+    free(ra);
+    free(rb);
     return m;
 }
 
@@ -648,7 +724,7 @@ int decide_round(diag_round *rd, diag_trial *trials, int n_trials, const diag_op
     int a;
     for (a = 0; a < n && a < 2; ++a) {
         int rv[3];
-        int n_rv = rivals_of(c, n, a, o->rival_margin * floor_set, rv, 3);
+        int n_rv = rivals_of(c, n, a, o->rival_margin, trials, n_trials, rv, 3);
         if (n_rv > 0) {
             undecided(rd, c, a, rv, n_rv, trials, n_trials, floor_set);
             return 0;

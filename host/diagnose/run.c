@@ -30,7 +30,7 @@ void diag_options_defaults(diag_options *o)
     o->refine_evals_per_dim = 40;
     o->heldout = 1;
     o->pair_top = 6;
-    o->rival_margin = 1.0;
+    o->rival_margin = 2.0;
 }
 
 void diag_progress(const diag_options *o, const char *fmt, ...)
@@ -83,8 +83,9 @@ static int cmp_by_bic(const void *a, const void *b)
 }
 
 /* refine the best few with every parameter free: the refine_top best of
- * the screen, and any other the screen puts within the rivals' margin of
- * the best (a rival must be fitted as well as the winner to be judged) */
+ * the screen, and any other the screen puts within a noise floor (in
+ * quadrature) of the best (a rival must be fitted as well as the winner to
+ * be judged) */
 static void refine_best(diag_round *rd, diag_candidate **order, int n_order, diag_trial *trials, int n_trials,
                         const diag_options *o, double floor_set, double bic_null, long *calls)
 {
@@ -94,8 +95,7 @@ static void refine_best(diag_round *rd, diag_candidate **order, int n_order, dia
     if (n_order == 0) {
         return;
     }
-    reach = sqrt(order[0]->screen_gap * order[0]->screen_gap +
-                 (o->rival_margin * floor_set) * (o->rival_margin * floor_set));
+    reach = sqrt(order[0]->screen_gap * order[0]->screen_gap + floor_set * floor_set);
     for (i = 0; i < n_order && i < REFINE_MAX; ++i) {
         diag_candidate *cd = order[i];
         if (i >= o->refine_top && !(cd->screen_gap <= reach)) {
@@ -188,9 +188,24 @@ static int n_effects(const effect_use *m, int n)
     return k;
 }
 
+/* the plate's noise shows a filter in its chain that only model[i] explains */
+static int noise_needs(const diag_result *res, const effect_use *model, int n_model, int i)
+{
+    int others = 0;
+    int j;
+    if (!model[i].def->in_plate_chain || !(res->ev.noise_rho1 > 0.5 && res->ev.noise_rho1 > 3.0 * res->ev.noise_rho1_se)) {
+        return 0;
+    }
+    for (j = 0; j < n_model; ++j) {
+        others += j != i && model[j].def->in_plate_chain;
+    }
+    return others == 0;
+}
+
 /* Backward check: with two or more effects added, each in turn is taken
  * out and the rest refitted; one whose removal leaves the gap within the
- * materiality (it no longer pays once the others are in) goes. */
+ * materiality (it no longer pays once the others are in) goes — unless the
+ * evidence outside the fit needs it (a plate filter the noise shows). */
 static int prune(diag_result *res, effect_use *model, int *n_model, diag_trial *trials, int n_trials,
                  const diag_options *o, long *calls)
 {
@@ -207,7 +222,7 @@ static int prune(diag_result *res, effect_use *model, int *n_model, diag_trial *
         effect_use without[TM_MAX_USES];
         int m = 0;
         int j;
-        if (model[i].def->kinds & EFFECT_KNOB) {
+        if ((model[i].def->kinds & EFFECT_KNOB) || noise_needs(res, model, *n_model, i)) {
             continue;
         }
         for (j = 0; j < *n_model; ++j) {

@@ -12,6 +12,9 @@
 #include <string.h>
 
 #define SCREEN_MAX_POINTS 64 /* per candidate: 7 for one parameter, 4 x 4 for two */
+/* the candidates polished: the best of the grid (the rest keep their best
+ * grid point; refinement only ever takes the best few) */
+#define POLISH_TOP 12
 
 typedef struct screen_point {
     int cand;
@@ -165,41 +168,91 @@ static void add_start(screen_work *w, int cand, const screen_point *p)
     w->pol_cand[w->n_polish++] = cand;
 }
 
-/* the best grid point of each candidate, and a second start: the best
- * point that is a local minimum of the grid two steps from the best */
-static void pick_starts(screen_work *w, diag_round *rd)
+/* the rank of candidate i's best grid objective among all candidates' */
+static int grid_rank(const diag_round *rd, int i)
+{
+    int rank = 0;
+    int j;
+    for (j = 0; j < rd->n_cand; ++j) {
+        rank += j != i && rd->cand[j].why_not == NULL && rd->cand[j].fit_value < rd->cand[i].fit_value;
+    }
+    return rank;
+}
+
+/* a candidate left at its best grid point: its gap there */
+static void keep_grid(screen_work *w, diag_candidate *cd, int i, const screen_point *p, int k_null, double bic_null,
+                      diag_round *rd)
+{
+    fit_ctx c = w->ctx[i];
+    fit_to_uses(&c, p->x, c.uses);
+    cd->screen_gap = fit_gap(&c);
+    cd->gap = cd->screen_gap;
+    cd->n_uses = c.n_uses;
+    memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
+    cd->k_params = k_null + cd->def->n_params;
+    cd->gain = rd->null_gap - cd->gap;
+    cd->dbic = fit_bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
+}
+
+/* the best grid point of each candidate (fit_value = its objective) */
+static void best_points(screen_work *w, diag_round *rd, int *best_pt)
 {
     int i;
     int k;
     for (i = 0; i < rd->n_cand; ++i) {
+        best_pt[i] = -1;
+        rd->cand[i].fit_value = INFINITY;
+        for (k = 0; k < w->n_pts && rd->cand[i].why_not == NULL; ++k) {
+            if (w->pts[k].cand == i && isfinite(w->pts[k].obj) && w->pts[k].obj < rd->cand[i].fit_value) {
+                rd->cand[i].fit_value = w->pts[k].obj;
+                best_pt[i] = k;
+            }
+        }
+    }
+}
+
+/* a second start: the best grid point that is a local minimum of the
+ * grid two steps from the best one (-1: none) */
+static int second_valley(const screen_work *w, int i, int bi)
+{
+    double second = INFINITY;
+    int si = -1;
+    int k;
+    for (k = 0; k < w->n_pts; ++k) {
+        if (w->pts[k].cand == i && k != bi && isfinite(w->pts[k].obj) && w->pts[k].obj < second &&
+            grid_far(&w->pts[bi], &w->pts[k], &w->ctx[i]) && grid_local_min(w, k, &w->ctx[i])) {
+            second = w->pts[k].obj;
+            si = k;
+        }
+    }
+    return si;
+}
+
+/* the polish starts of the POLISH_TOP best candidates; the rest keep
+ * their best grid point */
+static void pick_starts(screen_work *w, diag_round *rd, int k_null, double bic_null)
+{
+    int best_pt[DIAG_MAX_CAND];
+    int i;
+    best_points(w, rd, best_pt);
+    for (i = 0; i < rd->n_cand; ++i) {
         diag_candidate *cd = &rd->cand[i];
-        double best = INFINITY;
-        double second = INFINITY;
-        int bi = -1;
-        int si = -1;
+        int si;
         if (cd->why_not != NULL) {
             continue;
         }
-        for (k = 0; k < w->n_pts; ++k) {
-            if (w->pts[k].cand == i && isfinite(w->pts[k].obj) && w->pts[k].obj < best) {
-                best = w->pts[k].obj;
-                bi = k;
-            }
-        }
-        cd->screen_gap = INFINITY; /* set by the polish (the grid ranks by the fit objective) */
-        if (bi < 0) {
+        if (best_pt[i] < 0) {
+            cd->screen_gap = INFINITY;
             snprintf(cd->verdict, sizeof cd->verdict, "every screened run failed");
             continue;
         }
-        for (k = 0; k < w->n_pts; ++k) {
-            if (w->pts[k].cand == i && k != bi && isfinite(w->pts[k].obj) && w->pts[k].obj < second &&
-                grid_far(&w->pts[bi], &w->pts[k], &w->ctx[i]) && grid_local_min(w, k, &w->ctx[i])) {
-                second = w->pts[k].obj;
-                si = k;
-            }
+        if (grid_rank(rd, i) >= POLISH_TOP) {
+            keep_grid(w, cd, i, &w->pts[best_pt[i]], k_null, bic_null, rd);
+            continue;
         }
-        cd->fit_value = best;
-        add_start(w, i, &w->pts[bi]);
+        cd->screen_gap = INFINITY; /* set by the polish (the grid ranks by the fit objective) */
+        add_start(w, i, &w->pts[best_pt[i]]);
+        si = second_valley(w, i, best_pt[i]);
         if (si >= 0) {
             add_start(w, i, &w->pts[si]);
         }
@@ -244,7 +297,7 @@ int screen_round(diag_round *rd, diag_trial *trials, int n_trials, const diag_op
     list_candidates(w, rd, trials, n_trials);
     diag_parallel(screen_one, w, w->n_pts, o->threads);
     *calls += w->n_pts;
-    pick_starts(w, rd);
+    pick_starts(w, rd, k_null, bic_null);
     diag_parallel(polish_one, w, w->n_polish, o->threads);
     *calls += w->n_polish;
     n_order = take_polished(w, rd, k_null, bic_null, order);

@@ -1,0 +1,81 @@
+#!/bin/sh
+# The independent generator of the hidden-effect self-test (issue 13,
+# host/diagnose/alt.h): it shares no code with the effect library it tests
+# (checked on the object files, with a planted violation that must be
+# caught), `landing synth --alt` writes what it says, and the reduced
+# alternate-form matrix (`diagnose --self-test --independent --cases 1`)
+# runs with the acceptance printed.
+. tests/sh/lib.inc
+
+D=$T_TMP
+OBJ=$BUILD/obj/1/host/diagnose
+
+# --- independence: no alt_*.o calls into the library -----------------------
+# the library's symbols: every effect's, input's and knob's definition and
+# the helpers of effects.c (effect_*)
+lib_refs() { nm -u "$@" 2>/dev/null | grep -E ' U (effect_|input_|knob_)' ; }
+if ls "$OBJ"/alt_*.o >/dev/null 2>&1; then
+    refs=$(lib_refs "$OBJ"/alt_*.o)
+    if [ -z "$refs" ]; then pass "the generator's objects reference nothing of the effect library"; else
+        fail "the generator's objects reference the effect library" "$refs"; fi
+else
+    fail "the generator's objects are built" "no $OBJ/alt_*.o"
+fi
+# planted: a copy of a generator file that calls the library's low-pass must be caught
+cp host/diagnose/alt_plate.c "$D/planted.c"
+cat >> "$D/planted.c" <<'EOF'
+void planted_lowpass(sim_record *r);
+void planted_lowpass(sim_record *r) { effect_lowpass_record(r, 20.0); }
+EOF
+if ${CC:-cc} -std=c99 -I. -Ihost/diagnose -c "$D/planted.c" -o "$D/planted.o" 2>"$D/cc.err"; then
+    if [ -n "$(lib_refs "$D/planted.o")" ]; then pass "  ... a planted call into the library is caught"; else
+        fail "  ... a planted call into the library is caught" "the check found nothing in planted.o"; fi
+else
+    fail "  ... the planted copy compiles" "$(head -c 400 "$D/cc.err")"
+fi
+
+# --- landing synth --alt ----------------------------------------------------
+expect_status "synth --list-alt lists the forms" 0 "$LANDING" synth --list-alt --out "$D/x.log"
+n=$(grep -c '^| [a-z_:]*@[a-z0-9_]* |' "$T_TMP/out")
+if [ "$n" -ge 30 ]; then pass "  ... every form ($n)"; else fail "  ... every form" "got $n lines"; fi
+expect_status "synth --alt with an unknown form is a usage error" 2 "$LANDING" synth --out "$D/x.log" --alt no_such@form
+expect_status "synth --alt with too many parameters is a usage error" 2 \
+    "$LANDING" synth --out "$D/x.log" --alt plate_lowpass@butter4_causal=30,2
+expect_status "synth --alt with a parameter that is not a number is a usage error" 2 \
+    "$LANDING" synth --out "$D/x.log" --alt plate_lowpass@butter4_causal=thirty
+expect_status "synth --alt together with --effect is a usage error" 2 \
+    "$LANDING" synth --out "$D/x.log" --alt plate_lowpass@butter4_causal=30 --effect mat_mass=2
+expect_status "synth --alt writes a trial with a causal 4th-order 30 Hz plate filter" 0 \
+    "$LANDING" synth --out "$D/lp.log" --trial handspring --wobble no --alt plate_lowpass@butter4_causal=30 --seed 3
+expect_grep "  ... the sidecar names the form as what is hidden" "$D/lp.log.ini" '^effects = plate_lowpass@butter4_causal '
+expect_grep "  ... and how it differs, with its parameter" "$D/lp.log.ini" '^hidden = plate_lowpass@butter4_causal: .*cutoff_hz = 30'
+expect_status "  ... the log replays through the HAL" 0 "$LANDING" replay "$D/lp.log" --strict
+expect_status "synth --alt misstates an input: the sidecar's velocity is not the truth" 0 \
+    "$LANDING" synth --out "$D/v.log" --trial handspring --wobble no --alt td_velocity:vertical@per_trial=0.5 --seed 3
+v=$(sed -n 's/^vertical_velocity_mps = \([0-9.]*\) .*/\1/p' "$D/v.log.ini")
+if awk -v v="$v" 'BEGIN { exit !(v > 6.2 + 0.25 && v < 6.2 + 0.75) }'; then pass "  ... stated $v m/s for the true 6.2"; else
+    fail "  ... stated velocity" "got '$v', wanted 6.2 + 0.3..0.7"; fi
+expect_status "synth --alt clock offset: the stated touchdown moves, the plate does not" 0 \
+    "$LANDING" synth --out "$D/c.log" --trial handspring --wobble no --alt clock_offset@drift=8 --seed 3
+t_c=$(sed -n 's/^touchdown_t_us = \([0-9]*\) .*/\1/p' "$D/c.log.ini")
+t_p=$(sed -n 's/^touchdown_t_us = \([0-9]*\) .*/\1/p' "$D/v.log.ini")
+if [ $((t_c - t_p)) -eq 4000 ]; then pass "  ... by 4000 us (trial 0 of a drifting clock: half the offset)"; else
+    fail "  ... stated touchdown moved" "by $((t_c - t_p)) us"; fi
+
+# --- the reduced alternate-form matrix ----------------------------------------
+expect_status "diagnose --effect-sizes --independent runs" 0 \
+    nice "$LANDING" diagnose --effect-sizes --independent --only drop:mat_mass --threads 2
+expect_grep "  ... with the sizes of a drop form" "$T_TMP/out" '^\| mat_mass@foam_split \| drop \| 4 \|'
+nice "$LANDING" diagnose --self-test --independent --cases 1 --threads 2 >"$D/ind.md" 2>"$D/ind.err"
+rc=$?
+if [ "$(head -n 1 "$D/ind.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
+    pass "independent self-test: the header (today's and 'undecided')"; else fail "independent self-test header" "got: $(head -n 1 "$D/ind.md")"; fi
+for row in plate_lowpass@butter4_causal shock_delay@dispersive mat_mass@foam_split strength:ankle@angle_curve \
+    td_velocity:vertical@camera_scale plate_gain@fz_channel none drop:mat_layer@kelvin_voigt drop:none; do
+    if grep -q "^$row,1," "$D/ind.md"; then pass "  ... row $row"; else fail "  ... row $row"; fi
+done
+expect_grep "  ... the confusion matrix, with its undecided column" "$D/ind.md" '^\| hidden \\ named \|.* undecided \|| nothing \|'
+grep -E '^(- |Run time)' "$D/ind.md" | sed 's/^/    /'
+if grep -q '^- PASS' "$D/ind.md" && [ "$rc" -eq 0 ]; then pass "  ... the acceptance criteria are met"; else
+    fail "  ... the acceptance criteria are met (exit $rc)" "$(grep -E '^- ' "$D/ind.md" | head -n 12)"; fi
+finish

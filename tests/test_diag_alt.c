@@ -1,0 +1,258 @@
+/*
+ * test_diag_alt.c — the independent generator of the hidden-effect
+ * self-test (host/diagnose/alt.h): its filters against their textbook
+ * responses, its size draws, and that every form changes what it claims to
+ * change (the load series, the plate's electronics, or what the sidecar
+ * states) and nothing at zero size.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "host/diagnose/alt.h"
+#include "host/diagnose/model_spec.h"
+#include "check.h"
+
+#define N 4000
+
+static double y[N];
+
+/* amplitude of a sine of f_hz after a filter, in steady state */
+static double gain_at(void (*filter)(double *, long, double, double, int), double fc, int order, double f_hz)
+{
+    const double dt = 1e-3;
+    double amp = 0.0;
+    int k;
+    for (k = 0; k < N; ++k) {
+        y[k] = sin(2.0 * M_PI * f_hz * k * dt);
+    }
+    filter(y, N, dt, fc, order);
+    for (k = N / 2; k < N; ++k) {
+        amp = fmax(amp, fabs(y[k]));
+    }
+    return amp;
+}
+
+static void test_filters(void)
+{
+    int k;
+    TEST_CASE("causal Butterworth: unit gain at DC, 1/sqrt(2) at the cut-off, 1/sqrt(1 + 4^(2n)) two octaves up");
+    CHECK_NEAR(gain_at(alt_butter_causal, 30.0, 4, 1.0), 1.0, 1e-3);
+    CHECK_NEAR(gain_at(alt_butter_causal, 30.0, 4, 30.0), 1.0 / sqrt(2.0), 0.01);
+    CHECK_NEAR(gain_at(alt_butter_causal, 30.0, 2, 30.0), 1.0 / sqrt(2.0), 0.01);
+    /* the bilinear transform warps frequency: a few per cent at 120 Hz of 1 kHz */
+    CHECK_NEAR(gain_at(alt_butter_causal, 30.0, 4, 120.0), 1.0 / sqrt(1.0 + pow(4.0, 8.0)), 0.002);
+    CHECK_NEAR(gain_at(alt_butter_causal, 30.0, 2, 120.0), 1.0 / sqrt(1.0 + pow(4.0, 4.0)), 0.01);
+    TEST_CASE("causal Butterworth lags: a 4th-order's group delay at low frequency is 2.613 / (2 pi fc)");
+    for (k = 0; k < N; ++k) {
+        y[k] = k < 100 ? 0.0 : (k < 600 ? (k - 100) * 1.0 : 500.0); /* a ramp: the output trails it by the delay */
+    }
+    alt_butter_causal(y, N, 1e-3, 20.0, 4);
+    CHECK_NEAR(300.0 - y[400], 1e3 * 2.6131 / (2.0 * M_PI * 20.0), 0.3);
+    TEST_CASE("two RC stages: half the amplitude at the corner, settled on the first value");
+    CHECK_NEAR(gain_at(alt_rc_causal, 40.0, 2, 40.0), 0.5, 0.01);
+    for (k = 0; k < 100; ++k) {
+        y[k] = 7.0;
+    }
+    alt_rc_causal(y, 100, 1e-3, 40.0, 2);
+    CHECK_NEAR(y[50], 7.0, 1e-12);
+    TEST_CASE("moving average: a constant stays, a symmetric pulse keeps its peak where it was (zero lag)");
+    for (k = 0; k < 200; ++k) {
+        y[k] = 3.0 + exp(-0.5 * ((k - 100) / 8.0) * ((k - 100) / 8.0));
+    }
+    alt_moving_average(y, 200, 1e-3, 0.021);
+    CHECK(y[100] > y[99] && y[100] > y[101]);
+    CHECK_NEAR(y[5], 3.0, 1e-9);
+    TEST_CASE("dispersive delay: the impulse response's centroid is the mean delay, and it spreads");
+    for (k = 0; k < N; ++k) {
+        y[k] = k == 10 ? 1.0 : 0.0;
+    }
+    alt_dispersive_delay(y, N, 5e-4, 0.006, 4);
+    {
+        double m0 = 0.0, m1 = 0.0, peak = 0.0;
+        for (k = 0; k < N; ++k) {
+            m0 += y[k];
+            m1 += k * y[k];
+            peak = fmax(peak, y[k]);
+        }
+        CHECK_NEAR(m0, 1.0, 1e-9);
+        CHECK_NEAR((m1 / m0 - 10.0) * 5e-4, 0.006, 1e-6);
+        CHECK(peak < 0.2);
+    }
+    TEST_CASE("pure delay: the series shifted, zero before");
+    for (k = 0; k < 100; ++k) {
+        y[k] = 1.0 + k;
+    }
+    alt_pure_delay(y, 100, 1e-3, 0.005);
+    CHECK(y[3] == 0.0);
+    CHECK_NEAR(y[50], 46.0, 1e-12);
+}
+
+static void test_draws(void)
+{
+    int i;
+    int k;
+    TEST_CASE("draws: inside each form's range, case i of n in the i-th stratum, either sign where asked");
+    for (i = 0; i < alt_form_count; ++i) {
+        const alt_form *f = alt_forms[i];
+        int neg = 0;
+        int idx;
+        for (idx = 0; idx < 10; ++idx) {
+            double p[ALT_MAX_PARAMS];
+            alt_draw(f, 99 + (unsigned long long)idx, idx, 10, p);
+            for (k = 0; k < f->n_params; ++k) {
+                double v = f->param[k].either_sign ? fabs(p[k]) : p[k];
+                CHECK_MSG(v >= f->param[k].lo && v <= f->param[k].hi, "%s@%s %s = %g outside", f->hides, f->name,
+                          f->param[k].name, p[k]);
+                neg += p[k] < 0.0;
+            }
+            if (!f->param[0].log_scale) {
+                double lo = f->param[0].lo + (f->param[0].hi - f->param[0].lo) * idx / 10.0;
+                double hi = f->param[0].lo + (f->param[0].hi - f->param[0].lo) * (idx + 1) / 10.0;
+                double v = f->param[0].either_sign ? fabs(p[0]) : p[0];
+                CHECK_MSG(v >= lo - 1e-12 && v <= hi + 1e-12, "%s@%s: case %d not in its stratum", f->hides, f->name,
+                          idx);
+            }
+        }
+        CHECK_MSG(f->param[0].either_sign ? neg > 0 && neg < 10 : neg == 0, "%s@%s: signs", f->hides, f->name);
+    }
+}
+
+static trial_model base_of(int drop)
+{
+    model_spec s;
+    trial_model tm;
+    if (drop) {
+        model_spec_default_drop(&s, "model.1");
+        s.v_down_mps = 5.25;
+    } else {
+        model_spec_default_landing(&s, "back-somersault", 3);
+        s.wobble = 0;
+    }
+    model_spec_build(&s, &tm);
+    tm.use_double = 1;
+    return tm;
+}
+
+static int series_differ(const sim_record *a, const sim_record *b)
+{
+    int k;
+    for (k = 0; k < a->n && k < b->n; ++k) {
+        if (a->fz_n[k] != b->fz_n[k] || a->fy_n[k] != b->fy_n[k] || a->mfz_nm[k] != b->mfz_nm[k]) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static int stated_differ(const trial_model *a, const trial_model *b, double offset_s)
+{
+    return offset_s != 0.0 || memcmp(&a->gm.td, &b->gm.td, sizeof a->gm.td) != 0 ||
+           a->drop.v_down_mps != b->drop.v_down_mps;
+}
+
+/* a chain form's change of a raw plate record: a ramp on every channel */
+static int chain_changes(const alt_form *f, const double *p)
+{
+    static double ch[SYNTH_N_PLATE][600];
+    static double tau[600];
+    synth_raw raw;
+    int c;
+    int k;
+    int changed = 0;
+    memset(&raw, 0, sizeof raw);
+    raw.n = 600;
+    raw.dt_s = 1e-3;
+    raw.tau_s = tau;
+    raw.zero_n = 100;
+    for (c = 0; c < SYNTH_N_PLATE; ++c) {
+        raw.plate[c] = ch[c];
+        for (k = 0; k < 600; ++k) {
+            tau[k] = (k - 500) * 1e-3;
+            ch[c][k] = 20.0 + (k > 500 ? 3000.0 * sin((k - 500) * 0.03) : 0.0);
+        }
+    }
+    f->chain(&raw, p);
+    for (k = 0; k < 600; ++k) {
+        changed |= ch[2][k] != 20.0 + (k > 500 ? 3000.0 * sin((k - 500) * 0.03) : 0.0);
+    }
+    return changed;
+}
+
+static void test_forms(void)
+{
+    static alt_trial at;
+    static sim_record plain;
+    int i;
+    int kind;
+    TEST_CASE("every form: it runs, stays finite, and changes what it says it changes");
+    for (kind = 0; kind < 2; ++kind) {
+        trial_model base = base_of(kind);
+        alt_where w = { 1, 5 };
+        char err[300];
+        trial_model_run(&base, &plain);
+        for (i = 0; i < alt_form_count; ++i) {
+            const alt_form *f = alt_forms[i];
+            double p[ALT_MAX_PARAMS];
+            int changed;
+            if (!(f->kinds & (kind ? EFFECT_DROP : EFFECT_LANDING))) {
+                continue;
+            }
+            alt_draw(f, 3, 0, 1, p);
+            CHECK_MSG(alt_prepare(&at, f, p, &base, &w, err, sizeof err) == 0, "%s", err);
+            CHECK_MSG(at.rec.finite, "%s@%s: not finite", f->hides, f->name);
+            changed = series_differ(&plain, &at.rec) ||
+                      stated_differ(&base, &at.stated, at.alter.stated_td_offset_s) ||
+                      (f->chain != NULL && chain_changes(f, p));
+            CHECK_MSG(changed, "%s@%s changes nothing", f->hides, f->name);
+            CHECK_MSG(strstr(at.note, f->name) != NULL && at.alter.hidden_id != NULL, "%s@%s: no note", f->hides,
+                      f->name);
+        }
+    }
+    TEST_CASE("alt_find: every form by its id; unknown ids refused");
+    for (i = 0; i < alt_form_count; ++i) {
+        char id[96];
+        alt_form_id(id, sizeof id, alt_forms[i]);
+        CHECK_MSG(alt_find(id) == alt_forms[i], "%s", id);
+    }
+    CHECK(alt_find("plate_lowpass@no_such_form") == NULL);
+    CHECK(alt_find("") == NULL);
+}
+
+static void test_coverage(void)
+{
+    int e;
+    int v;
+    TEST_CASE("every effect and variant the self-test hides has at least two forms here (inputs: velocity, gain, clock)");
+    for (e = 0; e < effect_count; ++e) {
+        const effect_def *d = effect_table[e];
+        int nv = d->n_variants > 0 ? d->n_variants : 1;
+        for (v = 0; v < nv; ++v) {
+            char id[64];
+            int forms = 0;
+            int i;
+            effect_id(id, sizeof id, d, v);
+            if ((d->kinds & EFFECT_INPUT) ? strcmp(id, "td_velocity:vertical") != 0 && strcmp(id, "plate_gain") != 0 &&
+                                                strcmp(id, "clock_offset") != 0 && strcmp(id, "plate_offset") != 0
+                                          : strcmp(id, "strength:hip") == 0) {
+                continue; /* inputs the matrix does not hide; hip strength is below the floor (README) */
+            }
+            for (i = 0; i < alt_form_count; ++i) {
+                const char *h = alt_forms[i]->hides;
+                size_t len = strlen(h);
+                forms += strcmp(h, id) == 0 || (strchr(h, ':') == NULL && strncmp(h, id, len) == 0 && id[len] == ':');
+            }
+            CHECK_MSG(forms >= 2, "%s: %d form(s)", id, forms);
+        }
+    }
+}
+
+int main(void)
+{
+    test_filters();
+    test_draws();
+    test_forms();
+    test_coverage();
+    return test_summary("test_diag_alt");
+}
