@@ -31,10 +31,14 @@ if [ "$n" -ge 5 ]; then pass "$n stored trials"; else fail "stored trials: only 
 expect_status "diagnose back-somersault (nothing hidden)" 0 "$LANDING" diagnose --trial "$R/back-somersault.log" --threads 2
 expect_grep "diagnose back-somersault: nothing missing" "$T_TMP/out" "^Nothing is missing beyond noise"
 
+# one landing with its plate 7 ms late: a wave through the mat or a clock offset between the
+# kinematics and the plate look the same in the plate forces, and one trial's EMG (the only
+# other clock) cannot time it to better than ~2 ms: undecided, both sized
 expect_status "diagnose back-somersault-delay7ms" 0 "$LANDING" diagnose --trial "$R/back-somersault-delay7ms.log" --threads 2
-expect_grep "diagnose delay7ms: shock delay named" "$T_TMP/out" "^- \*\*shock-transmission delay through the mat\*\*"
-d_ms=$(sed -n 's/^- \*\*shock-transmission delay.*feels the contact \([0-9.]*\) ms late.*/\1/p' "$T_TMP/out")
-if [ -n "$d_ms" ] && awk -v d="$d_ms" 'BEGIN { exit !(d >= 6.3 && d <= 7.7) }'; then pass "diagnose delay7ms: sized $d_ms ms (7 +- 10 %)"
+expect_grep "diagnose delay7ms: shock delay or clock offset, undecided" "$T_TMP/out" \
+    "^\*\*Undecided: (shock_delay or clock_offset|clock_offset or shock_delay): these trials cannot tell them apart"
+d_ms=$(sed -n 's/^| shock_delay | delay_ms = \([0-9.]*\) | .*/\1/p' "$T_TMP/out" | head -n 1)
+if [ -n "$d_ms" ] && awk -v d="$d_ms" 'BEGIN { exit !(d >= 6.3 && d <= 7.7) }'; then pass "diagnose delay7ms: the delay sized $d_ms ms (7 +- 10 %)"
 else fail "diagnose delay7ms: size" "got '$d_ms' ms"; fi
 
 expect_status "diagnose handspring, base ankle T0 138 N m" 0 "$LANDING" diagnose --trial "$R/handspring.log" \
