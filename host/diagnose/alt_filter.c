@@ -10,6 +10,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "host/model/series.h"
+
 typedef struct section {
     double b0, b1, b2, a1, a2; /* normalised by a0 */
     double x1, x2, y1, y2;
@@ -127,22 +129,12 @@ void alt_dispersive_delay(double *y, long n, double dt_s, double delay_s, int st
 
 void alt_pure_delay(double *y, long n, double dt_s, double delay_s)
 {
-    double s = delay_s / dt_s;
     long k;
-    if (!(s > 0.0)) {
+    if (!(delay_s > 0.0)) {
         return;
     }
     /* from the end backwards: every source lies at a lower index */
     for (k = n - 1; k >= 0; --k) {
-        double x = (double)k - s;
-        long i = (long)floor(x);
-        double f = x - (double)i;
-        if (i < 0) {
-            y[k] = (i == -1) ? f * y[0] : 0.0;
-        } else if (i + 1 < n) {
-            y[k] = y[i] + f * (y[i + 1] - y[i]);
-        } else {
-            y[k] = y[n - 1];
-        }
+        y[k] = series_at(y, (int)n, dt_s, (double)k * dt_s - delay_s);
     }
 }

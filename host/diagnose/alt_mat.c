@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "host/model/series.h"
+
 /* a vertical chain, landing mat or drop mat: ground - spring[0] - mass[0]
  * - spring[1] - ... - spring[n-1] - the contact */
 typedef struct chain {
@@ -224,22 +226,12 @@ static void load_dependent_one(const double *src, double *dst, const double *fz,
         double t0 = t - tau0_s;
         double load = 0.0;
         double tau;
-        double x;
-        long i;
         if (t0 >= 0.0) {
             long j = (long)(t0 / dt_s);
             load = fabs(fz[j < n ? j : n - 1]);
         }
         tau = tau0_s / (1.0 + load / LOAD_DELAY_REF_N);
-        x = (t - tau) / dt_s;
-        i = (long)floor(x);
-        if (x < 0.0) {
-            dst[k] = 0.0;
-        } else if (i + 1 < n) {
-            dst[k] = src[i] + (x - (double)i) * (src[i + 1] - src[i]);
-        } else {
-            dst[k] = src[n - 1];
-        }
+        dst[k] = series_at(src, (int)n, dt_s, t - tau);
     }
 }
 
