@@ -182,6 +182,7 @@ typedef struct diag_result {
     int n_undecided;                    /* the last round's rivals it could not tell apart */
     char undecided[4][64];
     char tell_apart[600];
+    char stopped[200];                  /* why the rounds stopped after an addition ("": a round's reason) */
     int n_pruned;                       /* added, then taken out: no longer paid with the others in */
     char pruned[2][64];
     diag_evidence ev;

@@ -3,8 +3,14 @@
 #                            Markdown with the confusion matrix: build/diag/selftest.md
 #   make diag-selftest-full  the full matrix (10 cases a row, every pair, 3 of
 #                            each thesis case): build/diag/selftest-full.{md,csv}
+#   make diag-selftest-independent       the alternate-form matrix (every form of the
+#                            independent generator, host/diagnose/alt.h, one case each;
+#                            make test runs it): build/diag/selftest-independent.{md,csv}
+#   make diag-selftest-independent-full  10 cases a form: build/diag/selftest-independent-full.{md,csv}
 #   make diag-sizes          each effect's size against the noise floor over its
 #                            self-test range: build/diag/effect-sizes.md
+#   make diag-sizes-independent  the same for the generator's forms:
+#                            build/diag/effect-sizes-independent.md
 #   make diag-demo           the thesis's own case (section 5.2.2): three SYNTHETIC
 #                            landings made with the force-plate ankle strength (255 N m)
 #                            diagnosed against a base with the one-leg value (138 N m):
@@ -14,7 +20,8 @@
 DIAG_DIR := $(BUILD)/diag
 DIAG_THREADS ?= 2
 
-.PHONY: diag-selftest diag-selftest-full diag-sizes diag-demo
+.PHONY: diag-selftest diag-selftest-full diag-selftest-independent diag-selftest-independent-full diag-sizes \
+    diag-sizes-independent diag-demo
 
 diag-selftest: all
 	@mkdir -p $(DIAG_DIR)
@@ -26,6 +33,25 @@ diag-selftest-full: all
 	nice $(BUILD)/landing diagnose --self-test --full --threads $(DIAG_THREADS) > $(DIAG_DIR)/selftest-full.md; \
 	    rc=$$?; sed -n '1,/^$$/p' $(DIAG_DIR)/selftest-full.md > $(DIAG_DIR)/selftest-full.csv; \
 	    cat $(DIAG_DIR)/selftest-full.md; exit $$rc
+
+diag-selftest-independent: all
+	@mkdir -p $(DIAG_DIR)
+	nice $(BUILD)/landing diagnose --self-test --independent --cases 1 --threads $(DIAG_THREADS) \
+	    > $(DIAG_DIR)/selftest-independent.md; \
+	    rc=$$?; sed -n '1,/^$$/p' $(DIAG_DIR)/selftest-independent.md > $(DIAG_DIR)/selftest-independent.csv; \
+	    cat $(DIAG_DIR)/selftest-independent.md; exit $$rc
+
+diag-selftest-independent-full: all
+	@mkdir -p $(DIAG_DIR)
+	nice $(BUILD)/landing diagnose --self-test --independent --full --threads $(DIAG_THREADS) \
+	    > $(DIAG_DIR)/selftest-independent-full.md; \
+	    rc=$$?; sed -n '1,/^$$/p' $(DIAG_DIR)/selftest-independent-full.md > $(DIAG_DIR)/selftest-independent-full.csv; \
+	    cat $(DIAG_DIR)/selftest-independent-full.md; exit $$rc
+
+diag-sizes-independent: all
+	@mkdir -p $(DIAG_DIR)
+	nice $(BUILD)/landing diagnose --effect-sizes --independent --threads $(DIAG_THREADS) \
+	    2>/dev/null | tee $(DIAG_DIR)/effect-sizes-independent.md
 
 diag-sizes: all
 	@mkdir -p $(DIAG_DIR)

@@ -567,7 +567,8 @@ static void conclude_added(FILE *out, const diag_result *res, const effect_base 
     }
     fprintf(out, "\n%s the gap from %.2f %% to %.2f %% (noise floor %.2f %%); after %s, %s.\n\n",
             res->n_added > 1 ? "Together they close" : "It closes", res->gap_before, res->gap_after, res->floor,
-            res->n_added > 1 ? "them" : "it", res->round[res->n_rounds - 1].reason);
+            res->n_added > 1 ? "them" : "it",
+            res->stopped[0] ? res->stopped : res->round[res->n_rounds - 1].reason);
     for (i = 0; i < res->n_pruned; ++i) {
         fprintf(out, "Taken out again: %s — once the effects after it were in the model it no longer paid for "
                      "itself (it had soaked up part of their misfit).\n\n",

@@ -320,6 +320,13 @@ static void run_rounds(const diag_options *o, diag_trial *trials, int n_trials, 
         if (prune(res, model, n_model, trials, n_trials, o, calls)) {
             break; /* a misnamed effect was taken out: what is left stands, and the search stops */
         }
+        if (w->gap < o->materiality * res->floor) {
+            /* no candidate can close materiality x the floor of what is left */
+            snprintf(res->stopped, sizeof res->stopped,
+                     "the gap left (%.2f %%) is within %.1f x the noise floor (%.2f %%): nothing more can pay", w->gap,
+                     o->materiality, res->floor);
+            break;
+        }
     }
 }
 
