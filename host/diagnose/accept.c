@@ -11,6 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* a later effect must close at least this share of the gap that is left */
+#define LATER_SHARE 0.5
+
 void refine_all_free(diag_candidate *cd, const diag_round *rd, diag_trial *trials, int n_trials,
                      const diag_options *o, double bic_null, long *calls)
 {
@@ -29,10 +32,21 @@ void refine_all_free(diag_candidate *cd, const diag_round *rd, diag_trial *trial
     cd->dbic = fit_bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
 }
 
+/* an effect (not a knob) is in the round's model already */
+static int after_an_effect(const diag_round *rd)
+{
+    int i;
+    for (i = 0; i < rd->n_null_uses; ++i) {
+        if (!(rd->null_uses[i].def->kinds & EFFECT_KNOB)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
 int passes_size(diag_candidate *cd, diag_round *rd, const diag_options *o, double floor_set, double best_single)
 {
     double need = o->materiality * floor_set;
-    (void)rd;
     if (!(cd->dbic < 0.0)) {
         snprintf(cd->verdict, sizeof cd->verdict,
                  "does not pay: BIC %+.1f (the added parameters cost more than they explain)", cd->dbic);
@@ -47,6 +61,15 @@ int passes_size(diag_candidate *cd, diag_round *rd, const diag_options *o, doubl
     if (cd->is_pair && cd->gain - best_single < need) {
         snprintf(cd->verdict, sizeof cd->verdict,
                  "the pair closes only %.2f %% points more than its better member alone", cd->gain - best_single);
+        return 0;
+    }
+    /* after an effect is in: what the effects added leave includes their
+     * own form's misfit, spread over the landing; a real further effect
+     * accounts for most of what is left, not a slice of it */
+    if (after_an_effect(rd) && cd->gain < LATER_SHARE * rd->null_gap) {
+        snprintf(cd->verdict, sizeof cd->verdict,
+                 "closes %.2f of the %.2f %% left: less than half of it (it would soak up the misfit of what is in)",
+                 cd->gain, rd->null_gap);
         return 0;
     }
     return 1;

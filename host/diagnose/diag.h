@@ -34,9 +34,11 @@
  * plate's own noise, an input error within its stated uncertainty).
  * Otherwise the round says "A or B: these trials cannot tell them apart"
  * and names the trial that would, with the difference the two predict;
- * nothing is added. After the rounds, an added effect that no longer pays
- * once the others are in the model is taken out again (a second effect
- * must not just soak up the misfit of a misnamed first).
+ * nothing is added. A later effect must also close at least half of the
+ * gap that is left (what the effects in leave includes their own form's
+ * misfit, which a further effect would only soak up), and an added effect
+ * that no longer pays once the others are in the model is taken out again
+ * (a second effect must not just soak up the misfit of a misnamed first).
  */
 #ifndef LM_DIAGNOSE_DIAG_H
 #define LM_DIAGNOSE_DIAG_H

@@ -94,6 +94,10 @@ typedef struct effect_def {
     /* 1: the effect acts in the plate's own chain (what the plate reports),
      * so it filters the plate's noise too; 0: in the mat or the body */
     int in_plate_chain;
+    /* 1: the variants are alternative forms of one effect (a filter zero
+     * phase or causal): a model holds one of them at most; 0: they are
+     * places (strength at the ankle and at the knee can both be off) */
+    int variants_exclusive;
 } effect_def;
 
 /* One effect in use: which, which variant, its parameter values. */

@@ -672,7 +672,10 @@ static double spread_of_difference(const diag_candidate *a, const diag_candidate
 
 /* a and the contenders after it that it does not beat: their gap^2 exceeds
  * a's by less than z standard deviations of what the touchdown's stated
- * uncertainty could do to that difference */
+ * uncertainty could do to that difference, or by less than a tenth of a's
+ * own gap^2 (the fits' own precision: Nelder-Mead from a grid stops at a
+ * few per cent of the gap) */
+#define RIVAL_FIT_PRECISION 0.1
 static int rivals_of(diag_candidate **c, int n, int a, double z, const diag_trial *trials, int n_trials, int *rival,
                      int max)
 {
@@ -684,7 +687,7 @@ static int rivals_of(diag_candidate **c, int n, int a, double z, const diag_tria
         double d2 = c[i]->gap * c[i]->gap - c[a]->gap * c[a]->gap;
         double sd = spread_of_difference(c[a], c[i], trials, n_trials, ra, rb);
         c[i]->rival_sd = sd;
-        if (d2 < z * sd) {
+        if (d2 < z * sd || d2 < RIVAL_FIT_PRECISION * c[a]->gap * c[a]->gap) {
             rival[m++] = i;
         }
     }

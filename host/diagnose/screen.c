@@ -53,15 +53,16 @@ static void polish_one(void *vw, int i)
     w->pol_gap[i] = isfinite(w->pol_obj[i]) ? fit_gap(c) : INFINITY;
 }
 
+/* the (effect, variant) is in the model already, or another form of it */
 static int in_model(const diag_round *rd, const diag_trial *trials, const effect_def *d, int v)
 {
     int present = 0;
     int i;
     for (i = 0; i < rd->n_null_uses; ++i) {
-        present |= rd->null_uses[i].def == d && rd->null_uses[i].variant == v;
+        present |= rd->null_uses[i].def == d && (rd->null_uses[i].variant == v || d->variants_exclusive);
     }
     for (i = 0; i < trials[0].base.n_uses; ++i) {
-        present |= trials[0].base.use[i].def == d && trials[0].base.use[i].variant == v;
+        present |= trials[0].base.use[i].def == d && (trials[0].base.use[i].variant == v || d->variants_exclusive);
     }
     return present;
 }
