@@ -11,7 +11,8 @@
  *                recorded EMG's lag behind the base model's activation is
  *                measured (maximum likelihood on the raw EMG, all channels
  *                and trials together); a candidate predicting another lag
- *                (by more than 3 ms and 3 standard errors) is contradicted.
+ *                (by more than 3 ms and 4 bootstrap standard errors, which
+ *                is about 3 of its observed spread) is contradicted.
  *   plate noise  a filter in the plate's chain filters its noise too: the
  *                zeroed plate before touchdown (80 ms, detrended, Fz and
  *                Fy) is white (lag-1 autocorrelation ~0) unless it does.
@@ -44,6 +45,10 @@
 #define NOISE_WHITE 0.2        /* below (and within 3 standard errors of 0): white */
 #define NOISE_COLOURED 0.5     /* above (and 3 standard errors from 0): a filter in the chain */
 #define EVIDENCE_SE 3.0        /* standard errors a contradiction needs */
+/* the EMG lag's bootstrap error understates its spread: on 12 sets of three
+ * effect-free SYNTHETIC landings the lag scattered by 2.0 ms against a
+ * bootstrap error of 1.5 ms; 4 bootstrap errors ~ 3 of the observed */
+#define EMG_EVIDENCE_SE 4.0
 #define INPUT_MIN_SIGMAS 2.0
 
 /* ---------------------------------------------------- plate noise --- */
@@ -359,7 +364,7 @@ static int contradicted_by_emg(diag_candidate *cd, const diag_evidence *ev)
             pred += cd->uses[i].def->emg_lag_ms(cd->uses[i].p);
         }
     }
-    if (fabs(ev->emg_lag_ms - pred) > fmax(EMG_LAG_TOL_MS, EVIDENCE_SE * ev->emg_lag_se_ms)) {
+    if (fabs(ev->emg_lag_ms - pred) > fmax(EMG_LAG_TOL_MS, EMG_EVIDENCE_SE * ev->emg_lag_se_ms)) {
         snprintf(cd->contra, sizeof cd->contra,
                  "the EMG is %.1f ms late against the model's activation (+-%.1f); %s predicts %.1f ms", ev->emg_lag_ms,
                  ev->emg_lag_se_ms, cd->id, pred);

@@ -225,7 +225,7 @@ static void classify(const st_row *r, st_case *c)
 {
     int i;
     int all_expected = 1;
-    int want = r->form != NULL ? 1 : (r->kind == ROW_INPUT ? 1 : r->n_hidden);
+    int want = (r->form != NULL || r->kind == ROW_INPUT || r->kind == ROW_THESIS_ANKLE) ? 1 : r->n_hidden;
     if (c->error[0] != '\0') {
         c->verdict = V_ERROR;
         return;

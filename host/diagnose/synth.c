@@ -385,6 +385,9 @@ typedef struct synth_job {
     sim_record *rec;              /* the plate series after touchdown */
     const sim_record *plate;      /* rec, or the alteration's */
     gm_spec neural;               /* landing: the ramps the EMG follows */
+    double emg_lag_s;             /* the truth's effects move the EMG this much later (a clock offset) */
+    int n_chain;                  /* the truth's effects in the plate's own chain: run on the raw */
+    effect_use chain[TM_MAX_USES];/*   channels, noise included, not on the load */
     trial_model stated;
     rng r;
     long pre, n;
@@ -398,9 +401,32 @@ typedef struct synth_job {
     long frames, saturated;
 } synth_job;
 
+/* The truth's effects as a real rig would show them: one in the plate's
+ * chain (a filter) acts on what the plate puts out, its noise included,
+ * so it is taken out of the model run and applied to the raw channels
+ * (job_chain); one that moves the plate's clock moves the EMG too. */
+static void split_uses(synth_job *j, trial_model *run)
+{
+    int i;
+    *run = *j->truth;
+    run->n_uses = 0;
+    for (i = 0; i < j->truth->n_uses; ++i) {
+        const effect_use *u = &j->truth->use[i];
+        if (u->def->emg_lag_ms != NULL) {
+            j->emg_lag_s += 1e-3 * u->def->emg_lag_ms(u->p);
+        }
+        if (u->def->in_plate_chain && u->def->post != NULL) {
+            j->chain[j->n_chain++] = *u;
+        } else {
+            run->use[run->n_uses++] = *u;
+        }
+    }
+}
+
 static int job_plate_series(synth_job *j, char *err, size_t err_size)
 {
     const trial_model *truth = j->truth;
+    trial_model run;
     if (j->alt != NULL && j->alt->rec != NULL) {
         j->plate = j->alt->rec;
     } else {
@@ -409,7 +435,8 @@ static int job_plate_series(synth_job *j, char *err, size_t err_size)
             snprintf(err, err_size, "out of memory");
             return -1;
         }
-        if (trial_model_run(truth, j->rec) != 0) {
+        split_uses(j, &run);
+        if (trial_model_run(&run, j->rec) != 0) {
             snprintf(err, err_size, "the model run failed (non-finite output): nothing written");
             return -1;
         }
@@ -480,11 +507,53 @@ static void job_fill(synth_job *j)
         j->raw.plate[4][k] = sens->bias_moment_nm[1] + sens->noise_moment_nm * rng_gauss(&j->r);
         j->raw.plate[5][k] = sens->bias_moment_nm[2] + sens->noise_moment_nm * rng_gauss(&j->r);
         for (c = 0; c < SYNTH_N_EMG; ++c) {
-            double a = (j->truth->kind == EFFECT_LANDING) ? synth_neural_activation(&j->neural, emg_muscle[c], tau)
-                                                          : 0.0;
+            double a = (j->truth->kind == EFFECT_LANDING)
+                           ? synth_neural_activation(&j->neural, emg_muscle[c], tau - j->emg_lag_s)
+                           : 0.0;
             j->emg[c][k] = synth_emg_sigma_uv(sens, c, a) * rng_gauss(&j->r);
         }
     }
+}
+
+/* two raw channels through a chain effect's post, from their first value
+ * (the post's series start from the unloaded plate, 0) */
+static void chain_pair(const effect_use *u, double *a, double *b, double *c, long n, sim_record *r)
+{
+    double *ch[3] = { a, b, c };
+    double *rs[3] = { r->fz_n, r->fy_n, r->mfz_nm };
+    double base[3];
+    int m;
+    long k;
+    memset(r, 0, sizeof *r);
+    r->n = (int)n;
+    r->dt_s = SAMPLE_US * 1e-6;
+    r->finite = 1;
+    for (m = 0; m < 3; ++m) {
+        base[m] = ch[m][0];
+        for (k = 0; k < n; ++k) {
+            rs[m][k] = ch[m][k] - base[m];
+        }
+    }
+    u->def->post(r, u->variant, u->p);
+    for (m = 0; m < 3; ++m) {
+        for (k = 0; k < n; ++k) {
+            ch[m][k] = rs[m][k] + base[m];
+        }
+    }
+}
+
+static void job_chain(synth_job *j)
+{
+    sim_record *r;
+    int i;
+    if (j->n_chain == 0 || j->n > SIMREC_MAX || (r = malloc(sizeof *r)) == NULL) {
+        return;
+    }
+    for (i = 0; i < j->n_chain; ++i) {
+        chain_pair(&j->chain[i], j->raw.plate[2], j->raw.plate[1], j->raw.plate[3], j->n, r);
+        chain_pair(&j->chain[i], j->raw.plate[0], j->raw.plate[4], j->raw.plate[5], j->n, r);
+    }
+    free(r);
 }
 
 static int job_write_log(synth_job *j, FILE *out)
@@ -556,6 +625,7 @@ int synth_write_alt(const trial_model *truth, const synth_sensor *sens, const sy
     rc = job_setup(&j, meta, err, err_size);
     if (rc == 0) {
         job_fill(&j);
+        job_chain(&j);
         if (alt != NULL && alt->chain != NULL) {
             alt->chain(alt->chain_ctx, &j.raw);
         }

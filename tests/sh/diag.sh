@@ -1,9 +1,11 @@
 #!/bin/sh
 # The missing-effect workflow from the command line (issue 7): landing synth
 # writes SYNTHETIC recorded trials, landing diagnose names what is hidden in
-# them, and the reduced hidden-effect self-test meets the acceptance
-# criteria (>= 90 % of hidden single effects named, <= 10 % false alarms,
-# gap left <= 50 % when named). The full matrix: make diag-selftest-full.
+# them, and the reduced hidden-effect self-test in the library's own forms
+# (the regression check of issue 13) meets its acceptance criteria (>= 90 %
+# of hidden single effects named, <= 10 % false alarms, gap left <= 50 %
+# when named). The full matrix: make diag-selftest-full. The alternate-form
+# matrix of the independent generator: tests/sh/diag_alt.sh.
 . tests/sh/lib.inc
 
 D=$T_TMP
@@ -47,7 +49,7 @@ expect_grep "  ... the report says the trials are synthetic" "$D/report.md" 'SYN
 expect_grep "  ... locates the disagreement by channel and phase" "$D/report.md" '^\| [a-z.-]+\.log \| (vertical force|horizontal force|moment about the MP) \| (impact|loading|unloading)'
 expect_grep "  ... adds strength at the ankle" "$D/report.md" '^\*\*Added: strength error at one joint\*\* .*ankle plantar-flexor strength x0\.6'
 expect_grep "  ... with a held-out check" "$D/report.md" 'held-out check passed'
-expect_grep "  ... and stops there" "$D/report.md" '^Nothing more is added'
+expect_grep "  ... and stops there" "$D/report.md" '(^Nothing more is added|nothing more can pay)'
 for f in extended.ini gaps.svg overlay-1-back.log.svg; do
     if [ -s "$D/res/$f" ]; then pass "diagnose wrote $f"; else fail "diagnose wrote $f"; fi
 done
@@ -71,10 +73,11 @@ expect_status "diagnose --effect-sizes runs" 0 "$LANDING" diagnose --effect-size
 expect_status "diagnose --self-test (reduced matrix, one case per row) meets the acceptance criteria" 0 \
     nice "$LANDING" diagnose --self-test --cases 1 --threads 2
 cp "$T_TMP/out" "$D/selftest.md"
-if [ "$(head -n 1 "$D/selftest.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct" ]; then
+if [ "$(head -n 1 "$D/selftest.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
     pass "self-test header is exact"; else fail "self-test header" "got: $(head -n 1 "$D/selftest.md")"; fi
 for row in none mat_mass mat_layer shock_delay horiz_nonlin wobble tendon strength:ankle strength:knee heel_pad \
-    joint_damping bone emd plate_lowpass 'strength:ankle+shock_delay' drop:mat_mass; do
+    joint_damping bone emd plate_lowpass:zero_phase plate_lowpass:causal 'strength:ankle+shock_delay' drop:mat_mass \
+    td_velocity:vertical plate_gain clock_offset; do
     if grep -q "^$row,[0-9]" "$D/selftest.md"; then pass "self-test has row $row"; else fail "self-test has row $row"; fi
 done
 expect_grep "the thesis's ankle case is found and sized" "$D/selftest.md" '^thesis:ankle_strength_138_vs_255,1,1,0,0,'

@@ -37,7 +37,7 @@ const effect_def input_plate_gain = {
     "section 3.3 (force plate, its calibration), section 4.2.23 (plate data)",
     EFFECT_LANDING | EFFECT_DROP | EFFECT_INPUT,
     1,
-    { { "gain_factor", "plate reading / load", 0.7, 1.4, 1.05, 1.2, 1.0, 1.0, 0 } },
+    { { "gain_factor", "plate reading / load", 0.7, 1.4, 1.12, 1.3, 1.0, 1.0, 0 } },
     0, { NULL },
     NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 0
 };
