@@ -39,13 +39,6 @@ static const effect_use *cand_use(const diag_candidate *c)
     return NULL;
 }
 
-static int by_pct_desc(const void *a, const void *b)
-{
-    const diag_shape *x = a;
-    const diag_shape *y = b;
-    return (x->pct < y->pct) - (x->pct > y->pct);
-}
-
 static void run_model(const diag_trial *dt, const effect_use *uses, int n, sim_record *rec)
 {
     diag_gap g;
@@ -230,13 +223,9 @@ static void report_base(FILE *out, const diag_options *o, diag_trial *trials, in
             o->materiality);
 }
 
-static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, const diag_result *res, sim_record *rec)
+static void report_gap_table(FILE *out, diag_trial *trials, int n_trials, const diag_result *res)
 {
-    diag_shape all[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
-    int owner[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
-    int n_all = 0;
     int i;
-    int k;
     fprintf(out, "## 1. Where the base model disagrees with the trials\n\n");
     fprintf(out, "| trial | vertical force | horizontal force | moment about the MP | combined | noise floor |\n");
     fprintf(out, "|---|---:|---:|---:|---:|---:|\n");
@@ -262,6 +251,16 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
     } else {
         fprintf(out, "\n\n");
     }
+}
+
+/* the eight largest disagreements over every trial, channel and phase */
+static void report_largest(FILE *out, diag_trial *trials, int n_trials, sim_record *rec)
+{
+    static diag_shape all[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
+    int owner[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
+    int n_all = 0;
+    int i;
+    int k;
     for (i = 0; i < n_trials; ++i) {
         diag_shape sh[DIAG_N_CH * DIAG_N_PHASES];
         int n;
@@ -272,7 +271,6 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
             all[n_all++] = sh[k];
         }
     }
-    /* sort with the owners alongside: a simple selection order */
     fprintf(out, "The largest disagreements (channel and phase of the landing: impact = first 30 ms, loading = to the "
                  "vertical force peak, unloading = after it):\n\n");
     fprintf(out, "| trial | channel | phase (ms) | RMS | %% of peak | what it looks like |\n|---|---|---|---:|---:|---|\n");
@@ -280,9 +278,7 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
         int best = k;
         int j;
         for (j = k + 1; j < n_all; ++j) {
-            if (all[j].pct > all[best].pct) {
-                best = j;
-            }
+            best = all[j].pct > all[best].pct ? j : best;
         }
         if (best != k) {
             diag_shape ts = all[k];
@@ -296,36 +292,48 @@ static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, con
                 diag_channel_names[all[k].ch], diag_phase_names[all[k].phase], 1e3 * all[k].t0_s, 1e3 * all[k].t1_s,
                 all[k].rms, diag_channel_units[all[k].ch], all[k].pct, all[k].words);
     }
-    (void)by_pct_desc;
     fprintf(out, "\n");
-    if (trials[0].base.kind == EFFECT_LANDING) {
-        fprintf(out, "EMG envelopes against the model's (neural) activation: RMS difference in %% MVC over the "
-                     "window, and in brackets what the envelope's own noise explains (its relative spread before "
-                     "touchdown at the level the model predicts):\n\n");
-        fprintf(out, "| trial |");
+}
+
+static void report_emg(FILE *out, diag_trial *trials, int n_trials)
+{
+    int i;
+    int k;
+    fprintf(out, "EMG envelopes against the model's (neural) activation: RMS difference in %% MVC over the "
+                 "window, and in brackets what the envelope's own noise explains (its relative spread before "
+                 "touchdown at the level the model predicts):\n\n");
+    fprintf(out, "| trial |");
+    for (k = 0; k < TRIAL_N_EMG; ++k) {
+        fprintf(out, " %s |", emg_label[k]);
+    }
+    fprintf(out, "\n|---|");
+    for (k = 0; k < TRIAL_N_EMG; ++k) {
+        fprintf(out, "---:|");
+    }
+    fprintf(out, "\n");
+    for (i = 0; i < n_trials; ++i) {
+        double rms[TRIAL_N_EMG], noise[TRIAL_N_EMG], lag[TRIAL_N_EMG];
+        diag_emg(&trials[i], NULL, 0, rms, noise, lag);
+        fprintf(out, "| %s |", trials[i].data->name);
         for (k = 0; k < TRIAL_N_EMG; ++k) {
-            fprintf(out, " %s |", emg_label[k]);
-        }
-        fprintf(out, "\n|---|");
-        for (k = 0; k < TRIAL_N_EMG; ++k) {
-            fprintf(out, "---:|");
+            if (isnan(rms[k])) {
+                fprintf(out, " - |");
+            } else {
+                fprintf(out, " %.1f (%.1f) |", rms[k], noise[k]);
+            }
         }
         fprintf(out, "\n");
-        for (i = 0; i < n_trials; ++i) {
-            double rms[TRIAL_N_EMG], noise[TRIAL_N_EMG], lag[TRIAL_N_EMG];
-            diag_emg(&trials[i], NULL, 0, rms, noise, lag);
-            fprintf(out, "| %s |", trials[i].data->name);
-            for (k = 0; k < TRIAL_N_EMG; ++k) {
-                if (isnan(rms[k])) {
-                    fprintf(out, " - |");
-                } else {
-                    fprintf(out, " %.1f (%.1f) |", rms[k], noise[k]);
-                }
-            }
-            fprintf(out, "\n");
-        }
-        fprintf(out, "\nWhere the EMG agrees but the forces do not, the activation timing is not the problem: what "
-                     "the muscles do with it is (strength, tendon, delay of force after EMG).\n\n");
+    }
+    fprintf(out, "\nWhere the EMG agrees but the forces do not, the activation timing is not the problem: what "
+                 "the muscles do with it is (strength, tendon, delay of force after EMG).\n\n");
+}
+
+static void report_disagreement(FILE *out, diag_trial *trials, int n_trials, const diag_result *res, sim_record *rec)
+{
+    report_gap_table(out, trials, n_trials, res);
+    report_largest(out, trials, n_trials, rec);
+    if (trials[0].base.kind == EFFECT_LANDING) {
+        report_emg(out, trials, n_trials);
     }
 }
 

@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "synth.h"
@@ -98,16 +99,14 @@ static void describe(diag_shape *s, int ch)
     }
 }
 
-int diag_shapes(const diag_trial *dt, const sim_record *r, diag_shape out[DIAG_N_CH * DIAG_N_PHASES])
+/* the phases' bounds: impact (the first 30 ms, or to the peak if sooner),
+ * loading (to the vertical force peak), unloading */
+static void phase_bounds(const diag_trial *dt, double tb[DIAG_N_PHASES + 1])
 {
     const trial_data *t = dt->data;
     int a = dt->i0;
     int b = dt->i0 + dt->n;
     int kpeak = a;
-    double tb[DIAG_N_PHASES + 1];
-    int n_out = 0;
-    int ch;
-    int ph;
     int k;
     for (k = a; k < b; ++k) {
         if (t->valid[k] && t->fz_n[k] > t->fz_n[kpeak]) {
@@ -118,131 +117,175 @@ int diag_shapes(const diag_trial *dt, const sim_record *r, diag_shape out[DIAG_N
     tb[1] = fmin(IMPACT_END_S, t->t_s[kpeak]);
     tb[2] = fmax(tb[1], t->t_s[kpeak]);
     tb[3] = t->t_s[b - 1] + 1e-6;
+}
+
+/* one channel in one phase: the samples [lo, hi) and the model there */
+typedef struct phase_view {
+    const trial_data *t;
+    const sim_record *r;
+    const double *m;           /* measured */
+    double sim[TRIAL_MAX_SAMPLES];
+    int ch, lo, hi;
+    double ss;                 /* squared difference, valid samples */
+    int n;
+} phase_view;
+
+/* size, bias and gain; 0 when too few samples */
+static int phase_size(phase_view *v, diag_shape *s, double scale)
+{
+    double sb = 0.0, sms = 0.0, sss = 0.0, e = 0.0;
+    int k;
+    v->ss = 0.0;
+    v->n = 0;
+    for (k = v->lo; k < v->hi; ++k) {
+        v->sim[k] = rec_at(v->r, v->ch, v->t->t_s[k]);
+        if (!v->t->valid[k]) {
+            continue;
+        }
+        v->ss += (v->m[k] - v->sim[k]) * (v->m[k] - v->sim[k]);
+        sb += v->m[k] - v->sim[k];
+        sms += v->m[k] * v->sim[k];
+        sss += v->sim[k] * v->sim[k];
+        v->n++;
+    }
+    if (v->n < 5) {
+        return 0;
+    }
+    s->rms = sqrt(v->ss / v->n);
+    s->pct = 100.0 * s->rms / scale;
+    s->bias = sb / v->n;
+    s->gain = sss > 0.0 ? sms / sss : 1.0;
+    for (k = v->lo; k < v->hi; ++k) {
+        if (v->t->valid[k]) {
+            double d = v->m[k] - s->gain * v->sim[k];
+            e += d * d;
+        }
+    }
+    s->gain_explains = v->ss > 0.0 ? 1.0 - sqrt(e / v->ss) : 0.0;
+    return 1;
+}
+
+/* the time shift of the model that fits best, on a 0.5 ms grid */
+static void phase_lag(const phase_view *v, diag_shape *s)
+{
+    double best = v->ss;
+    double tau;
+    int k;
+    for (tau = -LAG_MAX_MS; tau <= LAG_MAX_MS + 1e-9; tau += 0.5) {
+        double e = 0.0;
+        for (k = v->lo; k < v->hi; ++k) {
+            if (v->t->valid[k]) {
+                double d = v->m[k] - rec_at(v->r, v->ch, v->t->t_s[k] - 1e-3 * tau);
+                e += d * d;
+            }
+        }
+        if (e < best) {
+            best = e;
+            s->lag_ms = tau;
+        }
+    }
+    s->lag_explains = v->ss > 0.0 ? 1.0 - sqrt(best / v->ss) : 0.0;
+}
+
+/* a peak of one without a peak of the other within 5 ms: +1 measured-only, -1 model-only */
+static void phase_peaks(const phase_view *v, diag_shape *s, double scale)
+{
+    double pmt[16], pmv[16], pst[16], psv[16];
+    int npm = peaks(v->m, v->t->t_s, v->lo, v->hi, PEAK_PROMINENCE * scale, pmt, pmv, 16);
+    int nps = peaks(v->sim, v->t->t_s, v->lo, v->hi, PEAK_PROMINENCE * scale, pst, psv, 16);
+    int k;
+    int j;
+    for (k = 0; k < npm && s->peak_missing == 0; ++k) {
+        int found = 0;
+        for (j = 0; j < nps; ++j) {
+            found |= fabs(pst[j] - pmt[k]) <= PEAK_MATCH_S;
+        }
+        if (!found) {
+            s->peak_missing = 1;
+            s->peak_t_s = pmt[k];
+            s->peak_value = pmv[k];
+        }
+    }
+    for (k = 0; k < nps && s->peak_missing == 0; ++k) {
+        int found = 0;
+        for (j = 0; j < npm; ++j) {
+            found |= fabs(pmt[j] - pst[k]) <= PEAK_MATCH_S;
+        }
+        if (!found) {
+            s->peak_missing = -1;
+            s->peak_t_s = pst[k];
+            s->peak_value = psv[k];
+        }
+    }
+}
+
+/* an oscillation: the difference (less its mean) changing sign often */
+static void phase_oscillation(const phase_view *v, diag_shape *s)
+{
+    int changes = 0;
+    int last_sign = 0;
+    int k;
+    for (k = v->lo; k < v->hi; ++k) {
+        double d = v->m[k] - v->sim[k] - s->bias;
+        int sg = (fabs(d) < 0.3 * s->rms) ? 0 : (d > 0 ? 1 : -1);
+        if (sg != 0 && last_sign != 0 && sg != last_sign) {
+            changes++;
+        }
+        if (sg != 0) {
+            last_sign = sg;
+        }
+    }
+    if (changes >= 4) {
+        s->osc_hz = changes / (2.0 * (v->t->t_s[v->hi - 1] - v->t->t_s[v->lo]));
+    }
+}
+
+int diag_shapes(const diag_trial *dt, const sim_record *r, diag_shape out[DIAG_N_CH * DIAG_N_PHASES])
+{
+    const trial_data *t = dt->data;
+    phase_view *v = malloc(sizeof *v);
+    double tb[DIAG_N_PHASES + 1];
+    int n_out = 0;
+    int ch;
+    int ph;
+    int k;
+    if (v == NULL) {
+        return 0;
+    }
+    phase_bounds(dt, tb);
     for (ch = 0; ch < DIAG_N_CH; ++ch) {
-        const double *m = meas_of(t, ch);
         if (dt->scale[ch] <= 0.0) {
             continue;
         }
         for (ph = 0; ph < DIAG_N_PHASES; ++ph) {
             diag_shape *s = &out[n_out];
-            double ss = 0.0, sb = 0.0, sms = 0.0, sss = 0.0;
-            int n = 0;
-            int lo = -1;
-            int hi = -1;
-            double best;
-            double tau;
-            double sim[TRIAL_MAX_SAMPLES];
-            double pmt[16], pmv[16], pst[16], psv[16];
-            int npm;
-            int nps;
-            int changes = 0;
-            int last_sign = 0;
             memset(s, 0, sizeof *s);
             s->ch = ch;
             s->phase = ph;
             s->t0_s = tb[ph];
             s->t1_s = tb[ph + 1];
-            for (k = a; k < b; ++k) {
+            v->t = t;
+            v->r = r;
+            v->m = meas_of(t, ch);
+            v->ch = ch;
+            v->lo = v->hi = -1;
+            for (k = dt->i0; k < dt->i0 + dt->n; ++k) {
                 if (t->t_s[k] >= tb[ph] && t->t_s[k] < tb[ph + 1]) {
-                    if (lo < 0) {
-                        lo = k;
-                    }
-                    hi = k + 1;
+                    v->lo = v->lo < 0 ? k : v->lo;
+                    v->hi = k + 1;
                 }
             }
-            if (lo < 0 || hi - lo < 5) {
+            if (v->lo < 0 || v->hi - v->lo < 5 || !phase_size(v, s, dt->scale[ch])) {
                 continue;
             }
-            for (k = lo; k < hi; ++k) {
-                sim[k] = rec_at(r, ch, t->t_s[k]);
-                if (!t->valid[k]) {
-                    continue;
-                }
-                ss += (m[k] - sim[k]) * (m[k] - sim[k]);
-                sb += m[k] - sim[k];
-                sms += m[k] * sim[k];
-                sss += sim[k] * sim[k];
-                n++;
-            }
-            if (n < 5) {
-                continue;
-            }
-            s->rms = sqrt(ss / n);
-            s->pct = 100.0 * s->rms / dt->scale[ch];
-            s->bias = sb / n;
-            /* time shift of the model that fits best */
-            best = ss;
-            for (tau = -LAG_MAX_MS; tau <= LAG_MAX_MS + 1e-9; tau += 0.5) {
-                double e = 0.0;
-                for (k = lo; k < hi; ++k) {
-                    if (t->valid[k]) {
-                        double d = m[k] - rec_at(r, ch, t->t_s[k] - 1e-3 * tau);
-                        e += d * d;
-                    }
-                }
-                if (e < best) {
-                    best = e;
-                    s->lag_ms = tau;
-                }
-            }
-            s->lag_explains = ss > 0.0 ? 1.0 - sqrt(best / ss) : 0.0;
-            /* gain */
-            s->gain = sss > 0.0 ? sms / sss : 1.0;
-            {
-                double e = 0.0;
-                for (k = lo; k < hi; ++k) {
-                    if (t->valid[k]) {
-                        double d = m[k] - s->gain * sim[k];
-                        e += d * d;
-                    }
-                }
-                s->gain_explains = ss > 0.0 ? 1.0 - sqrt(e / ss) : 0.0;
-            }
-            /* peaks of each, matched within 5 ms */
-            npm = peaks(m, t->t_s, lo, hi, PEAK_PROMINENCE * dt->scale[ch], pmt, pmv, 16);
-            nps = peaks(sim, t->t_s, lo, hi, PEAK_PROMINENCE * dt->scale[ch], pst, psv, 16);
-            for (k = 0; k < npm && s->peak_missing == 0; ++k) {
-                int j;
-                int found = 0;
-                for (j = 0; j < nps; ++j) {
-                    found |= fabs(pst[j] - pmt[k]) <= PEAK_MATCH_S;
-                }
-                if (!found) {
-                    s->peak_missing = 1;
-                    s->peak_t_s = pmt[k];
-                    s->peak_value = pmv[k];
-                }
-            }
-            for (k = 0; k < nps && s->peak_missing == 0; ++k) {
-                int j;
-                int found = 0;
-                for (j = 0; j < npm; ++j) {
-                    found |= fabs(pmt[j] - pst[k]) <= PEAK_MATCH_S;
-                }
-                if (!found) {
-                    s->peak_missing = -1;
-                    s->peak_t_s = pst[k];
-                    s->peak_value = psv[k];
-                }
-            }
-            /* oscillation: the difference (less its mean) changing sign often */
-            for (k = lo; k < hi; ++k) {
-                double d = m[k] - sim[k] - s->bias;
-                int sg = (fabs(d) < 0.3 * s->rms) ? 0 : (d > 0 ? 1 : -1);
-                if (sg != 0 && last_sign != 0 && sg != last_sign) {
-                    changes++;
-                }
-                if (sg != 0) {
-                    last_sign = sg;
-                }
-            }
-            if (changes >= 4) {
-                s->osc_hz = changes / (2.0 * (t->t_s[hi - 1] - t->t_s[lo]));
-            }
+            phase_lag(v, s);
+            phase_peaks(v, s, dt->scale[ch]);
+            phase_oscillation(v, s);
             describe(s, ch);
             n_out++;
         }
     }
+    free(v);
     return n_out;
 }
 
