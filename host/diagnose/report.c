@@ -45,12 +45,16 @@ static void run_model(const diag_trial *dt, const effect_use *uses, int n, sim_r
     diag_eval_uses(dt, uses, n, &g, rec);
 }
 
+typedef struct overlay_series {
+    double x[TRIAL_MAX_SAMPLES];
+    double y[6][TRIAL_MAX_SAMPLES];
+} overlay_series;
+
 static int write_overlay(const char *path, const diag_trial *dt, const sim_record *base, const sim_record *fin,
                          int added)
 {
     const trial_data *t = dt->data;
-    static double x[TRIAL_MAX_SAMPLES];
-    static double y[6][TRIAL_MAX_SAMPLES];
+    overlay_series *d = malloc(sizeof *d); /* one per call: reports are written from several threads */
     svg_series s[6];
     svg_band band;
     svg_line_plot p;
@@ -60,48 +64,51 @@ static int write_overlay(const char *path, const diag_trial *dt, const sim_recor
     int k;
     int ns = 0;
     int rc;
+    if (d == NULL) {
+        return -1;
+    }
     for (k = 0; k < dt->i0 + dt->n; ++k) {
         if (t->t_s[k] < -0.005) {
             continue;
         }
-        x[n] = 1e3 * t->t_s[k];
-        y[0][n] = t->valid[k] ? t->fz_n[k] : NAN;
-        y[1][n] = diag_sim_at(dt, base, DIAG_FZ, k);
-        y[2][n] = diag_sim_at(dt, fin, DIAG_FZ, k);
-        y[3][n] = (t->valid[k] && dt->scale[DIAG_FY] > 0.0) ? t->fy_n[k] : NAN;
-        y[4][n] = dt->scale[DIAG_FY] > 0.0 ? diag_sim_at(dt, base, DIAG_FY, k) : NAN;
-        y[5][n] = dt->scale[DIAG_FY] > 0.0 ? diag_sim_at(dt, fin, DIAG_FY, k) : NAN;
+        d->x[n] = 1e3 * t->t_s[k];
+        d->y[0][n] = t->valid[k] ? t->fz_n[k] : NAN;
+        d->y[1][n] = diag_sim_at(dt, base, DIAG_FZ, k);
+        d->y[2][n] = diag_sim_at(dt, fin, DIAG_FZ, k);
+        d->y[3][n] = (t->valid[k] && dt->scale[DIAG_FY] > 0.0) ? t->fy_n[k] : NAN;
+        d->y[4][n] = dt->scale[DIAG_FY] > 0.0 ? diag_sim_at(dt, base, DIAG_FY, k) : NAN;
+        d->y[5][n] = dt->scale[DIAG_FY] > 0.0 ? diag_sim_at(dt, fin, DIAG_FY, k) : NAN;
         n++;
     }
     memset(s, 0, sizeof s);
     s[ns].label = "vertical, measured";
     s[ns].palette_slot = 1;
     s[ns].dash = SVG_DASH_SOLID;
-    s[ns].x = x, s[ns].y = y[0], s[ns].n = n, ns++;
+    s[ns].x = d->x, s[ns].y = d->y[0], s[ns].n = n, ns++;
     s[ns].label = "vertical, base model";
     s[ns].palette_slot = 1;
     s[ns].dash = SVG_DASH_DOTTED;
-    s[ns].x = x, s[ns].y = y[1], s[ns].n = n, ns++;
+    s[ns].x = d->x, s[ns].y = d->y[1], s[ns].n = n, ns++;
     if (added) {
         s[ns].label = "vertical, extended model";
         s[ns].palette_slot = 2;
         s[ns].dash = SVG_DASH_DASHED;
-        s[ns].x = x, s[ns].y = y[2], s[ns].n = n, ns++;
+        s[ns].x = d->x, s[ns].y = d->y[2], s[ns].n = n, ns++;
     }
     if (dt->scale[DIAG_FY] > 0.0) {
         s[ns].label = "horizontal, measured";
         s[ns].palette_slot = 3;
         s[ns].dash = SVG_DASH_SOLID;
-        s[ns].x = x, s[ns].y = y[3], s[ns].n = n, ns++;
+        s[ns].x = d->x, s[ns].y = d->y[3], s[ns].n = n, ns++;
         s[ns].label = "horizontal, base model";
         s[ns].palette_slot = 3;
         s[ns].dash = SVG_DASH_DOTTED;
-        s[ns].x = x, s[ns].y = y[4], s[ns].n = n, ns++;
+        s[ns].x = d->x, s[ns].y = d->y[4], s[ns].n = n, ns++;
         if (added) {
             s[ns].label = "horizontal, extended model";
             s[ns].palette_slot = 4;
             s[ns].dash = SVG_DASH_DASHED;
-            s[ns].x = x, s[ns].y = y[5], s[ns].n = n, ns++;
+            s[ns].x = d->x, s[ns].y = d->y[5], s[ns].n = n, ns++;
         }
     }
     snprintf(title, sizeof title, "%s%s: plate forces, measured vs model", t->synthetic ? "SYNTHETIC " : "", t->name);
@@ -118,15 +125,18 @@ static int write_overlay(const char *path, const diag_trial *dt, const sim_recor
     p.n_bands = 1;
     f = fopen(path, "w");
     if (f == NULL) {
+        free(d);
         return -1;
     }
     rc = svg_line_plot_write(f, &p);
-    return (fclose(f) == 0 && rc == 0) ? 0 : -1;
+    rc = (fclose(f) == 0 && rc == 0) ? 0 : -1;
+    free(d);
+    return rc;
 }
 
 static int write_gap_chart(const char *path, diag_trial *trials, int n_trials, const diag_result *res)
 {
-    static char cat_text[DIAG_MAX_TRIALS * DIAG_N_CH][96];
+    char cat_text[DIAG_MAX_TRIALS * DIAG_N_CH][96];
     const char *cats[DIAG_MAX_TRIALS * DIAG_N_CH];
     const char *groups[3] = { "base model", "extended model", "noise floor" };
     double values[DIAG_MAX_TRIALS * DIAG_N_CH * 3];
@@ -256,11 +266,14 @@ static void report_gap_table(FILE *out, diag_trial *trials, int n_trials, const 
 /* the eight largest disagreements over every trial, channel and phase */
 static void report_largest(FILE *out, diag_trial *trials, int n_trials, sim_record *rec)
 {
-    static diag_shape all[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
+    diag_shape *all = malloc(sizeof(diag_shape) * DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES);
     int owner[DIAG_MAX_TRIALS * DIAG_N_CH * DIAG_N_PHASES];
     int n_all = 0;
     int i;
     int k;
+    if (all == NULL) {
+        return;
+    }
     for (i = 0; i < n_trials; ++i) {
         diag_shape sh[DIAG_N_CH * DIAG_N_PHASES];
         int n;
@@ -293,6 +306,7 @@ static void report_largest(FILE *out, diag_trial *trials, int n_trials, sim_reco
                 all[k].rms, diag_channel_units[all[k].ch], all[k].pct, all[k].words);
     }
     fprintf(out, "\n");
+    free(all);
 }
 
 static void report_emg(FILE *out, diag_trial *trials, int n_trials)
