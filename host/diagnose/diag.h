@@ -156,6 +156,7 @@ typedef struct diag_round {
     int n_rivals;              /* undecided: the winner and these rivals explain the trials alike */
     int rival[3];
     char tell_apart[600];      /* undecided: the trial that would tell them apart */
+    double tell_apart_pct;     /*   and how far apart the two predict plate forces there (%; 0: identical) */
     char reason[256];
 } diag_round;
 
@@ -184,6 +185,7 @@ typedef struct diag_result {
     int n_undecided;                    /* the last round's rivals it could not tell apart */
     char undecided[4][64];
     char tell_apart[600];
+    double tell_apart_pct;              /* the most the rivals differ on any trial tried (%) */
     char stopped[200];                  /* why the rounds stopped after an addition ("": a round's reason) */
     int n_pruned;                       /* added, then taken out: no longer paid with the others in */
     char pruned[2][64];

@@ -577,6 +577,7 @@ static void tell_apart(diag_round *rd, const diag_candidate *a, const diag_candi
         return;
     }
     probe_words(words, sizeof words, &trials[best.trial], &best);
+    rd->tell_apart_pct = best_d;
     if (best_d >= floor_set) {
         snprintf(rd->tell_apart, sizeof rd->tell_apart,
                  "%.200s would tell them apart: %.60s and %.60s predict plate forces %.1f %% apart there (%.1f %% on "

@@ -30,7 +30,7 @@ static int cmp_double(const void *a, const void *b)
 
 /* the counts the acceptance is judged on */
 typedef struct st_tally {
-    int single_total, single_ok, single_wrong;
+    int single_total, single_ok, single_wrong, single_equiv;
     int none_total, none_alarm;
     int gap_n, gap_ok;
     int thesis_total, thesis_ok;
@@ -75,6 +75,7 @@ static void tally_case(const st_row *r, const st_case *c, st_tally *t)
         t->single_total++;
         t->single_ok += c->verdict == V_CORRECT;
         t->single_wrong += c->verdict == V_OTHER;
+        t->single_equiv += c->equivalent;
     } else if (r->kind == ROW_NONE || r->kind == ROW_NONE_KIN) {
         t->none_total++;
         t->none_alarm += c->verdict == V_OTHER || c->verdict == V_UNDECIDED;
@@ -224,15 +225,24 @@ static int judge(const diag_selftest_options *o, const st_tally *t)
         return t->single_ok * 10 >= t->single_total * 9 && t->single_wrong * 20 <= t->single_total &&
                t->none_alarm * 20 <= t->none_total && t->input_key_ok * 5 >= t->input_key_total * 4;
     }
-    return t->single_ok * 10 >= t->single_total * 9 && t->none_alarm * 10 <= t->none_total &&
+    /* the regression check: the library's own forms named, where the trials
+     * can tell them from a rival at all (a delay through the mat and a clock
+     * offset predict the same plate forces: undecided is the right answer) */
+    return (t->single_ok + t->single_equiv) * 10 >= t->single_total * 9 && t->none_alarm * 10 <= t->none_total &&
            t->thesis_ok == t->thesis_total;
 }
 
 static void print_acceptance(FILE *out, const diag_selftest_options *o, const st_tally *t, int pass)
 {
     fprintf(out, "\nAcceptance (%s):\n", o->independent ? "the independent generator's forms" : "the library's own forms");
-    fprintf(out, "- hidden single effects named correctly: %d of %d cases (%.0f %%, need >= 90 %%)\n", t->single_ok,
-            t->single_total, pct(t->single_ok, t->single_total));
+    fprintf(out, "- hidden single effects named correctly: %d of %d cases (%.0f %%%s)\n", t->single_ok,
+            t->single_total, pct(t->single_ok, t->single_total), o->independent ? ", need >= 90 %" : "");
+    fprintf(out, "- undecided between the hidden effect and a rival that predicts the same plate forces on every "
+                 "trial tried (nothing in these trials can tell them apart): %d more; correct or so: %d of %d "
+                 "(%.0f %%%s)\n",
+            t->single_equiv, t->single_ok + t->single_equiv, t->single_total,
+            pct(t->single_ok + t->single_equiv, t->single_total),
+            o->independent ? "; not counted as correct" : ", need >= 90 %: the regression check");
     fprintf(out, "- hidden single effects named wrongly: %d of %d cases (%.0f %%%s)\n", t->single_wrong,
             t->single_total, pct(t->single_wrong, t->single_total), o->independent ? ", need <= 5 %" : "");
     fprintf(out, "- false alarms on effect-free cases (named or undecided): %d of %d (%.0f %%, need <= %d %%)\n",

@@ -167,7 +167,12 @@ static void collect(const diag_result *res, st_case *c)
     for (i = 0; i < res->n_undecided && c->n_undecided < ST_MAX_NAMED; ++i) {
         snprintf(c->undecided[c->n_undecided++], sizeof c->undecided[0], "%s", res->undecided[i]);
     }
+    c->tell_apart_pct = res->tell_apart_pct;
 }
+
+/* indistinguishable: the rivals predict the same plate forces on every
+ * trial tried (within a tenth of the floor) and the truth is among them */
+#define EQUIVALENT_SHARE_OF_FLOOR 0.1
 
 static void keep_report(const st_job *job, st_work *w, const diag_options *o)
 {
@@ -240,6 +245,10 @@ static void classify(const st_row *r, st_case *c)
     }
     if (c->n_named == 0) {
         c->verdict = c->n_undecided > 0 ? V_UNDECIDED : V_NOTHING;
+        for (i = 0; i < c->n_undecided && c->verdict == V_UNDECIDED; ++i) {
+            c->equivalent |= is_expected(r, c->undecided[i]) &&
+                             c->tell_apart_pct < EQUIVALENT_SHARE_OF_FLOOR * c->floor;
+        }
     } else if (!all_expected || c->n_named != want) {
         c->verdict = V_OTHER; /* a wrong one, or only one of a pair */
     } else if (r->kind == ROW_THESIS_ANKLE) {

@@ -54,6 +54,9 @@ typedef struct st_case {
     double named_p0[ST_MAX_NAMED];
     int n_undecided;      /* rivals left undecided (the diagnosis's "A or B") */
     char undecided[ST_MAX_NAMED][64];
+    int equivalent;       /* undecided, the hidden effect among them, and no trial tried tells them apart:
+                             they predict the same plate forces (a delay in the mat, a clock offset) */
+    double tell_apart_pct;
     double gap_before, gap_after, floor;
     double seconds;
     long sims;
