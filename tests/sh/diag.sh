@@ -87,5 +87,5 @@ expect_grep "the self-test passes" "$D/selftest.md" '^- PASS'
 grep -E '^(- hidden|- false|- correctly|Run time)' "$D/selftest.md" | sed 's/^/    /'
 expect_status "self-test --format csv prints the table only" 0 nice "$LANDING" diagnose --self-test --format csv --only drop --threads 2
 n=$(wc -l < "$T_TMP/out")
-if [ "$n" -eq 6 ]; then pass "csv: header and 5 drop rows"; else fail "csv lines" "got $n"; fi
+if [ "$n" -eq 7 ]; then pass "csv: header and 6 drop rows"; else fail "csv lines" "got $n"; fi
 finish
