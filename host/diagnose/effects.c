@@ -24,6 +24,13 @@ extern const effect_def effect_joint_damping;
 extern const effect_def effect_bone;
 extern const effect_def effect_emd;
 extern const effect_def effect_plate_lowpass;
+extern const effect_def input_velocity;
+extern const effect_def input_angle;
+extern const effect_def input_rate;
+extern const effect_def input_com;
+extern const effect_def input_plate_gain;
+extern const effect_def input_plate_offset;
+extern const effect_def input_clock_offset;
 extern const effect_def knob_activation;
 extern const effect_def knob_mat_stiffness;
 
@@ -40,6 +47,14 @@ const effect_def *const effect_table[] = {
     &effect_bone,          /* section 4.2.12 */
     &effect_emd,           /* section 2.3.3 */
     &effect_plate_lowpass, /* section 3.5.1 */
+    /* misstated inputs, fitted like effects (EFFECT_INPUT) */
+    &input_velocity,
+    &input_angle,
+    &input_rate,
+    &input_com,
+    &input_plate_gain,
+    &input_plate_offset,
+    &input_clock_offset,
 };
 const int effect_count = (int)(sizeof effect_table / sizeof effect_table[0]);
 
@@ -211,6 +226,31 @@ static void filtfilt(double *y, int n, double fc_hz, double fs_hz, int pad)
     for (i = 0; i < n; ++i) {
         y[i] = buf[i];
     }
+}
+
+static void forward(double *y, int n, double fc_hz, double fs_hz)
+{
+    biquad f;
+    int i;
+    if (n < 1 || !biquad_butter_lowpass(&f, fc_hz, fs_hz)) {
+        return;
+    }
+    /* the record starts at touchdown with the plate unloaded (0): the
+     * filter, running since before touchdown, is settled at 0 */
+    for (i = 0; i < n; ++i) {
+        y[i] = biquad_step(&f, y[i]);
+    }
+}
+
+void effect_lowpass_causal_record(sim_record *r, double fc_hz)
+{
+    double fs = 1.0 / r->dt_s;
+    if (!(fc_hz > 0.0) || fc_hz >= 0.45 * fs) {
+        return;
+    }
+    forward(r->fz_n, r->n, fc_hz, fs);
+    forward(r->fy_n, r->n, fc_hz, fs);
+    forward(r->mfz_nm, r->n, fc_hz, fs);
 }
 
 void effect_lowpass_record(sim_record *r, double fc_hz)
