@@ -6,7 +6,8 @@
 #     one-column file, plate 1 alone; the countermovement and squat jumps cropped to their
 #     flight phase (they start with the person standing on the plate);
 #   - the c3d.org sample suite (tests/data/c3d): all six Intel/DEC/SGI integer/real
-#     variants of one trial give the same analog values; the TYPE-2 and TYPE-4 plate
+#     variants of one trial give the same analog values and markers, and each the values an
+#     independent reader (tests/sh/import/c3d_read.py) finds in it; the TYPE-2 and TYPE-4 plate
 #     computations give the outputs the sample's own spreadsheet (TYPE-4.XLS, read with
 #     python3-xlrd) states, through a C3D written by an independent writer; the sample
 #     plates' vertical force against a computation in awk of the raw counts;
@@ -95,14 +96,32 @@ for v in pi pr vi vr si sr; do
 done
 expect_grep "Eb015vr: read as DEC float" "$D/e_vr.out" 'C3D, DEC, float data, 26 points at 50 Hz, 16 analog channels at 200 Hz'
 expect_grep "Eb015si: read as SGI integer" "$D/e_si.out" 'C3D, SGI/MIPS, 16-bit integer data'
+CMP=tests/sh/import/csv_cmp.awk
 for v in pr vi vr si sr; do
-    res=$(awk -F, 'NR == FNR { for (i = 1; i <= NF; i++) a[FNR, i] = $i; n = FNR; next }
-        { for (i = 1; i <= NF; i++) { d = $i - a[FNR, i]; if (d < 0) d = -d; m = ($i < 0 ? -$i : $i)
-              if (FNR > 1 && d > 1e-7 * m + 1e-9) bad++; if (FNR > 1 && d > md) md = d } rows++ }
-        END { printf "%d %d %g %d", rows, n, md, bad }' "$D/a_pi.csv" "$D/a_$v.csv")
-    set -- $res
-    if [ "$1" -eq "$2" ] && [ "$1" -gt 1000 ] && [ "$4" -eq 0 ]; then pass "Eb015$v: every analog value as Eb015pi's ($1 rows x 17 columns, largest difference $3)"
-    else fail "Eb015$v: analog values differ from Eb015pi" "rows $1 vs $2, largest difference $3, $4 over 1e-7 relative"; fi
+    set -- $(awk -v rel=1e-7 -v abs=1e-9 -f $CMP "$D/a_pi.csv" "$D/a_$v.csv")
+    if [ "$1" -eq "$2" ] && [ "$1" -gt 1000 ] && [ "$3" -eq 17 ] && [ "$4" -eq 17 ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v: every analog value as Eb015pi's ($(($1 - 1)) rows x $3 columns, largest difference $5)"
+    else fail "Eb015$v: analog values differ from Eb015pi" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 over 1e-7 relative"; fi
+    # markers: the stored precision is the points file's 6 decimals (5e-7 m) plus float32 (< 1.5e-7 m under 2.5 m)
+    set -- $(awk -v rel=0 -v abs=1e-6 -f $CMP "$D/e_pi.log.points.csv" "$D/e_$v.log.points.csv")
+    if [ "$1" -eq 451 ] && [ "$2" -eq 451 ] && [ "$3" -eq 80 ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v: every marker coordinate as Eb015pi's (450 frames x 26 markers, largest difference $5 m, gaps alike)"
+    else fail "Eb015$v: markers differ from Eb015pi" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-6 m"; fi
+done
+# and each variant against an independent reader (tests/sh/import/c3d_read.py: its own parameter
+# parser, VAX F floats decoded bit by bit): the absolute values, not only their agreement
+for v in pi pr vi vr si sr; do
+    if ! info=$($PY tests/sh/import/c3d_read.py "$C/Eb015$v.c3d" "$D/py_$v.csv" "$D/pyp_$v.csv" 2>&1); then
+        fail "Eb015$v: the independent reader" "$info"; continue; fi
+    # ours prints 9 significant digits (5e-9 relative)
+    set -- $(awk -v rel=1e-8 -v abs=1e-12 -f $CMP "$D/py_$v.csv" "$D/a_$v.csv")
+    if [ "$1" -eq "$2" ] && [ "$1" -eq 1801 ] && [ "$3" -eq "$4" ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v ($info): analog values as the independent reader's ((raw - OFFSET) x SCALE x GEN_SCALE; $(($1 - 1)) rows, largest difference $5)"
+    else fail "Eb015$v: analog values against the independent reader" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-8 relative"; fi
+    set -- $(awk -v rel=0 -v abs=1e-6 -f $CMP "$D/pyp_$v.csv" "$D/e_$v.log.points.csv")
+    if [ "$1" -eq "$2" ] && [ "$1" -eq 451 ] && [ "$3" -eq "$4" ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v: markers as the independent reader's (m, gaps where the residual is negative; largest difference $5 m)"
+    else fail "Eb015$v: markers against the independent reader" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-6 m"; fi
 done
 if cmp -s "$D/e_pi.log" "$D/e_sr.log" && cmp -s "$D/e_pi.log" "$D/e_vi.log"; then pass "Eb015: the rig logs of Intel, DEC and SGI are byte-identical"
 else fail "Eb015: rig logs differ between processors"; fi
