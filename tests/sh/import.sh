@@ -10,7 +10,8 @@
 #     independent reader (tests/sh/import/c3d_read.py) finds in it; the TYPE-2 and TYPE-4 plate
 #     computations give the outputs the sample's own spreadsheet (TYPE-4.XLS, read with
 #     python3-xlrd) states, through a C3D written by an independent writer; the sample
-#     plates' vertical force against a computation in awk of the raw counts;
+#     plates' vertical force against a computation in awk of their channels, and those
+#     channels against the independent reader;
 #   - truncated and corrupted C3D files: a clear error with the byte offset, exit 1, no crash;
 #   - text input: CRLF, comma, tab, OpenSim .mot with two plates (summed or chosen),
 #     a bad number reported at file:line:column.
@@ -200,6 +201,16 @@ set -- $res
 if awk -v d="$1" -v p="$2" 'BEGIN { exit !(p > 100 && d < 1e-3) }'; then pass "FP1.C3D: Fz = fz1 + fz2 + fz3 + fz4 (difference $1 N, peak $2 N)"
 else fail "FP1.C3D: TYPE 3 Fz" "difference $1, peak $2"; fi
 expect_grep "FP1.C3D: says its ORIGIN gives no sensor offsets" "$T_TMP/out" 'TYPE 3'
+# the channels the plate checks above started from, against the independent reader
+for s in TYPE-2.C3D:s2.analog TYPE-4.C3D:s4.analog FP1.C3D:k.analog; do
+    f=${s%%:*}; ours=$D/${s#*:}
+    if ! info=$($PY tests/sh/import/c3d_read.py "$C/$f" "$D/py_$f.csv" "$D/pyp_$f.csv" 2>&1); then
+        fail "$f: the independent reader" "$info"; continue; fi
+    set -- $(awk -v rel=1e-8 -v abs=1e-12 -f $CMP "$D/py_$f.csv" "$ours")
+    if [ "$1" -eq "$2" ] && [ "$1" -gt 1000 ] && [ "$3" -eq "$4" ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "$f ($info): every analog channel as the independent reader's ($(($1 - 1)) rows x $(($3 - 1)) channels, largest difference $5)"
+    else fail "$f: analog values against the independent reader" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-8 relative"; fi
+done
 
 # --- C3D: truncated and corrupted ----------------------------------------------------------
 bad_case() { # NAME FILE: exit 1, a byte offset in the message, no crash

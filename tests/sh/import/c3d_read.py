@@ -36,7 +36,8 @@ class C3D:
             raise SystemExit('processor byte %d' % self.b[ps + 3])
         self.big = self.proc == 3
         self.params = {}
-        self.read_params(ps + 4, ps + self.b[ps + 2] * 512)
+        # records are followed to the end marker, not cut at the block count (FP1.C3D understates it)
+        self.read_params(ps + 4, len(self.b))
 
     def i16(self, at):
         return struct.unpack('>h' if self.big else '<h', self.b[at:at + 2])[0]
@@ -72,7 +73,7 @@ class C3D:
             count = 1
             for x in dims:
                 count *= x
-            self.params[groups[gid] + ':' + name] = (t, dims, d, count)
+            self.params[groups.get(gid, '#%d' % gid) + ':' + name] = (t, dims, d, count)
 
     def num(self, key, i=0):
         t, dims, d, count = self.params[key]
