@@ -43,8 +43,9 @@ static void help(void)
            "                optimisations get 2/3 of it, mat optimisations 1/3)\n"
            "  --quick       small budgets (for tests): the same pipeline, worse fits\n"
            "  --data DIR    read DIR/data/... instead of the embedded copy of data/\n"
-           "  --opensim     also write OUT/opensim/: the four landings with models 1-3 (the thesis's\n"
-           "                activations) as OpenSim .mot and CSV (docs/OPENSIM.md)\n");
+           "  --opensim     also write OUT/opensim/: the four landings with models 1-3 at the thesis's\n"
+           "                activations (TRIAL_modelN_*) and as chapter 5 fitted them\n"
+           "                (TRIAL_modelN_fitted_*), as OpenSim .mot and CSV (docs/OPENSIM.md)\n");
 }
 
 static int make_dir(const char *path)
@@ -102,7 +103,8 @@ static void summary(const repro_state *st, const report_ch3_result *r3, const ch
            report, plots, total_s, st->eval_wall_s, st->ch6_wall_s, st->sens_wall_s);
 }
 
-/* --opensim: OUT/opensim/TRIAL_modelN_{kinematics,grf}.{mot,csv}, the four landings with models 1-3 */
+/* --opensim: OUT/opensim/TRIAL_modelN_{kinematics,grf}.{mot,csv}, the four landings with models 1-3
+ * at the thesis's Appendix K activations (written before the fits, so a failed fit leaves them) */
 static int export_opensim(const char *out_dir, const char *data_root)
 {
     static const char *const trials[] = { "back-somersault", "front-somersault", "handspring", "tsukahara" };
@@ -123,6 +125,28 @@ static int export_opensim(const char *out_dir, const char *data_root)
         }
     }
     printf("OpenSim files: %s (the four landings with models 1-3, the thesis's activations; docs/OPENSIM.md)\n", dir);
+    return 0;
+}
+
+/* --opensim, after chapter 5: OUT/opensim/TRIAL_modelN_fitted_{kinematics,grf}.{mot,csv}, each
+ * landing as its fit left it (the report's Appendix K "ours fitted" column) */
+static int export_fitted(const char *out_dir, const repro_state *st)
+{
+    char prefix[1300];
+    char name[200];
+    int t;
+    int m;
+    for (t = 0; t < REPRO_N_TRIALS; ++t) {
+        for (m = 0; m < REPRO_N_MODELS; ++m) {
+            snprintf(prefix, sizeof prefix, "%s/opensim/%s_model%d_fitted", out_dir, repro_trial_names[t], m + 1);
+            snprintf(name, sizeof name, "landing reproduce %s model %d, fitted in chapter 5 (%ld evaluations)",
+                     repro_trial_names[t], m + 1, st->eval[m][t].res.evaluations);
+            if (cli_export_spec("reproduce", &st->eval[m][t].best_spec, name, prefix) != 0) {
+                return -1;
+            }
+        }
+    }
+    printf("OpenSim files: %s/opensim/*_fitted_* (the chapter 5 fits)\n", out_dir);
     return 0;
 }
 
@@ -207,6 +231,9 @@ int cmd_reproduce(int argc, char **argv)
         return CLI_FAIL;
     }
     st->eval_wall_s = clock_mono_s() - t1;
+    if (opensim && export_fitted(out_dir, st) != 0) {
+        rc = CLI_FAIL;
+    }
     fprintf(stderr, "landing reproduce: chapter 6, 7 optimisations\n");
     t1 = clock_mono_s();
     if (repro_ch6_run(st) != 0) {

@@ -7,11 +7,33 @@
 out="$T_TMP/r"
 expect_status "reproduce --quick exits 0" 0 "$LANDING" reproduce --quick --opensim --out "$out"
 n_os=$(ls "$out"/opensim/*.mot 2>/dev/null | wc -l)
-if [ "$n_os" -eq 24 ]; then pass "reproduce --opensim: 24 .mot files (4 landings x 3 models x kinematics + loads)"
+if [ "$n_os" -eq 48 ]; then pass "reproduce --opensim: 48 .mot files (4 landings x 3 models x kinematics + loads, at Appendix K and fitted)"
 else fail "reproduce --opensim: .mot files" "$n_os"; fi
 if out_os=$(/usr/bin/python3 tests/sh/opensim/storage_check.py "$out/opensim/tsukahara_model2_kinematics.mot" --in-degrees yes \
     --csv "$out/opensim/tsukahara_model2_kinematics.csv" 2>&1); then pass "reproduce --opensim: a kinematics .mot parses ($out_os)"
 else fail "reproduce --opensim: storage check" "$out_os"; fi
+# every landing's loads, at Appendix K and fitted: the storage reader accepts them, and their
+# largest ground_force_vy is the report's Appendix K table's peak vertical GRF ("ours at
+# Appendix K" and "ours fitted", printed to 4 significant digits)
+bad_os=""; n_cmp=0
+for tr in back-somersault:Back front-somersault:Front handspring:Handspring tsukahara:Tsukahara; do
+    tn=${tr%%:*}; label=${tr#*:}
+    for m in 1 2 3; do
+        row=$(awk -v h="$label" -v m="$m" 'index($0, "**" h) == 1 && index($0, "model " m "**") { f = 1 }
+                  f && /^\| peak vertical GRF \(N\) \|/ { print; exit }' "$out/report.md")
+        set -- $(echo "$row" | awk -F'|' '{ gsub(/ /, ""); print $5, $6 }')
+        for w in "grf:$1" "fitted_grf:$2"; do
+            f="$out/opensim/${tn}_model${m}_${w%%:*}.mot"; want=${w#*:}
+            if ! chk=$(/usr/bin/python3 tests/sh/opensim/storage_check.py "$f" --in-degrees no --csv "${f%.mot}.csv" 2>&1); then
+                bad_os="$bad_os ${f##*/}: $chk;"; continue; fi
+            vy=$(echo "$chk" | cut -d' ' -f5)
+            if awk -v a="$vy" -v b="$want" 'BEGIN { exit !(b > 1000 && (a - b) / b < 5e-4 && (b - a) / b < 5e-4) }'
+            then n_cmp=$((n_cmp + 1)); else bad_os="$bad_os ${f##*/}: peak $vy N, report '$want';"; fi
+        done
+    done
+done
+if [ -z "$bad_os" ] && [ "$n_cmp" -eq 24 ]; then pass "reproduce --opensim: all 24 loads files parse and peak where the report's Appendix K says (at K and fitted)"
+else fail "reproduce --opensim: loads files against the report" "$n_cmp of 24 agree;$bad_os"; fi
 cp "$T_TMP/out" "$T_TMP/summary"
 expect_grep "one-screen summary names the report" "$T_TMP/summary" "Report: .*report.md"
 expect_grep "summary lists the findings" "$T_TMP/summary" "\(e\) joint reaction forces"
