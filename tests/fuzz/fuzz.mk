@@ -21,7 +21,7 @@ FUZZ_LIBS    := $(patsubst $(BUILD)/%,$(FUZZ_TREE)/%,$(LIBS))
 
 # the C3D reader: host/io with the model-layer helpers it takes (numtext, series)
 FUZZ_IO_SRC := $(IO_SRC) host/model/numtext.c host/model/series.c
-$(BUILD)/fuzz/fuzz_c3d: tests/fuzz/fuzz_c3d.c $(FUZZ_IO_SRC) $(HAL_SRC) $(wildcard host/io/*.h)
+$(BUILD)/fuzz/fuzz_c3d: tests/fuzz/fuzz_c3d.c tests/fuzz/fuzz_quiet.h $(FUZZ_IO_SRC) $(HAL_SRC) $(wildcard host/io/*.h)
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_IO_SRC) $(filter-out hal/can_socketcan.c,$(HAL_SRC)) -lm -lpthread -o $@
 

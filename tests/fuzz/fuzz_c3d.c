@@ -3,12 +3,16 @@
  * bytes: open (header, parameters, layout), then every analog channel,
  * the points and the plates as the importer reads them. Whatever the
  * bytes, it must return an error or a result, never read outside them.
+ * The reader's warnings (a parameter of an undefined group) go to stderr,
+ * which is muted while it runs (fuzz_quiet.h): printed for every input they
+ * slowed the run to about 150 inputs/s.
  */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "host/io/c3d.h"
+#include "fuzz_quiet.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -19,7 +23,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     io_import_opts o;
     char err[640];
     long n;
-    if (size > (1u << 22) || c3d_open_buffer(data, (long)size, "fuzz", &f, err, sizeof err) != 0) {
+    if (size > (1u << 22)) {
+        return 0;
+    }
+    fuzz_quiet_begin();
+    if (c3d_open_buffer(data, (long)size, "fuzz", &f, err, sizeof err) != 0) {
+        fuzz_quiet_end();
         return 0;
     }
     n = f.n_frames * f.analog_per_frame;
@@ -45,5 +54,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     io_recording_free(&r);
     c3d_close(&f);
+    fuzz_quiet_end();
     return 0;
 }

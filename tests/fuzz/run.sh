@@ -14,7 +14,8 @@ for t in "$@"; do
     mkdir -p "$corpus" "$BUILD/fuzz/crashes-$t"
     [ -d "tests/fuzz/corpus/$t" ] && cp -n tests/fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null
     # data files and profiles are longer than frame streams: their seeds are whole files
-    case $t in ini|model_spec|profile) maxlen=8192 ;; *) maxlen=4096 ;; esac
+    # C3D: the seeds are whole short files (header, 9-block parameter section, a few frames: 7808 bytes)
+    case $t in ini|model_spec|profile|c3d) maxlen=8192 ;; *) maxlen=4096 ;; esac
     "$bin" -max_total_time="$SECS" -max_len="$maxlen" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$BUILD/fuzz/crashes-$t/" "$corpus" >"$log" 2>&1
     rc=$?
