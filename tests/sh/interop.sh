@@ -6,7 +6,8 @@
 #     signal equal to hal/rig_bus.c's table;
 #   - every frame of a stored trial and of the rig's output (rig --offline --pred-out),
 #     read by python-can's candump reader, decodes in cantools as in rig_decode;
-#     cantools' Fz of every sample equals `replay --csv`;
+#     cantools' Fz of every sample equals `replay --csv`; cantools' largest PRED_GRF and its
+#     time equal the rig's event log (replay --csv has no rows for the rig's output);
 #   - python-can's candump reader and writer round-trip with `replay --record`
 #     byte-identically (the interface named can0 as replay's recorder names it).
 . tests/sh/lib.inc
@@ -35,15 +36,22 @@ py "cantools loads the DBC strictly, every signal as hal/rig_bus.c" dbc "$DBC" "
 py "a stored trial: cantools decodes every frame as rig_decode" decode "$DBC" "$T" "$D/t.ref"
 "$LANDING" replay "$T" --csv "$D/t.csv" >/dev/null 2>&1
 py "a stored trial: cantools' Fz is replay --csv's" replay "$DBC" "$T" "$D/t.csv"
-expect_status "the rig's output (rig --offline --pred-out)" 0 "$LANDING" rig --offline "$T" --profile handspring-ramps --pred-out "$D/pred.log" --events /dev/null
+expect_status "the rig's output (rig --offline --pred-out)" 0 "$LANDING" rig --offline "$T" --profile handspring-ramps --pred-out "$D/pred.log" --events "$D/pred.ev"
 "$RC" decode "$D/pred.log" >"$D/pred.ref"
 py "the rig's output: cantools decodes every PRED_* frame as rig_decode" decode "$DBC" "$D/pred.log" "$D/pred.ref"
 n_pred=$(wc -l <"$D/pred.ref")
 if [ "$n_pred" -ge 100 ]; then pass "the rig's output: $n_pred frames compared"; else fail "rig output frames" "$n_pred"; fi
+# cantools' PRED_GRF against the rig's own event log: "peak predicted Fz X N at T ms"
+ev=$(sed -n 's/^landing 1 ended .*: peak predicted Fz \([0-9.]*\) N at \([0-9]*\) ms.*/\1 \2/p' "$D/pred.ev")
+if ct=$($PY $CHK pred "$DBC" "$D/pred.log" 2>&1) && [ -n "$ev" ] && [ "$(echo "$ct" | cut -d' ' -f3,4)" = "$ev" ]
+then pass "the rig's output: cantools' largest PredFz and its time ($(echo "$ct" | cut -d' ' -f3) N at +$(echo "$ct" | cut -d' ' -f4) ms, $(echo "$ct" | cut -d' ' -f2) frames) are the event log's"
+else fail "the rig's output: cantools' PRED_GRF peak against the event log" "cantools: $ct" "events: '$ev'"; fi
 # an imported real trial too (plate frames only)
 "$LANDING" import tests/data/real/vertical-jumps-fz/Dual-DJ-Fz.txt --rate 1000 --out "$D/dj.log" >/dev/null 2>&1
 "$RC" decode "$D/dj.log" >"$D/dj.ref"
 py "an imported real trial: cantools decodes every frame as rig_decode" decode "$DBC" "$D/dj.log" "$D/dj.ref"
+"$LANDING" replay "$D/dj.log" --csv "$D/dj.csv" >/dev/null 2>&1
+py "an imported real trial: cantools' Fz is replay --csv's" replay "$DBC" "$D/dj.log" "$D/dj.csv"
 # python-can round trip
 py "python-can reads and writes the stored trial" roundtrip "$T" "$D/pc.log"
 expect_status "replay --record of python-can's file" 0 "$LANDING" replay "$D/pc.log" --record "$D/pc.rec"

@@ -11,6 +11,9 @@ usage:
                                           rig_decode's values (REF: rig-check decode LOG)
   cantools_check.py replay DBC LOG CSV    cantools' Fz of every FP_FORCE frame equals
                                           `replay --csv`'s fz_measured_n of its sample
+  cantools_check.py pred DBC LOG          the PRED_GRF frames of LOG (the rig's output):
+                                          prints "ok N PEAK_N MS", the largest PredFz and
+                                          its time after the first PRED_GRF frame
   cantools_check.py roundtrip LOG OUT     python-can reads LOG and writes OUT
 prints one "ok ..." line, or "FAIL ..." and exits 1."""
 import sys
@@ -85,6 +88,17 @@ def check_replay(dbc, log, csv_path):
     print('ok %d samples: cantools Fz = replay --csv fz_measured_n' % len(forces))
 
 
+def check_pred(dbc, log):
+    db = cantools.database.load_file(dbc, strict=True)
+    pm = db.get_message_by_name('PRED_GRF')
+    fr = [(m.timestamp, pm.decode(bytes(m.data))['PredFz']) for m in can.CanutilsLogReader(log)
+          if m.arbitration_id == pm.frame_id]
+    if not fr:
+        fail('no PRED_GRF frame in %s' % log)
+    t, peak = max(fr, key=lambda x: x[1])
+    print('ok %d %.1f %.0f' % (len(fr), peak, (t - fr[0][0]) * 1000.0))
+
+
 def roundtrip(log, out):
     msgs = list(can.CanutilsLogReader(log))
     with can.CanutilsLogWriter(out, channel='can0') as w:
@@ -96,7 +110,8 @@ def roundtrip(log, out):
 
 def main():
     a = sys.argv[1:]
-    {'dbc': check_dbc, 'decode': check_decode, 'replay': check_replay, 'roundtrip': roundtrip}[a[0]](*a[1:])
+    {'dbc': check_dbc, 'decode': check_decode, 'replay': check_replay, 'pred': check_pred,
+     'roundtrip': roundtrip}[a[0]](*a[1:])
 
 
 main()
