@@ -138,12 +138,64 @@ static void bad(reader *rd, int col, const char *what, const char *text)
     }
 }
 
+/* the row and column counts an OpenSim header states (-1: not stated), and where */
+typedef struct header_counts {
+    long rows, cols;
+    long rows_line, cols_line;
+    long bad_line;       /* a count that is not a whole number, or 0 */
+} header_counts;
+
+/* a header line "KEY=N" (s, n characters, trimmed): kept when KEY is a row or column count */
+static void header_count(header_counts *hc, const char *s, size_t n, long line)
+{
+    static const char *const keys[4] = { "nRows", "datarows", "nColumns", "datacolumns" };
+    char val[32];
+    const char *eq = memchr(s, '=', n);
+    size_t kl;
+    int k;
+    int which = -1;
+    long v;
+    if (eq == NULL) {
+        return;
+    }
+    kl = (size_t)(eq - s);
+    while (kl > 0 && (s[kl - 1] == ' ' || s[kl - 1] == '\t')) {
+        kl--;
+    }
+    for (k = 0; k < 4; ++k) {
+        if (strlen(keys[k]) == kl && strncasecmp(s, keys[k], kl) == 0) {
+            which = k / 2; /* 0 rows, 1 columns */
+        }
+    }
+    if (which < 0) {
+        return;
+    }
+    n -= (size_t)(eq + 1 - s);
+    s = eq + 1;
+    while (n > 0 && (*s == ' ' || *s == '\t')) {
+        s++;
+        n--;
+    }
+    snprintf(val, sizeof val, "%.*s", (int)(n < sizeof val ? n : sizeof val - 1), s);
+    if (n >= sizeof val || numtext_long(val, &v) != NUMTEXT_OK || v < 0) {
+        hc->bad_line = line;
+    } else if (which == 0) {
+        hc->rows = v;
+        hc->rows_line = line;
+    } else {
+        hc->cols = v;
+        hc->cols_line = line;
+    }
+}
+
 /* skip an OpenSim header: the lines up to `endheader`, if the first 100
- * lines have one (looked for without touching the buffer) */
+ * lines have one (looked for without touching the buffer); its counts are
+ * kept only when it has one */
 static void skip_opensim_header(reader *rd, text_table *t)
 {
     size_t pos = rd->pos;
     int k;
+    header_counts hc = { -1, -1, 0, 0, 0 };
     for (k = 1; k <= 100 && pos < rd->len; ++k) {
         const char *s = rd->buf + pos;
         const char *e = memchr(s, '\n', rd->len - pos);
@@ -158,11 +210,39 @@ static void skip_opensim_header(reader *rd, text_table *t)
         pos = e != NULL ? (size_t)(e - rd->buf) + 1 : rd->len;
         if (n == 9 && strncmp(s, "endheader", 9) == 0) {
             t->opensim = 1;
+            t->hdr_rows = hc.rows;
+            t->hdr_cols = hc.cols;
+            t->hdr_rows_line = hc.rows_line;
+            t->hdr_cols_line = hc.cols_line;
+            if (hc.bad_line > 0) {
+                long keep = rd->line;
+                rd->line = hc.bad_line;
+                bad(rd, 0, "the header's row or column count is not a whole number", "");
+                rd->line = keep;
+            }
             rd->pos = pos;
             rd->line += k;
             return;
         }
+        header_count(&hc, s, n, rd->line + k);
     }
+}
+
+/* the counts an OpenSim header states against what the file has */
+static int check_header_counts(const text_table *t, const char *path, char *err, size_t err_size)
+{
+    if (t->hdr_cols >= 0 && t->hdr_cols != t->n_cols) {
+        snprintf(err, err_size, "%s:%ld: the header says %ld column(s), the file has %d: nothing imported", path,
+                 t->hdr_cols_line, t->hdr_cols, t->n_cols);
+        return -1;
+    }
+    if (t->hdr_rows >= 0 && t->hdr_rows != t->n_rows) {
+        snprintf(err, err_size, "%s:%ld: the header says %ld row(s), the file has %ld%s: nothing imported", path,
+                 t->hdr_rows_line, t->hdr_rows, t->n_rows,
+                 t->hdr_rows > t->n_rows ? " (cut short, or rows lost)" : "");
+        return -1;
+    }
+    return 0;
 }
 
 static int grow(text_table *t, long *cap)
@@ -251,6 +331,7 @@ int text_table_read(const char *path, text_table *t, char *err, size_t err_size)
     char *s;
     int started = 0;
     memset(t, 0, sizeof *t);
+    t->hdr_rows = t->hdr_cols = -1;
     memset(&rd, 0, sizeof rd);
     rd.path = path;
     if (read_all(&rd, err, err_size) != 0) {
@@ -277,6 +358,9 @@ int text_table_read(const char *path, text_table *t, char *err, size_t err_size)
     if (rd.bad > 0) {
         snprintf(err, err_size, "%s: %ld bad row(s) or field(s) (the first %d printed above): nothing imported", path,
                  rd.bad, MAX_PRINTED);
+        return -1;
+    }
+    if (t->opensim && check_header_counts(t, path, err, err_size) != 0) {
         return -1;
     }
     if (t->n_rows < 2) {

@@ -17,6 +17,10 @@ typedef struct text_table {
     int have_names;
     char names[TT_MAX_COLS][TT_NAME];
     int opensim;         /* an OpenSim header (to endheader) was read */
+    long hdr_rows;       /* its nRows= (or datarows), -1 if it has none */
+    long hdr_cols;       /* its nColumns= (or datacolumns), -1 if it has none */
+    long hdr_rows_line;  /* the file lines those keys are on (messages) */
+    long hdr_cols_line;
     char delim;          /* '\t', ',' or ' ' (blank runs) */
     long n_rows;
     double *v;           /* n_rows x n_cols */
@@ -24,7 +28,9 @@ typedef struct text_table {
 } text_table;
 
 /* Read path. Returns 0, or -1 with err; bad fields are printed to stderr
- * (the first 20) and counted in err's message. */
+ * (the first 20) and counted in err's message. An OpenSim header's row and
+ * column counts, when it states them, must be the file's (a file cut short
+ * or a row lost is refused, not read in part). */
 int text_table_read(const char *path, text_table *t, char *err, size_t err_size);
 void text_table_free(text_table *t);
 

@@ -14,7 +14,8 @@
 #     channels against the independent reader;
 #   - truncated and corrupted C3D files: a clear error with the byte offset, exit 1, no crash;
 #   - text input: CRLF, comma, tab, OpenSim .mot with two plates (summed or chosen),
-#     a bad number reported at file:line:column.
+#     a bad number reported at file:line:column, an OpenSim header whose row or column count
+#     is not the file's refused at its line.
 . tests/sh/lib.inc
 D=$T_TMP
 PY=/usr/bin/python3
@@ -292,4 +293,15 @@ else fail "OpenSim .mot: moment" "$row"; fi
 expect_status "OpenSim .mot, --plate 2" 0 "$LANDING" import "$D/loads.mot" --plate 2 --csv "$D/m2.csv"
 if [ "$(sed -n 2p "$D/m2.csv" | cut -d, -f4)" = "300" ]; then pass "OpenSim .mot: plate 2 alone (300 N)"; else fail "--plate 2" "$(sed -n 2p "$D/m2.csv")"; fi
 expect_status "OpenSim .mot, --plate 3: refused" 1 "$LANDING" import "$D/loads.mot" --plate 3 --csv "$D/m3.csv"
+# the header's counts are the file's: a file cut short (the last row lost), a column too many in
+# the header, a count that is not a number: refused at the header's line
+head -n -1 "$D/loads.mot" >"$D/short.mot"
+expect_status "OpenSim .mot cut short (nRows=4, 3 rows): refused" 1 "$LANDING" import "$D/short.mot" --csv "$D/x.csv"
+expect_grep "cut short: at the nRows line, with both counts" "$T_TMP/err" 'short.mot:3: the header says 4 row\(s\), the file has 3 \(cut short, or rows lost\)'
+sed 's/^nColumns=19/nColumns=20/' "$D/loads.mot" >"$D/cols.mot"
+expect_status "OpenSim .mot with nColumns=20 for 19 columns: refused" 1 "$LANDING" import "$D/cols.mot" --csv "$D/x.csv"
+expect_grep "nColumns: at its line" "$T_TMP/err" 'cols.mot:4: the header says 20 column\(s\), the file has 19'
+sed 's/^nRows=4/nRows=four/' "$D/loads.mot" >"$D/nan.mot"
+expect_status "OpenSim .mot with nRows=four: refused" 1 "$LANDING" import "$D/nan.mot" --csv "$D/x.csv"
+expect_grep "nRows=four: at its line" "$T_TMP/err" "nan.mot:3: the header's row or column count is not a whole number"
 finish
