@@ -15,7 +15,9 @@
 #   - truncated and corrupted C3D files: a clear error with the byte offset, exit 1, no crash;
 #   - text input: CRLF, comma, tab, OpenSim .mot with two plates (summed or chosen),
 #     a bad number reported at file:line:column, an OpenSim header whose row or column count
-#     is not the file's refused at its line.
+#     is not the file's refused at its line;
+#   - diagnose on an imported trial (a stored trial's plate through an OpenSim .mot) with its
+#     sidecar completed: the stored trial's gaps and verdict.
 . tests/sh/lib.inc
 D=$T_TMP
 PY=/usr/bin/python3
@@ -304,4 +306,33 @@ expect_grep "nColumns: at its line" "$T_TMP/err" 'cols.mot:4: the header says 20
 sed 's/^nRows=4/nRows=four/' "$D/loads.mot" >"$D/nan.mot"
 expect_status "OpenSim .mot with nRows=four: refused" 1 "$LANDING" import "$D/nan.mot" --csv "$D/x.csv"
 expect_grep "nRows=four: at its line" "$T_TMP/err" "nan.mot:3: the header's row or column count is not a whole number"
+# --- diagnose on an imported trial, its sidecar completed ----------------------------------------
+# A stored (SYNTHETIC) trial's plate frames written as an OpenSim external-loads .mot by awk
+# from rig-check's decode (bus y -> vx, z -> vy, x -> vz; moments as torques, p = 0), imported,
+# its sidecar completed with the keys the importer says diagnose needs (copied from the stored
+# trial's own sidecar): diagnose must reach the same verdict and gaps as on the stored trial.
+T=data/trials/recorded/tsukahara.log
+"${BUILD:-build}/tools/rig-check" decode "$T" | awk -F, 'BEGIN { OFS = "\t"; n = 0 }
+    $2 == 256 { fx = $3; fy = $4; fz = $5; have = 1 }
+    $2 == 257 && have { r[n] = sprintf("%.3f\t%s\t%s\t%s\t0\t0\t0\t%.1f\t%.1f\t%.1f", n / 1000, fy, fz, fx, $4, $5, $3); n++; have = 0 }
+    END { print "plate.mot"; print "version=1"; print "nRows=" n; print "nColumns=10"; print "inDegrees=no"; print "endheader"
+          print "time", "ground_force_vx", "ground_force_vy", "ground_force_vz", "ground_force_px", "ground_force_py",
+                "ground_force_pz", "ground_torque_x", "ground_torque_y", "ground_torque_z"
+          for (i = 0; i < n; i++) print r[i] }' >"$D/plate.mot"
+expect_status "a stored trial's plate as a .mot: import" 0 "$LANDING" import "$D/plate.mot" --out "$D/ts.log"
+awk '/^\[recording\]/ { f = 1; next } /^\[/ { f = 0 }
+     f && /^(kind|data_trial|touchdown_t_us|mp_on_plate_y_m|pre_touchdown_s|duration_s|sigma_[a-z_]*) =/' "$T.ini" >>"$D/ts.log.ini"
+sed -n '/^\[touchdown\]/,$p' "$T.ini" >>"$D/ts.log.ini"
+expect_status "diagnose on the imported trial, sidecar completed" 0 "$LANDING" diagnose --trial "$D/ts.log" --threads 2 --out "$D/dgi"
+cp "$T_TMP/out" "$D/dgi.out"
+expect_grep "diagnose: the imported trial has no EMG and says so" "$D/dgi.out" 'no EMG to time against the model'
+expect_status "diagnose on the stored trial" 0 "$LANDING" diagnose --trial "$T" --threads 2 --out "$D/dgo"
+cp "$T_TMP/out" "$D/dgo.out"
+gaps() { sed -n '/^## 3\. Before and after/,/^## /p' "$1" | awk -F'|' 'NF > 5 && $2 !~ /trial|---/ { print $3, $4, $5, $6 }'; }
+verdict() { grep -E '^(Nothing is missing|Missing|Nothing more is added)' "$1" | sed 's/ts\.log\|tsukahara\.log/TRIAL/g'; }
+if [ "$(gaps "$D/dgi.out" | wc -l)" -ge 4 ] && [ "$(gaps "$D/dgi.out")" = "$(gaps "$D/dgo.out")" ] && [ -n "$(verdict "$D/dgo.out")" ] &&
+   [ "$(verdict "$D/dgi.out")" = "$(verdict "$D/dgo.out")" ]
+then pass "diagnose: the imported trial's gaps per channel and verdict are the stored trial's ($(gaps "$D/dgi.out" | tail -1 | tr -s ' '))"
+else fail "diagnose: imported and stored trial differ" "imported: $(gaps "$D/dgi.out" | tr '\n' ';')" "stored: $(gaps "$D/dgo.out" | tr '\n' ';')" \
+    "$(verdict "$D/dgi.out" | head -c 300)" "$(verdict "$D/dgo.out" | head -c 300)"; fi
 finish
