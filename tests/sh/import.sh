@@ -80,14 +80,22 @@ for j in CMJ SJ; do
         END { for (i = 0; i < n && fz[i] > 25; i++); off = i
               for (; i < n && fz[i] < 25; i++); td = i
               m = -1; for (k = td; k < n && k < td + 1000; k++) if (fz[k] > m) { m = fz[k]; ip = k }
-              printf "%d %d %d %.3f\n", off, td, ip, m }' "$R/Dual-$j-Fz.txt")
-    off=$1; td=$2; ip=$3
+              for (k = off + 20; k < td; k++) { b += fz[k]; nb++ } b /= nb   # the flight: the unloaded plate
+              for (k = n - 500; k < n; k++) w += fz[k]; w /= 500           # standing after the landing
+              printf "%d %d %d %.4f %.4f\n", off, td, ip, m - b, (m - b) / w }' "$R/Dual-$j-Fz.txt")
+    off=$1; td=$2; ip=$3; a_pk=$4; a_bw=$5
     start=$(awk -v o="$off" 'BEGIN { printf "%.3f", (o + 20) / 1000 }')
     expect_status "$j: import cropped to the flight (--start ${start} s: take-off at sample $off + 20)" 0 \
         "$LANDING" import "$R/Dual-$j-Fz.txt" --rate 1000 --start "$start" --out "$D/$j.log"
     expect_status "$j: replay" 0 "$LANDING" replay "$D/$j.log"
     got=$(sed -n 's/^touchdown: sample \([0-9]*\) .*/\1/p' "$T_TMP/out")
     gt=$(sed -n 's/^peak Fz: .* at +\([0-9.]*\) ms from touchdown/\1/p' "$T_TMP/out")
+    r_pk=$(sed -n 's/^peak Fz: *\([0-9.]*\) N = .*/\1/p' "$T_TMP/out")
+    r_bw=$(sed -n 's/^peak Fz: .* = \([0-9.]*\) BW .*/\1/p' "$T_TMP/out")
+    if awk -v a="$r_pk" -v b="$a_pk" -v c="$r_bw" -v d="$a_bw" 'BEGIN { e = (a - b) / b; f = (c - d) / d
+            exit !(a > 0 && c > 0 && e < 0.005 && e > -0.005 && f < 0.005 && f > -0.005) }'
+    then pass "$j: peak $r_pk N = $r_bw BW (replay) vs $a_pk N = $a_bw BW (awk: above the flight's mean, over the last 0.5 s standing): within 0.5 %"
+    else fail "$j: peak" "replay '$r_pk' N '$r_bw' BW, awk '$a_pk' N '$a_bw' BW"; fi
     if [ -n "$got" ] && [ $((got + off + 20)) -eq "$td" ] && awk -v t="$gt" -v d=$((ip - td)) 'BEGIN { exit !(t - d <= 1 && d - t <= 1) }'
     then pass "$j: landing touchdown at file sample $td and peak at +$gt ms, as awk finds them"
     else fail "$j: touchdown/peak" "replay: td $got (+$off+20) peak +$gt ms; awk: td $td peak +$((ip - td)) ms"; fi
