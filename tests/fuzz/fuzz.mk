@@ -10,7 +10,7 @@ FUZZ_SECONDS ?= 30
 FUZZ_CC      ?= clang
 FUZZ_HAL_TARGETS  := candump dbc decode
 FUZZ_TREE_TARGETS := ini model_spec profile rig_engine
-FUZZ_IO_TARGETS   := c3d
+FUZZ_IO_TARGETS   := c3d text
 FUZZ_TARGETS := $(FUZZ_HAL_TARGETS) $(FUZZ_TREE_TARGETS) $(FUZZ_IO_TARGETS)
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=undefined
 FUZZ_FLAGS   := -std=c99 -g -O1 -D_DEFAULT_SOURCE -I. -fsanitize=fuzzer $(FUZZ_SAN)
@@ -19,9 +19,9 @@ FUZZ_LIBS    := $(patsubst $(BUILD)/%,$(FUZZ_TREE)/%,$(LIBS))
 
 .PHONY: fuzz fuzz-tree
 
-# the C3D reader: host/io with the model-layer helpers it takes (numtext, series)
+# the C3D reader and the text importer: host/io with the model-layer helpers it takes (numtext, series)
 FUZZ_IO_SRC := $(IO_SRC) host/model/numtext.c host/model/series.c
-$(BUILD)/fuzz/fuzz_c3d: tests/fuzz/fuzz_c3d.c tests/fuzz/fuzz_quiet.h $(FUZZ_IO_SRC) $(HAL_SRC) $(wildcard host/io/*.h)
+$(FUZZ_IO_TARGETS:%=$(BUILD)/fuzz/fuzz_%): $(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_quiet.h $(FUZZ_IO_SRC) $(HAL_SRC) $(wildcard host/io/*.h)
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_IO_SRC) $(filter-out hal/can_socketcan.c,$(HAL_SRC)) -lm -lpthread -o $@
 

@@ -10,6 +10,7 @@
 
 #include <fcntl.h>
 #include <stdio.h>
+#include <stdlib.h> /* getenv */
 #include <unistd.h>
 
 static int fuzz_saved_stderr = -1;
