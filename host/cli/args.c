@@ -3,10 +3,13 @@
  */
 #include "args.h"
 
+#include <stdarg.h>
+
 #include <stdio.h>
 #include <string.h>
 
 #include "host/model/numtext.h"
+#include "cli.h"
 
 static int in_range(double v, cli_range r)
 {
@@ -154,4 +157,17 @@ int cli_arg_ints(const char *cmd, const char *opt, const char *text, long lo, lo
     }
     return cli_usage_error(cmd, "%s must be 1..%d whole numbers %ld..%ld separated by commas, not '%s'", opt, max,
                            lo, hi, text);
+}
+
+/* cli.h; here, beside the parsers that report through it, so that libcli
+ * needs nothing from main.c */
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "landing %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n(see 'landing %s --help')\n", cmd);
+    return CLI_USAGE;
 }

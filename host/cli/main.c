@@ -22,17 +22,6 @@ static const cli_command commands[] = {
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
 
-int cli_usage_error(const char *cmd, const char *fmt, ...)
-{
-    va_list ap;
-    fprintf(stderr, "landing %s: ", cmd);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "\n(see 'landing %s --help')\n", cmd);
-    return CLI_USAGE;
-}
-
 static void usage(FILE *out)
 {
     int i;

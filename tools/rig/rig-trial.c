@@ -27,6 +27,7 @@
 #include "host/model/gm_load.h"
 #include "host/model/touchdown.h"
 #include "host/rig/cycle.h"
+#include "host/model/numtext.h"
 
 #define MAX_FAULTS 64
 
@@ -195,7 +196,113 @@ static void td_frames(const gm_spec *s, double v_down, const int groups[3], int6
     }
 }
 
-int main(int argc, char **argv)
+/* everything the command line asks for */
+typedef struct trial_opts {
+    flist gaps, drops, dups, lates, bursts, errs, sats, cmds;
+    rig_cycle_config cc;
+    int landings;
+    const char *iface;
+    const char *td_trial;
+    char td_landings[256];   /* ",L,L," or "" for every landing */
+    int groups[3];           /* TD_BODY, TD_ANGLES, TD_RATES */
+    int td_before_ms;
+    double td_v_down;        /* m/s; < 0: the trial's own */
+    const char *out_path;
+} trial_opts;
+
+static void usage(void)
+{
+    printf("usage: rig-trial [--landings N] [--cycle-ms C] [--touchdown-ms T] [--unload-ms U] [--seed S]\n"
+           "  [--iface NAME] [--td TRIAL] [--td-landings L,..] [--td-groups body,angles,rates]\n"
+           "  [--td-before-ms MS] [--td-v-down MPS] [--cmd SAMPLE:CMD[:ARG]] [--gap SAMPLE:N]\n"
+           "  [--drop SAMPLE[:ID]] [--dup SAMPLE[:ID]] [--late SAMPLE:ID:DELAY] [--burst SAMPLE:N]\n"
+           "  [--error-frame SAMPLE] [--saturate SAMPLE] OUT.log\n"
+           "Writes a SYNTHETIC rig trial (and OUT.log.txt saying so); see tools/rig/rig-trial.c.\n");
+}
+
+/* a fault option into its list; 0 if malformed (reported) */
+static int fault_opt(flist *l, const char *arg, const char *name)
+{
+    fault f;
+    if (!parse_fault(arg, &f, name)) {
+        return 0;
+    }
+    push(l, &f);
+    return 1;
+}
+
+#define OPT_OK 0
+#define OPT_USAGE 2
+
+/* a whole number in [lo, hi] (strict: host/model/numtext.h); OPT_OK or OPT_USAGE (reported) */
+static int int_opt(const char *name, const char *arg, long lo, long hi, int *out)
+{
+    long v;
+    numtext_status st = numtext_long(arg, &v);
+    if (st != NUMTEXT_OK || v < lo || v > hi) {
+        fprintf(stderr, "rig-trial: %s '%s' %s (a whole number in [%ld, %ld])\n", name, arg,
+                st != NUMTEXT_OK ? numtext_problem(st) : "is out of range", lo, hi);
+        return OPT_USAGE;
+    }
+    *out = (int)v;
+    return OPT_OK;
+}
+
+/* the numeric and naming options; OPT_OK or OPT_USAGE (reported) */
+static int value_opt(int opt, const char *arg, trial_opts *o)
+{
+    int seed = 0;
+    double v = 0.0;
+    switch (opt) {
+    case 'n': return int_opt("--landings", arg, 1, 100000, &o->landings);
+    case 'c': return int_opt("--cycle-ms", arg, 1, 3600000, &o->cc.cycle_ms);
+    case 't': return int_opt("--touchdown-ms", arg, 0, 3600000, &o->cc.touchdown_ms);
+    case 'u': return int_opt("--unload-ms", arg, 0, 3600000, &o->cc.unload_ms);
+    case 'r':
+        if (int_opt("--seed", arg, 0, 2147483647L, &seed) != OPT_OK) {
+            return OPT_USAGE;
+        }
+        o->cc.seed = (uint64_t)seed;
+        return OPT_OK;
+    case 'i': o->iface = arg; return OPT_OK;
+    case 'T': o->td_trial = arg; return OPT_OK;
+    case 'L': snprintf(o->td_landings, sizeof o->td_landings, ",%s,", arg); return OPT_OK;
+    case 'G':
+        o->groups[0] = strstr(arg, "body") != NULL;
+        o->groups[1] = strstr(arg, "angles") != NULL;
+        o->groups[2] = strstr(arg, "rates") != NULL;
+        return OPT_OK;
+    case 'B': return int_opt("--td-before-ms", arg, 0, 3600000, &o->td_before_ms);
+    case 'V':
+        if (numtext_real(arg, &v) != NUMTEXT_OK || !(v >= 0.0 && v <= 100.0)) {
+            fprintf(stderr, "rig-trial: --td-v-down '%s' is not a speed in [0, 100] m/s\n", arg);
+            return OPT_USAGE;
+        }
+        o->td_v_down = v;
+        return OPT_OK;
+    default: return OPT_USAGE;
+    }
+}
+
+/* one option; OPT_OK, OPT_USAGE, or -1 after --help */
+static int one_opt(int opt, const char *arg, trial_opts *o)
+{
+    switch (opt) {
+    case 'C': return fault_opt(&o->cmds, arg, "cmd") ? OPT_OK : OPT_USAGE;
+    case 'g': return fault_opt(&o->gaps, arg, "gap") ? OPT_OK : OPT_USAGE;
+    case 'd': return fault_opt(&o->drops, arg, "drop") ? OPT_OK : OPT_USAGE;
+    case 'D': return fault_opt(&o->dups, arg, "dup") ? OPT_OK : OPT_USAGE;
+    case 'l': return fault_opt(&o->lates, arg, "late") ? OPT_OK : OPT_USAGE;
+    case 'b': return fault_opt(&o->bursts, arg, "burst") ? OPT_OK : OPT_USAGE;
+    case 'e': return fault_opt(&o->errs, arg, "error-frame") ? OPT_OK : OPT_USAGE;
+    case 's': return fault_opt(&o->sats, arg, "saturate") ? OPT_OK : OPT_USAGE;
+    case 'h': usage(); return -1;
+    case '?': fprintf(stderr, "rig-trial: bad option (see --help)\n"); return OPT_USAGE;
+    default: return value_opt(opt, arg, o);
+    }
+}
+
+static int parse_opts(int argc, char **argv, trial_opts *o)
 {
     static const struct option opts[] = {
         { "landings", required_argument, NULL, 'n' }, { "cycle-ms", required_argument, NULL, 'c' },
@@ -209,192 +316,174 @@ int main(int argc, char **argv)
         { "burst", required_argument, NULL, 'b' }, { "error-frame", required_argument, NULL, 'e' },
         { "saturate", required_argument, NULL, 's' }, { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
-    static flist gaps, drops, dups, lates, bursts, errs, sats, cmds;
-    static gm_spec spec;
-    rig_cycle_config cc;
-    rig_cycle cyc;
-    int landings = 2;
-    const char *iface = "can0";
-    const char *td_trial = NULL;
-    char td_landings[256] = "";
-    int groups[3] = { 1, 1, 1 };
-    int td_before_ms = 50;
-    double td_v_down = -1.0;
-    long n_samples;
-    long k;
-    long i;
     int opt;
-    FILE *out;
-    char side[1024];
-    memset(&cc, 0, sizeof cc);
-    cc.cycle_ms = 1000;
-    cc.touchdown_ms = 400;
-    cc.unload_ms = 800;
+    memset(o, 0, sizeof *o);
+    o->cc.cycle_ms = 1000;
+    o->cc.touchdown_ms = 400;
+    o->cc.unload_ms = 800;
+    o->landings = 2;
+    o->iface = "can0";
+    o->groups[0] = o->groups[1] = o->groups[2] = 1;
+    o->td_before_ms = 50;
+    o->td_v_down = -1.0;
+    opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        fault f;
-        int ok = 1;
-        switch (opt) {
-        case 'n': landings = atoi(optarg); break;
-        case 'c': cc.cycle_ms = atoi(optarg); break;
-        case 't': cc.touchdown_ms = atoi(optarg); break;
-        case 'u': cc.unload_ms = atoi(optarg); break;
-        case 'r': cc.seed = strtoull(optarg, NULL, 10); break;
-        case 'i': iface = optarg; break;
-        case 'T': td_trial = optarg; break;
-        case 'L': snprintf(td_landings, sizeof td_landings, ",%s,", optarg); break;
-        case 'G':
-            groups[0] = strstr(optarg, "body") != NULL;
-            groups[1] = strstr(optarg, "angles") != NULL;
-            groups[2] = strstr(optarg, "rates") != NULL;
-            break;
-        case 'B': td_before_ms = atoi(optarg); break;
-        case 'V': td_v_down = atof(optarg); break;
-        case 'C': ok = parse_fault(optarg, &f, "cmd"); push(&cmds, &f); break;
-        case 'g': ok = parse_fault(optarg, &f, "gap"); push(&gaps, &f); break;
-        case 'd': ok = parse_fault(optarg, &f, "drop"); push(&drops, &f); break;
-        case 'D': ok = parse_fault(optarg, &f, "dup"); push(&dups, &f); break;
-        case 'l': ok = parse_fault(optarg, &f, "late"); push(&lates, &f); break;
-        case 'b': ok = parse_fault(optarg, &f, "burst"); push(&bursts, &f); break;
-        case 'e': ok = parse_fault(optarg, &f, "error-frame"); push(&errs, &f); break;
-        case 's': ok = parse_fault(optarg, &f, "saturate"); push(&sats, &f); break;
-        case 'h':
-            printf("usage: rig-trial [--landings N] [--cycle-ms C] [--touchdown-ms T] [--unload-ms U] [--seed S]\n"
-                   "  [--iface NAME] [--td TRIAL] [--td-landings L,..] [--td-groups body,angles,rates]\n"
-                   "  [--td-before-ms MS] [--td-v-down MPS] [--cmd SAMPLE:CMD[:ARG]] [--gap SAMPLE:N]\n"
-                   "  [--drop SAMPLE[:ID]] [--dup SAMPLE[:ID]] [--late SAMPLE:ID:DELAY] [--burst SAMPLE:N]\n"
-                   "  [--error-frame SAMPLE] [--saturate SAMPLE] OUT.log\n"
-                   "Writes a SYNTHETIC rig trial (and OUT.log.txt saying so); see tools/rig/rig-trial.c.\n");
-            return 0;
-        default: fprintf(stderr, "rig-trial: bad option (see --help)\n"); return 2;
-        }
-        if (!ok) {
-            return 2;
+        int r = one_opt(opt, optarg, o);
+        if (r != OPT_OK) {
+            return r;
         }
     }
-    if (optind + 1 != argc || landings < 1) {
-        fprintf(stderr, "rig-trial: need exactly one OUT.log and --landings >= 1 (see --help)\n");
-        return 2;
+    if (optind + 1 != argc) {
+        fprintf(stderr, "rig-trial: need exactly one OUT.log (see --help)\n");
+        return OPT_USAGE;
     }
-    if (rig_cycle_init(&cyc, &cc) != 0) {
-        fprintf(stderr, "rig-trial: the cycle does not fit (touchdown < unload <= cycle, cycle - unload <= touchdown)\n");
-        return 2;
-    }
-    if (td_trial != NULL) {
-        gm_trial_refs refs;
-        if (gm_load(NULL, td_trial, 3, &spec, &refs) != 0) {
-            return 2;
-        }
-        gm_touchdown_d(&spec);
-        if (td_v_down < 0.0) {
-            td_v_down = spec.td.v_down_mps;
+    o->out_path = argv[optind];
+    return OPT_OK;
+}
+
+static int in_gap(const flist *gaps, long k)
+{
+    int g;
+    for (g = 0; g < gaps->n; ++g) {
+        if (k >= gaps->f[g].sample && k < gaps->f[g].sample + gaps->f[g].n) {
+            return 1;
         }
     }
-    n_samples = (long)landings * cyc.cfg.cycle_ms;
-    for (k = 0; k < n_samples; ++k) {
-        hal_can_frame f[4];
-        int j;
-        int b;
-        rig_cycle_sample(&cyc, k, f);
-        {
-            int g;
-            int skip = 0;
-            for (g = 0; g < gaps.n; ++g) {
-                if (k >= gaps.f[g].sample && k < gaps.f[g].sample + gaps.f[g].n) {
-                    skip = 1;
-                }
-            }
-            if (skip) {
-                continue;
-            }
-        }
-        for (b = 0; b < bursts.n; ++b) {
-            long s0 = bursts.f[b].sample;
-            long n = bursts.f[b].n;
-            if (k >= s0 && k < s0 + n) {
-                /* held back by a stall, then released together just before the last one's time */
-                for (j = 0; j < 4; ++j) {
-                    f[j].t_us = cyc.cfg.t0_us + (int64_t)(s0 + n - 1) * 1000 + (int64_t)(k - s0) * 40 + j * 5;
-                }
-            }
-        }
-        if (in_list(&sats, k, 0, 0)) {
-            f[0].data[4] = 0xFF;
-            f[0].data[5] = 0x7F;
-            f[0].data[7] |= 1u;
-        }
-        for (j = 0; j < 4; ++j) {
-            int li;
-            if (in_list(&drops, k, f[j].id, 1)) {
-                continue;
-            }
-            li = in_list(&lates, k, f[j].id, 1);
-            if (li) {
-                hal_can_frame late = f[j];
-                late.t_us = cyc.cfg.t0_us + (k + lates.f[li - 1].n) * 1000 + 500;
-                add(&late);
-                continue;
-            }
-            add(&f[j]);
-            if (in_list(&dups, k, f[j].id, 1)) {
-                hal_can_frame d = f[j];
-                d.t_us += 50;
-                add(&d);
-            }
-        }
-        if (in_list(&errs, k, 0, 0)) {
-            hal_can_frame e;
-            memset(&e, 0, sizeof e);
-            e.id = 0x004; /* CAN_ERR_CRTL: controller problem */
-            e.flags = HAL_CAN_FLAG_ERR;
-            e.len = 8;
-            e.data[1] = 0x04; /* CAN_ERR_CRTL_RX_WARNING */
-            e.t_us = cyc.cfg.t0_us + k * 1000 + 700;
-            add(&e);
-        }
-        for (i = 0; i < cmds.n; ++i) {
-            if (cmds.f[i].sample == k) {
-                double v[2];
-                hal_can_frame c;
-                v[0] = cmds.f[i].cmd;
-                v[1] = cmds.f[i].arg;
-                rig_encode(rig_message_by_id(RIG_ID_RIG_CMD), v, &c);
-                c.t_us = cyc.cfg.t0_us + k * 1000 + 800;
-                add(&c);
+    return 0;
+}
+
+/* a burst: held back by a stall, then released together just before the last one's time */
+static void apply_bursts(const flist *bursts, const rig_cycle *cyc, long k, hal_can_frame f[4])
+{
+    int b;
+    int j;
+    for (b = 0; b < bursts->n; ++b) {
+        long s0 = bursts->f[b].sample;
+        long n = bursts->f[b].n;
+        if (k >= s0 && k < s0 + n) {
+            for (j = 0; j < 4; ++j) {
+                f[j].t_us = cyc->cfg.t0_us + (int64_t)(s0 + n - 1) * 1000 + (int64_t)(k - s0) * 40 + j * 5;
             }
         }
     }
-    if (td_trial != NULL) {
-        int l;
-        for (l = 1; l <= landings; ++l) {
-            char key[16];
-            long td_sample = (long)(l - 1) * cyc.cfg.cycle_ms + cyc.cfg.touchdown_ms - td_before_ms;
-            snprintf(key, sizeof key, ",%d,", l);
-            if (td_landings[0] != '\0' && strstr(td_landings, key) == NULL) {
-                continue;
-            }
-            if (td_sample >= 0) {
-                td_frames(&spec, td_v_down, groups, cyc.cfg.t0_us + td_sample * 1000 + 500);
-            }
+}
+
+/* the sample's four sensor frames, each dropped, delayed or duplicated as asked */
+static void add_sensor_frames(const trial_opts *o, const rig_cycle *cyc, long k, const hal_can_frame f[4])
+{
+    int j;
+    for (j = 0; j < 4; ++j) {
+        int li;
+        if (in_list(&o->drops, k, f[j].id, 1)) {
+            continue;
+        }
+        li = in_list(&o->lates, k, f[j].id, 1);
+        if (li) {
+            hal_can_frame late = f[j];
+            late.t_us = cyc->cfg.t0_us + (k + o->lates.f[li - 1].n) * 1000 + 500;
+            add(&late);
+            continue;
+        }
+        add(&f[j]);
+        if (in_list(&o->dups, k, f[j].id, 1)) {
+            hal_can_frame d = f[j];
+            d.t_us += 50;
+            add(&d);
         }
     }
+}
+
+/* an error frame and the operator commands due at sample k */
+static void add_extra_frames(const trial_opts *o, const rig_cycle *cyc, long k)
+{
+    int i;
+    if (in_list(&o->errs, k, 0, 0)) {
+        hal_can_frame e;
+        memset(&e, 0, sizeof e);
+        e.id = 0x004; /* CAN_ERR_CRTL: controller problem */
+        e.flags = HAL_CAN_FLAG_ERR;
+        e.len = 8;
+        e.data[1] = 0x04; /* CAN_ERR_CRTL_RX_WARNING */
+        e.t_us = cyc->cfg.t0_us + k * 1000 + 700;
+        add(&e);
+    }
+    for (i = 0; i < o->cmds.n; ++i) {
+        if (o->cmds.f[i].sample == k) {
+            double v[2];
+            hal_can_frame c;
+            v[0] = o->cmds.f[i].cmd;
+            v[1] = o->cmds.f[i].arg;
+            rig_encode(rig_message_by_id(RIG_ID_RIG_CMD), v, &c);
+            c.t_us = cyc->cfg.t0_us + k * 1000 + 800;
+            add(&c);
+        }
+    }
+}
+
+static void add_sample(const trial_opts *o, rig_cycle *cyc, long k)
+{
+    hal_can_frame f[4];
+    rig_cycle_sample(cyc, k, f);
+    if (in_gap(&o->gaps, k)) {
+        return;
+    }
+    apply_bursts(&o->bursts, cyc, k, f);
+    if (in_list(&o->sats, k, 0, 0)) {
+        f[0].data[4] = 0xFF;
+        f[0].data[5] = 0x7F;
+        f[0].data[7] |= 1u;
+    }
+    add_sensor_frames(o, cyc, k, f);
+    add_extra_frames(o, cyc, k);
+}
+
+/* the kinematics system's TD_* frames td_before_ms before each chosen landing */
+static void add_td_frames(const trial_opts *o, const rig_cycle *cyc, const gm_spec *spec)
+{
+    int l;
+    for (l = 1; l <= o->landings; ++l) {
+        char key[16];
+        long td_sample = (long)(l - 1) * cyc->cfg.cycle_ms + cyc->cfg.touchdown_ms - o->td_before_ms;
+        snprintf(key, sizeof key, ",%d,", l);
+        if (o->td_landings[0] != '\0' && strstr(o->td_landings, key) == NULL) {
+            continue;
+        }
+        if (td_sample >= 0) {
+            td_frames(spec, o->td_v_down, o->groups, cyc->cfg.t0_us + td_sample * 1000 + 500);
+        }
+    }
+}
+
+/* the frames in time order as a candump -l log; 0 or 1 (reported) */
+static int write_log(const trial_opts *o)
+{
+    long i;
+    FILE *out;
     qsort(entries, (size_t)n_entries, sizeof *entries, cmp_entry);
-    out = fopen(argv[optind], "w");
+    out = fopen(o->out_path, "w");
     if (out == NULL) {
-        perror(argv[optind]);
+        perror(o->out_path);
         return 1;
     }
     for (i = 0; i < n_entries; ++i) {
         char line[CANDUMP_LINE_MAX];
-        int len = candump_format_line(line, sizeof line, &entries[i].f, iface);
+        int len = candump_format_line(line, sizeof line, &entries[i].f, o->iface);
         if (len < 0 || fwrite(line, 1, (size_t)len, out) != (size_t)len) {
             fprintf(stderr, "rig-trial: write error\n");
+            fclose(out);
             return 1;
         }
     }
-    if (fclose(out) != 0) {
-        return 1;
-    }
-    snprintf(side, sizeof side, "%s.txt", argv[optind]);
+    return fclose(out) == 0 ? 0 : 1;
+}
+
+/* OUT.log.txt: that the trial is synthetic, and how it was made */
+static int write_sidecar(const trial_opts *o, const rig_cycle *cyc, long n_samples, int argc, char **argv)
+{
+    char side[1024];
+    FILE *out;
+    int i;
+    snprintf(side, sizeof side, "%s.txt", o->out_path);
     out = fopen(side, "w");
     if (out == NULL) {
         perror(side);
@@ -404,16 +493,52 @@ int main(int argc, char **argv)
                  "%s was generated by tools/rig/rig-trial (host/rig/cycle.c on hal/rig_synth.c: hand-made\n"
                  "force-plate and EMG shapes with pseudo-random noise). It was not recorded on any rig.\n\n"
                  "command:",
-            argv[optind]);
+            o->out_path);
     for (i = 0; i < argc; ++i) {
         fprintf(out, " %s", argv[i]);
     }
     fprintf(out, "\nframes: %ld, samples: %ld, landings: %d (cycle %d ms, touchdown at %d ms, unload at %d ms)\n",
-            n_entries, n_samples, landings, cyc.cfg.cycle_ms, cyc.cfg.touchdown_ms, cyc.cfg.unload_ms);
-    if (td_trial != NULL) {
+            n_entries, n_samples, o->landings, cyc->cfg.cycle_ms, cyc->cfg.touchdown_ms, cyc->cfg.unload_ms);
+    if (o->td_trial != NULL) {
         fprintf(out, "TD_* frames from trial %s's touchdown state (vertical velocity %.3f m/s), %d ms before touchdown\n",
-                td_trial, td_v_down, td_before_ms);
+                o->td_trial, o->td_v_down, o->td_before_ms);
     }
-    free(entries);
     return fclose(out) == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    static trial_opts o;
+    static gm_spec spec;
+    rig_cycle cyc;
+    long n_samples;
+    long k;
+    int r = parse_opts(argc, argv, &o);
+    if (r != OPT_OK) {
+        return r < 0 ? 0 : 2;
+    }
+    if (rig_cycle_init(&cyc, &o.cc) != 0) {
+        fprintf(stderr, "rig-trial: the cycle does not fit (touchdown < unload <= cycle, cycle - unload <= touchdown)\n");
+        return 2;
+    }
+    if (o.td_trial != NULL) {
+        gm_trial_refs refs;
+        if (gm_load(NULL, o.td_trial, 3, &spec, &refs) != 0) {
+            return 2;
+        }
+        gm_touchdown_d(&spec);
+        if (o.td_v_down < 0.0) {
+            o.td_v_down = spec.td.v_down_mps;
+        }
+    }
+    n_samples = (long)o.landings * cyc.cfg.cycle_ms;
+    for (k = 0; k < n_samples; ++k) {
+        add_sample(&o, &cyc, k);
+    }
+    if (o.td_trial != NULL) {
+        add_td_frames(&o, &cyc, &spec);
+    }
+    r = write_log(&o) || write_sidecar(&o, &cyc, n_samples, argc, argv);
+    free(entries);
+    return r;
 }
