@@ -65,105 +65,125 @@ static int run_curve(ini_doc *models, const char *section, double v_mps, curve *
     return 1;
 }
 
-int report_ch3_plot_drop(const char *svg_path, const char *data_root, const char *trial)
+/* what the figure shows besides the model curves: the trial's measured and
+ * the thesis's peaks (Tables 3.2, 3.14, 3.15) */
+typedef struct drop_refs {
+    double v_mps;
+    double meas_t_s, meas_f_n;
+    double th_t_s[2], th_f_n[2];
+} drop_refs;
+
+/* the trial's numbers and the four models' curves; 1 if all read and ran */
+static int read_drop(ini_doc *models, ini_doc *tables, const char *trial, drop_refs *r, curve cv[N_MODELS])
+{
+    static const char *const thesis_tables[2] = { "3.14", "3.15" };
+    char tsec[64];
+    int ok = 1;
+    int i;
+    snprintf(tsec, sizeof tsec, "trial.%s", trial);
+    if (!ini_has_section(tables, tsec)) {
+        ini_error(tables, 0, "no [%s]: trial '%s' is not a vertical drop trial", tsec, trial);
+    }
+    ok &= ini_get_number(tables, tsec, "velocity_mps", 1, 0.1, 20.0, &r->v_mps);
+    ok &= ini_get_number(tables, tsec, "measured.peak_force_n", 1, 0.0, 1e5, &r->meas_f_n);
+    ok &= ini_get_number(tables, tsec, "measured.time_to_peak_s", 1, 0.0, 1.0, &r->meas_t_s);
+    for (i = 0; i < 2; ++i) {
+        char s[64];
+        snprintf(s, sizeof s, "table.%s.%s", thesis_tables[i], trial);
+        ok &= ini_get_number(tables, s, "peak_force_n", 1, 0.0, 1e5, &r->th_f_n[i]);
+        ok &= ini_get_number(tables, s, "time_to_peak_s", 1, 0.0, 1.0, &r->th_t_s[i]);
+    }
+    for (i = 0; ok && i < N_MODELS; ++i) {
+        char sec[32];
+        snprintf(sec, sizeof sec, "model.%d", i + 1);
+        ok &= run_curve(models, sec, r->v_mps, &cv[i]);
+    }
+    return ok;
+}
+
+/* the figure to svg_path; 0, or 2 on a write error (reported) */
+static int write_drop_plot(const char *svg_path, const char *trial, drop_refs *r, const curve cv[N_MODELS])
 {
     static const char *const labels[N_MODELS] = { "model 1 (ours)", "model 2 (ours, -769 N)",
                                                   "model 3 (ours)", "model 4 (ours)" };
-    static const char *const thesis_tables[2] = { "3.14", "3.15" };
-    ini_doc models;
-    ini_doc tables;
-    static curve cv[N_MODELS]; /* 130 kB: not on the stack (so not reentrant; called once per report) */
     svg_series series[N_MODELS];
     svg_markers marks[2];
-    double meas_t = 0.0;
-    double meas_f = 0.0;
-    double th_t[2] = { 0.0, 0.0 };
-    double th_f[2] = { 0.0, 0.0 };
-    const char *meas_label[1] = { "measured (Table 3.2)" };
-    char tsec[64];
+    svg_line_plot p;
     char title[160];
-    double v = 0.0;
-    int ok = 1;
     int rc = 0;
     int i;
     FILE *f;
-    svg_line_plot p;
+    memset(series, 0, sizeof series);
+    for (i = 0; i < N_MODELS; ++i) {
+        series[i].label = labels[i];
+        series[i].x = cv[i].t_s;
+        series[i].y = cv[i].force_n;
+        series[i].n = cv[i].n;
+    }
+    memset(marks, 0, sizeof marks);
+    marks[0].label = "measured (Table 3.2)";
+    marks[0].x = &r->meas_t_s;
+    marks[0].y = &r->meas_f_n;
+    marks[0].n = 1;
+    marks[1].label = "thesis, models 1-2";
+    marks[1].x = r->th_t_s;
+    marks[1].y = r->th_f_n;
+    marks[1].n = 2;
+    marks[1].color = "#777777";
+    memset(&p, 0, sizeof p);
+    snprintf(title, sizeof title, "Vertical drop, trial %s (%.2f m/s, 24 kg): plate force of mat models 1-4", trial,
+             r->v_mps);
+    p.title = title;
+    p.x_label = "time since contact (s)";
+    p.y_label = "vertical force on the plate (N)";
+    p.series = series;
+    p.n_series = N_MODELS;
+    p.markers = marks;
+    p.n_markers = 2;
+    p.fix_x = 1;
+    p.x_min = 0.0;
+    p.x_max = PLOT_T_MAX_S;
+    f = fopen(svg_path, "w");
+    if (f == NULL) {
+        perror(svg_path);
+        return 2;
+    }
+    if (svg_line_plot_write(f, &p) != 0) {
+        rc = 2;
+    }
+    if (fclose(f) != 0) {
+        rc = 2;
+    }
+    if (rc == 2) {
+        fprintf(stderr, "landing report-ch3: writing %s failed\n", svg_path);
+    }
+    return rc;
+}
+
+int report_ch3_plot_drop(const char *svg_path, const char *data_root, const char *trial)
+{
+    static curve cv[N_MODELS]; /* 130 kB: not on the stack (so not reentrant; called once per report) */
+    ini_doc models;
+    ini_doc tables;
+    drop_refs r;
+    int ok = 0;
+    int rc;
     if (trial == NULL) {
         trial = REPORT_CH3_PLOT_TRIAL;
     }
     memset(cv, 0, sizeof cv);
+    memset(&r, 0, sizeof r);
     data_load(&models, data_root, MT_MODELS_FILE);
     data_load(&tables, data_root, MT_TABLES_FILE);
-    snprintf(tsec, sizeof tsec, "trial.%s", trial);
     if (models.errors == 0 && tables.errors == 0) {
-        if (!ini_has_section(&tables, tsec)) {
-            ini_error(&tables, 0, "no [%s]: trial '%s' is not a vertical drop trial", tsec, trial);
-        }
-        ok &= ini_get_number(&tables, tsec, "velocity_mps", 1, 0.1, 20.0, &v);
-        ok &= ini_get_number(&tables, tsec, "measured.peak_force_n", 1, 0.0, 1e5, &meas_f);
-        ok &= ini_get_number(&tables, tsec, "measured.time_to_peak_s", 1, 0.0, 1.0, &meas_t);
-        for (i = 0; i < 2; ++i) {
-            char s[64];
-            snprintf(s, sizeof s, "table.%s.%s", thesis_tables[i], trial);
-            ok &= ini_get_number(&tables, s, "peak_force_n", 1, 0.0, 1e5, &th_f[i]);
-            ok &= ini_get_number(&tables, s, "time_to_peak_s", 1, 0.0, 1.0, &th_t[i]);
-        }
-        for (i = 0; ok && i < N_MODELS; ++i) {
-            char sec[32];
-            snprintf(sec, sizeof sec, "model.%d", i + 1);
-            ok &= run_curve(&models, sec, v, &cv[i]);
-        }
+        ok = read_drop(&models, &tables, trial, &r, cv);
     }
     if (!ok || models.errors != 0 || tables.errors != 0) {
         fprintf(stderr, "landing report-ch3: %d error(s) in the data; no figure written\n",
                 models.errors + tables.errors);
         rc = 1;
     } else {
-        memset(series, 0, sizeof series);
-        for (i = 0; i < N_MODELS; ++i) {
-            series[i].label = labels[i];
-            series[i].x = cv[i].t_s;
-            series[i].y = cv[i].force_n;
-            series[i].n = cv[i].n;
-        }
-        memset(marks, 0, sizeof marks);
-        marks[0].label = meas_label[0];
-        marks[0].x = &meas_t;
-        marks[0].y = &meas_f;
-        marks[0].n = 1;
-        marks[1].label = "thesis, models 1-2";
-        marks[1].x = th_t;
-        marks[1].y = th_f;
-        marks[1].n = 2;
-        marks[1].color = "#777777";
-        memset(&p, 0, sizeof p);
-        snprintf(title, sizeof title, "Vertical drop, trial %s (%.2f m/s, 24 kg): plate force of mat models 1-4",
-                 trial, v);
-        p.title = title;
-        p.x_label = "time since contact (s)";
-        p.y_label = "vertical force on the plate (N)";
-        p.series = series;
-        p.n_series = N_MODELS;
-        p.markers = marks;
-        p.n_markers = 2;
-        p.fix_x = 1;
-        p.x_min = 0.0;
-        p.x_max = PLOT_T_MAX_S;
-        f = fopen(svg_path, "w");
-        if (f == NULL) {
-            perror(svg_path);
-            rc = 2;
-        } else {
-            if (svg_line_plot_write(f, &p) != 0) {
-                rc = 2;
-            }
-            if (fclose(f) != 0) {
-                rc = 2;
-            }
-            if (rc == 2) {
-                fprintf(stderr, "landing report-ch3: writing %s failed\n", svg_path);
-            }
-        }
+        rc = write_drop_plot(svg_path, trial, &r, cv);
     }
     ini_free(&models);
     ini_free(&tables);

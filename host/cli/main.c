@@ -1,7 +1,6 @@
 /*
  * main.c — `landing`, the host harness: dispatches to subcommands.
  */
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
