@@ -39,97 +39,124 @@ void drop_spec_to_model(const drop_spec *s, drop_model *m)
     m->dt_s = r_from_double(s->dt_s);
 }
 
+/* Samples around the vertical peak, for the parabolic refinement (it makes
+ * the time of the peak continuous instead of snapping to a step), and
+ * whether the impactor has touched the mat yet. */
+typedef struct drop_track {
+    double f_before;
+    double f_after;
+    double f_last;
+    int awaiting_after;
+    int was_in_contact;
+} drop_track;
+
+/* the peaks and extremes after one step */
+static void track_peaks(drop_result *res, drop_track *tr, int top_layer, const drop_data *d)
+{
+    double t = r_to_double(d->time_s);
+    double fv = r_to_double(d->plate_vert_n);
+    double fh = r_to_double(d->plate_horiz_n);
+    double def = r_to_double(d->imp_disp_m);
+    double hdef = r_to_double(d->imp_x_m);
+    if (tr->awaiting_after) {
+        tr->f_after = fv;
+        tr->awaiting_after = 0;
+    }
+    if (fv > res->peak_vert_n) {
+        res->peak_vert_n = fv;
+        res->time_to_peak_vert_s = t;
+        res->deformation_at_peak_m = def;
+        tr->f_before = tr->f_last;
+        tr->awaiting_after = 1;
+    }
+    tr->f_last = fv;
+    if (r_to_double(d->top_force_n) > res->peak_top_n) {
+        res->peak_top_n = r_to_double(d->top_force_n);
+    }
+    if ((fh < 0 ? -fh : fh) > res->peak_horiz_n) {
+        res->peak_horiz_n = fh < 0 ? -fh : fh;
+        res->time_to_peak_horiz_s = t;
+    }
+    if (def > res->max_deformation_m) {
+        res->max_deformation_m = def;
+    }
+    if (hdef > res->max_horiz_deformation_m) {
+        res->max_horiz_deformation_m = hdef;
+    }
+    if (top_layer >= 0 && r_to_double(d->mat.disp_m[top_layer]) > res->top_layer_max_m) {
+        res->top_layer_max_m = r_to_double(d->mat.disp_m[top_layer]);
+    }
+}
+
+/* contact, separation and the rebound; 1 once the rest of the flight is
+ * ballistic (the run can stop) */
+static int track_contact(drop_result *res, drop_track *tr, const drop_spec *spec, const drop_data *d)
+{
+    double def = r_to_double(d->imp_disp_m);
+    if (d->in_contact) {
+        tr->was_in_contact = 1;
+        res->separated = 0;
+    } else if (tr->was_in_contact && r_to_double(d->imp_vel_mps) < 0.0) {
+        /* off the mat and moving up (it may still come back down onto a
+         * mat whose layers are still moving, so keep going) */
+        if (!res->separated) {
+            res->contact_time_s = r_to_double(d->time_s);
+        }
+        res->separated = 1;
+    }
+    if (res->separated && spec->gravity_mps2 > 0.0 && def < 0.0) {
+        /* above the undeformed surface, in free flight: the rest of the
+         * rebound is ballistic, apex height = current height + v^2/2g */
+        double v_up = -r_to_double(d->imp_vel_mps);
+        res->rebound_height_m = -def + v_up * v_up / (2.0 * spec->gravity_mps2);
+        return 1;
+    }
+    return 0;
+}
+
+/* the vertical peak through the parabola of the samples either side of it */
+static void refine_peak(drop_result *res, const drop_track *tr, double dt_s)
+{
+    double curv;
+    if (tr->awaiting_after || !(res->peak_vert_n > 0.0)) {
+        return;
+    }
+    curv = tr->f_before - 2.0 * res->peak_vert_n + tr->f_after;
+    if (curv < 0.0) {
+        double off = 0.5 * (tr->f_before - tr->f_after) / curv; /* in steps, |off| <= 0.5 */
+        if (off > -1.0 && off < 1.0) {
+            res->time_to_peak_vert_s += off * dt_s;
+            res->peak_vert_n -= 0.25 * (tr->f_before - tr->f_after) * off;
+        }
+    }
+}
+
 void drop_run(const drop_spec *spec, drop_result *res, drop_trace_fn trace, void *ctx)
 {
     drop_model m;
     drop_data d; /* on the stack: runs may be concurrent */
+    drop_track tr;
     long max_steps = (long)(spec->t_max_s / spec->dt_s + 0.5);
     long k;
-    int was_in_contact = 0;
     int top_layer = spec->n_springs - 2;
-    /* samples around the vertical peak, for parabolic refinement (makes the
-     * time of the peak continuous instead of snapping to a step) */
-    double f_before = 0.0;
-    double f_after = 0.0;
-    double f_last = 0.0;
-    int awaiting_after = 0;
     memset(res, 0, sizeof *res);
+    memset(&tr, 0, sizeof tr);
     drop_spec_to_model(spec, &m);
     drop_init(&m, &d, r_from_double(spec->v_down_mps), r_from_double(spec->v_horiz_mps));
     for (k = 0; k < max_steps; ++k) {
-        double t;
-        double fv;
-        double fh;
-        double def;
-        double hdef;
         drop_step(&m, &d);
-        t = r_to_double(d.time_s);
-        fv = r_to_double(d.plate_vert_n);
-        fh = r_to_double(d.plate_horiz_n);
-        def = r_to_double(d.imp_disp_m);
-        hdef = r_to_double(d.imp_x_m);
         if (trace != NULL) {
-            trace(ctx, t, fv, fh, def, hdef);
+            trace(ctx, r_to_double(d.time_s), r_to_double(d.plate_vert_n), r_to_double(d.plate_horiz_n),
+                  r_to_double(d.imp_disp_m), r_to_double(d.imp_x_m));
         }
-        if (awaiting_after) {
-            f_after = fv;
-            awaiting_after = 0;
-        }
-        if (fv > res->peak_vert_n) {
-            res->peak_vert_n = fv;
-            res->time_to_peak_vert_s = t;
-            res->deformation_at_peak_m = def;
-            f_before = f_last;
-            awaiting_after = 1;
-        }
-        f_last = fv;
-        if (r_to_double(d.top_force_n) > res->peak_top_n) {
-            res->peak_top_n = r_to_double(d.top_force_n);
-        }
-        if ((fh < 0 ? -fh : fh) > res->peak_horiz_n) {
-            res->peak_horiz_n = fh < 0 ? -fh : fh;
-            res->time_to_peak_horiz_s = t;
-        }
-        if (def > res->max_deformation_m) {
-            res->max_deformation_m = def;
-        }
-        if (hdef > res->max_horiz_deformation_m) {
-            res->max_horiz_deformation_m = hdef;
-        }
-        if (top_layer >= 0 && r_to_double(d.mat.disp_m[top_layer]) > res->top_layer_max_m) {
-            res->top_layer_max_m = r_to_double(d.mat.disp_m[top_layer]);
-        }
-        if (d.in_contact) {
-            was_in_contact = 1;
-            res->separated = 0;
-        } else if (was_in_contact && r_to_double(d.imp_vel_mps) < 0.0) {
-            /* off the mat and moving up (it may still come back down onto a
-             * mat whose layers are still moving, so keep going) */
-            if (!res->separated) {
-                res->contact_time_s = t;
-            }
-            res->separated = 1;
-        }
-        if (res->separated && spec->gravity_mps2 > 0.0 && def < 0.0) {
-            /* above the undeformed surface, in free flight: the rest of the
-             * rebound is ballistic, apex height = current height + v^2/2g */
-            double v_up = -r_to_double(d.imp_vel_mps);
-            res->rebound_height_m = -def + v_up * v_up / (2.0 * spec->gravity_mps2);
+        track_peaks(res, &tr, top_layer, &d);
+        if (track_contact(res, &tr, spec, &d)) {
             k++;
             break;
         }
     }
     res->steps = k;
-    if (!awaiting_after && res->peak_vert_n > 0.0) {
-        double curv = f_before - 2.0 * res->peak_vert_n + f_after;
-        if (curv < 0.0) {
-            double off = 0.5 * (f_before - f_after) / curv; /* in steps, |off| <= 0.5 */
-            if (off > -1.0 && off < 1.0) {
-                res->time_to_peak_vert_s += off * spec->dt_s;
-                res->peak_vert_n -= 0.25 * (f_before - f_after) * off;
-            }
-        }
-    }
+    refine_peak(res, &tr, spec->dt_s);
     res->num_flags = d.num.flags;
     res->num_events = d.num.events;
 }
