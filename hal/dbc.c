@@ -193,15 +193,82 @@ static void parse_bo(dbc_db *db, cursor *c, int line, dbc_report_fn report, void
     db->n_messages++;
 }
 
+/* "<name> [M|m<n>] : <start>|<length>@<order><sign>" into s; NULL, or what is wrong */
+static const char *sg_layout(cursor *c, dbc_signal *s)
+{
+    unsigned long long start;
+    unsigned long long length;
+    char mux[DBC_NAME_MAX];
+    if (!ident(c, s->name)) {
+        return "SG_ needs a signal name";
+    }
+    skip_ws(c);
+    if (c->i < c->n && c->s[c->i] != ':') {
+        if (!ident(c, mux) || !(strcmp(mux, "M") == 0 || (mux[0] == 'm' && isdigit((unsigned char)mux[1])))) {
+            return "SG_ multiplexer indicator must be M or m<n>";
+        }
+        s->multiplex = (mux[0] == 'M') ? 1 : 2;
+    }
+    if (!expect(c, ':') || !uinteger(c, 511, &start) || !expect(c, '|') || !uinteger(c, 64, &length) ||
+        !expect(c, '@')) {
+        return "SG_ must be: SG_ <name> : <start>|<length>@<order><sign> ...";
+    }
+    if (c->i + 1 >= c->n || (c->s[c->i] != '0' && c->s[c->i] != '1') ||
+        (c->s[c->i + 1] != '+' && c->s[c->i + 1] != '-')) {
+        return "SG_ byte order must be @0 or @1 followed by + or -";
+    }
+    s->little_endian = c->s[c->i] == '1';
+    s->is_signed = c->s[c->i + 1] == '-';
+    c->i += 2;
+    s->start_bit = (unsigned)start;
+    s->length = (unsigned)length;
+    return NULL;
+}
+
+/* "(<scale>,<offset>) [<min>|<max>] "<unit>"" into s; NULL, or what is wrong */
+static const char *sg_scaling(cursor *c, dbc_signal *s)
+{
+    size_t k = 0;
+    if (!expect(c, '(') || !number(c, &s->scale) || !expect(c, ',') || !number(c, &s->offset) || !expect(c, ')') ||
+        !expect(c, '[') || !number(c, &s->min) || !expect(c, '|') || !number(c, &s->max) || !expect(c, ']') ||
+        !expect(c, '"')) {
+        return "SG_ scale/offset/range must be (<scale>,<offset>) [<min>|<max>] \"<unit>\"";
+    }
+    while (c->i < c->n && c->s[c->i] != '"') {
+        if (k + 1 >= DBC_UNIT_MAX) {
+            return "SG_ unit longer than 31 characters";
+        }
+        s->unit[k++] = c->s[c->i++];
+    }
+    if (!expect(c, '"')) {
+        return "SG_ unit string not closed";
+    }
+    return NULL;
+}
+
+/* the signal against its message: scale, bits, name; NULL, or what is wrong */
+static const char *sg_check(const dbc_db *db, const dbc_message *m, const dbc_signal *s)
+{
+    int i;
+    if (s->scale == 0.0) {
+        return "SG_ scale is zero";
+    }
+    if (!signal_fits(s, m->dlc)) {
+        return "SG_ bits do not fit in the message's DLC";
+    }
+    for (i = m->first_signal; i < db->n_signals; ++i) {
+        if (strcmp(db->signals[i].name, s->name) == 0) {
+            return "duplicate signal name in message";
+        }
+    }
+    return NULL;
+}
+
 static void parse_sg(dbc_db *db, cursor *c, int line, dbc_report_fn report, void *ctx)
 {
     dbc_signal *s;
     dbc_message *m;
-    unsigned long long start;
-    unsigned long long length;
-    char mux[DBC_NAME_MAX];
-    size_t k = 0;
-    int i;
+    const char *why;
     if (db->n_messages == 0) {
         err(db, report, ctx, line, "SG_ before any BO_");
         return;
@@ -213,65 +280,18 @@ static void parse_sg(dbc_db *db, cursor *c, int line, dbc_report_fn report, void
     m = &db->messages[db->n_messages - 1];
     s = &db->signals[db->n_signals];
     memset(s, 0, sizeof *s);
-    if (!ident(c, s->name)) {
-        err(db, report, ctx, line, "SG_ needs a signal name");
-        return;
-    }
-    skip_ws(c);
-    if (c->i < c->n && c->s[c->i] != ':') {
-        if (!ident(c, mux) || !(strcmp(mux, "M") == 0 || (mux[0] == 'm' && isdigit((unsigned char)mux[1])))) {
-            err(db, report, ctx, line, "SG_ multiplexer indicator must be M or m<n>");
-            return;
-        }
-        s->multiplex = (mux[0] == 'M') ? 1 : 2;
-    }
-    if (!expect(c, ':') || !uinteger(c, 511, &start) || !expect(c, '|') || !uinteger(c, 64, &length) ||
-        !expect(c, '@')) {
-        err(db, report, ctx, line, "SG_ must be: SG_ <name> : <start>|<length>@<order><sign> ...");
-        return;
-    }
-    if (c->i + 1 >= c->n || (c->s[c->i] != '0' && c->s[c->i] != '1') ||
-        (c->s[c->i + 1] != '+' && c->s[c->i + 1] != '-')) {
-        err(db, report, ctx, line, "SG_ byte order must be @0 or @1 followed by + or -");
-        return;
-    }
-    s->little_endian = c->s[c->i] == '1';
-    s->is_signed = c->s[c->i + 1] == '-';
-    c->i += 2;
-    if (!expect(c, '(') || !number(c, &s->scale) || !expect(c, ',') || !number(c, &s->offset) || !expect(c, ')') ||
-        !expect(c, '[') || !number(c, &s->min) || !expect(c, '|') || !number(c, &s->max) || !expect(c, ']') ||
-        !expect(c, '"')) {
-        err(db, report, ctx, line, "SG_ scale/offset/range must be (<scale>,<offset>) [<min>|<max>] \"<unit>\"");
-        return;
-    }
-    while (c->i < c->n && c->s[c->i] != '"') {
-        if (k + 1 >= DBC_UNIT_MAX) {
-            err(db, report, ctx, line, "SG_ unit longer than 31 characters");
-            return;
-        }
-        s->unit[k++] = c->s[c->i++];
-    }
-    if (!expect(c, '"')) {
-        err(db, report, ctx, line, "SG_ unit string not closed");
-        return;
-    }
-    s->start_bit = (unsigned)start;
-    s->length = (unsigned)length;
     s->message = db->n_messages - 1;
     s->line = line;
-    if (s->scale == 0.0) {
-        err(db, report, ctx, line, "SG_ scale is zero");
-        return;
+    why = sg_layout(c, s);
+    if (why == NULL) {
+        why = sg_scaling(c, s);
     }
-    if (!signal_fits(s, m->dlc)) {
-        err(db, report, ctx, line, "SG_ bits do not fit in the message's DLC");
-        return;
+    if (why == NULL) {
+        why = sg_check(db, m, s);
     }
-    for (i = m->first_signal; i < db->n_signals; ++i) {
-        if (strcmp(db->signals[i].name, s->name) == 0) {
-            err(db, report, ctx, line, "duplicate signal name in message");
-            return;
-        }
+    if (why != NULL) {
+        err(db, report, ctx, line, why);
+        return;
     }
     db->n_signals++;
     m->n_signals++;
