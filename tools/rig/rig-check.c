@@ -131,101 +131,117 @@ static int compare(const char *a_path, const char *b_path)
     return (a.n == b.n && diffs == 0 && a.n > 0 && a.bad_lines + b.bad_lines == 0) ? 0 : 1;
 }
 
-static int stats(const char *path)
-{
-    out_frames o;
-    long i;
-    long n_grf = 0;
-    long n_fc = 0;
-    long n_int = 0;
-    long n_status = 0;
-    long held = 0;
-    long ovf = 0;
-    unsigned flags_or = 0;
-    unsigned status_bits = 0;
-    unsigned states = 0;
-    long max_dropped = 0;
-    long max_gaps = 0;
-    long max_arith = 0;
-    int landings = 0;
+/* what `stats` counts over the rig's output frames */
+typedef struct out_stats {
+    long n_grf, n_fc, n_int, n_status;
+    long held, ovf;
+    unsigned flags_or, status_bits, states;
+    long max_dropped, max_gaps, max_arith;
+    int landings;             /* runs of consecutive PRED_GRF seq */
     long len[MAX_LANDINGS];
     double peak[MAX_LANDINGS];
-    int last_seq = -1;
+    int last_seq;
+} out_stats;
+
+static void count_status(out_stats *t, const rig_msg *m)
+{
+    t->n_status++;
+    t->states |= 1u << (unsigned)(m->raw[0] & 7);
+    t->status_bits |= (unsigned)m->raw[1];
+    if (m->raw[2] > t->max_dropped) {
+        t->max_dropped = (long)m->raw[2];
+    }
+    if (m->raw[3] > t->max_gaps) {
+        t->max_gaps = (long)m->raw[3];
+    }
+    if (m->raw[4] > t->max_arith) {
+        t->max_arith = (long)m->raw[4];
+    }
+}
+
+/* a PRED_GRF: its flags, and which landing it belongs to (a break in seq starts the next) */
+static void count_grf(out_stats *t, const rig_msg *m)
+{
+    int seq = (int)m->raw[RIG_SIG_OUT_SEQ];
+    unsigned fl = 0;
+    double fz = rig_phys(m, RIG_SIG_OUT0);
+    int b;
+    for (b = 0; b < 5; ++b) {
+        fl |= (unsigned)m->raw[RIG_SIG_FLAG_RUNNING + b] << b;
+    }
+    t->flags_or |= fl;
+    t->held += (fl & 4u) != 0;
+    t->ovf += (fl & 2u) != 0;
+    t->n_grf++;
+    if (t->last_seq < 0 || seq != (t->last_seq + 1) % 256) {
+        if (t->landings < MAX_LANDINGS) {
+            t->peak[t->landings] = fz;
+        }
+        t->landings++;
+    }
+    if (t->landings <= MAX_LANDINGS) {
+        t->len[t->landings - 1]++;
+        if (fz > t->peak[t->landings - 1]) {
+            t->peak[t->landings - 1] = fz;
+        }
+    }
+    t->last_seq = seq;
+}
+
+static void count_forecast(out_stats *t, const rig_msg *m)
+{
+    t->n_fc++;
+    if (t->landings >= 1 && t->landings <= MAX_LANDINGS) {
+        printf("forecast.%d=%.1f@%.1fms,%.1fNm,valid=%d,risk=%d\n", t->landings, rig_phys(m, RIG_SIG_OUT0),
+               rig_phys(m, RIG_SIG_OUT1), rig_phys(m, RIG_SIG_OUT2), (int)m->raw[RIG_SIG_FLAG_FORECAST_VALID],
+               (int)m->raw[RIG_SIG_FLAG_RISK]);
+    }
+}
+
+static void print_stats(const out_stats *t, long bad_lines)
+{
     int l;
+    printf("pred_grf=%ld\npred_internal=%ld\npred_forecast=%ld\nrig_status=%ld\n", t->n_grf, t->n_int, t->n_fc,
+           t->n_status);
+    printf("landings=%d\nlanding_lengths=", t->landings);
+    for (l = 0; l < t->landings && l < MAX_LANDINGS; ++l) {
+        printf("%s%ld", l ? "," : "", t->len[l]);
+    }
+    printf("\npeak_fz=");
+    for (l = 0; l < t->landings && l < MAX_LANDINGS; ++l) {
+        printf("%s%.1f", l ? "," : "", t->peak[l]);
+    }
+    printf("\ngrf_flags_or=0x%02x\nheld_frames=%ld\noverflow_frames=%ld\n", t->flags_or, t->held, t->ovf);
+    printf("status_bits_or=0x%02x\nstatus_states=0x%02x\nstatus_max_dropped=%ld\nstatus_max_gaps=%ld\n"
+           "status_max_arith=%ld\nbad_lines=%ld\n",
+           t->status_bits, t->states, t->max_dropped, t->max_gaps, t->max_arith, bad_lines);
+}
+
+static int stats(const char *path)
+{
+    static out_stats t;
+    out_frames o;
+    long i;
     if (!read_log(path, &o, 1)) {
         return 2;
     }
-    memset(len, 0, sizeof len);
+    memset(&t, 0, sizeof t);
+    t.last_seq = -1;
     for (i = 0; i < o.n; ++i) {
         rig_msg m;
         if (rig_decode(&o.f[i], &m) != RIG_OK) {
             printf("undecodable=%ld\n", i + 1);
-            continue;
-        }
-        if (m.msg->id == RIG_ID_RIG_STATUS) {
-            n_status++;
-            states |= 1u << (unsigned)(m.raw[0] & 7);
-            status_bits |= (unsigned)m.raw[1];
-            if (m.raw[2] > max_dropped) {
-                max_dropped = (long)m.raw[2];
-            }
-            if (m.raw[3] > max_gaps) {
-                max_gaps = (long)m.raw[3];
-            }
-            if (m.raw[4] > max_arith) {
-                max_arith = (long)m.raw[4];
-            }
-            continue;
-        }
-        if (m.msg->id == RIG_ID_PRED_GRF) {
-            int seq = (int)m.raw[RIG_SIG_OUT_SEQ];
-            unsigned fl = 0;
-            double fz = rig_phys(&m, RIG_SIG_OUT0);
-            int b;
-            for (b = 0; b < 5; ++b) {
-                fl |= (unsigned)m.raw[RIG_SIG_FLAG_RUNNING + b] << b;
-            }
-            flags_or |= fl;
-            held += (fl & 4u) != 0;
-            ovf += (fl & 2u) != 0;
-            n_grf++;
-            if (last_seq < 0 || seq != (last_seq + 1) % 256) {
-                if (landings < MAX_LANDINGS) {
-                    peak[landings] = fz;
-                }
-                landings++;
-            }
-            if (landings <= MAX_LANDINGS) {
-                len[landings - 1]++;
-                if (fz > peak[landings - 1]) {
-                    peak[landings - 1] = fz;
-                }
-            }
-            last_seq = seq;
+        } else if (m.msg->id == RIG_ID_RIG_STATUS) {
+            count_status(&t, &m);
+        } else if (m.msg->id == RIG_ID_PRED_GRF) {
+            count_grf(&t, &m);
         } else if (m.msg->id == RIG_ID_PRED_FORECAST) {
-            n_fc++;
-            if (landings >= 1 && landings <= MAX_LANDINGS) {
-                printf("forecast.%d=%.1f@%.1fms,%.1fNm,valid=%d,risk=%d\n", landings, rig_phys(&m, RIG_SIG_OUT0),
-                       rig_phys(&m, RIG_SIG_OUT1), rig_phys(&m, RIG_SIG_OUT2), (int)m.raw[RIG_SIG_FLAG_FORECAST_VALID],
-                       (int)m.raw[RIG_SIG_FLAG_RISK]);
-            }
+            count_forecast(&t, &m);
         } else {
-            n_int++;
+            t.n_int++;
         }
     }
-    printf("pred_grf=%ld\npred_internal=%ld\npred_forecast=%ld\nrig_status=%ld\n", n_grf, n_int, n_fc, n_status);
-    printf("landings=%d\nlanding_lengths=", landings);
-    for (l = 0; l < landings && l < MAX_LANDINGS; ++l) {
-        printf("%s%ld", l ? "," : "", len[l]);
-    }
-    printf("\npeak_fz=");
-    for (l = 0; l < landings && l < MAX_LANDINGS; ++l) {
-        printf("%s%.1f", l ? "," : "", peak[l]);
-    }
-    printf("\ngrf_flags_or=0x%02x\nheld_frames=%ld\noverflow_frames=%ld\n", flags_or, held, ovf);
-    printf("status_bits_or=0x%02x\nstatus_states=0x%02x\nstatus_max_dropped=%ld\nstatus_max_gaps=%ld\n"
-           "status_max_arith=%ld\nbad_lines=%ld\n",
-           status_bits, states, max_dropped, max_gaps, max_arith, o.bad_lines);
+    print_stats(&t, o.bad_lines);
     free(o.f);
     return o.bad_lines == 0 ? 0 : 1;
 }
