@@ -18,5 +18,8 @@ double series_at(const double *y, int n, double dt_s, double t_s)
     if (i >= n - 1) {
         return y[n - 1];
     }
+    if (f == 0.0) {
+        return y[i]; /* at a sample: that sample, bit for bit (y + 0 would turn -0 into +0) */
+    }
     return y[i] + f * (y[i + 1] - y[i]);
 }
