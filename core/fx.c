@@ -123,6 +123,49 @@ fx_t fx_mul_portable(fx_status *st, fx_t a, fx_t b)
     return fx_mul_impl(st, a, b, 1);
 }
 
+/* the out-of-line exact versions behind fx.h's fast paths: the original
+ * code, reached only when a fast path's conservative test fires */
+fx_t fx_mul_slow(fx_status *st, fx_t a, fx_t b)
+{
+    return fx_mul_impl(st, a, b, 0);
+}
+
+fx_t fx_add_slow(fx_status *st, fx_t a, fx_t b)
+{
+    if ((b > 0) && (a > (FX_MAX - b))) {
+        fx_flag(st, FX_F_ADD_OVF);
+        return FX_MAX;
+    }
+    if ((b <= 0) && (a < (FX_MIN_SAT - b))) {
+        fx_flag(st, FX_F_ADD_OVF);
+        return FX_MIN_SAT;
+    }
+    return a + b;
+}
+
+fx_t fx_sub_slow(fx_status *st, fx_t a, fx_t b)
+{
+    if ((b < 0) && (a > (FX_MAX + b))) {
+        fx_flag(st, FX_F_ADD_OVF);
+        return FX_MAX;
+    }
+    if ((b >= 0) && (a < (FX_MIN_SAT + b))) {
+        fx_flag(st, FX_F_ADD_OVF);
+        return FX_MIN_SAT;
+    }
+    return a - b;
+}
+
+fx_t fx_mul_parts32(fx_status *st, fx_t a, fx_t b)
+{
+    uint32_t mid;
+    uint64_t hi = fx_smul_hi_parts32(a, b, fx_mul_bias(a, b), &mid);
+    if (fx_mul_test(hi)) {
+        return fx_mul_slow(st, a, b);
+    }
+    return (fx_t)((hi << 32) | mid);
+}
+
 fx_t fx_mul_int(fx_status *st, fx_t a, int32_t k)
 {
     uint64_t ua = fx_mag(a);

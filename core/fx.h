@@ -113,6 +113,9 @@ uint64_t fx_udiv128_portable(fx_u128 n, uint64_t d, int *fits);
  * 32-bit target runs (used by the equivalence tests; identical results to
  * fx_mul / fx_div by design). */
 fx_t fx_mul_portable(fx_status *st, fx_t a, fx_t b);
+/* fx_mul's fast path pinned to the 32-bit partial products (what the
+ * Cortex-M inlines), for the host tests */
+fx_t fx_mul_parts32(fx_status *st, fx_t a, fx_t b);
 fx_t fx_div_portable(fx_status *st, fx_t a, fx_t b);
 /* The original bit-serial implementations (64-pass shift-subtract
  * division, 48-pass digit-by-digit root), kept as the references that
@@ -130,14 +133,75 @@ uint32_t fx_recip_q96(uint64_t d);
 uint32_t fx_rsqrt_q30(uint64_t m);
 uint64_t fx_sqrt_floor_est(uint64_t a);
 
-/* ---- inline hot path: add, sub, neg, abs, mul ------------------------ */
+/* ---- inline hot path: add, sub, neg, abs, mul ------------------------ *
+ *
+ * Fast paths with exactly the contract above (value, flag, event count).
+ * Each computes the result as if nothing could saturate and one
+ * conservative "might this have left the range?" test; only when that
+ * test fires does it call the out-of-line exact version (fx_add_slow,
+ * fx_sub_slow, fx_mul_slow in fx.c: the original code, which saturates and
+ * records the flag and the event). The test may fire on results that are
+ * in range (the slow version then returns them exactly); it never misses
+ * one that is not. So an operation costs a few instructions and one
+ * never-taken branch, and gives the same bits, flags and events as the
+ * original. tests/test_fx.c checks every fast path against the __int128
+ * reference and against the out-of-line versions, at and around the
+ * boundaries.
+ *
+ *   add, sub: exact test: signed overflow, or the result is INT64_MIN (the
+ *     range is symmetric, INT64_MIN saturates to FX_MIN_SAT);
+ *   mul: q = floor((a b + bias) / 2^32) with bias = 2^31 for a b >= 0 and
+ *     2^31 - 1 for a b < 0 is round-to-nearest with ties away from zero
+ *     (for a b < 0: floor((-|ab| + 2^31 - 1)/2^32) = -floor((|ab| + 2^31)/2^32)),
+ *     the magnitude rounding of the original; a b < 0 only if the signs
+ *     differ, and when a or b is 0 either bias gives 0. The product is
+ *     formed signed: one 64x64->128 multiply on x86-64 (IMUL), and on
+ *     32-bit targets (and FX_PORTABLE_128) four 32x32->64 unsigned partial
+ *     products with the two's-complement correction of the upper half,
+ *     (a < 0 ? b : 0) + (b < 0 ? a : 0). Test: the upper 64 bits h of
+ *     a b + bias (= floor(q / 2^32), the integer part) must lie in
+ *     [-2^30, 2^30), i.e. |q| < 2^62: results of magnitude >= 2^30
+ *     (1.07e9) take the slow path even when they fit (no value of the
+ *     gymnast model comes near that: its largest are ~2.3e8), and that
+ *     includes every overflow and INT64_MIN.
+ * A fast multiply therefore also guarantees |result| < 2^62 raw, so a sum
+ * of two fast products cannot overflow (fx_mul_add2 below uses that). */
 
 #if defined(__SIZEOF_INT128__) && !defined(FX_PORTABLE_128)
 #define FX_INLINE_INT128 1
-__extension__ typedef unsigned __int128 fx_inline_u128;
 #else
 #define FX_INLINE_INT128 0
 #endif
+
+#if defined(__GNUC__)
+#define FX_UNLIKELY(x) __builtin_expect(!!(x), 0)
+#else
+#define FX_UNLIKELY(x) (x)
+#endif
+
+/* Which fast-path code: x86-64 and ARMv7-M/ARMv7E-M (Thumb-2) have a few
+ * lines of inline assembly (GCC 12 otherwise materialises the overflow
+ * flag in a register, and forms the 32-bit carries with separate adds);
+ * everything else (and FX_PORTABLE_128 builds, so that the host tests run
+ * the C) uses the C below. Flag outputs ("=@cc..") need GCC >= 6 (x86) /
+ * 10 (ARM) or clang (x86). */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(FX_PORTABLE_128) && \
+    (defined(__clang__) || (__GNUC__ >= 6))
+#define FX_ASM_X86 1
+#else
+#define FX_ASM_X86 0
+#endif
+#if defined(__GNUC__) && !defined(__clang__) && (__GNUC__ >= 10) && defined(__thumb2__) && \
+    (defined(__ARM_ARCH_7EM__) || defined(__ARM_ARCH_7M__))
+#define FX_ASM_ARM 1
+#else
+#define FX_ASM_ARM 0
+#endif
+
+/* The exact versions (fx.c), called only when a fast path's test fires. */
+fx_t fx_add_slow(fx_status *st, fx_t a, fx_t b);
+fx_t fx_sub_slow(fx_status *st, fx_t a, fx_t b);
+fx_t fx_mul_slow(fx_status *st, fx_t a, fx_t b);
 
 /* record a saturating event (sticky) */
 static inline void fx_flag_inline(fx_status *st, uint32_t bit)
@@ -150,28 +214,74 @@ static inline void fx_flag_inline(fx_status *st, uint32_t bit)
 
 static inline fx_t fx_add(fx_status *st, fx_t a, fx_t b)
 {
-    if ((b > 0) && (a > (FX_MAX - b))) {
-        fx_flag_inline(st, FX_F_ADD_OVF);
-        return FX_MAX;
+#if FX_ASM_X86
+    fx_t r;
+    int o;
+    __asm__("addq %[b], %[r]" : [r] "=r"(r), "=@cco"(o) : "0"(a), [b] "rme"(b));
+    if (FX_UNLIKELY(o)) {
+        return fx_add_slow(st, a, b);
     }
-    if ((b <= 0) && (a < (FX_MIN_SAT - b))) {
-        fx_flag_inline(st, FX_F_ADD_OVF);
-        return FX_MIN_SAT;
+    __asm__("cmpq $1, %[r]" : "=@cco"(o) : [r] "r"(r)); /* overflows iff r = INT64_MIN */
+    if (FX_UNLIKELY(o)) {
+        return fx_add_slow(st, a, b);
     }
-    return a + b;
+    return r;
+#elif FX_ASM_ARM
+    uint32_t rl;
+    uint32_t rh;
+    int v;
+    __asm__("adds %[rl], %[al], %[bl]\n\tadcs %[rh], %[ah], %[bh]"
+            : [rl] "=&r"(rl), [rh] "=r"(rh), "=@ccvs"(v)
+            : [al] "r"((uint32_t)a), [ah] "r"((uint32_t)((uint64_t)a >> 32)), [bl] "r"((uint32_t)b),
+              [bh] "r"((uint32_t)((uint64_t)b >> 32)));
+    if (FX_UNLIKELY(v) || FX_UNLIKELY(((rh ^ 0x80000000u) | rl) == 0u)) {
+        return fx_add_slow(st, a, b);
+    }
+    return (fx_t)(((uint64_t)rh << 32) | rl);
+#else
+    /* wrapped sum; overflow iff a and b agree in sign and r does not */
+    uint64_t r = (uint64_t)a + (uint64_t)b;
+    if (FX_UNLIKELY(((((uint64_t)a ^ r) & ((uint64_t)b ^ r)) >> 63) | (r == ((uint64_t)1 << 63)))) {
+        return fx_add_slow(st, a, b);
+    }
+    return (fx_t)r;
+#endif
 }
 
 static inline fx_t fx_sub(fx_status *st, fx_t a, fx_t b)
 {
-    if ((b < 0) && (a > (FX_MAX + b))) {
-        fx_flag_inline(st, FX_F_ADD_OVF);
-        return FX_MAX;
+#if FX_ASM_X86
+    fx_t r;
+    int o;
+    __asm__("subq %[b], %[r]" : [r] "=r"(r), "=@cco"(o) : "0"(a), [b] "rme"(b));
+    if (FX_UNLIKELY(o)) {
+        return fx_sub_slow(st, a, b);
     }
-    if ((b >= 0) && (a < (FX_MIN_SAT + b))) {
-        fx_flag_inline(st, FX_F_ADD_OVF);
-        return FX_MIN_SAT;
+    __asm__("cmpq $1, %[r]" : "=@cco"(o) : [r] "r"(r));
+    if (FX_UNLIKELY(o)) {
+        return fx_sub_slow(st, a, b);
     }
-    return a - b;
+    return r;
+#elif FX_ASM_ARM
+    uint32_t rl;
+    uint32_t rh;
+    int v;
+    __asm__("subs %[rl], %[al], %[bl]\n\tsbcs %[rh], %[ah], %[bh]"
+            : [rl] "=&r"(rl), [rh] "=r"(rh), "=@ccvs"(v)
+            : [al] "r"((uint32_t)a), [ah] "r"((uint32_t)((uint64_t)a >> 32)), [bl] "r"((uint32_t)b),
+              [bh] "r"((uint32_t)((uint64_t)b >> 32)));
+    if (FX_UNLIKELY(v) || FX_UNLIKELY(((rh ^ 0x80000000u) | rl) == 0u)) {
+        return fx_sub_slow(st, a, b);
+    }
+    return (fx_t)(((uint64_t)rh << 32) | rl);
+#else
+    /* wrapped difference; overflow iff a and b differ in sign and r differs from a */
+    uint64_t r = (uint64_t)a - (uint64_t)b;
+    if (FX_UNLIKELY(((((uint64_t)a ^ (uint64_t)b) & ((uint64_t)a ^ r)) >> 63) | (r == ((uint64_t)1 << 63)))) {
+        return fx_sub_slow(st, a, b);
+    }
+    return (fx_t)r;
+#endif
 }
 
 static inline fx_t fx_neg(fx_status *st, fx_t a)
@@ -188,30 +298,112 @@ static inline fx_t fx_abs(fx_status *st, fx_t a)
     return (a < 0) ? fx_neg(st, a) : a;
 }
 
+/* 2^31, less one when the signs differ (see above) */
+static inline uint32_t fx_mul_bias(fx_t a, fx_t b)
+{
+    return 0x80000000u - (uint32_t)(((uint64_t)a ^ (uint64_t)b) >> 63);
+}
+
+/* Bits 64..127 (returned) and 32..63 (*mid) of the signed a b + bias from
+ * four 32x32->64 unsigned partial products: what a 32-bit target runs. On
+ * the Cortex-M they and their carries are one UMLAL and three UMAAL (M4)
+ * or four UMLAL and one carry add (M3, which has no UMAAL). The outputs
+ * are early-clobber: without "&" GCC may give an input the register of an
+ * output that starts with the same value (a zero high word, say). The C
+ * is the same arithmetic for other 32-bit targets and the host's
+ * FX_PORTABLE_128 builds (tests/test_fx.c checks it bit for bit,
+ * tests/sh/target.sh the Cortex-M results against the host's). */
+static inline uint64_t fx_smul_hi_parts32(fx_t a, fx_t b, uint32_t bias, uint32_t *mid)
+{
+    uint32_t al = (uint32_t)a;
+    uint32_t ah = (uint32_t)((uint64_t)a >> 32);
+    uint32_t bl = (uint32_t)b;
+    uint32_t bh = (uint32_t)((uint64_t)b >> 32);
+    uint64_t u; /* bits 64..127 of the unsigned product + bias */
+    /* signed = unsigned - 2^64 ((a < 0 ? b : 0) + (b < 0 ? a : 0)) mod 2^128 */
+    uint64_t ma = 0u - (uint64_t)(ah >> 31);
+    uint64_t mb = 0u - (uint64_t)(bh >> 31);
+#if FX_ASM_ARM
+    uint32_t lo = bias;
+    uint32_t md = 0u;
+    uint32_t h0 = 0u;
+    uint32_t h1 = 0u;
+#if defined(__ARM_ARCH_7EM__)
+    __asm__("umlal %[lo], %[md], %[al], %[bl]\n\t" /* md:lo = al bl + bias            */
+            "umaal %[md], %[h0], %[ah], %[bl]\n\t" /* h0:md = ah bl + md              */
+            "umaal %[md], %[h1], %[al], %[bh]\n\t" /* h1:md = al bh + md: bits 32..63 */
+            "umaal %[h0], %[h1], %[ah], %[bh]"     /* h1:h0 = ah bh + h0 + h1         */
+            : [lo] "+&r"(lo), [md] "+&r"(md), [h0] "+&r"(h0), [h1] "+&r"(h1)
+            : [al] "r"(al), [ah] "r"(ah), [bl] "r"(bl), [bh] "r"(bh));
+#else
+    __asm__("umlal %[lo], %[md], %[al], %[bl]\n\t" /* md:lo = al bl + bias            */
+            "umlal %[md], %[h0], %[ah], %[bl]\n\t" /* h0:md = ah bl + md              */
+            "umlal %[md], %[h1], %[al], %[bh]\n\t" /* h1:md = al bh + md: bits 32..63 */
+            "adds  %[h0], %[h0], %[h1]\n\t"        /* h1:h0 = h0 + h1                 */
+            "mov   %[h1], #0\n\t"
+            "adc   %[h1], %[h1], #0\n\t"
+            "umlal %[h0], %[h1], %[ah], %[bh]"     /* h1:h0 += ah bh                  */
+            : [lo] "+&r"(lo), [md] "+&r"(md), [h0] "+&r"(h0), [h1] "+&r"(h1)
+            : [al] "r"(al), [ah] "r"(ah), [bl] "r"(bl), [bh] "r"(bh)
+            : "cc");
+#endif
+    (void)lo;
+    *mid = md;
+    u = ((uint64_t)h1 << 32) | h0;
+#else
+    uint64_t t0 = (uint64_t)al * bl + bias;                 /* < 2^64 */
+    uint64_t t1 = (uint64_t)ah * bl + (uint32_t)(t0 >> 32); /* < 2^64 */
+    uint64_t t2 = (uint64_t)al * bh + (uint32_t)t1;         /* < 2^64 */
+    u = (uint64_t)ah * bh + (uint32_t)(t1 >> 32) + (uint32_t)(t2 >> 32); /* < 2^64 */
+    *mid = (uint32_t)t2;
+#endif
+    return u - ((uint64_t)b & ma) - ((uint64_t)a & mb);
+}
+
+/* the fast path's test on h = bits 64..127: h not in [-2^30, 2^30) */
+static inline int fx_mul_test(uint64_t h)
+{
+    return ((h + 0x40000000u) >> 31) != 0u;
+}
+
+/* q = (a b + bias) >> 32 (bits 32..95) and h = bits 64..127, by the
+ * target's fast code */
+static inline fx_t fx_mul_fast_q(fx_t a, fx_t b, uint64_t *h)
+{
+#if FX_ASM_X86
+    uint64_t lo;
+    uint64_t hi;
+    int64_t bias = (int64_t)fx_mul_bias(a, b);
+    __asm__("imulq %[b]\n\t"               /* rdx:rax = a b (signed) */
+            "addq %[bias], %%rax\n\t"
+            "adcq $0, %%rdx\n\t"           /* + bias (>= 0)          */
+            "shrdq $32, %%rdx, %%rax"      /* rax = bits 32..95      */
+            : "=a"(lo), "=&d"(hi)
+            : "0"(a), [b] "rm"(b), [bias] "r"(bias)
+            : "cc");
+    *h = hi;
+    return (fx_t)lo;
+#elif FX_INLINE_INT128
+    __extension__ typedef __int128 fx_i128;
+    fx_i128 p = (fx_i128)a * b + fx_mul_bias(a, b);
+    *h = (uint64_t)(p >> 64);
+    return (fx_t)(uint64_t)(p >> 32);
+#else
+    uint32_t mid;
+    uint64_t hi = fx_smul_hi_parts32(a, b, fx_mul_bias(a, b), &mid);
+    *h = hi;
+    return (fx_t)((hi << 32) | mid);
+#endif
+}
+
 static inline fx_t fx_mul(fx_status *st, fx_t a, fx_t b)
 {
-    uint64_t ua = (a < 0) ? (0u - (uint64_t)a) : (uint64_t)a;
-    uint64_t ub = (b < 0) ? (0u - (uint64_t)b) : (uint64_t)b;
-    int neg = ((a < 0) != (b < 0));
-    uint64_t hi;
-    uint64_t lo;
-    uint64_t r;
-#if FX_INLINE_INT128
-    fx_inline_u128 p = (fx_inline_u128)ua * ub + ((fx_inline_u128)1 << 31); /* round half away from zero */
-    hi = (uint64_t)(p >> 64);
-    lo = (uint64_t)p;
-#else
-    fx_u128 p = fx_umul64_portable(ua, ub);
-    lo = p.lo + ((uint64_t)1u << 31);
-    hi = p.hi + ((lo < p.lo) ? 1u : 0u);
-#endif
-    /* result = p >> 32 must be < 2^63, i.e. hi < 2^31 */
-    if ((hi >> 31) != 0u) {
-        fx_flag_inline(st, FX_F_MUL_OVF);
-        return neg ? FX_MIN_SAT : FX_MAX;
+    uint64_t h;
+    fx_t q = fx_mul_fast_q(a, b, &h);
+    if (FX_UNLIKELY(fx_mul_test(h))) {
+        return fx_mul_slow(st, a, b);
     }
-    r = (hi << 32) | (lo >> 32);
-    return neg ? -(fx_t)r : (fx_t)r;
+    return q;
 }
 
 #endif

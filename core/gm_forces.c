@@ -352,7 +352,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
             real_t below = R_ZERO;
             real_t below_v = R_ZERO;
             for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
-                if (i < top) {
+                if ((i < top) && (i < MAT_MAX_MASSES)) { /* (top <= MAT_MAX_MASSES; the second test tells the compiler) */
                     real_t zd_i = r_sub(st, d->mat[c].vel_mps[i], below_v);
                     real_t f_el = r_mul(st, col->spring[i].stiffness_n_per_m, r_max(r_sub(st, d->mat[c].disp_m[i], below), R_ZERO));
                     w->layer_z[c][i] = r_sub(st, d->mat[c].disp_m[i], below);

@@ -181,6 +181,103 @@ static void test_mul(void)
     CHECK(st.flags & FX_F_MUL_OVF);
 }
 
+/* the inline fast paths of fx.h against the out-of-line exact versions
+ * (the original code: fx_add_slow, fx_sub_slow, fx_mul_slow) and the two
+ * multiply paths against each other: value, flags and event count, from a
+ * non-empty status, on edges x edges, operands near the saturation
+ * boundaries and random operands */
+static int same_op(fx_t r1, const fx_status *s1, fx_t r2, const fx_status *s2)
+{
+    return (r1 == r2) && (s1->flags == s2->flags) && (s1->events == s2->events);
+}
+
+static int fast_paths_agree(fx_t a, fx_t b)
+{
+    fx_status s1 = { FX_F_DOMAIN, 7u };
+    fx_status s2 = { FX_F_DOMAIN, 7u };
+    fx_status s3 = { FX_F_DOMAIN, 7u };
+    fx_status s4 = { FX_F_DOMAIN, 7u };
+    int ok = 1;
+    fx_t r1 = fx_add(&s1, a, b);
+    fx_t r2 = fx_add_slow(&s2, a, b);
+    ok &= same_op(r1, &s1, r2, &s2);
+    r1 = fx_sub(&s1, a, b);
+    r2 = fx_sub_slow(&s2, a, b);
+    ok &= same_op(r1, &s1, r2, &s2);
+    r1 = fx_mul(&s1, a, b);
+    r2 = fx_mul_slow(&s2, a, b);
+    ok &= same_op(r1, &s1, r2, &s2);
+    r1 = fx_mul_parts32(&s3, a, b);
+    r2 = fx_mul_portable(&s4, a, b);
+    ok &= same_op(r1, &s3, r2, &s4);
+    ok &= (r1 == fx_mul(&s1, a, b));
+    return ok;
+}
+
+static void test_fast_paths(void)
+{
+    int i;
+    int j;
+    long n;
+    int bad = 0;
+    TEST_CASE("fast add/sub/mul == the exact out-of-line versions (value, flags, events)");
+    for (i = 0; i < N_EDGES; ++i) {
+        for (j = 0; j < N_EDGES; ++j) {
+            CHECK_MSG(fast_paths_agree(edges[i], edges[j]), "a=%lld b=%lld", (long long)edges[i],
+                      (long long)edges[j]);
+        }
+    }
+    /* the saturation boundaries: sums and products just inside / outside */
+    for (n = 0; n < 200000; ++n) {
+        fx_t a = rand_fx();
+        fx_t b;
+        fx_t d = (fx_t)(check_rand64() % 5u) - 2;
+        /* b with a + b or a - b within 2 of FX_MAX / FX_MIN_SAT / INT64_MIN */
+        switch (n % 6) {
+        case 0: b = (a > 0) ? (FX_MAX - a + d) : a; break;
+        case 1: b = (a < 0) ? (FX_MIN_SAT - a + d) : a; break;
+        case 2: b = (a > 0) ? (a - FX_MAX + d) : a; break;
+        case 3: b = (a >= 0) ? (a - FX_MIN_SAT + d) : a; break;
+        default: {
+            /* b with |a b| / 2^32 near 2^63 (saturation) or 2^62 (the
+             * fast multiply's test) */
+            i128 target = ((i128)1 << ((n % 12 < 6) ? 95 : 94)) + (i128)(fx_t)(check_rand64() % 4096u) - 2048;
+            if (a == 0 || a == INT64_MIN) {
+                a = FX_CONST(3.0);
+            }
+            b = (fx_t)(target / ((a < 0) ? -(i128)a : (i128)a));
+            if (n & 1) {
+                b = -b;
+            }
+            b += d;
+            break;
+        }
+        }
+        if (!fast_paths_agree(a, b)) {
+            bad++;
+        }
+    }
+    for (n = 0; n < 2000000; ++n) {
+        if (!fast_paths_agree(rand_fx(), rand_fx())) {
+            bad++;
+        }
+    }
+    CHECK_MSG(bad == 0, "%d mismatches", bad);
+    TEST_CASE("mul: the 32-bit partial-product path vs the i128 reference");
+    bad = 0;
+    for (n = 0; n < 1000000; ++n) {
+        fx_t a = rand_fx();
+        fx_t b = rand_fx();
+        fx_t ref;
+        fx_status st = { 0u, 0u };
+        fx_t r = fx_mul_parts32(&st, a, b);
+        if (ref_mul(a, b, &ref) ? ((r != ref) || (st.flags != 0u)) : !(st.flags & FX_F_MUL_OVF)) {
+            bad++;
+        }
+    }
+    CHECK_MSG(bad == 0, "%d mismatches", bad);
+}
+
 static void test_div(void)
 {
     fx_status st;
@@ -416,6 +513,7 @@ int main(void)
 {
     test_add_sub();
     test_mul();
+    test_fast_paths();
     test_div();
     test_portable();
     test_sqrt();

@@ -11,6 +11,8 @@
 #   make bench-insn    exact per-step instruction counts on Cortex-M4/M3 (TCG
 #                      plugin tools/qemu-plugin/insn_count.c) and host
 #                      callgrind Ir per step; prints numbers, not a test
+#   make bench-insn-csv  the same for the gymnast landings only, as CSV per CPU
+#                      and model (issue 14)
 TGT_PREFIX    ?= arm-none-eabi-
 TGT_CC        := $(TGT_PREFIX)gcc
 TGT_CLANG     ?= clang
@@ -65,7 +67,7 @@ TGT_HCFLAGS   := $(CSTD) $(WARN) -g -D_DEFAULT_SOURCE $(TGT_INC)
 TGT_HOST_RUNS := $(TGT_HOST_VARIANTS:%=$(TGT_DIR)/host/%/host_run)
 TGT_PLUGIN    := $(TGT_DIR)/plugin/libinsn_count.so
 
-.PHONY: target-build target-test bench-insn tgt-force
+.PHONY: target-build target-test bench-insn bench-insn-csv tgt-force
 test-unit: target-build
 
 TGT_GEN_TOOLS := $(TGT_GEN_SRC:tests/target/tools/%.c=$(TGT_DIR)/tools/%)
@@ -79,6 +81,13 @@ target-test: deps
 bench-insn: deps
 	@$(MAKE) --no-print-directory target-build $(TGT_PLUGIN)
 	@BUILD=$(BUILD) sh tests/target/tools/bench_insn.sh
+
+# issue 14: the gymnast landings' instructions per step on Cortex-M4 and M3
+# as CSV, cpu,model,insn_per_step_mean,insn_step_max_over_min
+# (tests/target/tools/bench_insn_csv.sh); prints numbers, not a test
+bench-insn-csv: deps
+	@$(MAKE) --no-print-directory target-build $(TGT_PLUGIN)
+	@BUILD=$(BUILD) sh tests/target/tools/bench_insn_csv.sh
 
 # scenario registry: every "const lm_scenario LM_SCENARIO(id)" line of tests/target/scn_*.c
 $(TGT_REGISTRY): $(TGT_SCN_SRC) tests/target/target.mk
