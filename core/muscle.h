@@ -15,7 +15,8 @@
 
 #include "gm_model.h"
 
-/* Newton iterations per solve (warm-started from the previous step). */
+/* Newton iterations of the differential-activation solve a(ω) (model 1
+ * and the touchdown state; warm-started from the previous evaluation). */
 #define MUSCLE_NEWTON_ITERS 3
 
 #define muscle_ramp_level LM_NS(muscle_ramp_level)
@@ -71,7 +72,13 @@ real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activatio
  *   A f(θcc) a(ω) T(ω) = K θsec + R (θsec_rate_from_joint + ω)
  * where θsec_rate_from_joint is the SEC stretch rate the joint alone
  * causes (°/s). Returns ω (°/s) and the SEC torque in *t_sec (>= 0).
- * *a_state: warm start, updated. *residual_nm: |LHS - RHS| at the answer. */
+ * *a_state: warm start, updated. *residual_nm: |LHS - RHS| at the answer.
+ * Cost: the branch test at ω = 0, one evaluation with derivative at the
+ * warm start (the previous evaluation's answer), one safeguarded Newton
+ * step, one evaluation of the answer: three divisions (each evaluation
+ * needs one, for 1/p and 1/(k0 + σω) together; muscle.c). The thesis
+ * model's landings move by less than the solve's own error when more
+ * steps are taken (core/README.md, "Cost of a step"). */
 typedef struct muscle_cc_in {
     real_t activation;
     real_t cc_angle_deg;
