@@ -15,23 +15,19 @@ void gm_kinematics(const gm_model *m, gm_data *d)
     gm_work *w = &d->work;
     int32_t k;
     for (k = 0; k < GM_NB; ++k) {
-        real_t phi_rate = d->qd[2 + k];
         int32_t p = m->parent[k];
         r_sincos(st, d->q[2 + k], &w->sn[k], &w->cs[k]);
         w->to_distal[k] = v_rot(st, w->cs[k], w->sn[k], &m->body[k].distal);
         w->to_com[k] = v_rot(st, w->cs[k], w->sn[k], &m->body[k].com);
+        w->first_moment[k] = v_add(st, v_scale(st, w->to_com[k], m->body[k].mass_kg),
+                                   v_scale(st, w->to_distal[k], m->subtree_mass_kg[k]));
         if (p < 0) {
             w->origin[k] = v2(d->q[0], d->q[1]);
             w->origin_vel[k] = v2(d->qd[0], d->qd[1]);
-            w->origin_bias[k] = v2(R_ZERO, R_ZERO);
         } else {
-            real_t prate = d->qd[2 + p];
             w->origin[k] = v_add(st, w->origin[p], w->to_distal[p]);
-            w->origin_vel[k] = v_madd(st, w->origin_vel[p], v_perp(st, w->to_distal[p]), prate);
-            /* centripetal term of the parent's rotation: -φ̇p² (origin->distal) */
-            w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, r_mul(st, prate, prate)));
+            w->origin_vel[k] = v_madd(st, w->origin_vel[p], v_perp(st, w->to_distal[p]), d->qd[2 + p]);
         }
-        w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, r_mul(st, phi_rate, phi_rate)));
     }
 }
 
@@ -47,54 +43,53 @@ void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t
 
 void gm_mass_matrix(const gm_model *m, gm_data *d)
 {
+    /* With s_j = m_j C_j + m_sub_j D_j (work->first_moment) and D_i the
+     * world vector origin_i -> distal_i:
+     *   M_xx = M_yy = skeleton mass, M_xy = 0
+     *   M_x,j = -s_j.y, M_y,j = s_j.x
+     *   M_jj = I_j + m_j |C_j|^2 + m_sub_j |D_j|^2  (constant: drv.mass_diag)
+     *   M_ij = D_i . s_j for i an ancestor of j, 0 for unrelated bodies.
+     * Every entry depends on the angles only through differences (and the
+     * diagonal not at all), so the velocity-product forces are
+     *   C_i = sum_j dM_ij/dphi_j phidot_j^2:
+     *   C_x = -sum_j s_j.x phidot_j^2, C_y = -sum_j s_j.y phidot_j^2,
+     *   and for i an ancestor of j, with X_ij = D_i x s_j:
+     *   C_i -= X_ij phidot_j^2, C_j += X_ij phidot_i^2. */
     num_status *st = &d->num;
     gm_work *w = &d->work;
-    gm_vec first_moment[GM_NB]; /* m_j C_j + m_sub_j D_j */
-    gm_vec sub_bias[GM_NB];     /* Σ over strict descendants of m_k b_k */
+    real_t w2[GM_NB]; /* phidot^2 */
     int32_t i;
     int32_t j;
-    for (i = 0; i < GM_NQ; ++i) {
-        for (j = 0; j < GM_NQ; ++j) {
-            w->mass[i][j] = R_ZERO;
-        }
-        w->bias[i] = R_ZERO;
-    }
     w->mass[0][0] = m->skeleton_mass_kg;
     w->mass[1][1] = m->skeleton_mass_kg;
+    w->mass[0][1] = R_ZERO;
+    w->mass[1][0] = R_ZERO;
+    w->bias[0] = R_ZERO;
+    w->bias[1] = R_ZERO;
     for (j = 0; j < GM_NB; ++j) {
-        real_t mj = m->body[j].mass_kg;
-        gm_vec s = v_add(st, v_scale(st, w->to_com[j], mj), v_scale(st, w->to_distal[j], m->subtree_mass_kg[j]));
-        first_moment[j] = s;
+        gm_vec s = w->first_moment[j];
+        w2[j] = r_sq(st, d->qd[2 + j]);
         w->mass[0][2 + j] = r_neg(st, s.y);
         w->mass[2 + j][0] = w->mass[0][2 + j];
         w->mass[1][2 + j] = s.x;
         w->mass[2 + j][1] = s.x;
-        w->mass[2 + j][2 + j] =
-            r_add(st, m->body[j].inertia_kgm2,
-                  r_add(st, r_mul(st, mj, v_dot(st, w->to_com[j], w->to_com[j])),
-                        r_mul(st, m->subtree_mass_kg[j], v_dot(st, w->to_distal[j], w->to_distal[j]))));
+        w->mass[2 + j][2 + j] = m->drv.mass_diag[j];
+        w->bias[0] = r_sub(st, w->bias[0], r_mul(st, s.x, w2[j]));
+        w->bias[1] = r_sub(st, w->bias[1], r_mul(st, s.y, w2[j]));
+        w->bias[2 + j] = R_ZERO;
     }
     for (i = 0; i < GM_NB; ++i) {
-        for (j = 0; j < GM_NB; ++j) {
+        for (j = i + 1; j < GM_NB; ++j) {
+            /* (bodies are numbered parents first: an ancestor has the lower index) */
+            real_t v = R_ZERO;
             if (m->ancestor[i][j]) {
-                real_t v = v_dot(st, w->to_distal[i], first_moment[j]);
-                w->mass[2 + i][2 + j] = v;
-                w->mass[2 + j][2 + i] = v;
+                real_t x = v_cross(st, w->to_distal[i], w->first_moment[j]);
+                v = v_dot(st, w->to_distal[i], w->first_moment[j]);
+                w->bias[2 + i] = r_sub(st, w->bias[2 + i], r_mul(st, x, w2[j]));
+                w->bias[2 + j] = r_add(st, w->bias[2 + j], r_mul(st, x, w2[i]));
             }
-        }
-    }
-    /* velocity-product forces: C = Σ_k m_k J_kᵀ b_k */
-    for (j = 0; j < GM_NB; ++j) {
-        sub_bias[j] = v2(R_ZERO, R_ZERO);
-    }
-    for (j = GM_NB - 1; j >= 0; --j) { /* children before parents */
-        int32_t p = m->parent[j];
-        gm_vec mb = v_scale(st, w->com_bias[j], m->body[j].mass_kg);
-        w->bias[0] = r_add(st, w->bias[0], mb.x);
-        w->bias[1] = r_add(st, w->bias[1], mb.y);
-        w->bias[2 + j] = r_add(st, v_cross(st, w->to_com[j], mb), v_cross(st, w->to_distal[j], sub_bias[j]));
-        if (p >= 0) {
-            sub_bias[p] = v_add(st, sub_bias[p], v_add(st, mb, sub_bias[j]));
+            w->mass[2 + i][2 + j] = v;
+            w->mass[2 + j][2 + i] = v;
         }
     }
 }
@@ -129,12 +124,18 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
     int32_t k;
     for (k = 0; k < GM_NB; ++k) {
         int32_t p = m->parent[k];
+        real_t phi_rate = d->qd[2 + k];
         if (p < 0) {
             origin_acc[k] = v2(d->qdd[0], d->qdd[1]);
+            w->origin_bias[k] = v2(R_ZERO, R_ZERO);
         } else {
+            real_t prate = d->qd[2 + p];
             origin_acc[k] = v_madd(st, origin_acc[p], v_perp(st, w->to_distal[p]), d->qdd[2 + p]);
+            /* centripetal term of the parent's rotation: -phidot_p^2 (origin->distal) */
+            w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, r_mul(st, prate, prate)));
         }
-        /* linear part in q̈ plus the velocity-product part (com_bias) */
+        w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, r_mul(st, phi_rate, phi_rate)));
+        /* linear part in qdd plus the velocity-product part (com_bias) */
         w->com_acc[k] = v_add(st, v_madd(st, origin_acc[k], v_perp(st, w->to_com[k]), d->qdd[2 + k]), w->com_bias[k]);
     }
 }

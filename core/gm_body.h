@@ -24,8 +24,8 @@
 #define gm_joint_angle_deg LM_NS(gm_joint_angle_deg)
 #define gm_joint_rate_dps LM_NS(gm_joint_rate_dps)
 
-/* Fill work->cs/sn/origin/origin_vel/origin_bias/to_distal/to_com/com_bias
- * from d->q, d->qd. */
+/* Fill work->cs/sn/origin/origin_vel/to_distal/to_com/first_moment from
+ * d->q, d->qd. */
 void gm_kinematics(const gm_model *m, gm_data *d);
 
 /* World position, velocity and the body-frame-to-world vector (origin ->
@@ -44,7 +44,8 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
  * the direction that increases the joint angle. */
 void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm);
 
-/* World CoM accelerations of every body (work->com_acc) from d->qdd. */
+/* World CoM accelerations of every body (work->com_acc, with their
+ * velocity-product parts work->origin_bias, com_bias) from d->qdd. */
 void gm_com_accelerations(const gm_model *m, gm_data *d);
 
 /* Joint angle (deg) and rate (deg/s) in the thesis's conventions. */

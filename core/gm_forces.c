@@ -22,11 +22,15 @@
 
 void gm_force_gravity(const gm_model *m, gm_data *d)
 {
+    /* the weights -m_k g at the bodies' CoMs: generalised forces -M g on y
+     * and -g s_k.x on phi_k, s_k = m_k C_k + m_sub_k D_k (work->first_moment:
+     * in absolute angles, turning body k moves the bodies below it along) */
     num_status *st = &d->num;
+    gm_work *w = &d->work;
     int32_t k;
+    w->force[1] = r_sub(st, w->force[1], r_mul(st, m->skeleton_mass_kg, m->gravity_mps2));
     for (k = 0; k < GM_NB; ++k) {
-        gm_vec f = v2(R_ZERO, r_neg(st, r_mul(st, m->body[k].mass_kg, m->gravity_mps2)));
-        gm_apply_point_force(st, m, d, k, d->work.to_com[k], f);
+        w->force[2 + k] = r_sub(st, w->force[2 + k], r_mul(st, m->gravity_mps2, w->first_moment[k].x));
     }
 }
 

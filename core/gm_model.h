@@ -132,6 +132,17 @@ typedef struct gm_switches {
     int32_t wobble;    /* wobbling masses move on their springs (1) or are rigid with their bone (0) */
 } gm_switches;
 
+/* Constants the step would otherwise recompute at every stage (issue 14;
+ * core/README.md, "Cost of a step"): filled by gm_model_derive() from the
+ * model's parameters, read by the step only. */
+typedef struct gm_derived {
+    real_t inv_skeleton_mass;          /* 1 / skeleton mass (the floating base's block) */
+    real_t mass_diag[GM_NB];           /* I + m |c|^2 + m_sub |d|^2: the mass matrix's angle
+                                          diagonal, rotation invariant */
+    real_t schur_diag[GM_NB];          /* mass_diag - |m c + m_sub d|^2 / M: the diagonal of the
+                                          angle block once the base is eliminated */
+} gm_derived;
+
 typedef struct gm_model {
     int32_t actuator_model;            /* enum gm_actuator_model */
     gm_switches on;
@@ -188,6 +199,7 @@ typedef struct gm_model {
     real_t qd0[GM_NQ];
     real_t travel_sign;                /* +1 travelling forward (the way it faces), -1 backward */
     gm_extra extra;                    /* optional physics, all off (zero) normally: gm_extra.h */
+    gm_derived drv;                    /* constants of the step, derived by gm_model_derive() */
 } gm_model;
 
 /* Per-step outputs of the step [t, t + dt]: the fields of core/gm_output_list.h,
@@ -236,6 +248,8 @@ typedef struct gm_work {
     gm_vec to_com[GM_NB];         /* origin -> CoM, world */
     gm_vec com_bias[GM_NB];
     gm_vec com_acc[GM_NB];        /* after the solve */
+    gm_vec first_moment[GM_NB];   /* m C + m_sub D: body k's mass and everything below it,
+                                     about its origin (gravity, mass matrix) */
     real_t mass[GM_NQ][GM_NQ];
     real_t force[GM_NQ];          /* generalised forces */
     real_t bias[GM_NQ];           /* generalised velocity-product forces */

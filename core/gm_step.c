@@ -10,6 +10,28 @@
 #include "muscle.h"
 #include "vec2.h"
 
+/* m->drv: the constants of the step (gm_model.h, gm_derived) */
+static void gm_derive_consts(gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    gm_derived *k = &m->drv;
+    int32_t j;
+    k->inv_skeleton_mass = r_div(st, R_ONE, m->skeleton_mass_kg);
+    for (j = 0; j < GM_NB; ++j) {
+        const gm_body_params *b = &m->body[j];
+        real_t msub = m->subtree_mass_kg[j];
+        /* the first moment in the body frame, m c + m_sub d */
+        real_t su = r_add(st, r_mul(st, b->mass_kg, b->com.u_m), r_mul(st, msub, b->distal.u_m));
+        real_t sv = r_add(st, r_mul(st, b->mass_kg, b->com.v_m), r_mul(st, msub, b->distal.v_m));
+        real_t c2 = r_add(st, r_mul(st, b->com.u_m, b->com.u_m), r_mul(st, b->com.v_m, b->com.v_m));
+        real_t d2 = r_add(st, r_mul(st, b->distal.u_m, b->distal.u_m), r_mul(st, b->distal.v_m, b->distal.v_m));
+        real_t s2 = r_add(st, r_mul(st, su, su), r_mul(st, sv, sv));
+        k->mass_diag[j] = r_add(st, b->inertia_kgm2, r_add(st, r_mul(st, b->mass_kg, c2), r_mul(st, msub, d2)));
+        k->schur_diag[j] = r_sub(st, k->mass_diag[j], r_mul(st, s2, k->inv_skeleton_mass));
+    }
+}
+
 void gm_model_derive(gm_model *m)
 {
     num_status scratch = { 0u, 0u };
@@ -88,6 +110,7 @@ void gm_model_derive(gm_model *m)
     for (i = 0; i < m->mat.n_springs - 1; ++i) {
         m->rest_plate_force_n = r_add(st, m->rest_plate_force_n, r_mul(st, m->mat.layer_mass_kg[i], m->gravity_mps2));
     }
+    gm_derive_consts(m);
 }
 
 /* CC angle at touchdown: the SEC carries what the CC produces at the joint's
@@ -302,7 +325,7 @@ static void evaluate(const gm_model *m, gm_data *d)
     for (i = 0; i < GM_NQ; ++i) {
         rhs[i] = r_sub(st, w->force[i], w->bias[i]);
     }
-    if (!linsolve_ldl(st, GM_NQ, w->mass, rhs, d->qdd)) {
+    if (!linsolve_floating_base(st, m->drv.inv_skeleton_mass, m->drv.schur_diag, w->mass, rhs, d->qdd)) {
         d->flags |= GM_F_SINGULAR;
     }
 }

@@ -8,11 +8,24 @@
 #include "gm_model.h"
 
 #define linsolve_ldl LM_NS(linsolve_ldl)
+#define linsolve_floating_base LM_NS(linsolve_floating_base)
 
 /* Solve a x = b for the n×n SPD matrix a (n <= GM_NQ; a is overwritten
  * with its factors). Returns 1, or 0 if a pivot was not positive (the
  * matrix is singular or not SPD in this number type), in which case x is
  * left at 0 for the failed and later rows. */
 int linsolve_ldl(num_status *st, int n, real_t a[GM_NQ][GM_NQ], const real_t b[GM_NQ], real_t x[GM_NQ]);
+
+/* The same solve for the floating-base mass matrix of gm_mass_matrix():
+ * a = [[M I, B], [Bᵀ, A]] with the 2×2 base block M I (M = the skeleton
+ * mass, inv_mb = 1/M) and the angle block A. The base is eliminated in
+ * closed form, S = A - Bᵀ B / M (the Schur complement, SPD), whose
+ * diagonal is a constant of the model (schur_diag, gm_derived: |B_j|² is
+ * rotation invariant), and S is factored by LDLᵀ (6 pivots, one reciprocal
+ * each). a is only read (not const: C99 has no implicit conversion to a
+ * pointer to const arrays). Returns 1, or 0 if a pivot of S was not
+ * positive (x is then finite but meaningless). */
+int linsolve_floating_base(num_status *st, real_t inv_mb, const real_t schur_diag[GM_NQ - 2],
+                           real_t a[GM_NQ][GM_NQ], const real_t b[GM_NQ], real_t x[GM_NQ]);
 
 #endif

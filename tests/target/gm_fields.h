@@ -169,6 +169,10 @@ static const lm_field gm_model_fields[] = {
     GMF_RR(extra.series[0].damping_n_s_per_mm2, GM_NC, gm_series_elem),
     GMF_RR(extra.series[0].max_mm, GM_NC, gm_series_elem),
     GMF_RR(extra.series[0].compliance_mm_per_n, GM_NC, gm_series_elem),
+    /* constants of the step (gm_derived) */
+    GMF_R(drv.inv_skeleton_mass),
+    GMF_RA(drv.mass_diag),
+    GMF_RA(drv.schur_diag),
 };
 
 #define GDF_U(m) LM_FIELD(gm_data, m, LM_F_U32)
@@ -223,6 +227,7 @@ static const lm_field gm_data_fields[] = {
     GDF_VEC(work.to_com, GM_NB),
     GDF_VEC(work.com_bias, GM_NB),
     GDF_VEC(work.com_acc, GM_NB),
+    GDF_VEC(work.first_moment, GM_NB),
     GDF_RR(work.mass[0][0], GM_NQ, real_t[GM_NQ]),
     GDF_RR(work.mass[0][1], GM_NQ, real_t[GM_NQ]),
     GDF_RR(work.mass[0][2], GM_NQ, real_t[GM_NQ]),
