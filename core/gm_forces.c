@@ -49,7 +49,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
         real_t rate = d->wob_vel[i][2];
         gm_vec net = v2(R_ZERO, r_neg(st, r_mul(st, wp->mass_kg, m->gravity_mps2)));
         real_t torque = R_ZERO;
-        r_sincos(st, d->wob_pos[i][2], &s, &c);
+        gm_stage_sincos(st, d->stage, d->wob_pos[i][2], &w->wob_phi0[i], &w->wob_sn0[i], &w->wob_cs0[i], &s, &c);
         for (e = 0; e < 2; ++e) {
             gm_point off;
             gm_vec arm_w;

@@ -241,6 +241,12 @@ typedef struct gm_vec {
 typedef struct gm_work {
     real_t cs[GM_NB];             /* cos φk */
     real_t sn[GM_NB];             /* sin φk */
+    real_t phi0[GM_NB];           /* φk, sin φk, cos φk at stage 0 of this step: the later stages */
+    real_t sn0[GM_NB];            /* take sin/cos from them by angle addition (gm_stage_sincos) */
+    real_t cs0[GM_NB];
+    real_t wob_phi0[GM_NW];       /* the same for the wobbling masses' angles */
+    real_t wob_sn0[GM_NW];
+    real_t wob_cs0[GM_NW];
     gm_vec origin[GM_NB];         /* world position of each body's origin joint */
     gm_vec origin_vel[GM_NB];
     gm_vec origin_bias[GM_NB];    /* velocity-product part of its acceleration */

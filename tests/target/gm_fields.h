@@ -220,6 +220,12 @@ static const lm_field gm_data_fields[] = {
     /* the last Runge-Kutta stage's scratch */
     GDF_RA(work.cs),
     GDF_RA(work.sn),
+    GDF_RA(work.phi0),
+    GDF_RA(work.sn0),
+    GDF_RA(work.cs0),
+    GDF_RA(work.wob_phi0),
+    GDF_RA(work.wob_sn0),
+    GDF_RA(work.wob_cs0),
     GDF_VEC(work.origin, GM_NB),
     GDF_VEC(work.origin_vel, GM_NB),
     GDF_VEC(work.origin_bias, GM_NB),
