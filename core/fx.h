@@ -159,8 +159,9 @@ uint64_t fx_sqrt_floor_est(uint64_t a);
  *     32-bit targets (and FX_PORTABLE_128) four 32x32->64 unsigned partial
  *     products with the two's-complement correction of the upper half,
  *     (a < 0 ? b : 0) + (b < 0 ? a : 0). Test: the upper 64 bits h of
- *     a b + bias (= floor(q / 2^32), the integer part) must lie in
- *     [-2^30, 2^30), i.e. |q| < 2^62: results of magnitude >= 2^30
+ *     a b + bias (x86: of a b - [a b < 0], see fx_mul_fast_q; either is
+ *     the result's integer part or one less) must lie in [-2^30, 2^30),
+ *     so that |q| <= 2^62: results of magnitude >= 2^30
  *     (1.07e9) take the slow path even when they fit (no value of the
  *     gymnast model comes near that: its largest are ~2.3e8), and that
  *     includes every overflow and INT64_MIN.
@@ -371,15 +372,23 @@ static inline int fx_mul_test(uint64_t h)
 static inline fx_t fx_mul_fast_q(fx_t a, fx_t b, uint64_t *h)
 {
 #if FX_ASM_X86
+    /* p = a b in rdx:rax; x = p - [p < 0] (adding the sign word t = 0 or
+     * -1 to both halves); q = floor((x + 2^31) / 2^32) = (x >> 32) + bit 31
+     * of x, which SHRD leaves in the carry flag. h is x's upper half: if it
+     * is in [-2^30, 2^30), x >> 32 is in [-2^62, 2^62) and adding the carry
+     * cannot wrap. */
     uint64_t lo;
     uint64_t hi;
-    int64_t bias = (int64_t)fx_mul_bias(a, b);
-    __asm__("imulq %[b]\n\t"               /* rdx:rax = a b (signed) */
-            "addq %[bias], %%rax\n\t"
-            "adcq $0, %%rdx\n\t"           /* + bias (>= 0)          */
-            "shrdq $32, %%rdx, %%rax"      /* rax = bits 32..95      */
-            : "=a"(lo), "=&d"(hi)
-            : "0"(a), [b] "rm"(b), [bias] "r"(bias)
+    uint64_t t;
+    __asm__("imulq %[b]\n\t"
+            "movq %%rdx, %[t]\n\t"
+            "sarq $63, %[t]\n\t"
+            "addq %[t], %%rax\n\t"
+            "adcq %[t], %%rdx\n\t"
+            "shrdq $32, %%rdx, %%rax\n\t"
+            "adcq $0, %%rax"
+            : "=a"(lo), "=&d"(hi), [t] "=&r"(t)
+            : "0"(a), [b] "rm"(b)
             : "cc");
     *h = hi;
     return (fx_t)lo;
