@@ -200,13 +200,23 @@ void gm_init(const gm_model *m, gm_data *d)
     }
 }
 
-/* The integrated state, as one flat vector (fixed layout):
- *   q, qd, wobbling masses (x, y, angle, then their rates), mat layers
- *   (displacement, velocity), contractile-component angles. */
+/* The integrated state, as one flat vector:
+ *   q, qd, wobbling masses (x, y, angle, then their rates), the mat
+ *   layers in use (displacement, velocity; n_springs - 1 per column, the
+ *   unused slots of MAT_MAX_MASSES are not integrated: they stay at rest),
+ *   contractile-component angles. state_get returns its length. */
 #define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * GM_NC * MAT_MAX_MASSES + GM_NM)
 
-static void state_get(const gm_data *d, real_t x[GM_NX])
+/* mat layers integrated per column */
+static int32_t layers_used(const gm_model *m)
 {
+    int32_t n = m->mat.n_springs - 1;
+    return (n < 0) ? 0 : ((n > MAT_MAX_MASSES) ? MAT_MAX_MASSES : n);
+}
+
+static int32_t state_get(const gm_model *m, const gm_data *d, real_t x[GM_NX])
+{
+    int32_t nl = layers_used(m);
     int32_t n = 0;
     int32_t i;
     int32_t k;
@@ -225,7 +235,7 @@ static void state_get(const gm_data *d, real_t x[GM_NX])
         }
     }
     for (k = 0; k < GM_NC; ++k) {
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        for (i = 0; i < nl; ++i) {
             x[n++] = d->mat[k].disp_m[i];
             x[n++] = d->mat[k].vel_mps[i];
         }
@@ -233,10 +243,12 @@ static void state_get(const gm_data *d, real_t x[GM_NX])
     for (i = 0; i < GM_NM; ++i) {
         x[n++] = d->mus[i].cc_deg;
     }
+    return n;
 }
 
-static void state_set(gm_data *d, const real_t x[GM_NX])
+static void state_set(const gm_model *m, gm_data *d, const real_t x[GM_NX])
 {
+    int32_t nl = layers_used(m);
     int32_t n = 0;
     int32_t i;
     int32_t k;
@@ -255,7 +267,7 @@ static void state_set(gm_data *d, const real_t x[GM_NX])
         }
     }
     for (k = 0; k < GM_NC; ++k) {
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        for (i = 0; i < nl; ++i) {
             d->mat[k].disp_m[i] = x[n++];
             d->mat[k].vel_mps[i] = x[n++];
         }
@@ -269,6 +281,7 @@ static void state_set(gm_data *d, const real_t x[GM_NX])
 static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
 {
     const gm_work *w = &d->work;
+    int32_t nl = layers_used(m);
     int32_t n = 0;
     int32_t i;
     int32_t c;
@@ -288,10 +301,9 @@ static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
         dx[n++] = on ? w->wob_alpha[i] : R_ZERO;
     }
     for (c = 0; c < GM_NC; ++c) {
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
-            int32_t on = (i < m->mat.n_springs - 1);
-            dx[n++] = on ? d->mat[c].vel_mps[i] : R_ZERO;
-            dx[n++] = on ? w->layer_acc[c][i] : R_ZERO;
+        for (i = 0; i < nl; ++i) {
+            dx[n++] = d->mat[c].vel_mps[i];
+            dx[n++] = w->layer_acc[c][i];
         }
     }
     for (i = 0; i < GM_NM; ++i) {
@@ -351,7 +363,8 @@ void gm_step(const gm_model *m, gm_data *d)
     real_t t0 = d->time_s;
     int32_t i;
     int32_t s;
-    state_get(d, x0);
+    int32_t nx;
+    nx = state_get(m, d, x0);
     for (s = 0; s < 4; ++s) {
         d->stage = s;
         evaluate(m, d);
@@ -361,22 +374,27 @@ void gm_step(const gm_model *m, gm_data *d)
         }
         gm_outputs_stage(m, d, ((s == 1) || (s == 2)) ? 2 : 1);
         state_rate(m, d, k);
-        for (i = 0; i < GM_NX; ++i) {
-            /* weights 1, 2, 2, 1 */
-            real_t kk = ((s == 1) || (s == 2)) ? r_mul_i(st, k[i], 2) : k[i];
+        for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+            /* weights 1, 2, 2, 1 (2 k as k + k) */
+            real_t kk = ((s == 1) || (s == 2)) ? r_add(st, k[i], k[i]) : k[i];
             acc[i] = (s == 0) ? kk : r_add(st, acc[i], kk);
             /* next stage point: x0 + dt/2 k (stages 1, 2), x0 + dt k (3) */
-            xs[i] = r_add(st, x0[i], r_mul(st, k[i], (s == 2) ? dt : half));
+            if (s < 3) {
+                xs[i] = r_add(st, x0[i], r_mul(st, k[i], (s == 2) ? dt : half));
+            }
         }
         if (s < 3) {
-            state_set(d, xs);
+            state_set(m, d, xs);
             d->time_s = r_add(st, t0, (s == 2) ? dt : half);
         }
     }
-    for (i = 0; i < GM_NX; ++i) {
-        xs[i] = r_add(st, x0[i], r_mul(st, acc[i], r_mul(st, dt, RC(1.0 / 6.0))));
+    {
+        real_t dt6 = r_mul(st, dt, RC(1.0 / 6.0));
+        for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+            xs[i] = r_add(st, x0[i], r_mul(st, acc[i], dt6));
+        }
     }
-    state_set(d, xs);
+    state_set(m, d, xs);
     gm_outputs_finish(m, d);
     d->stage = 0;
     d->time_s = r_add(st, t0, dt);
