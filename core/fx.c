@@ -156,6 +156,15 @@ fx_t fx_sub_slow(fx_status *st, fx_t a, fx_t b)
     return a - b;
 }
 
+fx_t fx_neg_slow(fx_status *st, fx_t a)
+{
+    if (a < FX_MIN_SAT) { /* only INT64_MIN */
+        fx_flag(st, FX_F_ADD_OVF);
+        return FX_MAX;
+    }
+    return -a;
+}
+
 fx_t fx_mul_parts32(fx_status *st, fx_t a, fx_t b)
 {
     uint32_t mid;

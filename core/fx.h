@@ -204,15 +204,6 @@ fx_t fx_add_slow(fx_status *st, fx_t a, fx_t b);
 fx_t fx_sub_slow(fx_status *st, fx_t a, fx_t b);
 fx_t fx_mul_slow(fx_status *st, fx_t a, fx_t b);
 
-/* record a saturating event (sticky) */
-static inline void fx_flag_inline(fx_status *st, uint32_t bit)
-{
-    st->flags |= bit;
-    if (st->events != UINT32_MAX) {
-        st->events++;
-    }
-}
-
 static inline fx_t fx_add(fx_status *st, fx_t a, fx_t b)
 {
 #if FX_ASM_X86
@@ -285,13 +276,25 @@ static inline fx_t fx_sub(fx_status *st, fx_t a, fx_t b)
 #endif
 }
 
+/* the exact negation's saturating case, out of line (fx.c) */
+fx_t fx_neg_slow(fx_status *st, fx_t a);
+
 static inline fx_t fx_neg(fx_status *st, fx_t a)
 {
-    if (a < FX_MIN_SAT) { /* only INT64_MIN */
-        fx_flag_inline(st, FX_F_ADD_OVF);
-        return FX_MAX;
+#if FX_ASM_X86
+    fx_t r;
+    int o;
+    __asm__("negq %[r]" : [r] "=r"(r), "=@cco"(o) : "0"(a)); /* overflows iff a = INT64_MIN */
+    if (FX_UNLIKELY(o)) {
+        return fx_neg_slow(st, a);
+    }
+    return r;
+#else
+    if (FX_UNLIKELY(a < FX_MIN_SAT)) { /* only INT64_MIN */
+        return fx_neg_slow(st, a);
     }
     return -a;
+#endif
 }
 
 static inline fx_t fx_abs(fx_status *st, fx_t a)
