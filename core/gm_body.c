@@ -50,6 +50,11 @@ void gm_kinematics(const gm_model *m, gm_data *d)
             w->origin_vel[k] = v_madd(st, w->origin_vel[p], v_perp(st, w->to_distal[p]), d->qd[2 + p]);
         }
     }
+    for (k = 0; k <= GM_NJ; ++k) {
+        const gm_joint_params *jp = (k < GM_NJ) ? &m->joint[k] : &m->mp_joint;
+        w->joint_deg[k] = gm_joint_angle_deg(st, d, jp);
+        w->joint_dps[k] = gm_joint_rate_dps(st, d, jp);
+    }
 }
 
 void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t k, const gm_point *p,

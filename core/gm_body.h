@@ -37,8 +37,8 @@
 void gm_stage_sincos(num_status *st, int32_t stage, real_t angle, real_t *a0, real_t *s0, real_t *c0, real_t *s,
                      real_t *c);
 
-/* Fill work->cs/sn/origin/origin_vel/to_distal/to_com/first_moment from
- * d->q, d->qd. */
+/* Fill work->cs/sn/origin/origin_vel/to_distal/to_com/first_moment and
+ * the joint angles and rates (work->joint_deg/joint_dps) from d->q, d->qd. */
 void gm_kinematics(const gm_model *m, gm_data *d);
 
 /* World position, velocity and the body-frame-to-world vector (origin ->

@@ -102,8 +102,8 @@ void gm_force_limits(const gm_model *m, gm_data *d)
     int32_t j;
     for (j = 0; j <= GM_NJ; ++j) {
         const gm_joint_params *jp = (j < GM_NJ) ? &m->joint[j] : &m->mp_joint;
-        real_t angle = gm_joint_angle_deg(st, d, jp);
-        real_t rate = gm_joint_rate_dps(st, d, jp);
+        real_t angle = d->work.joint_deg[j];
+        real_t rate = d->work.joint_dps[j];
         /* signed penetration past the nearer limit (0 inside the range);
          * both sides are computed every time, so the cost is constant */
         real_t below = r_min(r_sub(st, angle, m->limit_min_deg[j]), R_ZERO);
@@ -125,8 +125,8 @@ void gm_force_limits(const gm_model *m, gm_data *d)
 void gm_force_mp(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
-    real_t angle = gm_joint_angle_deg(st, d, &m->mp_joint);
-    real_t rate = gm_joint_rate_dps(st, d, &m->mp_joint);
+    real_t angle = d->work.joint_deg[GM_NJ];
+    real_t rate = d->work.joint_dps[GM_NJ];
     real_t rate_rad = r_mul(st, rate, DEG_TO_RAD);
     /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
     real_t damp = r_mul(st, m->mp_damping_nms_per_rad, rate_rad);
@@ -179,17 +179,26 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
     gm_work *w = &d->work;
     int32_t j;
     for (j = 0; j < GM_NJ; ++j) {
-        real_t angle = gm_joint_angle_deg(st, d, &m->joint[j]);
-        real_t rate = gm_joint_rate_dps(st, d, &m->joint[j]);
+        real_t angle = w->joint_deg[j];
+        real_t rate = w->joint_dps[j];
         real_t net = R_ZERO;
         int32_t side;
         for (side = 0; side < 2; ++side) {
             int32_t i = 2 * j + side;
             const gm_muscle_params *mp = &m->mus[i];
-            real_t act = d->act_ext_on ? d->act_ext[i] : muscle_ramp_level(st, &mp->act, d->time_s);
+            real_t act;
             real_t torque;
             real_t w_cc = R_ZERO;
             real_t sec_rate = R_ZERO; /* θ̇sec: the joint's part, then + ω_cc */
+            /* the ramps depend on time only: stage 2 is at stage 1's time */
+            if (d->act_ext_on) {
+                act = d->act_ext[i];
+            } else if (d->stage == 2) {
+                act = w->act[i];
+            } else {
+                act = muscle_ramp_level(st, &mp->act, d->time_s);
+            }
+            w->act[i] = act;
             if (d->stage == 0) {
                 d->out.activation[i] = act; /* a state output: at t */
             }
@@ -210,12 +219,13 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
                 in.a_lo = m->mus_a_lo[i];
                 in.a_hi = m->mus_a_hi[i];
                 in.a_zero = m->mus_a_zero[i];
+                in.at_zero = m->drv.at_zero[i];
                 w->sec_deg[i] = in.sec_angle_deg;
-                w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i].a_prev, &torque, &residual);
+                w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i], &torque, &residual);
                 sec_rate = r_add(st, in.sec_rate_joint_dps, w_cc);
                 /* concentric (shortening) velocity reduces the CC angle */
                 w->cc_rate_dps[i] = r_neg(st, w_cc);
-                if (residual > r_mul(st, RC(0.001), mp->fn.t0_nm)) {
+                if (residual > m->drv.residual_tol_nm[i]) {
                     d->flags |= GM_F_MUSCLE_SOLVE;
                 }
             }
@@ -225,7 +235,7 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             if (m->actuator_model != GM_ACT_TORQUE) {
                 cc_sec_power(st, w, mp, torque, w->sec_deg[i], sec_rate, w_cc);
             }
-            w->muscle_force[i] = r_div(st, torque, mp->moment_arm_m);
+            w->muscle_force[i] = r_mul(st, torque, m->drv.inv_moment_arm[i]);
             net = side ? r_sub(st, net, torque) : r_add(st, net, torque);
         }
         if (m->actuator_model == GM_ACT_TORQUE) {

@@ -85,6 +85,7 @@ typedef struct gm_ninep {
     real_t tmax_nm;    /* 1.5 T0 */
     real_t we_dps;     /* eccentric asymptote */
     real_t amid;       /* (amin + 1)/2 */
+    real_t ecc_num_nm_dps; /* -(Tmax - T0) ωe: the eccentric branch's numerator */
 } gm_ninep;
 
 /* Activation ramp (§4.1.1, §5.3): level goes from start to end along the
@@ -132,6 +133,16 @@ typedef struct gm_switches {
     int32_t wobble;    /* wobbling masses move on their springs (1) or are rigid with their bone (0) */
 } gm_switches;
 
+/* A point of a contractile-component solve: the quantities that depend on
+ * the differential activation a alone (muscle.c, muscle_cc_point), on one
+ * branch of the torque-velocity curve. */
+typedef struct gm_cc_point {
+    real_t w_dps;      /* ω(a) */
+    real_t at_nm;      /* a T(ω(a)) */
+    real_t dat_nm;     /* d(a T(ω(a)))/da */
+    real_t dw_dps;     /* dω/da */
+} gm_cc_point;
+
 /* Constants the step would otherwise recompute at every stage (issue 14;
  * core/README.md, "Cost of a step"): filled by gm_model_derive() from the
  * model's parameters, read by the step only. */
@@ -141,6 +152,10 @@ typedef struct gm_derived {
                                           diagonal, rotation invariant */
     real_t schur_diag[GM_NB];          /* mass_diag - |m c + m_sub d|^2 / M: the diagonal of the
                                           angle block once the base is eliminated */
+    gm_cc_point at_zero[GM_NM][2];     /* each CC solve's point at a = a_zero (ω = 0) on the
+                                          concentric [0] and eccentric [1] branch */
+    real_t inv_moment_arm[GM_NM];      /* 1 / moment_arm_m */
+    real_t residual_tol_nm[GM_NM];     /* 0.001 T0: a CC solve's residual beyond it is flagged */
 } gm_derived;
 
 typedef struct gm_model {
@@ -263,6 +278,9 @@ typedef struct gm_work {
     gm_vec wob_acc[GM_NW];
     real_t wob_alpha[GM_NW];
     gm_vec contact_force[GM_NC];  /* on the foot (x horizontal, y vertical) */
+    real_t joint_deg[GM_NJ + 1];  /* ankle, knee, hip, shoulder, MP angle (thesis convention) */
+    real_t joint_dps[GM_NJ + 1];  /* and rate: computed once per stage (gm_kinematics) */
+    real_t act[GM_NM];            /* the stage's activations (stage 2 reuses stage 1's: same time) */
     real_t joint_torque[GM_NJ];   /* net, extension positive */
     real_t mp_torque;
     real_t limit_torque[GM_NJ + 1];   /* passive stop torques, extension positive */
@@ -292,6 +310,8 @@ typedef struct gm_work {
 typedef struct gm_muscle_state {
     real_t cc_deg;     /* contractile-component angle (models 2, 3) */
     real_t a_prev;     /* differential activation at the last solve (warm start) */
+    gm_cc_point at;    /* models 2, 3: the solve's point at a_prev, on branch `branch` */
+    int32_t branch;    /* +1 concentric, -1 eccentric: the bracket a_prev lies in */
 } gm_muscle_state;
 
 typedef struct gm_data {

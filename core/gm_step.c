@@ -30,6 +30,13 @@ static void gm_derive_consts(gm_model *m)
         k->mass_diag[j] = r_add(st, b->inertia_kgm2, r_add(st, r_mul(st, b->mass_kg, c2), r_mul(st, msub, d2)));
         k->schur_diag[j] = r_sub(st, k->mass_diag[j], r_mul(st, s2, k->inv_skeleton_mass));
     }
+    for (j = 0; j < GM_NM; ++j) {
+        const gm_muscle_params *mp = &m->mus[j];
+        muscle_cc_point(st, &mp->fn, 1, m->mus_a_zero[j], &k->at_zero[j][0]);
+        muscle_cc_point(st, &mp->fn, -1, m->mus_a_zero[j], &k->at_zero[j][1]);
+        k->inv_moment_arm[j] = r_div(st, R_ONE, mp->moment_arm_m);
+        k->residual_tol_nm[j] = r_mul(st, RC(0.001), mp->fn.t0_nm);
+    }
 }
 
 void gm_model_derive(gm_model *m)
@@ -137,6 +144,15 @@ static void init_muscle(const gm_model *m, gm_data *d, int32_t i, real_t angle, 
     if (m->actuator_model == GM_ACT_TORQUE) {
         d->mus[i].cc_deg = R_ZERO;
         return;
+    }
+    {
+        /* the CC solve's warm start: a in [a_lo, a_hi], its branch and point */
+        muscle_cc_in in;
+        in.a_lo = m->mus_a_lo[i];
+        in.a_hi = m->mus_a_hi[i];
+        in.a_zero = m->mus_a_zero[i];
+        in.at_zero = m->drv.at_zero[i];
+        muscle_cc_start(st, &mp->fn, &in, &d->mus[i]);
     }
     tv = muscle_velocity_torque(st, &mp->fn, w_conc, &slope);
     d->mus[i].cc_deg = base; /* start: slack SEC */

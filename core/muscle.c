@@ -31,6 +31,7 @@ void muscle_ninep_derive(num_status *st, gm_ninep *fn)
     fn->we_dps = r_mul(st, r_div(st, r_sub(st, MUSCLE_TMAX_RATIO, R_ONE), MUSCLE_K_SLOPE),
                        r_div(st, r_mul(st, fn->wmax_dps, fn->wc_dps), sum));
     fn->amid = r_mul(st, r_add(st, fn->amin, R_ONE), RC(0.5));
+    fn->ecc_num_nm_dps = r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
 }
 
 real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, real_t *slope)
@@ -149,105 +150,109 @@ real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activatio
  * k0 ωe). With ω = ω1 + m n / p, n = a - amid, p = (1 - a)(a - amin) > 0:
  *     k0 + σ ω = D / p,   D = k1 p + σ m n,   k1 = k0 + σ ω1,
  * and D > 0 inside the branch's bracket (k0 + σ ω > 0 there). So one
- * division X = 1/(p D) gives both reciprocals the evaluation needs:
+ * division X = 1/(p D) gives both reciprocals a point needs:
  * 1/p = D X and 1/(k0 + σ ω) = p/D = p (p X). */
-typedef struct cc_branch {
-    real_t base;
-    real_t num;
-    real_t k1;
-    real_t msig; /* σ m */
-    int sigma;
-} cc_branch;
-
-typedef struct cc_point {
-    real_t w;     /* ω(a), °/s */
-    real_t g;     /* G(a) = A f a T(ω(a)) - max(0, K θsec + R (ρ + ω(a))) */
-    real_t t_sec; /* max(0, K θsec + R (ρ + ω(a))) */
-} cc_point;
-
-/* G and ω at a; with dg != NULL also dG/da (Newton) */
-static cc_point cc_eval(num_status *st, const gm_ninep *fn, const cc_branch *br, const muscle_cc_in *in, real_t af,
-                        real_t sec0, real_t a, real_t *dg)
+void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a, gm_cc_point *out)
 {
-    cc_point r;
+    int conc = (sigma > 0);
+    real_t base = conc ? r_neg(st, fn->tc_nm) : fn->tmax_nm;
+    real_t num = conc ? fn->c_nm_dps : fn->ecc_num_nm_dps;
+    real_t k1 = conc ? r_add(st, fn->wc_dps, fn->w1_dps) : r_sub(st, fn->we_dps, fn->w1_dps);
+    real_t msig = conc ? fn->m_dps : r_neg(st, fn->m_dps);
     real_t p = r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin));
     real_t n = r_sub(st, a, fn->amid);
-    real_t dd = r_add(st, r_mul(st, br->k1, p), r_mul(st, br->msig, n));
+    real_t dd = r_add(st, r_mul(st, k1, p), r_mul(st, msig, n));
     real_t x = r_div(st, R_ONE, r_mul(st, p, dd));
-    real_t px = r_mul(st, p, x);
     real_t inv_p = r_mul(st, dd, x);
-    real_t inv_den = r_mul(st, p, px);
+    real_t inv_den = r_mul(st, p, r_mul(st, p, x));
     real_t t = r_mul(st, n, inv_p);
-    real_t ratio = r_mul(st, br->num, inv_den);
-    real_t tq = r_add(st, br->base, ratio);
-    real_t sec;
-    int taut;
-    r.w = r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
-    sec = r_add(st, sec0, r_mul(st, in->sec_r_nms_per_deg, r.w));
-    taut = (sec > R_ZERO);
-    r.t_sec = taut ? sec : R_ZERO;
-    r.g = r_sub(st, r_mul(st, af, r_mul(st, a, tq)), r.t_sec);
-    if (dg != 0) {
-        /* dω/da = m (1 - t p') / p, p' = 1 + amin - 2a; dT/dω = -σ num/(k0 + σ ω)^2 */
-        real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_add(st, a, a));
-        real_t dw = r_mul(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), inv_p);
-        real_t d = r_mul(st, ratio, inv_den);
-        real_t slope = (br->sigma > 0) ? r_neg(st, d) : d;
-        real_t d_lhs = r_mul(st, af, r_add(st, tq, r_mul(st, a, r_mul(st, slope, dw))));
-        *dg = r_sub(st, d_lhs, taut ? r_mul(st, in->sec_r_nms_per_deg, dw) : R_ZERO);
-    }
-    return r;
+    real_t ratio = r_mul(st, num, inv_den);
+    real_t tq = r_add(st, base, ratio);
+    /* dω/da = m (1 - t p') / p, p' = 1 + amin - 2a; dT/dω = -σ num/(k0 + σ ω)^2 */
+    real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_add(st, a, a));
+    real_t dw = r_mul(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), inv_p);
+    real_t d = r_mul(st, ratio, inv_den);
+    real_t slope = conc ? r_neg(st, d) : d;
+    out->w_dps = r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
+    out->at_nm = r_mul(st, a, tq);
+    out->dat_nm = r_add(st, tq, r_mul(st, a, r_mul(st, slope, dw)));
+    out->dw_dps = dw;
 }
 
-real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t *a_state,
+/* the SEC torque K θsec + R (ρ + ω) = sec0 + R ω, if taut (> 0), else 0 */
+static real_t sec_torque(num_status *st, const muscle_cc_in *in, real_t sec0, real_t w, int *taut)
+{
+    real_t sec = r_add(st, sec0, r_mul(st, in->sec_r_nms_per_deg, w));
+    *taut = (sec > R_ZERO);
+    return *taut ? sec : R_ZERO;
+}
+
+real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
                        real_t *t_sec, real_t *residual_nm)
 {
     real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
     /* the SEC torque less its damping by the CC: K θsec + R ρ */
     real_t sec0 = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
                         r_mul(st, in->sec_r_nms_per_deg, in->sec_rate_joint_dps));
-    cc_branch br;
+    int32_t sigma;
     real_t lo;
     real_t hi;
     real_t a;
+    real_t g;
     real_t dg;
     real_t mid;
     real_t next;
-    cc_point p0;
-    cc_point p1;
+    real_t ts;
+    int taut;
+    gm_cc_point p0;
+    gm_cc_point p1;
     {
         /* Which branch holds the root? At ω = 0 (a = a_zero) the curve has
          * its kink (the eccentric slope is 4.3 times the concentric one);
-         * G there decides, and Newton then works on one smooth branch. */
-        real_t g0 = r_sub(st, r_mul(st, af, r_mul(st, in->a_zero, fn->t0_nm)), r_max(sec0, R_ZERO));
+         * G there, A f a_zero T0 - max(0, sec0), decides, and Newton then
+         * works on one smooth branch. */
+        real_t g0 = r_sub(st, r_mul(st, af, in->at_zero[0].at_nm), r_max(sec0, R_ZERO));
         int concentric = (g0 > R_ZERO);
+        sigma = concentric ? 1 : -1;
         lo = concentric ? in->a_zero : in->a_lo;
         hi = concentric ? in->a_hi : in->a_zero;
-        br.sigma = concentric ? 1 : -1;
-        br.base = concentric ? r_neg(st, fn->tc_nm) : fn->tmax_nm;
-        br.num = concentric ? fn->c_nm_dps : r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
-        br.k1 = concentric ? r_add(st, fn->wc_dps, fn->w1_dps) : r_sub(st, fn->we_dps, fn->w1_dps);
-        br.msig = concentric ? fn->m_dps : r_neg(st, fn->m_dps);
-        a = r_clamp(*a_state, lo, hi);
     }
-    /* One safeguarded Newton step from the warm start (the previous
-     * evaluation's answer, so a quarter or half step away), then the
-     * answer is evaluated: its ω, SEC torque and residual are returned. */
-    p0 = cc_eval(st, fn, &br, in, af, sec0, a, &dg);
-    if (p0.g > R_ZERO) {
+    /* The warm start is the previous evaluation's answer, a quarter or half
+     * step ago; the a-only part of its point is kept (ms->at). It lies in
+     * the bracket of ms->branch, so on the same branch it is the start
+     * itself, and on the other branch the start clamps to a_zero, whose
+     * point is a model constant: either way no evaluation is needed for
+     * the Newton step. */
+    a = r_clamp(ms->a_prev, lo, hi);
+    p0 = (ms->branch == sigma) ? ms->at : in->at_zero[(sigma > 0) ? 0 : 1];
+    ts = sec_torque(st, in, sec0, p0.w_dps, &taut);
+    g = r_sub(st, r_mul(st, af, p0.at_nm), ts);
+    dg = r_sub(st, r_mul(st, af, p0.dat_nm), taut ? r_mul(st, in->sec_r_nms_per_deg, p0.dw_dps) : R_ZERO);
+    if (g > R_ZERO) {
         lo = a; /* G decreases with a: the root is above */
-    } else if (p0.g < R_ZERO) {
+    } else if (g < R_ZERO) {
         hi = a;
     } else {
         lo = a; /* exact root: stay */
         hi = a;
     }
     mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-    next = newton_or_mid(st, a, p0.g, dg, mid);
+    next = newton_or_mid(st, a, g, dg, mid);
     a = ((next >= lo) && (next <= hi)) ? next : mid;
-    p1 = cc_eval(st, fn, &br, in, af, sec0, a, 0);
-    *a_state = a;
-    *t_sec = p1.t_sec;
-    *residual_nm = r_abs(st, p1.g);
-    return p1.w;
+    /* the answer: its point (kept for the next solve), SEC torque, residual */
+    muscle_cc_point(st, fn, sigma, a, &p1);
+    ts = sec_torque(st, in, sec0, p1.w_dps, &taut);
+    ms->a_prev = a;
+    ms->at = p1;
+    ms->branch = sigma;
+    *t_sec = ts;
+    *residual_nm = r_abs(st, r_sub(st, r_mul(st, af, p1.at_nm), ts));
+    return p1.w_dps;
+}
+
+void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms)
+{
+    ms->branch = (ms->a_prev >= in->a_zero) ? 1 : -1;
+    ms->a_prev = r_clamp(ms->a_prev, in->a_lo, in->a_hi);
+    muscle_cc_point(st, fn, ms->branch, ms->a_prev, &ms->at);
 }

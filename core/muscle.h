@@ -28,6 +28,8 @@
 #define muscle_torque_direct LM_NS(muscle_torque_direct)
 #define muscle_cc_solve LM_NS(muscle_cc_solve)
 #define muscle_a_bounds LM_NS(muscle_a_bounds)
+#define muscle_cc_point LM_NS(muscle_cc_point)
+#define muscle_cc_start LM_NS(muscle_cc_start)
 
 /* Activation at time t: start + (end - start) q(t / duration),
  * q(x) = x^3 (6x^2 - 15x + 10), x clamped to [0, 1]. */
@@ -72,13 +74,15 @@ real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activatio
  *   A f(θcc) a(ω) T(ω) = K θsec + R (θsec_rate_from_joint + ω)
  * where θsec_rate_from_joint is the SEC stretch rate the joint alone
  * causes (°/s). Returns ω (°/s) and the SEC torque in *t_sec (>= 0).
- * *a_state: warm start, updated. *residual_nm: |LHS - RHS| at the answer.
- * Cost: the branch test at ω = 0, one evaluation with derivative at the
- * warm start (the previous evaluation's answer), one safeguarded Newton
- * step, one evaluation of the answer: three divisions (each evaluation
- * needs one, for 1/p and 1/(k0 + σω) together; muscle.c). The thesis
- * model's landings move by less than the solve's own error when more
- * steps are taken (core/README.md, "Cost of a step"). */
+ * *ms: the warm start (a_prev, with its point `at` on branch `branch`),
+ * updated. *residual_nm: |LHS - RHS| at the answer.
+ * Cost: the branch test at ω = 0; one safeguarded Newton step from the
+ * warm start, whose a-only quantities (ω, a T, d(aT)/da, dω/da) were kept
+ * by the previous solve (or, after a branch change, where the start clamps
+ * to a_zero, are model constants: at_zero); one evaluation of the answer.
+ * Two divisions: the Newton step's, and the answer's 1/(p D) (muscle.c).
+ * The thesis model's landings move by less than the solve's own error when
+ * more steps are taken (core/README.md, "Cost of a step"). */
 typedef struct muscle_cc_in {
     real_t activation;
     real_t cc_angle_deg;
@@ -90,9 +94,19 @@ typedef struct muscle_cc_in {
     real_t a_lo;
     real_t a_hi;
     real_t a_zero;               /* a(ω = 0): where the concentric and eccentric branches meet */
+    const gm_cc_point *at_zero;  /* the point at a_zero on the concentric [0] and eccentric [1]
+                                    branch (gm_derived.at_zero of this muscle) */
 } muscle_cc_in;
 
-real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t *a_state,
+real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
                        real_t *t_sec, real_t *residual_nm);
+
+/* The a-only quantities of a CC solve at a on branch sigma (+1 concentric,
+ * -1 eccentric): ω(a), a T(ω(a)), their derivatives. One division. */
+void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a, gm_cc_point *out);
+
+/* Before the first solve: clamp ms->a_prev into [a_lo, a_hi], set its
+ * branch and point (the solve's warm-start invariant). */
+void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms);
 
 #endif

@@ -167,12 +167,24 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
     real_t a_lo;
     real_t a_hi;
     real_t a_zero;
-    real_t a_state = f->amid;
+    gm_cc_point at_zero[2];
+    gm_muscle_state ms;
     double cc = 360.0 - joint0 - 10.0; /* extensor: 360 = θ + θcc + θsec */
     double dt = 0.0005;
     double t;
     double tsec = 0.0;
     muscle_a_bounds(&st, f, RC(3000.0), &a_lo, &a_hi, &a_zero);
+    muscle_cc_point(&st, f, 1, a_zero, &at_zero[0]);
+    muscle_cc_point(&st, f, -1, a_zero, &at_zero[1]);
+    ms.a_prev = f->amid;
+    {
+        muscle_cc_in in0;
+        in0.a_lo = a_lo;
+        in0.a_hi = a_hi;
+        in0.a_zero = a_zero;
+        in0.at_zero = at_zero;
+        muscle_cc_start(&st, f, &in0, &ms);
+    }
     *residual_max = 0.0;
     for (t = 0.0; t < t_end; t += dt) {
         muscle_cc_in in;
@@ -190,7 +202,8 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
         in.a_lo = a_lo;
         in.a_hi = a_hi;
         in.a_zero = a_zero;
-        w = r_to_double(muscle_cc_solve(&st, f, &in, &a_state, &ts, &res));
+        in.at_zero = at_zero;
+        w = r_to_double(muscle_cc_solve(&st, f, &in, &ms, &ts, &res));
         tsec = r_to_double(ts);
         if (t > 0.05 && r_to_double(res) > *residual_max) {
             *residual_max = r_to_double(res);
