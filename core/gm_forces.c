@@ -38,44 +38,43 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
+    gm_vec desc[GM_NB]; /* the springs' forces on each bone, then on each bone and those below it */
     int32_t i;
     int32_t e;
+    int32_t k;
+    for (k = 0; k < GM_NB; ++k) {
+        desc[k] = v2(R_ZERO, R_ZERO);
+    }
     for (i = 0; i < GM_NW; ++i) {
         const gm_wobble_params *wp = &m->wob[i];
+        int32_t b = wp->bone;
         real_t c;
         real_t s;
         gm_vec pos = v2(d->wob_pos[i][0], d->wob_pos[i][1]);
         gm_vec vel = v2(d->wob_vel[i][0], d->wob_vel[i][1]);
         real_t rate = d->wob_vel[i][2];
-        gm_vec net = v2(R_ZERO, r_neg(st, r_mul(st, wp->mass_kg, m->gravity_mps2)));
+        gm_vec net = v2(R_ZERO, r_neg(st, m->drv.wob_weight_n[i]));
         real_t torque = R_ZERO;
+        gm_vec fb = v2(R_ZERO, R_ZERO); /* on the bone */
+        real_t tb = R_ZERO;             /* its moment about the bone's origin */
         gm_stage_sincos(st, d->stage, d->wob_pos[i][2], &w->wob_phi0[i], &w->wob_sn0[i], &w->wob_cs0[i], &s, &c);
         for (e = 0; e < 2; ++e) {
-            gm_point off;
-            gm_vec arm_w;
-            gm_vec p_w;
-            gm_vec v_w;
-            gm_vec p_b;
-            gm_vec v_b;
-            gm_vec arm_b;
-            gm_vec delta;
-            gm_vec delta_v;
+            gm_vec arm_w = v_rot(st, c, s, &m->drv.wob_off[i][e]);
+            gm_vec arm_b = v_rot(st, w->cs[b], w->sn[b], &wp->end[e]);
+            gm_vec p_w = v_add(st, pos, arm_w);
+            gm_vec v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
+            gm_vec p_b = v_add(st, w->origin[b], arm_b);
+            gm_vec v_b = v_madd(st, w->origin_vel[b], v_perp(st, arm_b), d->qd[2 + b]);
+            gm_vec delta = v_sub(st, p_w, p_b);
+            gm_vec delta_v = v_sub(st, v_w, v_b);
             gm_vec f;
-            gm_vec f_damp;
-            real_t k_r2;
-            off.u_m = r_sub(st, wp->end[e].u_m, wp->com.u_m);
-            off.v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
-            arm_w = v_rot(st, c, s, &off);
-            p_w = v_add(st, pos, arm_w);
-            v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
-            gm_point_world(st, m, d, wp->bone, &wp->end[e], &p_b, &v_b, &arm_b);
-            delta = v_sub(st, p_w, p_b);
-            delta_v = v_sub(st, v_w, v_b);
+            gm_vec f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
             /* F = -k |Δ|² Δ - c Δ̇ (the large k first keeps precision) */
-            k_r2 = r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x);
-            k_r2 = r_add(st, k_r2, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
-            w->wob_r2[i][e] = v_dot(st, delta, delta);
-            f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
+            real_t k_r2 = r_add(st, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x),
+                                r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
+            if (d->stage == 0) {
+                w->wob_r2[i][e] = v_dot(st, delta, delta); /* (for the outputs' elastic energy, a state output) */
+            }
             f = v_neg(st, v_add(st, v_scale(st, delta, k_r2), f_damp));
             w->wob_force[i][e] = f;
             /* the pair acts at p_b (below), where the wobbling mass moves at
@@ -89,10 +88,26 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
              * the whole body's angular momentum is conserved (applying f at
              * the wobbling mass's own end would leave Δ × f_damping) */
             torque = r_add(st, torque, v_cross(st, v_sub(st, p_b, pos), f));
-            gm_apply_point_force(st, m, d, wp->bone, arm_b, v_neg(st, f));
+            fb = v_sub(st, fb, f);
+            tb = r_sub(st, tb, v_cross(st, arm_b, f));
         }
-        w->wob_acc[i] = v_scale(st, net, r_div(st, R_ONE, wp->mass_kg));
-        w->wob_alpha[i] = r_div(st, torque, wp->inertia_kgm2);
+        /* -f on the bone at arm_b: the base and the bone's own angle here,
+         * the bones above it below (gm_apply_point_force, summed per bone) */
+        w->force[0] = r_add(st, w->force[0], fb.x);
+        w->force[1] = r_add(st, w->force[1], fb.y);
+        w->force[2 + b] = r_add(st, w->force[2 + b], tb);
+        desc[b] = v_add(st, desc[b], fb);
+        w->wob_acc[i] = v_scale(st, net, m->drv.inv_wob_mass[i]);
+        w->wob_alpha[i] = r_mul(st, torque, m->drv.inv_wob_inertia[i]);
+    }
+    /* in absolute angles, a force on body j enters phi_p of each ancestor p
+     * as D_p x f: children before parents, each passes its subtree's sum up */
+    for (k = GM_NB - 1; k >= 0; --k) {
+        int32_t p = m->parent[k];
+        if (p >= 0) {
+            w->force[2 + p] = r_add(st, w->force[2 + p], v_cross(st, w->to_distal[p], desc[k]));
+            desc[p] = v_add(st, desc[p], desc[k]);
+        }
     }
 }
 
@@ -317,7 +332,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
              * the onset the foam is fully dense and the column pushes back
              * on the point like the floor beneath it */
             real_t past = r_max(r_sub(st, r_neg(st, pos.y), m->bottom_onset_m), R_ZERO);
-            real_t fb = r_mul(st, r_mul(st, m->bottom_n_per_m, cp->vert_share), past);
+            real_t fb = r_mul(st, m->drv.bottom_k[c], past);
             fv = m->on.contact ? r_add(st, fv, fb) : R_ZERO;
             w->bottom_force[c] = m->on.contact ? fb : R_ZERO;
         }
@@ -339,14 +354,18 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         limit = r_mul(st, m->friction_coeff, fv);
         afh = r_abs(st, fh);
         {
-            real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
             int slip = (afh > limit);
-            real_t xrel = r_sub(st, pos.x, d->anchor_x_m[c]);
-            w->slip_ratio[c] = slip ? ratio : R_ONE;
             fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
-            if (slip && d->stage == 0) {
-                d->anchor_x_m[c] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
-                d->flags |= GM_F_SLIP;
+            if (d->stage == 0) {
+                /* the anchor moves at stage 0 only, so the ratio is needed there only
+                 * (work.slip_ratio: stage 0's) */
+                real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
+                real_t xrel = r_sub(st, pos.x, d->anchor_x_m[c]);
+                w->slip_ratio[c] = slip ? ratio : R_ONE;
+                if (slip) {
+                    d->anchor_x_m[c] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
+                    d->flags |= GM_F_SLIP;
+                }
             }
         }
         if (d->stage == 0) {
@@ -384,6 +403,13 @@ void gm_force_contact(const gm_model *m, gm_data *d)
                 }
             }
         }
-        mat_vert_layer_accel(st, col, w->spring_force[c], m->gravity_mps2, w->layer_acc[c]);
+        /* the layers: pushed down by the spring above, up by the one below
+         * (mat_vert_layer_accel with the masses' reciprocals) */
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            w->layer_acc[c][i] = (i < n - 1) ? r_add(st, r_mul(st, r_sub(st, w->spring_force[c][i + 1], w->spring_force[c][i]),
+                                                               m->drv.inv_layer_mass[c][i]),
+                                                     m->gravity_mps2)
+                                             : R_ZERO;
+        }
     }
 }

@@ -155,6 +155,12 @@ typedef struct gm_derived {
     gm_cc_point at_zero[GM_NM][2];     /* each CC solve's point at a = a_zero (ω = 0) on the
                                           concentric [0] and eccentric [1] branch */
     real_t inv_moment_arm[GM_NM];      /* 1 / moment_arm_m */
+    gm_point wob_off[GM_NW][2];        /* each wobbling mass's attachments from its CoM (end - com) */
+    real_t wob_weight_n[GM_NW];        /* m g */
+    real_t inv_wob_mass[GM_NW];
+    real_t inv_wob_inertia[GM_NW];
+    real_t inv_layer_mass[GM_NC][MAT_MAX_MASSES]; /* 1 / mat_col[c].layer_mass_kg[i] (0 if unused) */
+    real_t bottom_k[GM_NC];            /* bottom_n_per_m x the point's vert_share */
     real_t residual_tol_nm[GM_NM];     /* 0.001 T0: a CC solve's residual beyond it is flagged */
 } gm_derived;
 

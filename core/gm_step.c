@@ -37,6 +37,25 @@ static void gm_derive_consts(gm_model *m)
         k->inv_moment_arm[j] = r_div(st, R_ONE, mp->moment_arm_m);
         k->residual_tol_nm[j] = r_mul(st, RC(0.001), mp->fn.t0_nm);
     }
+    for (j = 0; j < GM_NW; ++j) {
+        const gm_wobble_params *wp = &m->wob[j];
+        int32_t e;
+        for (e = 0; e < 2; ++e) {
+            k->wob_off[j][e].u_m = r_sub(st, wp->end[e].u_m, wp->com.u_m);
+            k->wob_off[j][e].v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
+        }
+        k->wob_weight_n[j] = r_mul(st, wp->mass_kg, m->gravity_mps2);
+        k->inv_wob_mass[j] = r_div(st, R_ONE, wp->mass_kg);
+        k->inv_wob_inertia[j] = r_div(st, R_ONE, wp->inertia_kgm2);
+    }
+    for (j = 0; j < GM_NC; ++j) {
+        int32_t i;
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            k->inv_layer_mass[j][i] =
+                (i < m->mat_col[j].n_springs - 1) ? r_div(st, R_ONE, m->mat_col[j].layer_mass_kg[i]) : R_ZERO;
+        }
+        k->bottom_k[j] = r_mul(st, m->bottom_n_per_m, m->contact[j].vert_share);
+    }
 }
 
 void gm_model_derive(gm_model *m)

@@ -183,6 +183,17 @@ static const lm_field gm_model_fields[] = {
     GMF_RR(drv.at_zero[0][1].dat_nm, GM_NM, gm_cc_point[2]),
     GMF_RR(drv.at_zero[0][1].dw_dps, GM_NM, gm_cc_point[2]),
     GMF_RA(drv.inv_moment_arm),
+    GMF_RR(drv.wob_off[0][0].u_m, GM_NW, gm_point[2]),
+    GMF_RR(drv.wob_off[0][0].v_m, GM_NW, gm_point[2]),
+    GMF_RR(drv.wob_off[0][1].u_m, GM_NW, gm_point[2]),
+    GMF_RR(drv.wob_off[0][1].v_m, GM_NW, gm_point[2]),
+    GMF_RA(drv.wob_weight_n),
+    GMF_RA(drv.inv_wob_mass),
+    GMF_RA(drv.inv_wob_inertia),
+    GMF_RR(drv.inv_layer_mass[0][0], GM_NC, real_t[MAT_MAX_MASSES]),
+    GMF_RR(drv.inv_layer_mass[0][1], GM_NC, real_t[MAT_MAX_MASSES]),
+    GMF_RR(drv.inv_layer_mass[0][2], GM_NC, real_t[MAT_MAX_MASSES]),
+    GMF_RA(drv.bottom_k),
     GMF_RA(drv.residual_tol_nm),
 };
 
