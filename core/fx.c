@@ -661,17 +661,21 @@ fx_t fx_sqrt_ref(fx_status *st, fx_t a)
 #define FX_PI_2_Q62 ((uint64_t)7244019458077122842u)
 #define FX_TWO_OVER_PI ((fx_t)2734261102) /* Q32.32 */
 
-/* Signed Q2.62 multiply, round to nearest; |a|,|b| < 2 so no overflow. */
+/* Signed Q2.62 multiply, truncated: floor(a b / 2^62). Used only with
+ * |a|, |b| <= 1 (raw <= 2^62: |r| <= pi/4, r^2, the coefficients and the
+ * partial sums of the polynomials below), so |a b| / 2^62 <= 2^62: no
+ * overflow. No rounding needed: each truncation is below 2^-62, 2^29
+ * times finer than the Q32.32 result. */
 static int64_t fx_mul62(int64_t a, int64_t b)
 {
-    uint64_t ua = fx_mag(a);
-    uint64_t ub = fx_mag(b);
-    int neg = ((a < 0) != (b < 0));
-    fx_u128 p = fx_umul64(ua, ub);
-    uint64_t r;
-    p = fx_u128_add64(p, (uint64_t)1u << 61);
-    r = (p.hi << 2) | (p.lo >> 62);
-    return neg ? -(int64_t)r : (int64_t)r;
+#if FX_HAVE_INT128
+    __extension__ typedef __int128 fx_i128;
+    return (int64_t)(((fx_i128)a * b) >> 62);
+#else
+    uint32_t mid;
+    uint64_t hi = fx_smul_hi_parts32(a, b, 0u, &mid); /* bits 64..127 and 32..63 of a b */
+    return (int64_t)((hi << 2) | (mid >> 30));
+#endif
 }
 
 /* Round a Q2.62 value to Q32.32. */
@@ -693,12 +697,14 @@ static int64_t fx_floor_shift32(int64_t v)
 
 void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out)
 {
-    static const int64_t sin_c[6] = { /* 1/3!, 1/5!, ... 1/13!, signs applied */
+    /* Taylor coefficients in Q2.62, signs applied; for |r| <= pi/4 the
+     * first omitted terms are r^13/13! < 7e-12 and r^14/14! < 4e-13 */
+    static const int64_t sin_c[5] = { /* 1/3!, 1/5!, ... 1/11! */
         -768614336404564651, 38430716820228233, -915017067148291,
-        12708570377060, -115532457973, 740592679 };
-    static const int64_t cos_c[7] = { /* 1/2!, ... 1/14!, signs applied */
+        12708570377060, -115532457973 };
+    static const int64_t cos_c[6] = { /* 1/2!, ... 1/12! */
         -2305843009213693952, 192153584101141163, -6405119470038039,
-        114377133393536, -1270857037706, 9627704831, -52899477 };
+        114377133393536, -1270857037706, 9627704831 };
     fx_t p = fx_mul(st, angle_rad, FX_TWO_OVER_PI);
     int64_t k = fx_floor_shift32(p + ((fx_t)1 << 31)); /* nearest quadrant */
     uint64_t uk = fx_mag(k);
@@ -720,13 +726,13 @@ void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out)
     r62 = r * ((int64_t)1 << 30); /* |r| <= ~0.79: exact, no overflow */
     r2 = fx_mul62(r62, r62);
     /* Horner in r^2 */
-    s = sin_c[5];
-    for (i = 4; i >= 0; --i) {
+    s = sin_c[4];
+    for (i = 3; i >= 0; --i) {
         s = sin_c[i] + fx_mul62(r2, s);
     }
     s = r62 + fx_mul62(r62, fx_mul62(r2, s));
-    c = cos_c[6];
-    for (i = 5; i >= 0; --i) {
+    c = cos_c[5];
+    for (i = 4; i >= 0; --i) {
         c = cos_c[i] + fx_mul62(r2, c);
     }
     c = ((int64_t)1 << 62) + fx_mul62(r2, c);
