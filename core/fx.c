@@ -156,6 +156,18 @@ fx_t fx_sub_slow(fx_status *st, fx_t a, fx_t b)
     return a - b;
 }
 
+fx_t fx_mul_add2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
+{
+    fx_t p = fx_mul(st, a, b);
+    return fx_add(st, p, fx_mul(st, c, d));
+}
+
+fx_t fx_mul_sub2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
+{
+    fx_t p = fx_mul(st, a, b);
+    return fx_sub(st, p, fx_mul(st, c, d));
+}
+
 fx_t fx_neg_slow(fx_status *st, fx_t a)
 {
     if (a < FX_MIN_SAT) { /* only INT64_MIN */

@@ -418,4 +418,63 @@ static inline fx_t fx_mul(fx_status *st, fx_t a, fx_t b)
     return q;
 }
 
+/* a b + c d and a b - c d: exactly fx_add(fx_mul(a, b), fx_mul(c, d)) and
+ * fx_sub(...) (value, flags, events), with one test for the pair: if both
+ * products' integer parts h lie in [-2^29, 2^29), both are at most 2^61 in
+ * magnitude (raw), so their sum or difference is at most 2^62: it cannot
+ * overflow, needs no test, and is the exact result; otherwise the
+ * composite of the exact operations (fx.c). */
+fx_t fx_mul_add2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d);
+fx_t fx_mul_sub2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d);
+
+static inline int fx_mul_test2(uint64_t h1, uint64_t h2)
+{
+    return (((h1 + 0x20000000u) | (h2 + 0x20000000u)) >> 30) != 0u;
+}
+
+static inline fx_t fx_mul_add2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
+{
+#if FX_ASM_ARM
+    /* on the Cortex-M the fused test costs more than it saves (register
+     * pressure: two products live at once); the composite, same result */
+    return fx_add(st, fx_mul(st, a, b), fx_mul(st, c, d));
+#else
+    uint64_t h1;
+    uint64_t h2;
+    fx_t p = fx_mul_fast_q(a, b, &h1);
+    fx_t q = fx_mul_fast_q(c, d, &h2);
+    if (FX_UNLIKELY(fx_mul_test2(h1, h2))) {
+        return fx_mul_add2_slow(st, a, b, c, d);
+    }
+    return p + q;
+#endif
+}
+
+static inline fx_t fx_mul_sub2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
+{
+#if FX_ASM_ARM
+    return fx_sub(st, fx_mul(st, a, b), fx_mul(st, c, d));
+#else
+    uint64_t h1;
+    uint64_t h2;
+    fx_t p = fx_mul_fast_q(a, b, &h1);
+    fx_t q = fx_mul_fast_q(c, d, &h2);
+    if (FX_UNLIKELY(fx_mul_test2(h1, h2))) {
+        return fx_mul_sub2_slow(st, a, b, c, d);
+    }
+    return p - q;
+#endif
+}
+
+/* a u for |u| <= 1 (raw |u| <= 2^32) and a in [FX_MIN_SAT, FX_MAX]: the
+ * rounded |a u| never exceeds |a|, so the result is in range and the fast
+ * path needs no test (the caller guarantees |u| <= 1: constants such as
+ * dt/2, 1/6, 1/2; see where it is used). Same value as fx_mul. */
+static inline fx_t fx_mul_unit(fx_status *st, fx_t a, fx_t u)
+{
+    uint64_t h;
+    (void)st;
+    return fx_mul_fast_q(a, u, &h);
+}
+
 #endif

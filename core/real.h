@@ -53,6 +53,18 @@ static inline real_t r_neg(num_status *st, real_t a) { (void)st; return -a; }
 static inline real_t r_abs(num_status *st, real_t a) { (void)st; return (a < 0.0) ? -a : a; }
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return r_check(st, a * b, FX_F_MUL_OVF); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return r_check(st, a * (double)k, FX_F_MUL_OVF); }
+/* a b + c d, a b - c d (each product and the result checked, as the
+ * composite of r_mul and r_add / r_sub) */
+static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d)
+{
+    return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) + r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
+}
+static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d)
+{
+    return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) - r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
+}
+/* a u with |u| <= 1: never beyond |a|, so no check */
+static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; return a * u; }
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {
     if (b == 0.0) {
@@ -101,6 +113,9 @@ static inline real_t r_neg(num_status *st, real_t a) { return fx_neg(st, a); }
 static inline real_t r_abs(num_status *st, real_t a) { return fx_abs(st, a); }
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return fx_mul(st, a, b); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return fx_mul_int(st, a, k); }
+static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_add2(st, a, b, c, d); }
+static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_sub2(st, a, b, c, d); }
+static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { return fx_mul_unit(st, a, u); }
 static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
 static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }

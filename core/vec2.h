@@ -22,16 +22,16 @@ static inline gm_vec v_perp(num_status *st, gm_vec a) { return v2(r_neg(st, a.y)
 /* z component of a × b */
 static inline real_t v_cross(num_status *st, gm_vec a, gm_vec b)
 {
-    return r_sub(st, r_mul(st, a.x, b.y), r_mul(st, a.y, b.x));
+    return r_crs2(st, a.x, b.y, a.y, b.x);
 }
 static inline real_t v_dot(num_status *st, gm_vec a, gm_vec b)
 {
-    return r_add(st, r_mul(st, a.x, b.x), r_mul(st, a.y, b.y));
+    return r_dot2(st, a.x, b.x, a.y, b.y);
 }
 /* body-frame point (u along the axis, v along its normal) rotated to world */
 static inline gm_vec v_rot(num_status *st, real_t c, real_t s, const gm_point *p)
 {
-    return v2(r_sub(st, r_mul(st, c, p->u_m), r_mul(st, s, p->v_m)), r_add(st, r_mul(st, s, p->u_m), r_mul(st, c, p->v_m)));
+    return v2(r_crs2(st, c, p->u_m, s, p->v_m), r_dot2(st, s, p->u_m, c, p->v_m));
 }
 /* a + w * k (scaled accumulate) */
 static inline gm_vec v_madd(num_status *st, gm_vec a, gm_vec w, real_t k) { return v_add(st, a, v_scale(st, w, k)); }

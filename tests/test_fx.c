@@ -210,7 +210,27 @@ static int fast_paths_agree(fx_t a, fx_t b)
     r1 = fx_mul_parts32(&s3, a, b);
     r2 = fx_mul_portable(&s4, a, b);
     ok &= same_op(r1, &s3, r2, &s4);
-    ok &= (r1 == fx_mul(&s1, a, b));
+    ok &= (r1 == fx_mul(&s4, a, b));
+    /* the fused pairs against their composites, with (a, b) and (b, a) as
+     * the second product */
+    r1 = fx_mul_add2(&s1, a, b, b, a);
+    r2 = fx_add_slow(&s2, fx_mul_slow(&s2, a, b), fx_mul_slow(&s2, b, a));
+    ok &= same_op(r1, &s1, r2, &s2);
+    r1 = fx_mul_sub2(&s1, a, b, a, FX_ONE / 3);
+    r2 = fx_sub_slow(&s2, fx_mul_slow(&s2, a, b), fx_mul_slow(&s2, a, FX_ONE / 3));
+    ok &= same_op(r1, &s1, r2, &s2);
+    r1 = fx_mul_add2(&s1, a, FX_ONE / 2, b, -(FX_ONE / 2));
+    r2 = fx_add_slow(&s2, fx_mul_slow(&s2, a, FX_ONE / 2), fx_mul_slow(&s2, b, -(FX_ONE / 2)));
+    ok &= same_op(r1, &s1, r2, &s2);
+    /* the unit multiply (|u| <= 1) equals fx_mul, with no event */
+    if (a != INT64_MIN) {
+        fx_t u = (fx_t)(((uint64_t)b) % ((uint64_t)FX_ONE + 1u)) * ((b < 0) ? -1 : 1);
+        r1 = fx_mul_unit(&s1, a, u);
+        r2 = fx_mul_slow(&s2, a, u);
+        ok &= same_op(r1, &s1, r2, &s2);
+        ok &= same_op(fx_mul_unit(&s1, a, FX_ONE), &s1, a, &s2);
+        ok &= same_op(fx_mul_unit(&s1, a, -FX_ONE), &s1, fx_neg(&s2, a), &s2);
+    }
     return ok;
 }
 
@@ -220,7 +240,7 @@ static void test_fast_paths(void)
     int j;
     long n;
     int bad = 0;
-    TEST_CASE("fast add/sub/mul == the exact out-of-line versions (value, flags, events)");
+    TEST_CASE("fast add/sub/mul, fused a b +- c d, unit mul == the exact out-of-line versions (value, flags, events)");
     for (i = 0; i < N_EDGES; ++i) {
         for (j = 0; j < N_EDGES; ++j) {
             CHECK_MSG(fast_paths_agree(edges[i], edges[j]), "a=%lld b=%lld", (long long)edges[i],
