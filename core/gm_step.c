@@ -394,7 +394,18 @@ void gm_step(const gm_model *m, gm_data *d)
     real_t acc[GM_NX];
     real_t xs[GM_NX];
     real_t dt = m->dt_s;
-    real_t half = r_mul(st, dt, RC(0.5));
+    real_t half;
+    if (!((dt > R_ZERO) && (dt <= R_ONE))) {
+        /* the loader keeps dt in [1e-6, 1e-3] s; r_mul_unit below needs
+         * |dt| <= 1: a model outside that is flagged at every step, and
+         * integrated with dt clamped to (0, 1] (never a silent wrap) */
+        st->flags |= FX_F_DOMAIN;
+        if (st->events != UINT32_MAX) {
+            st->events++;
+        }
+        dt = r_clamp(dt, RC(1e-9), R_ONE);
+    }
+    half = r_mul(st, dt, RC(0.5));
     real_t t0 = d->time_s;
     int32_t i;
     int32_t s;
@@ -409,13 +420,23 @@ void gm_step(const gm_model *m, gm_data *d)
         }
         gm_outputs_stage(m, d, ((s == 1) || (s == 2)) ? 2 : 1);
         state_rate(m, d, k);
-        for (i = 0; (i < nx) && (i < GM_NX); ++i) {
-            /* weights 1, 2, 2, 1 (2 k as k + k) */
-            real_t kk = ((s == 1) || (s == 2)) ? r_add(st, k[i], k[i]) : k[i];
-            acc[i] = (s == 0) ? kk : r_add(st, acc[i], kk);
-            /* next stage point: x0 + dt/2 k (stages 1, 2), x0 + dt k (3) */
-            if (s < 3) {
-                xs[i] = r_add(st, x0[i], r_mul(st, k[i], (s == 2) ? dt : half));
+        /* weights 1, 2, 2, 1 (2 k as k + k); the next stage point is
+         * x0 + dt/2 k (stages 1, 2), x0 + dt k (3). dt/2 and dt are at most
+         * 1 (s), so k h cannot leave the range (r_mul_unit) */
+        if (s == 0) {
+            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+                acc[i] = k[i];
+                xs[i] = r_add(st, x0[i], r_mul_unit(st, k[i], half));
+            }
+        } else if (s < 3) {
+            real_t h = (s == 2) ? dt : half;
+            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+                acc[i] = r_add(st, acc[i], r_add(st, k[i], k[i]));
+                xs[i] = r_add(st, x0[i], r_mul_unit(st, k[i], h));
+            }
+        } else {
+            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+                acc[i] = r_add(st, acc[i], k[i]);
             }
         }
         if (s < 3) {
@@ -426,7 +447,7 @@ void gm_step(const gm_model *m, gm_data *d)
     {
         real_t dt6 = r_mul(st, dt, RC(1.0 / 6.0));
         for (i = 0; (i < nx) && (i < GM_NX); ++i) {
-            xs[i] = r_add(st, x0[i], r_mul(st, acc[i], dt6));
+            xs[i] = r_add(st, x0[i], r_mul_unit(st, acc[i], dt6));
         }
     }
     state_set(m, d, xs);
