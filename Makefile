@@ -167,3 +167,4 @@ include host/rig/rig.mk
 include host/diagnose/diagnose.mk
 include tests/target/target.mk
 include tests/fuzz/fuzz.mk
+include tools/mujoco/mujoco.mk

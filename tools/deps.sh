@@ -30,6 +30,10 @@ check|all)
     want clang clang
     ;;
 esac
+if [ "$mode" = mujoco ]; then
+    # make bench-mujoco only (a test tool; nothing else uses MuJoCo)
+    [ -f /usr/include/mujoco/mujoco.h ] || need="$need libmujoco-dev"
+fi
 if [ "$mode" = fuzz ] || [ "$mode" = all ]; then
     want clang clang
     [ -n "$(ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a 2>/dev/null)" ] || need="$need libclang-rt-14-dev"
