@@ -35,6 +35,7 @@ void gm_kinematics(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     gm_work *w = &d->work;
     int32_t k;
+    LM_UNROLL
     for (k = 0; k < GM_NB; ++k) {
         int32_t p = m->parent[k];
         gm_stage_sincos(st, d->stage, d->q[2 + k], &w->phi0[k], &w->sn0[k], &w->cs0[k], &w->sn[k], &w->cs[k]);
@@ -50,6 +51,7 @@ void gm_kinematics(const gm_model *m, gm_data *d)
             w->origin_vel[k] = v_madd(st, w->origin_vel[p], v_perp(st, w->to_distal[p]), d->qd[2 + p]);
         }
     }
+    LM_UNROLL
     for (k = 0; k <= GM_NJ; ++k) {
         const gm_joint_params *jp = (k < GM_NJ) ? &m->joint[k] : &m->mp_joint;
         w->joint_deg[k] = gm_joint_angle_deg(st, d, jp);
@@ -92,6 +94,7 @@ void gm_mass_matrix(const gm_model *m, gm_data *d)
     w->mass[1][0] = R_ZERO;
     w->bias[0] = R_ZERO;
     w->bias[1] = R_ZERO;
+    LM_UNROLL
     for (j = 0; j < GM_NB; ++j) {
         gm_vec s = w->first_moment[j];
         w2[j] = r_sq(st, d->qd[2 + j]);
@@ -104,7 +107,9 @@ void gm_mass_matrix(const gm_model *m, gm_data *d)
         w->bias[1] = r_sub(st, w->bias[1], r_mul(st, s.y, w2[j]));
         w->bias[2 + j] = R_ZERO;
     }
+    LM_UNROLL
     for (i = 0; i < GM_NB; ++i) {
+        LM_UNROLL
         for (j = i + 1; j < GM_NB; ++j) {
             /* (bodies are numbered parents first: an ancestor has the lower index) */
             real_t v = R_ZERO;

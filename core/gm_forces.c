@@ -29,6 +29,7 @@ void gm_force_gravity(const gm_model *m, gm_data *d)
     gm_work *w = &d->work;
     int32_t k;
     w->force[1] = r_sub(st, w->force[1], r_mul(st, m->skeleton_mass_kg, m->gravity_mps2));
+    LM_UNROLL
     for (k = 0; k < GM_NB; ++k) {
         w->force[2 + k] = r_sub(st, w->force[2 + k], r_mul(st, m->gravity_mps2, w->first_moment[k].x));
     }
@@ -42,9 +43,11 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
     int32_t i;
     int32_t e;
     int32_t k;
+    LM_UNROLL
     for (k = 0; k < GM_NB; ++k) {
         desc[k] = v2(R_ZERO, R_ZERO);
     }
+    LM_UNROLL
     for (i = 0; i < GM_NW; ++i) {
         const gm_wobble_params *wp = &m->wob[i];
         int32_t b = wp->bone;
@@ -58,6 +61,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
         gm_vec fb = v2(R_ZERO, R_ZERO); /* on the bone */
         real_t tb = R_ZERO;             /* its moment about the bone's origin */
         gm_stage_sincos(st, d->stage, d->wob_pos[i][2], &w->wob_phi0[i], &w->wob_sn0[i], &w->wob_cs0[i], &s, &c);
+        LM_UNROLL
         for (e = 0; e < 2; ++e) {
             gm_vec arm_w = v_rot(st, c, s, &m->drv.wob_off[i][e]);
             gm_vec arm_b = v_rot(st, w->cs[b], w->sn[b], &wp->end[e]);
@@ -102,6 +106,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
     }
     /* in absolute angles, a force on body j enters phi_p of each ancestor p
      * as D_p x f: children before parents, each passes its subtree's sum up */
+    LM_UNROLL
     for (k = GM_NB - 1; k >= 0; --k) {
         int32_t p = m->parent[k];
         if (p >= 0) {
@@ -115,6 +120,7 @@ void gm_force_limits(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     int32_t j;
+    LM_UNROLL
     for (j = 0; j <= GM_NJ; ++j) {
         const gm_joint_params *jp = (j < GM_NJ) ? &m->joint[j] : &m->mp_joint;
         real_t angle = d->work.joint_deg[j];
@@ -193,11 +199,13 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     gm_work *w = &d->work;
     int32_t j;
+    LM_UNROLL
     for (j = 0; j < GM_NJ; ++j) {
         real_t angle = w->joint_deg[j];
         real_t rate = w->joint_dps[j];
         real_t net = R_ZERO;
         int32_t side;
+        LM_UNROLL
         for (side = 0; side < 2; ++side) {
             int32_t i = 2 * j + side;
             const gm_muscle_params *mp = &m->mus[i];
@@ -305,6 +313,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
     if (d->stage == 0) {
         w->reanchor_j = R_ZERO;
     }
+    LM_UNROLL
     for (c = 0; c < GM_NC; ++c) {
         const gm_contact_params *cp = &m->contact[c];
         const mat_vert *col = &m->mat_col[c];
@@ -384,6 +393,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         {
             real_t below = R_ZERO;
             real_t below_v = R_ZERO;
+            LM_UNROLL
             for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
                 if ((i < top) && (i < MAT_MAX_MASSES)) { /* (top <= MAT_MAX_MASSES; the second test tells the compiler) */
                     real_t zd_i = r_sub(st, d->mat[c].vel_mps[i], below_v);
@@ -405,6 +415,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         }
         /* the layers: pushed down by the spring above, up by the one below
          * (mat_vert_layer_accel with the masses' reciprocals) */
+        LM_UNROLL
         for (i = 0; i < MAT_MAX_MASSES; ++i) {
             w->layer_acc[c][i] = (i < n - 1) ? r_add(st, r_mul(st, r_sub(st, w->spring_force[c][i + 1], w->spring_force[c][i]),
                                                                m->drv.inv_layer_mass[c][i]),

@@ -70,33 +70,41 @@ int linsolve_floating_base(num_status *st, real_t inv_mb, const real_t schur_dia
     int j;
     int k;
     int ok = 1;
+    LM_UNROLL
     for (i = 0; i < NA; ++i) {
-        for (j = 0; j < NA; ++j) {
+        LM_UNROLL
+    for (j = 0; j < NA; ++j) {
             l[i][j] = R_ZERO; /* (only the strict lower part is read) */
         }
         dd[i] = R_ZERO;
         dinv[i] = R_ZERO;
     }
+    LM_UNROLL
     for (j = 0; j < NA; ++j) {
         t[j][0] = r_mul(st, a[0][2 + j], inv_mb);
         t[j][1] = r_mul(st, a[1][2 + j], inv_mb);
         /* r_j = b_j - B_jᵀ b_base / M */
         r[j] = r_sub(st, b[2 + j], r_add(st, r_mul(st, t[j][0], b[0]), r_mul(st, t[j][1], b[1])));
     }
+    LM_UNROLL
     for (i = 1; i < NA; ++i) {
-        for (j = 0; j < i; ++j) {
+        LM_UNROLL
+    for (j = 0; j < i; ++j) {
             /* S_ij = A_ij - B_iᵀ B_j / M */
             l[i][j] = r_sub(st, a[2 + i][2 + j], r_add(st, r_mul(st, a[0][2 + i], t[j][0]), r_mul(st, a[1][2 + i], t[j][1])));
         }
     }
     /* LDLᵀ of S, column by column; ld_k = L_jk D_k saves a product per term */
+    LM_UNROLL
     for (j = 0; j < NA; ++j) {
         real_t ld[NA];
         real_t dj = schur_diag[j];
-        for (k = 0; k < NA; ++k) {
+        LM_UNROLL
+    for (k = 0; k < NA; ++k) {
             ld[k] = R_ZERO;
         }
-        for (k = 0; k < j; ++k) {
+        LM_UNROLL
+    for (k = 0; k < j; ++k) {
             ld[k] = r_mul(st, l[j][k], dd[k]);
             dj = r_sub(st, dj, r_mul(st, l[j][k], ld[k]));
         }
@@ -106,25 +114,31 @@ int linsolve_floating_base(num_status *st, real_t inv_mb, const real_t schur_dia
         }
         dd[j] = dj;
         dinv[j] = r_div(st, R_ONE, dj);
-        for (i = j + 1; i < NA; ++i) {
+        LM_UNROLL
+    for (i = j + 1; i < NA; ++i) {
             real_t v = l[i][j];
-            for (k = 0; k < j; ++k) {
+            LM_UNROLL
+    for (k = 0; k < j; ++k) {
                 v = r_sub(st, v, r_mul(st, l[i][k], ld[k]));
             }
             l[i][j] = r_mul(st, v, dinv[j]);
         }
     }
     /* L y = r, D z = y, Lᵀ x = z (x holds the angles at 2..) */
+    LM_UNROLL
     for (i = 0; i < NA; ++i) {
         real_t v = r[i];
-        for (k = 0; k < i; ++k) {
+        LM_UNROLL
+    for (k = 0; k < i; ++k) {
             v = r_sub(st, v, r_mul(st, l[i][k], r[k]));
         }
         r[i] = v;
     }
+    LM_UNROLL
     for (i = NA - 1; i >= 0; --i) {
         real_t v = r_mul(st, r[i], dinv[i]);
-        for (k = i + 1; k < NA; ++k) {
+        LM_UNROLL
+    for (k = i + 1; k < NA; ++k) {
             v = r_sub(st, v, r_mul(st, l[k][i], x[2 + k]));
         }
         x[2 + i] = v;
@@ -133,7 +147,8 @@ int linsolve_floating_base(num_status *st, real_t inv_mb, const real_t schur_dia
     {
         real_t ax = r_mul(st, b[0], inv_mb);
         real_t ay = r_mul(st, b[1], inv_mb);
-        for (j = 0; j < NA; ++j) {
+        LM_UNROLL
+    for (j = 0; j < NA; ++j) {
             ax = r_sub(st, ax, r_mul(st, t[j][0], x[2 + j]));
             ay = r_sub(st, ay, r_mul(st, t[j][1], x[2 + j]));
         }

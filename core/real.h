@@ -140,6 +140,17 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
 
 #endif /* LM_REAL_DOUBLE */
 
+/* LM_UNROLL before a loop with a small constant bound: GCC (>= 8) on the
+ * host unrolls it fully, which removes its index arithmetic and branches
+ * (measured in core/README.md, "Cost of a step"). Not on the Cortex-M,
+ * where the copies of the inline 64-bit arithmetic overflow the 256 KiB
+ * code budget for a 1 % gain; other compilers ignore it. */
+#if defined(__GNUC__) && !defined(__clang__) && (__GNUC__ >= 8) && !defined(__arm__)
+#define LM_UNROLL _Pragma("GCC unroll 16")
+#else
+#define LM_UNROLL
+#endif
+
 /* Shared helpers, written once for both number types. */
 static inline real_t r_min(real_t a, real_t b) { return (a < b) ? a : b; }
 static inline real_t r_max(real_t a, real_t b) { return (a > b) ? a : b; }
