@@ -40,9 +40,9 @@ void gm_kinematics(const gm_model *m, gm_data *d)
         int32_t p = m->parent[k];
         gm_stage_sincos(st, d->stage, d->q[2 + k], &w->phi0[k], &w->sn0[k], &w->cs0[k], &w->sn[k], &w->cs[k]);
         w->to_distal[k] = v_rot(st, w->cs[k], w->sn[k], &m->body[k].distal);
+        w->first_moment[k] = v_rot(st, w->cs[k], w->sn[k], &m->drv.first_moment_body[k]);
+        /* every stage: the outputs' stage CoM (gm_outputs_stage, issue 17) */
         w->to_com[k] = v_rot(st, w->cs[k], w->sn[k], &m->body[k].com);
-        w->first_moment[k] = v_add(st, v_scale(st, w->to_com[k], m->body[k].mass_kg),
-                                   v_scale(st, w->to_distal[k], m->subtree_mass_kg[k]));
         if (p < 0) {
             w->origin[k] = v2(d->q[0], d->q[1]);
             w->origin_vel[k] = v2(d->qd[0], d->qd[1]);

@@ -143,6 +143,17 @@ typedef struct gm_cc_point {
     real_t dw_dps;     /* dω/da */
 } gm_cc_point;
 
+/* One branch of the torque-velocity curve in the form the CC solve uses,
+ * T = base + num / (k0 + σ ω) with ω = ω1 + m n / p and
+ * k0 + σ ω = (k1 p + σ m n) / p (muscle.c): σ = +1 concentric (base -Tc,
+ * num C, k0 ωc), -1 eccentric (base Tmax, num -(Tmax - T0) ωe, k0 ωe). */
+typedef struct gm_cc_branch {
+    real_t base_nm;
+    real_t num_nm_dps;
+    real_t k1_dps;     /* k0 + σ ω1 */
+    real_t msig_dps;   /* σ m */
+} gm_cc_branch;
+
 /* Constants the step would otherwise recompute at every stage (issue 14;
  * core/README.md, "Cost of a step"): filled by gm_model_derive() from the
  * model's parameters, read by the step only. */
@@ -154,9 +165,13 @@ typedef struct gm_derived {
                                           angle block once the base is eliminated */
     gm_cc_point at_zero[GM_NM][2];     /* each CC solve's point at a = a_zero (ω = 0) on the
                                           concentric [0] and eccentric [1] branch */
+    gm_cc_branch cc_branch[GM_NM][2];  /* the two branches of each muscle's T(ω) */
     real_t inv_moment_arm[GM_NM];      /* 1 / moment_arm_m */
     gm_point wob_off[GM_NW][2];        /* each wobbling mass's attachments from its CoM (end - com) */
     real_t wob_weight_n[GM_NW];        /* m g */
+    real_t wob_neg_k[GM_NW];           /* -stiffness_n_per_m3 */
+    real_t wob_neg_c[GM_NW];           /* -damping_ns_per_m */
+    gm_point first_moment_body[GM_NB]; /* m C + m_sub D in the body frame (work.first_moment rotated) */
     real_t inv_wob_mass[GM_NW];
     real_t inv_wob_inertia[GM_NW];
     real_t inv_layer_mass[GM_NC][MAT_MAX_MASSES]; /* 1 / mat_col[c].layer_mass_kg[i] (0 if unused) */

@@ -27,11 +27,15 @@ static void gm_derive_consts(gm_model *m)
         real_t c2 = r_add(st, r_mul(st, b->com.u_m, b->com.u_m), r_mul(st, b->com.v_m, b->com.v_m));
         real_t d2 = r_add(st, r_mul(st, b->distal.u_m, b->distal.u_m), r_mul(st, b->distal.v_m, b->distal.v_m));
         real_t s2 = r_add(st, r_mul(st, su, su), r_mul(st, sv, sv));
+        k->first_moment_body[j].u_m = su;
+        k->first_moment_body[j].v_m = sv;
         k->mass_diag[j] = r_add(st, b->inertia_kgm2, r_add(st, r_mul(st, b->mass_kg, c2), r_mul(st, msub, d2)));
         k->schur_diag[j] = r_sub(st, k->mass_diag[j], r_mul(st, s2, k->inv_skeleton_mass));
     }
     for (j = 0; j < GM_NM; ++j) {
         const gm_muscle_params *mp = &m->mus[j];
+        muscle_cc_branch_of(st, &mp->fn, 1, &k->cc_branch[j][0]);
+        muscle_cc_branch_of(st, &mp->fn, -1, &k->cc_branch[j][1]);
         muscle_cc_point(st, &mp->fn, 1, m->mus_a_zero[j], &k->at_zero[j][0]);
         muscle_cc_point(st, &mp->fn, -1, m->mus_a_zero[j], &k->at_zero[j][1]);
         k->inv_moment_arm[j] = r_div(st, R_ONE, mp->moment_arm_m);
@@ -45,6 +49,8 @@ static void gm_derive_consts(gm_model *m)
             k->wob_off[j][e].v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
         }
         k->wob_weight_n[j] = r_mul(st, wp->mass_kg, m->gravity_mps2);
+        k->wob_neg_k[j] = r_neg(st, wp->stiffness_n_per_m3);
+        k->wob_neg_c[j] = r_neg(st, wp->damping_ns_per_m);
         k->inv_wob_mass[j] = r_div(st, R_ONE, wp->mass_kg);
         k->inv_wob_inertia[j] = r_div(st, R_ONE, wp->inertia_kgm2);
     }
@@ -171,6 +177,7 @@ static void init_muscle(const gm_model *m, gm_data *d, int32_t i, real_t angle, 
         in.a_hi = m->mus_a_hi[i];
         in.a_zero = m->mus_a_zero[i];
         in.at_zero = m->drv.at_zero[i];
+        in.branch = m->drv.cc_branch[i];
         muscle_cc_start(st, &mp->fn, &in, &d->mus[i]);
     }
     tv = muscle_velocity_torque(st, &mp->fn, w_conc, &slope);

@@ -15,8 +15,8 @@ real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
     /* delay_s (0 unless an electromechanical delay is modelled) shifts the
      * ramp; before it the level is the start level */
     real_t x = r_clamp(r_mul(st, r_sub(st, t_s, r->delay_s), r->inv_duration_per_s), R_ZERO, R_ONE);
-    /* q(x) = x^3 (x (6x - 15) + 10) */
-    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul_i(st, x, 6), RC(15.0))), RC(10.0));
+    /* q(x) = x^3 (x (6x - 15) + 10); 6x as x 6.0, exact */
+    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul(st, x, RC(6.0)), RC(15.0))), RC(10.0));
     real_t q = r_mul(st, r_mul(st, r_mul(st, x, x), x), inner);
     return r_add(st, r->start, r_mul(st, r_sub(st, r->end, r->start), q));
 }
@@ -152,31 +152,49 @@ real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activatio
  * and D > 0 inside the branch's bracket (k0 + σ ω > 0 there). So one
  * division X = 1/(p D) gives both reciprocals a point needs:
  * 1/p = D X and 1/(k0 + σ ω) = p/D = p (p X). */
-void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a, gm_cc_point *out)
+void muscle_cc_branch_of(num_status *st, const gm_ninep *fn, int32_t sigma, gm_cc_branch *br)
 {
     int conc = (sigma > 0);
-    real_t base = conc ? r_neg(st, fn->tc_nm) : fn->tmax_nm;
-    real_t num = conc ? fn->c_nm_dps : fn->ecc_num_nm_dps;
-    real_t k1 = conc ? r_add(st, fn->wc_dps, fn->w1_dps) : r_sub(st, fn->we_dps, fn->w1_dps);
-    real_t msig = conc ? fn->m_dps : r_neg(st, fn->m_dps);
+    br->base_nm = conc ? r_neg(st, fn->tc_nm) : fn->tmax_nm;
+    br->num_nm_dps = conc ? fn->c_nm_dps : fn->ecc_num_nm_dps;
+    br->k1_dps = conc ? r_add(st, fn->wc_dps, fn->w1_dps) : r_sub(st, fn->we_dps, fn->w1_dps);
+    br->msig_dps = conc ? fn->m_dps : r_neg(st, fn->m_dps);
+}
+
+#if defined(__GNUC__)
+#define MUSCLE_INLINE static inline __attribute__((always_inline))
+#else
+#define MUSCLE_INLINE static inline
+#endif
+
+MUSCLE_INLINE void cc_point(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, int32_t sigma, real_t a,
+                            gm_cc_point *out)
+{
     real_t p = r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin));
     real_t n = r_sub(st, a, fn->amid);
-    real_t dd = r_add(st, r_mul(st, k1, p), r_mul(st, msig, n));
+    real_t dd = r_dot2(st, br->k1_dps, p, br->msig_dps, n);
     real_t x = r_div(st, R_ONE, r_mul(st, p, dd));
     real_t inv_p = r_mul(st, dd, x);
     real_t inv_den = r_mul(st, p, r_mul(st, p, x));
     real_t t = r_mul(st, n, inv_p);
-    real_t ratio = r_mul(st, num, inv_den);
-    real_t tq = r_add(st, base, ratio);
+    real_t ratio = r_mul(st, br->num_nm_dps, inv_den);
+    real_t tq = r_add(st, br->base_nm, ratio);
     /* dω/da = m (1 - t p') / p, p' = 1 + amin - 2a; dT/dω = -σ num/(k0 + σ ω)^2 */
     real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_add(st, a, a));
     real_t dw = r_mul(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), inv_p);
     real_t d = r_mul(st, ratio, inv_den);
-    real_t slope = conc ? r_neg(st, d) : d;
+    real_t slope = (sigma > 0) ? r_neg(st, d) : d;
     out->w_dps = r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
     out->at_nm = r_mul(st, a, tq);
     out->dat_nm = r_add(st, tq, r_mul(st, a, r_mul(st, slope, dw)));
     out->dw_dps = dw;
+}
+
+void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a, gm_cc_point *out)
+{
+    gm_cc_branch br;
+    muscle_cc_branch_of(st, fn, sigma, &br);
+    cc_point(st, fn, &br, sigma, a, out);
 }
 
 /* the SEC torque K θsec + R (ρ + ω) = sec0 + R ω, if taut (> 0), else 0 */
@@ -240,7 +258,7 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
     next = newton_or_mid(st, a, g, dg, mid);
     a = ((next >= lo) && (next <= hi)) ? next : mid;
     /* the answer: its point (kept for the next solve), SEC torque, residual */
-    muscle_cc_point(st, fn, sigma, a, &p1);
+    cc_point(st, fn, &in->branch[(sigma > 0) ? 0 : 1], sigma, a, &p1);
     ts = sec_torque(st, in, sec0, p1.w_dps, &taut);
     ms->a_prev = a;
     ms->at = p1;
@@ -254,5 +272,5 @@ void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in,
 {
     ms->branch = (ms->a_prev >= in->a_zero) ? 1 : -1;
     ms->a_prev = r_clamp(ms->a_prev, in->a_lo, in->a_hi);
-    muscle_cc_point(st, fn, ms->branch, ms->a_prev, &ms->at);
+    cc_point(st, fn, &in->branch[(ms->branch > 0) ? 0 : 1], ms->branch, ms->a_prev, &ms->at);
 }

@@ -29,6 +29,7 @@
 #define muscle_cc_solve LM_NS(muscle_cc_solve)
 #define muscle_a_bounds LM_NS(muscle_a_bounds)
 #define muscle_cc_point LM_NS(muscle_cc_point)
+#define muscle_cc_branch_of LM_NS(muscle_cc_branch_of)
 #define muscle_cc_start LM_NS(muscle_cc_start)
 
 /* Activation at time t: start + (end - start) q(t / duration),
@@ -96,6 +97,7 @@ typedef struct muscle_cc_in {
     real_t a_zero;               /* a(ω = 0): where the concentric and eccentric branches meet */
     const gm_cc_point *at_zero;  /* the point at a_zero on the concentric [0] and eccentric [1]
                                     branch (gm_derived.at_zero of this muscle) */
+    const gm_cc_branch *branch;  /* the two branches (gm_derived.cc_branch; muscle_cc_branch_of) */
 } muscle_cc_in;
 
 real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
@@ -104,6 +106,9 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
 /* The a-only quantities of a CC solve at a on branch sigma (+1 concentric,
  * -1 eccentric): ω(a), a T(ω(a)), their derivatives. One division. */
 void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a, gm_cc_point *out);
+
+/* The branch's constants (model set-up: gm_derived.cc_branch). */
+void muscle_cc_branch_of(num_status *st, const gm_ninep *fn, int32_t sigma, gm_cc_branch *br);
 
 /* Before the first solve: clamp ms->a_prev into [a_lo, a_hi], set its
  * branch and point (the solve's warm-start invariant). */

@@ -168,12 +168,15 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
     real_t a_hi;
     real_t a_zero;
     gm_cc_point at_zero[2];
+    gm_cc_branch branch[2];
     gm_muscle_state ms;
     double cc = 360.0 - joint0 - 10.0; /* extensor: 360 = θ + θcc + θsec */
     double dt = 0.0005;
     double t;
     double tsec = 0.0;
     muscle_a_bounds(&st, f, RC(3000.0), &a_lo, &a_hi, &a_zero);
+    muscle_cc_branch_of(&st, f, 1, &branch[0]);
+    muscle_cc_branch_of(&st, f, -1, &branch[1]);
     muscle_cc_point(&st, f, 1, a_zero, &at_zero[0]);
     muscle_cc_point(&st, f, -1, a_zero, &at_zero[1]);
     ms.a_prev = f->amid;
@@ -183,6 +186,7 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
         in0.a_hi = a_hi;
         in0.a_zero = a_zero;
         in0.at_zero = at_zero;
+        in0.branch = branch;
         muscle_cc_start(&st, f, &in0, &ms);
     }
     *residual_max = 0.0;
@@ -203,6 +207,7 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
         in.a_hi = a_hi;
         in.a_zero = a_zero;
         in.at_zero = at_zero;
+        in.branch = branch;
         w = r_to_double(muscle_cc_solve(&st, f, &in, &ms, &ts, &res));
         tsec = r_to_double(ts);
         if (t > 0.05 && r_to_double(res) > *residual_max) {
