@@ -9,27 +9,6 @@
 
 #define RAD_TO_DEG RC(57.29577951308232)
 
-void gm_stage_sincos(num_status *st, int32_t stage, real_t angle, real_t *a0, real_t *s0, real_t *c0, real_t *s,
-                     real_t *c)
-{
-    real_t x = r_sub(st, angle, *a0);
-    if ((stage == 0) || (r_abs(st, x) > RC(0.125))) {
-        r_sincos(st, angle, s, c);
-        if (stage == 0) {
-            *a0 = angle;
-            *s0 = *s;
-            *c0 = *c;
-        }
-    } else {
-        real_t x2 = r_sq(st, x);
-        real_t sx = r_mul(st, x, r_sub(st, R_ONE, r_mul(st, x2, r_sub(st, RC(1.0 / 6.0), r_mul(st, x2, RC(1.0 / 120.0))))));
-        real_t cx = r_sub(st, R_ONE,
-                          r_mul(st, x2, r_sub(st, RC(0.5), r_mul(st, x2, r_sub(st, RC(1.0 / 24.0), r_mul(st, x2, RC(1.0 / 720.0)))))));
-        *s = r_add(st, r_mul(st, *s0, cx), r_mul(st, *c0, sx));
-        *c = r_sub(st, r_mul(st, *c0, cx), r_mul(st, *s0, sx));
-    }
-}
-
 void gm_kinematics(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
@@ -38,7 +17,9 @@ void gm_kinematics(const gm_model *m, gm_data *d)
     LM_UNROLL
     for (k = 0; k < GM_NB; ++k) {
         int32_t p = m->parent[k];
-        gm_stage_sincos(st, d->stage, d->q[2 + k], &w->phi0[k], &w->sn0[k], &w->cs0[k], &w->sn[k], &w->cs[k]);
+        /* r_sincos at every stage: fx_sincos costs fewer instructions than the
+         * angle addition from stage 0 it replaced (core/README.md, "Cost of a step") */
+        r_sincos(st, d->q[2 + k], &w->sn[k], &w->cs[k]);
         w->to_distal[k] = v_rot(st, w->cs[k], w->sn[k], &m->body[k].distal);
         w->first_moment[k] = v_rot(st, w->cs[k], w->sn[k], &m->drv.first_moment_body[k]);
         /* every stage: the outputs' stage CoM (gm_outputs_stage, issue 17) */

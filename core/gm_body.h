@@ -16,7 +16,6 @@
 #include "gm_model.h"
 
 #define gm_kinematics LM_NS(gm_kinematics)
-#define gm_stage_sincos LM_NS(gm_stage_sincos)
 #define gm_point_world LM_NS(gm_point_world)
 #define gm_mass_matrix LM_NS(gm_mass_matrix)
 #define gm_apply_point_force LM_NS(gm_apply_point_force)
@@ -24,18 +23,6 @@
 #define gm_com_accelerations LM_NS(gm_com_accelerations)
 #define gm_joint_angle_deg LM_NS(gm_joint_angle_deg)
 #define gm_joint_rate_dps LM_NS(gm_joint_rate_dps)
-
-/* sin and cos of an angle at Runge-Kutta stage `stage` of a step: at
- * stage 0 by r_sincos, kept in *a0, *s0, *c0; at the later stages, whose
- * angles differ from stage 0's by at most dt times a rate, by angle
- * addition, sin(a0 + x) = s0 cos x + c0 sin x, cos(a0 + x) = c0 cos x - s0 sin x,
- * with sin x = x (1 - x^2 (1/6 - x^2/120)) and
- * cos x = 1 - x^2 (1/2 - x^2 (1/24 - x^2/720)): 11 multiplications. For
- * |x| <= 1/8 the series' truncation is below 1e-10 (x^7/7!, x^8/8!); a
- * larger x (a rate beyond 250 rad/s at the 0.5 ms step: a diverging run)
- * takes r_sincos again. */
-void gm_stage_sincos(num_status *st, int32_t stage, real_t angle, real_t *a0, real_t *s0, real_t *c0, real_t *s,
-                     real_t *c);
 
 /* Fill work->cs/sn/origin/origin_vel/to_distal/to_com/first_moment and
  * the joint angles and rates (work->joint_deg/joint_dps) from d->q, d->qd. */

@@ -60,7 +60,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
         real_t torque = R_ZERO;
         gm_vec fb = v2(R_ZERO, R_ZERO); /* on the bone */
         real_t tb = R_ZERO;             /* its moment about the bone's origin */
-        gm_stage_sincos(st, d->stage, d->wob_pos[i][2], &w->wob_phi0[i], &w->wob_sn0[i], &w->wob_cs0[i], &s, &c);
+        r_sincos(st, d->wob_pos[i][2], &s, &c);
         LM_UNROLL
         for (e = 0; e < 2; ++e) {
             gm_vec arm_w = v_rot(st, c, s, &m->drv.wob_off[i][e]);

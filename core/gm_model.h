@@ -159,6 +159,7 @@ typedef struct gm_cc_branch {
  * model's parameters, read by the step only. */
 typedef struct gm_derived {
     real_t inv_skeleton_mass;          /* 1 / skeleton mass (the floating base's block) */
+    real_t inv_total_mass;             /* 1 / total_mass_kg (the outputs' CoM) */
     real_t mass_diag[GM_NB];           /* I + m |c|^2 + m_sub |d|^2: the mass matrix's angle
                                           diagonal, rotation invariant */
     real_t schur_diag[GM_NB];          /* mass_diag - |m c + m_sub d|^2 / M: the diagonal of the
@@ -169,8 +170,6 @@ typedef struct gm_derived {
     real_t inv_moment_arm[GM_NM];      /* 1 / moment_arm_m */
     gm_point wob_off[GM_NW][2];        /* each wobbling mass's attachments from its CoM (end - com) */
     real_t wob_weight_n[GM_NW];        /* m g */
-    real_t wob_neg_k[GM_NW];           /* -stiffness_n_per_m3 */
-    real_t wob_neg_c[GM_NW];           /* -damping_ns_per_m */
     gm_point first_moment_body[GM_NB]; /* m C + m_sub D in the body frame (work.first_moment rotated) */
     real_t inv_wob_mass[GM_NW];
     real_t inv_wob_inertia[GM_NW];
@@ -277,12 +276,6 @@ typedef struct gm_vec {
 typedef struct gm_work {
     real_t cs[GM_NB];             /* cos φk */
     real_t sn[GM_NB];             /* sin φk */
-    real_t phi0[GM_NB];           /* φk, sin φk, cos φk at stage 0 of this step: the later stages */
-    real_t sn0[GM_NB];            /* take sin/cos from them by angle addition (gm_stage_sincos) */
-    real_t cs0[GM_NB];
-    real_t wob_phi0[GM_NW];       /* the same for the wobbling masses' angles */
-    real_t wob_sn0[GM_NW];
-    real_t wob_cs0[GM_NW];
     gm_vec origin[GM_NB];         /* world position of each body's origin joint */
     gm_vec origin_vel[GM_NB];
     gm_vec origin_bias[GM_NB];    /* velocity-product part of its acceleration */

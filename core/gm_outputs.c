@@ -218,7 +218,7 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
     gm_vec mv_sum = v2(R_ZERO, R_ZERO);
     gm_vec com;
     gm_vec com_vel;
-    real_t inv_mass = r_div(st, R_ONE, m->total_mass_kg);
+    real_t inv_mass = m->drv.inv_total_mass;
     gm_vec pos[GM_NB + GM_NW];
     gm_vec vel[GM_NB + GM_NW];
     real_t mass[GM_NB + GM_NW];
@@ -319,13 +319,17 @@ static void stage_contact(const gm_model *m, gm_data *d, int32_t weight)
     real_t vert = R_ZERO;
     real_t torque = R_ZERO;
     int32_t i;
+    /* sum m_k (origin_k + R_k C_k) over the bodies = M base + sum of the
+     * first moments R_k (m_k C_k + m_sub,k D_k) (each D_p is in the origin
+     * of every body below p): the first moments are the step's already */
+    mp_sum = v_scale(st, v2(d->q[0], d->q[1]), m->skeleton_mass_kg);
     for (i = 0; i < GM_NB; ++i) {
-        mp_sum = v_add(st, mp_sum, v_scale(st, v_add(st, w->origin[i], w->to_com[i]), m->body[i].mass_kg));
+        mp_sum = v_add(st, mp_sum, w->first_moment[i]);
     }
     for (i = 0; m->on.wobble && (i < GM_NW); ++i) {
         mp_sum = v_add(st, mp_sum, v_scale(st, v2(d->wob_pos[i][0], d->wob_pos[i][1]), m->wob[i].mass_kg));
     }
-    com = v_scale(st, mp_sum, r_div(st, R_ONE, m->total_mass_kg));
+    com = v_scale(st, mp_sum, m->drv.inv_total_mass);
     for (i = 0; i < GM_NC; ++i) {
         /* the plate: the bottom springs, and a bottomed-out column, which
          * presses straight on it */

@@ -18,6 +18,7 @@ static void gm_derive_consts(gm_model *m)
     gm_derived *k = &m->drv;
     int32_t j;
     k->inv_skeleton_mass = r_div(st, R_ONE, m->skeleton_mass_kg);
+    k->inv_total_mass = r_div(st, R_ONE, m->total_mass_kg);
     for (j = 0; j < GM_NB; ++j) {
         const gm_body_params *b = &m->body[j];
         real_t msub = m->subtree_mass_kg[j];
@@ -49,8 +50,6 @@ static void gm_derive_consts(gm_model *m)
             k->wob_off[j][e].v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
         }
         k->wob_weight_n[j] = r_mul(st, wp->mass_kg, m->gravity_mps2);
-        k->wob_neg_k[j] = r_neg(st, wp->stiffness_n_per_m3);
-        k->wob_neg_c[j] = r_neg(st, wp->damping_ns_per_m);
         k->inv_wob_mass[j] = r_div(st, R_ONE, wp->mass_kg);
         k->inv_wob_inertia[j] = r_div(st, R_ONE, wp->inertia_kgm2);
     }
