@@ -67,6 +67,14 @@ MAIN_OBJ      := $(call once,host/cli/main.c)
 
 $(LIB_CORE):  $(call once,$(CORE_ONCE_SRC)) $(CORE_TWICE_SRC:%.c=$(BUILD)/obj/q/%.o) \
               $(CORE_TWICE_SRC:%.c=$(BUILD)/obj/d/%.o)
+# the core at -O3 (issue 14; core/README.md, "Cost of a step"): measured
+# 2 % (fixed) and 4 % (double) fewer instructions per step than -O2; its
+# results are bit-identical at every level (tests/sh/target.sh runs -O0,
+# -O2, -O3 and clang). The harness around it stays at $(OPT).
+CORE_OBJ := $(call once,$(CORE_ONCE_SRC)) $(CORE_TWICE_SRC:%.c=$(BUILD)/obj/q/%.o) \
+            $(CORE_TWICE_SRC:%.c=$(BUILD)/obj/d/%.o)
+$(CORE_OBJ): CFLAGS_BASE += $(OPT_CORE)
+OPT_CORE ?= -O3
 $(LIB_HAL):   $(call once,$(HAL_SRC))
 $(LIB_MODEL): $(call once,$(MODEL_ONCE_SRC)) $(MODEL_BRIDGE_SRC:%.c=$(BUILD)/obj/q/%.o) \
               $(MODEL_BRIDGE_SRC:%.c=$(BUILD)/obj/d/%.o) $(BUILD)/obj/gen/embedded_data.o

@@ -133,22 +133,32 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     gm_work *w = &d->work;
     gm_vec origin_acc[GM_NB];
+    real_t rate2[GM_NB]; /* φ̇k², once per body (each is its own and its children's) */
     int32_t k;
     for (k = 0; k < GM_NB; ++k) {
+        rate2[k] = r_mul(st, d->qd[2 + k], d->qd[2 + k]);
+    }
+    for (k = 0; k < GM_NB; ++k) {
         int32_t p = m->parent[k];
-        real_t phi_rate = d->qd[2 + k];
         if (p < 0) {
             origin_acc[k] = v2(d->qdd[0], d->qdd[1]);
             w->origin_bias[k] = v2(R_ZERO, R_ZERO);
         } else {
-            real_t prate = d->qd[2 + p];
             origin_acc[k] = v_madd(st, origin_acc[p], v_perp(st, w->to_distal[p]), d->qdd[2 + p]);
             /* centripetal term of the parent's rotation: -phidot_p^2 (origin->distal) */
-            w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, r_mul(st, prate, prate)));
+            w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, rate2[p]));
         }
-        w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, r_mul(st, phi_rate, phi_rate)));
-        /* linear part in qdd plus the velocity-product part (com_bias) */
-        w->com_acc[k] = v_add(st, v_madd(st, origin_acc[k], v_perp(st, w->to_com[k]), d->qdd[2 + k]), w->com_bias[k]);
+        /* the CoM accelerations are the outputs' only (forces_from_below and
+         * mid_bone_moment, gm_outputs.c): the shank and the bodies above it;
+         * the toes' and the foot's are not needed (set to 0) */
+        if ((k != GM_TOES) && (k != GM_FOOT)) {
+            w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, rate2[k]));
+            /* linear part in qdd plus the velocity-product part (com_bias) */
+            w->com_acc[k] = v_add(st, v_madd(st, origin_acc[k], v_perp(st, w->to_com[k]), d->qdd[2 + k]), w->com_bias[k]);
+        } else {
+            w->com_bias[k] = v2(R_ZERO, R_ZERO);
+            w->com_acc[k] = v2(R_ZERO, R_ZERO);
+        }
     }
 }
 

@@ -44,8 +44,9 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
  * the direction that increases the joint angle. */
 void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm);
 
-/* World CoM accelerations of every body (work->com_acc, with their
- * velocity-product parts work->origin_bias, com_bias) from d->qdd. */
+/* World CoM accelerations (work->com_acc, with their velocity-product
+ * parts work->origin_bias, com_bias) from d->qdd, of the bodies the
+ * outputs need: the shank and above (the toes' and foot's are set to 0). */
 void gm_com_accelerations(const gm_model *m, gm_data *d);
 
 /* Joint angle (deg) and rate (deg/s) in the thesis's conventions. */
