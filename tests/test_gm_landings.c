@@ -2,8 +2,8 @@
  * test_gm_landings.c — the four vault landings × models 1, 2, 3, driven by
  * the thesis's own activations (Appendix K), as issue 3 accepts them:
  *   - fixed point vs double on the identical algorithm: RMS difference of
- *     the vertical GRF ≤ 0.1 % of its peak, joint angles within 0.01°, at
- *     every step;
+ *     the vertical GRF ≤ 0.01 % of its peak (issue 14's bound; issue 3's
+ *     was 0.1 %), joint angles within 0.01°, at every step;
  *   - a physically sane landing: no saturation or non-finite value, the
  *     feet on the mat (some contact point loaded at every step from first
  *     contact until the vertical GRF first falls back below 10 % of its
@@ -46,7 +46,7 @@ static void one(const char *trial, int model)
     int i, j, first = -1, unload = -1, gaps = 0, finite = 1;
     char name[128];
     tq.n = td.n = 0;
-    snprintf(name, sizeof name, "%s model %d: fixed vs double, RMS dVGRF <= 0.1 %% of peak, joints within 0.01 deg",
+    snprintf(name, sizeof name, "%s model %d: fixed vs double, RMS dVGRF <= 0.01 %% of peak, joints within 0.01 deg",
              trial, model);
     TEST_CASE(name);
     CHECK(gm_load(NULL, trial, model, &spec, &refs) == 0);
@@ -67,7 +67,7 @@ static void one(const char *trial, int model)
     ss = sqrt(ss / (double)(tq.n > 0 ? tq.n : 1));
     printf("  %s m%d: RMS dVGRF %.3g N = %.5f %% of peak %.0f N; worst joint difference %.2g deg\n", trial, model, ss,
            100.0 * ss / peak, peak, worst_deg);
-    CHECK(ss <= 1e-3 * peak);
+    CHECK(ss <= 1e-4 * peak);
     CHECK(worst_deg <= 0.01);
 
     snprintf(name, sizeof name, "%s model %d: sane landing (no saturation, feet on the mat, mat < 0.20 m, VGRF order)",

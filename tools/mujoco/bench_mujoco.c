@@ -8,7 +8,7 @@
  * MuJoCo (Debian's libmujoco-dev 2.2.2; a test tool, never linked into the
  * product): tools/mujoco/gymnast_planar.xml, 200 steps of 0.5 ms (0.1 s, a
  * landing's default duration) from a touchdown at 6.4 m/s down and 1.1 m/s
- * forward (the back somersault's, MODEL-NOTES 4), with RK4 (the core's
+ * forward (the back somersault's, docs/MODEL.md §4), with RK4 (the core's
  * integrator) and with MuJoCo's default semi-implicit Euler. The core: the
  * four vault landings of model 3 and model 1 (0.1 s each), fixed point (the
  * product) and double (the reference). Each figure is the best of ROUNDS
@@ -17,20 +17,20 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include <mujoco/mujoco.h>
+
+#include "hal/clock.h"
 
 double core_us_per_step_q(int model, int repeats, long *steps_out);
 double core_us_per_step_d(int model, int repeats, long *steps_out);
 
 #define MJ_STEPS 200
 
+/* the one OS clock of the tree (hal/clock.c, tools/layers.sh) */
 static double now_s(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+    return clock_mono_s();
 }
 
 static int dof_of(const mjModel *m, const char *joint)

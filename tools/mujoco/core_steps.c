@@ -6,9 +6,9 @@
  * for the fixed-point product (core_us_per_step_q) and the double reference
  * (core_us_per_step_d, -DLM_REAL_DOUBLE), like the core itself.
  */
-#include <time.h>
 
 #include "core/gm.h"
+#include "hal/clock.h"
 #include "host/model/gm_load.h"
 #include "host/model/gm_build.h"
 #include "host/model/touchdown.h"
@@ -18,11 +18,10 @@
 #define core_us_per_step LM_NS(core_us_per_step)
 double core_us_per_step(int model, int repeats, long *steps_out);
 
+/* the one OS clock of the tree (hal/clock.c, tools/layers.sh) */
 static double now_s(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+    return clock_mono_s();
 }
 
 /* the best (smallest) of `repeats` runs of the four landings: mean wall

@@ -6,7 +6,7 @@
   product never links MuJoCo.
 
   Same structure as core/gm_model.h:
-    - 7 segments (Mills 2005, MODEL-NOTES 2): toes (lower foot), foot, shank,
+    - 7 segments (Mills 2005, docs/MODEL.md §2): toes (lower foot), foot, shank,
       thigh, trunk+head, upper arm, forearm+hand; the elbow is rigid (the
       core holds it at the trial's angle), so 6 bodies move;
     - a floating planar base at the MP joint (slide x, slide z, hinge y) and
@@ -22,7 +22,7 @@
       spring-damper, joint range stops;
     - RK4 at 0.5 ms (the harness also times MuJoCo's default Euler).
   Masses, lengths and inertias are the thesis's (Table 4.2 / Appendix D,
-  MODEL-NOTES 2). Not the same physics in every detail (MuJoCo's soft
+  docs/MODEL.md §2). Not the same physics in every detail (MuJoCo's soft
   contact and linear springs, no muscle model): the same size of problem.
 -->
 <mujoco model="gymnast-mat planar (landing core model 3, for timing)">

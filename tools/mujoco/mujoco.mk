@@ -12,12 +12,12 @@ bench-mujoco:
 	@sh tools/deps.sh mujoco
 	@$(MAKE) --no-print-directory $(MJ_DIR)/bench_mujoco
 	@$(MJ_DIR)/bench_mujoco tools/mujoco/gymnast_planar.xml $(MJ_ROUNDS)
-$(MJ_DIR)/core_steps_q.o: tools/mujoco/core_steps.c $(wildcard core/*.h host/model/*.h)
+$(MJ_DIR)/core_steps_q.o: tools/mujoco/core_steps.c $(wildcard core/*.h host/model/*.h) hal/clock.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_BASE) -I. -c $< -o $@
-$(MJ_DIR)/core_steps_d.o: tools/mujoco/core_steps.c $(wildcard core/*.h host/model/*.h)
+$(MJ_DIR)/core_steps_d.o: tools/mujoco/core_steps.c $(wildcard core/*.h host/model/*.h) hal/clock.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_BASE) -DLM_REAL_DOUBLE -I. -c $< -o $@
-$(MJ_DIR)/bench_mujoco: tools/mujoco/bench_mujoco.c $(MJ_DIR)/core_steps_q.o $(MJ_DIR)/core_steps_d.o $(LIBS_MODEL)
+$(MJ_DIR)/bench_mujoco: tools/mujoco/bench_mujoco.c $(MJ_DIR)/core_steps_q.o $(MJ_DIR)/core_steps_d.o $(LIBS_MODEL) $(LIB_HAL)
 	$(CC) $(CFLAGS_BASE) -I. tools/mujoco/bench_mujoco.c $(MJ_DIR)/core_steps_q.o $(MJ_DIR)/core_steps_d.o \
-	    $(LIBS_MODEL) -lmujoco $(LDLIBS) -o $@
+	    $(LIBS_MODEL) $(LIB_HAL) -lmujoco $(LDLIBS) -o $@
