@@ -22,11 +22,16 @@
 
 void gm_force_gravity(const gm_model *m, gm_data *d)
 {
+    /* the weights -m_k g at the bodies' CoMs: generalised forces -M g on y
+     * and -g s_k.x on phi_k, s_k = m_k C_k + m_sub_k D_k (work->first_moment:
+     * in absolute angles, turning body k moves the bodies below it along) */
     num_status *st = &d->num;
+    gm_work *w = &d->work;
     int32_t k;
+    w->force[1] = r_sub(st, w->force[1], r_mul(st, m->skeleton_mass_kg, m->gravity_mps2));
+    LM_UNROLL
     for (k = 0; k < GM_NB; ++k) {
-        gm_vec f = v2(R_ZERO, r_neg(st, r_mul(st, m->body[k].mass_kg, m->gravity_mps2)));
-        gm_apply_point_force(st, m, d, k, d->work.to_com[k], f);
+        w->force[2 + k] = r_sub(st, w->force[2 + k], r_mul(st, m->gravity_mps2, w->first_moment[k].x));
     }
 }
 
@@ -34,44 +39,46 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
+    gm_vec desc[GM_NB]; /* the springs' forces on each bone, then on each bone and those below it */
     int32_t i;
     int32_t e;
+    int32_t k;
+    LM_UNROLL
+    for (k = 0; k < GM_NB; ++k) {
+        desc[k] = v2(R_ZERO, R_ZERO);
+    }
+    LM_UNROLL
     for (i = 0; i < GM_NW; ++i) {
         const gm_wobble_params *wp = &m->wob[i];
+        int32_t b = wp->bone;
         real_t c;
         real_t s;
         gm_vec pos = v2(d->wob_pos[i][0], d->wob_pos[i][1]);
         gm_vec vel = v2(d->wob_vel[i][0], d->wob_vel[i][1]);
         real_t rate = d->wob_vel[i][2];
-        gm_vec net = v2(R_ZERO, r_neg(st, r_mul(st, wp->mass_kg, m->gravity_mps2)));
+        gm_vec net = v2(R_ZERO, r_neg(st, m->drv.wob_weight_n[i]));
         real_t torque = R_ZERO;
+        gm_vec fb = v2(R_ZERO, R_ZERO); /* on the bone */
+        real_t tb = R_ZERO;             /* its moment about the bone's origin */
         r_sincos(st, d->wob_pos[i][2], &s, &c);
+        LM_UNROLL
         for (e = 0; e < 2; ++e) {
-            gm_point off;
-            gm_vec arm_w;
-            gm_vec p_w;
-            gm_vec v_w;
-            gm_vec p_b;
-            gm_vec v_b;
-            gm_vec arm_b;
-            gm_vec delta;
-            gm_vec delta_v;
+            gm_vec arm_w = v_rot(st, c, s, &m->drv.wob_off[i][e]);
+            gm_vec arm_b = v_rot(st, w->cs[b], w->sn[b], &wp->end[e]);
+            gm_vec p_w = v_add(st, pos, arm_w);
+            gm_vec v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
+            gm_vec p_b = v_add(st, w->origin[b], arm_b);
+            gm_vec v_b = v_madd(st, w->origin_vel[b], v_perp(st, arm_b), d->qd[2 + b]);
+            gm_vec delta = v_sub(st, p_w, p_b);
+            gm_vec delta_v = v_sub(st, v_w, v_b);
             gm_vec f;
-            gm_vec f_damp;
-            real_t k_r2;
-            off.u_m = r_sub(st, wp->end[e].u_m, wp->com.u_m);
-            off.v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
-            arm_w = v_rot(st, c, s, &off);
-            p_w = v_add(st, pos, arm_w);
-            v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
-            gm_point_world(st, m, d, wp->bone, &wp->end[e], &p_b, &v_b, &arm_b);
-            delta = v_sub(st, p_w, p_b);
-            delta_v = v_sub(st, v_w, v_b);
+            gm_vec f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
             /* F = -k |Δ|² Δ - c Δ̇ (the large k first keeps precision) */
-            k_r2 = r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x);
-            k_r2 = r_add(st, k_r2, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
-            w->wob_r2[i][e] = v_dot(st, delta, delta);
-            f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
+            real_t k_r2 = r_add(st, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x),
+                                r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
+            if (d->stage == 0) {
+                w->wob_r2[i][e] = v_dot(st, delta, delta); /* (for the outputs' elastic energy, a state output) */
+            }
             f = v_neg(st, v_add(st, v_scale(st, delta, k_r2), f_damp));
             w->wob_force[i][e] = f;
             /* the pair acts at p_b (below), where the wobbling mass moves at
@@ -85,10 +92,27 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
              * the whole body's angular momentum is conserved (applying f at
              * the wobbling mass's own end would leave Δ × f_damping) */
             torque = r_add(st, torque, v_cross(st, v_sub(st, p_b, pos), f));
-            gm_apply_point_force(st, m, d, wp->bone, arm_b, v_neg(st, f));
+            fb = v_sub(st, fb, f);
+            tb = r_sub(st, tb, v_cross(st, arm_b, f));
         }
-        w->wob_acc[i] = v_scale(st, net, r_div(st, R_ONE, wp->mass_kg));
-        w->wob_alpha[i] = r_div(st, torque, wp->inertia_kgm2);
+        /* -f on the bone at arm_b: the base and the bone's own angle here,
+         * the bones above it below (gm_apply_point_force, summed per bone) */
+        w->force[0] = r_add(st, w->force[0], fb.x);
+        w->force[1] = r_add(st, w->force[1], fb.y);
+        w->force[2 + b] = r_add(st, w->force[2 + b], tb);
+        desc[b] = v_add(st, desc[b], fb);
+        w->wob_acc[i] = v_scale(st, net, m->drv.inv_wob_mass[i]);
+        w->wob_alpha[i] = r_mul(st, torque, m->drv.inv_wob_inertia[i]);
+    }
+    /* in absolute angles, a force on body j enters phi_p of each ancestor p
+     * as D_p x f: children before parents, each passes its subtree's sum up */
+    LM_UNROLL
+    for (k = GM_NB - 1; k >= 0; --k) {
+        int32_t p = m->parent[k];
+        if (p >= 0) {
+            w->force[2 + p] = r_add(st, w->force[2 + p], v_cross(st, w->to_distal[p], desc[k]));
+            desc[p] = v_add(st, desc[p], desc[k]);
+        }
     }
 }
 
@@ -96,10 +120,11 @@ void gm_force_limits(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
     int32_t j;
+    LM_UNROLL
     for (j = 0; j <= GM_NJ; ++j) {
         const gm_joint_params *jp = (j < GM_NJ) ? &m->joint[j] : &m->mp_joint;
-        real_t angle = gm_joint_angle_deg(st, d, jp);
-        real_t rate = gm_joint_rate_dps(st, d, jp);
+        real_t angle = d->work.joint_deg[j];
+        real_t rate = d->work.joint_dps[j];
         /* signed penetration past the nearer limit (0 inside the range);
          * both sides are computed every time, so the cost is constant */
         real_t below = r_min(r_sub(st, angle, m->limit_min_deg[j]), R_ZERO);
@@ -121,8 +146,8 @@ void gm_force_limits(const gm_model *m, gm_data *d)
 void gm_force_mp(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
-    real_t angle = gm_joint_angle_deg(st, d, &m->mp_joint);
-    real_t rate = gm_joint_rate_dps(st, d, &m->mp_joint);
+    real_t angle = d->work.joint_deg[GM_NJ];
+    real_t rate = d->work.joint_dps[GM_NJ];
     real_t rate_rad = r_mul(st, rate, DEG_TO_RAD);
     /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
     real_t damp = r_mul(st, m->mp_damping_nms_per_rad, rate_rad);
@@ -174,18 +199,29 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     gm_work *w = &d->work;
     int32_t j;
+    LM_UNROLL
     for (j = 0; j < GM_NJ; ++j) {
-        real_t angle = gm_joint_angle_deg(st, d, &m->joint[j]);
-        real_t rate = gm_joint_rate_dps(st, d, &m->joint[j]);
+        real_t angle = w->joint_deg[j];
+        real_t rate = w->joint_dps[j];
         real_t net = R_ZERO;
         int32_t side;
+        LM_UNROLL
         for (side = 0; side < 2; ++side) {
             int32_t i = 2 * j + side;
             const gm_muscle_params *mp = &m->mus[i];
-            real_t act = d->act_ext_on ? d->act_ext[i] : muscle_ramp_level(st, &mp->act, d->time_s);
+            real_t act;
             real_t torque;
             real_t w_cc = R_ZERO;
             real_t sec_rate = R_ZERO; /* θ̇sec: the joint's part, then + ω_cc */
+            /* the ramps depend on time only: stage 2 is at stage 1's time */
+            if (d->act_ext_on) {
+                act = d->act_ext[i];
+            } else if (d->stage == 2) {
+                act = w->act[i];
+            } else {
+                act = muscle_ramp_level(st, &mp->act, d->time_s);
+            }
+            w->act[i] = act;
             if (d->stage == 0) {
                 d->out.activation[i] = act; /* a state output: at t */
             }
@@ -206,12 +242,14 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
                 in.a_lo = m->mus_a_lo[i];
                 in.a_hi = m->mus_a_hi[i];
                 in.a_zero = m->mus_a_zero[i];
+                in.at_zero = m->drv.at_zero[i];
+                in.branch = m->drv.cc_branch[i];
                 w->sec_deg[i] = in.sec_angle_deg;
-                w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i].a_prev, &torque, &residual);
+                w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i], &torque, &residual);
                 sec_rate = r_add(st, in.sec_rate_joint_dps, w_cc);
                 /* concentric (shortening) velocity reduces the CC angle */
                 w->cc_rate_dps[i] = r_neg(st, w_cc);
-                if (residual > r_mul(st, RC(0.001), mp->fn.t0_nm)) {
+                if (residual > m->drv.residual_tol_nm[i]) {
                     d->flags |= GM_F_MUSCLE_SOLVE;
                 }
             }
@@ -221,7 +259,7 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
             if (m->actuator_model != GM_ACT_TORQUE) {
                 cc_sec_power(st, w, mp, torque, w->sec_deg[i], sec_rate, w_cc);
             }
-            w->muscle_force[i] = r_div(st, torque, mp->moment_arm_m);
+            w->muscle_force[i] = r_mul(st, torque, m->drv.inv_moment_arm[i]);
             net = side ? r_sub(st, net, torque) : r_add(st, net, torque);
         }
         if (m->actuator_model == GM_ACT_TORQUE) {
@@ -276,6 +314,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
     if (d->stage == 0) {
         w->reanchor_j = R_ZERO;
     }
+    LM_UNROLL
     for (c = 0; c < GM_NC; ++c) {
         const gm_contact_params *cp = &m->contact[c];
         const mat_vert *col = &m->mat_col[c];
@@ -303,7 +342,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
              * the onset the foam is fully dense and the column pushes back
              * on the point like the floor beneath it */
             real_t past = r_max(r_sub(st, r_neg(st, pos.y), m->bottom_onset_m), R_ZERO);
-            real_t fb = r_mul(st, r_mul(st, m->bottom_n_per_m, cp->vert_share), past);
+            real_t fb = r_mul(st, m->drv.bottom_k[c], past);
             fv = m->on.contact ? r_add(st, fv, fb) : R_ZERO;
             w->bottom_force[c] = m->on.contact ? fb : R_ZERO;
         }
@@ -325,14 +364,18 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         limit = r_mul(st, m->friction_coeff, fv);
         afh = r_abs(st, fh);
         {
-            real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
             int slip = (afh > limit);
-            real_t xrel = r_sub(st, pos.x, d->anchor_x_m[c]);
-            w->slip_ratio[c] = slip ? ratio : R_ONE;
             fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
-            if (slip && d->stage == 0) {
-                d->anchor_x_m[c] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
-                d->flags |= GM_F_SLIP;
+            if (d->stage == 0) {
+                /* the anchor moves at stage 0 only, so the ratio is needed there only
+                 * (work.slip_ratio: stage 0's) */
+                real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
+                real_t xrel = r_sub(st, pos.x, d->anchor_x_m[c]);
+                w->slip_ratio[c] = slip ? ratio : R_ONE;
+                if (slip) {
+                    d->anchor_x_m[c] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
+                    d->flags |= GM_F_SLIP;
+                }
             }
         }
         if (d->stage == 0) {
@@ -351,8 +394,9 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         {
             real_t below = R_ZERO;
             real_t below_v = R_ZERO;
+            LM_UNROLL
             for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
-                if (i < top) {
+                if ((i < top) && (i < MAT_MAX_MASSES)) { /* (top <= MAT_MAX_MASSES; the second test tells the compiler) */
                     real_t zd_i = r_sub(st, d->mat[c].vel_mps[i], below_v);
                     real_t f_el = r_mul(st, col->spring[i].stiffness_n_per_m, r_max(r_sub(st, d->mat[c].disp_m[i], below), R_ZERO));
                     w->layer_z[c][i] = r_sub(st, d->mat[c].disp_m[i], below);
@@ -370,6 +414,14 @@ void gm_force_contact(const gm_model *m, gm_data *d)
                 }
             }
         }
-        mat_vert_layer_accel(st, col, w->spring_force[c], m->gravity_mps2, w->layer_acc[c]);
+        /* the layers: pushed down by the spring above, up by the one below
+         * (mat_vert_layer_accel with the masses' reciprocals) */
+        LM_UNROLL
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            w->layer_acc[c][i] = (i < n - 1) ? r_add(st, r_mul(st, r_sub(st, w->spring_force[c][i + 1], w->spring_force[c][i]),
+                                                               m->drv.inv_layer_mass[c][i]),
+                                                     m->gravity_mps2)
+                                             : R_ZERO;
+        }
     }
 }

@@ -85,6 +85,7 @@ typedef struct gm_ninep {
     real_t tmax_nm;    /* 1.5 T0 */
     real_t we_dps;     /* eccentric asymptote */
     real_t amid;       /* (amin + 1)/2 */
+    real_t ecc_num_nm_dps; /* -(Tmax - T0) ωe: the eccentric branch's numerator */
 } gm_ninep;
 
 /* Activation ramp (§4.1.1, §5.3): level goes from start to end along the
@@ -131,6 +132,51 @@ typedef struct gm_switches {
     int32_t contact;
     int32_t wobble;    /* wobbling masses move on their springs (1) or are rigid with their bone (0) */
 } gm_switches;
+
+/* A point of a contractile-component solve: the quantities that depend on
+ * the differential activation a alone (muscle.c, muscle_cc_point), on one
+ * branch of the torque-velocity curve. */
+typedef struct gm_cc_point {
+    real_t w_dps;      /* ω(a) */
+    real_t at_nm;      /* a T(ω(a)) */
+    real_t dat_nm;     /* d(a T(ω(a)))/da */
+    real_t dw_dps;     /* dω/da */
+} gm_cc_point;
+
+/* One branch of the torque-velocity curve in the form the CC solve uses,
+ * T = base + num / (k0 + σ ω) with ω = ω1 + m n / p and
+ * k0 + σ ω = (k1 p + σ m n) / p (muscle.c): σ = +1 concentric (base -Tc,
+ * num C, k0 ωc), -1 eccentric (base Tmax, num -(Tmax - T0) ωe, k0 ωe). */
+typedef struct gm_cc_branch {
+    real_t base_nm;
+    real_t num_nm_dps;
+    real_t k1_dps;     /* k0 + σ ω1 */
+    real_t msig_dps;   /* σ m */
+} gm_cc_branch;
+
+/* Constants the step would otherwise recompute at every stage (issue 14;
+ * core/README.md, "Cost of a step"): filled by gm_model_derive() from the
+ * model's parameters, read by the step only. */
+typedef struct gm_derived {
+    real_t inv_skeleton_mass;          /* 1 / skeleton mass (the floating base's block) */
+    real_t inv_total_mass;             /* 1 / total_mass_kg (the outputs' CoM) */
+    real_t mass_diag[GM_NB];           /* I + m |c|^2 + m_sub |d|^2: the mass matrix's angle
+                                          diagonal, rotation invariant */
+    real_t schur_diag[GM_NB];          /* mass_diag - |m c + m_sub d|^2 / M: the diagonal of the
+                                          angle block once the base is eliminated */
+    gm_cc_point at_zero[GM_NM][2];     /* each CC solve's point at a = a_zero (ω = 0) on the
+                                          concentric [0] and eccentric [1] branch */
+    gm_cc_branch cc_branch[GM_NM][2];  /* the two branches of each muscle's T(ω) */
+    real_t inv_moment_arm[GM_NM];      /* 1 / moment_arm_m */
+    gm_point wob_off[GM_NW][2];        /* each wobbling mass's attachments from its CoM (end - com) */
+    real_t wob_weight_n[GM_NW];        /* m g */
+    gm_point first_moment_body[GM_NB]; /* m C + m_sub D in the body frame (work.first_moment rotated) */
+    real_t inv_wob_mass[GM_NW];
+    real_t inv_wob_inertia[GM_NW];
+    real_t inv_layer_mass[GM_NC][MAT_MAX_MASSES]; /* 1 / mat_col[c].layer_mass_kg[i] (0 if unused) */
+    real_t bottom_k[GM_NC];            /* bottom_n_per_m x the point's vert_share */
+    real_t residual_tol_nm[GM_NM];     /* 0.001 T0: a CC solve's residual beyond it is flagged */
+} gm_derived;
 
 typedef struct gm_model {
     int32_t actuator_model;            /* enum gm_actuator_model */
@@ -188,6 +234,7 @@ typedef struct gm_model {
     real_t qd0[GM_NQ];
     real_t travel_sign;                /* +1 travelling forward (the way it faces), -1 backward */
     gm_extra extra;                    /* optional physics, all off (zero) normally: gm_extra.h */
+    gm_derived drv;                    /* constants of the step, derived by gm_model_derive() */
 } gm_model;
 
 /* Per-step outputs of the step [t, t + dt]: the fields of core/gm_output_list.h,
@@ -236,6 +283,8 @@ typedef struct gm_work {
     gm_vec to_com[GM_NB];         /* origin -> CoM, world */
     gm_vec com_bias[GM_NB];
     gm_vec com_acc[GM_NB];        /* after the solve */
+    gm_vec first_moment[GM_NB];   /* m C + m_sub D: body k's mass and everything below it,
+                                     about its origin (gravity, mass matrix) */
     real_t mass[GM_NQ][GM_NQ];
     real_t force[GM_NQ];          /* generalised forces */
     real_t bias[GM_NQ];           /* generalised velocity-product forces */
@@ -243,6 +292,9 @@ typedef struct gm_work {
     gm_vec wob_acc[GM_NW];
     real_t wob_alpha[GM_NW];
     gm_vec contact_force[GM_NC];  /* on the foot (x horizontal, y vertical) */
+    real_t joint_deg[GM_NJ + 1];  /* ankle, knee, hip, shoulder, MP angle (thesis convention) */
+    real_t joint_dps[GM_NJ + 1];  /* and rate: computed once per stage (gm_kinematics) */
+    real_t act[GM_NM];            /* the stage's activations (stage 2 reuses stage 1's: same time) */
     real_t joint_torque[GM_NJ];   /* net, extension positive */
     real_t mp_torque;
     real_t limit_torque[GM_NJ + 1];   /* passive stop torques, extension positive */
@@ -272,6 +324,8 @@ typedef struct gm_work {
 typedef struct gm_muscle_state {
     real_t cc_deg;     /* contractile-component angle (models 2, 3) */
     real_t a_prev;     /* differential activation at the last solve (warm start) */
+    gm_cc_point at;    /* models 2, 3: the solve's point at a_prev, on branch `branch` */
+    int32_t branch;    /* +1 concentric, -1 eccentric: the bracket a_prev lies in */
 } gm_muscle_state;
 
 typedef struct gm_data {

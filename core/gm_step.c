@@ -10,6 +10,59 @@
 #include "muscle.h"
 #include "vec2.h"
 
+/* m->drv: the constants of the step (gm_model.h, gm_derived) */
+static void gm_derive_consts(gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    gm_derived *k = &m->drv;
+    int32_t j;
+    k->inv_skeleton_mass = r_div(st, R_ONE, m->skeleton_mass_kg);
+    k->inv_total_mass = r_div(st, R_ONE, m->total_mass_kg);
+    for (j = 0; j < GM_NB; ++j) {
+        const gm_body_params *b = &m->body[j];
+        real_t msub = m->subtree_mass_kg[j];
+        /* the first moment in the body frame, m c + m_sub d */
+        real_t su = r_add(st, r_mul(st, b->mass_kg, b->com.u_m), r_mul(st, msub, b->distal.u_m));
+        real_t sv = r_add(st, r_mul(st, b->mass_kg, b->com.v_m), r_mul(st, msub, b->distal.v_m));
+        real_t c2 = r_add(st, r_mul(st, b->com.u_m, b->com.u_m), r_mul(st, b->com.v_m, b->com.v_m));
+        real_t d2 = r_add(st, r_mul(st, b->distal.u_m, b->distal.u_m), r_mul(st, b->distal.v_m, b->distal.v_m));
+        real_t s2 = r_add(st, r_mul(st, su, su), r_mul(st, sv, sv));
+        k->first_moment_body[j].u_m = su;
+        k->first_moment_body[j].v_m = sv;
+        k->mass_diag[j] = r_add(st, b->inertia_kgm2, r_add(st, r_mul(st, b->mass_kg, c2), r_mul(st, msub, d2)));
+        k->schur_diag[j] = r_sub(st, k->mass_diag[j], r_mul(st, s2, k->inv_skeleton_mass));
+    }
+    for (j = 0; j < GM_NM; ++j) {
+        const gm_muscle_params *mp = &m->mus[j];
+        muscle_cc_branch_of(st, &mp->fn, 1, &k->cc_branch[j][0]);
+        muscle_cc_branch_of(st, &mp->fn, -1, &k->cc_branch[j][1]);
+        muscle_cc_point(st, &mp->fn, 1, m->mus_a_zero[j], &k->at_zero[j][0]);
+        muscle_cc_point(st, &mp->fn, -1, m->mus_a_zero[j], &k->at_zero[j][1]);
+        k->inv_moment_arm[j] = r_div(st, R_ONE, mp->moment_arm_m);
+        k->residual_tol_nm[j] = r_mul(st, RC(0.001), mp->fn.t0_nm);
+    }
+    for (j = 0; j < GM_NW; ++j) {
+        const gm_wobble_params *wp = &m->wob[j];
+        int32_t e;
+        for (e = 0; e < 2; ++e) {
+            k->wob_off[j][e].u_m = r_sub(st, wp->end[e].u_m, wp->com.u_m);
+            k->wob_off[j][e].v_m = r_sub(st, wp->end[e].v_m, wp->com.v_m);
+        }
+        k->wob_weight_n[j] = r_mul(st, wp->mass_kg, m->gravity_mps2);
+        k->inv_wob_mass[j] = r_div(st, R_ONE, wp->mass_kg);
+        k->inv_wob_inertia[j] = r_div(st, R_ONE, wp->inertia_kgm2);
+    }
+    for (j = 0; j < GM_NC; ++j) {
+        int32_t i;
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            k->inv_layer_mass[j][i] =
+                (i < m->mat_col[j].n_springs - 1) ? r_div(st, R_ONE, m->mat_col[j].layer_mass_kg[i]) : R_ZERO;
+        }
+        k->bottom_k[j] = r_mul(st, m->bottom_n_per_m, m->contact[j].vert_share);
+    }
+}
+
 void gm_model_derive(gm_model *m)
 {
     num_status scratch = { 0u, 0u };
@@ -88,6 +141,7 @@ void gm_model_derive(gm_model *m)
     for (i = 0; i < m->mat.n_springs - 1; ++i) {
         m->rest_plate_force_n = r_add(st, m->rest_plate_force_n, r_mul(st, m->mat.layer_mass_kg[i], m->gravity_mps2));
     }
+    gm_derive_consts(m);
 }
 
 /* CC angle at touchdown: the SEC carries what the CC produces at the joint's
@@ -114,6 +168,16 @@ static void init_muscle(const gm_model *m, gm_data *d, int32_t i, real_t angle, 
     if (m->actuator_model == GM_ACT_TORQUE) {
         d->mus[i].cc_deg = R_ZERO;
         return;
+    }
+    {
+        /* the CC solve's warm start: a in [a_lo, a_hi], its branch and point */
+        muscle_cc_in in;
+        in.a_lo = m->mus_a_lo[i];
+        in.a_hi = m->mus_a_hi[i];
+        in.a_zero = m->mus_a_zero[i];
+        in.at_zero = m->drv.at_zero[i];
+        in.branch = m->drv.cc_branch[i];
+        muscle_cc_start(st, &mp->fn, &in, &d->mus[i]);
     }
     tv = muscle_velocity_torque(st, &mp->fn, w_conc, &slope);
     d->mus[i].cc_deg = base; /* start: slack SEC */
@@ -177,13 +241,23 @@ void gm_init(const gm_model *m, gm_data *d)
     }
 }
 
-/* The integrated state, as one flat vector (fixed layout):
- *   q, qd, wobbling masses (x, y, angle, then their rates), mat layers
- *   (displacement, velocity), contractile-component angles. */
+/* The integrated state, as one flat vector:
+ *   q, qd, wobbling masses (x, y, angle, then their rates), the mat
+ *   layers in use (displacement, velocity; n_springs - 1 per column, the
+ *   unused slots of MAT_MAX_MASSES are not integrated: they stay at rest),
+ *   contractile-component angles. state_get returns its length. */
 #define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * GM_NC * MAT_MAX_MASSES + GM_NM)
 
-static void state_get(const gm_data *d, real_t x[GM_NX])
+/* mat layers integrated per column */
+static int32_t layers_used(const gm_model *m)
 {
+    int32_t n = m->mat.n_springs - 1;
+    return (n < 0) ? 0 : ((n > MAT_MAX_MASSES) ? MAT_MAX_MASSES : n);
+}
+
+static int32_t state_get(const gm_model *m, const gm_data *d, real_t x[GM_NX])
+{
+    int32_t nl = layers_used(m);
     int32_t n = 0;
     int32_t i;
     int32_t k;
@@ -202,7 +276,7 @@ static void state_get(const gm_data *d, real_t x[GM_NX])
         }
     }
     for (k = 0; k < GM_NC; ++k) {
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        for (i = 0; i < nl; ++i) {
             x[n++] = d->mat[k].disp_m[i];
             x[n++] = d->mat[k].vel_mps[i];
         }
@@ -210,10 +284,12 @@ static void state_get(const gm_data *d, real_t x[GM_NX])
     for (i = 0; i < GM_NM; ++i) {
         x[n++] = d->mus[i].cc_deg;
     }
+    return n;
 }
 
-static void state_set(gm_data *d, const real_t x[GM_NX])
+static void state_set(const gm_model *m, gm_data *d, const real_t x[GM_NX])
 {
+    int32_t nl = layers_used(m);
     int32_t n = 0;
     int32_t i;
     int32_t k;
@@ -232,7 +308,7 @@ static void state_set(gm_data *d, const real_t x[GM_NX])
         }
     }
     for (k = 0; k < GM_NC; ++k) {
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        for (i = 0; i < nl; ++i) {
             d->mat[k].disp_m[i] = x[n++];
             d->mat[k].vel_mps[i] = x[n++];
         }
@@ -246,6 +322,7 @@ static void state_set(gm_data *d, const real_t x[GM_NX])
 static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
 {
     const gm_work *w = &d->work;
+    int32_t nl = layers_used(m);
     int32_t n = 0;
     int32_t i;
     int32_t c;
@@ -265,10 +342,9 @@ static void state_rate(const gm_model *m, const gm_data *d, real_t dx[GM_NX])
         dx[n++] = on ? w->wob_alpha[i] : R_ZERO;
     }
     for (c = 0; c < GM_NC; ++c) {
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
-            int32_t on = (i < m->mat.n_springs - 1);
-            dx[n++] = on ? d->mat[c].vel_mps[i] : R_ZERO;
-            dx[n++] = on ? w->layer_acc[c][i] : R_ZERO;
+        for (i = 0; i < nl; ++i) {
+            dx[n++] = d->mat[c].vel_mps[i];
+            dx[n++] = w->layer_acc[c][i];
         }
     }
     for (i = 0; i < GM_NM; ++i) {
@@ -302,7 +378,7 @@ static void evaluate(const gm_model *m, gm_data *d)
     for (i = 0; i < GM_NQ; ++i) {
         rhs[i] = r_sub(st, w->force[i], w->bias[i]);
     }
-    if (!linsolve_ldl(st, GM_NQ, w->mass, rhs, d->qdd)) {
+    if (!linsolve_floating_base(st, m->drv.inv_skeleton_mass, m->drv.schur_diag, w->mass, rhs, d->qdd)) {
         d->flags |= GM_F_SINGULAR;
     }
 }
@@ -324,11 +400,23 @@ void gm_step(const gm_model *m, gm_data *d)
     real_t acc[GM_NX];
     real_t xs[GM_NX];
     real_t dt = m->dt_s;
-    real_t half = r_mul(st, dt, RC(0.5));
+    real_t half;
+    if (!((dt > R_ZERO) && (dt <= R_ONE))) {
+        /* the loader keeps dt in [1e-6, 1e-3] s; r_mul_unit below needs
+         * |dt| <= 1: a model outside that is flagged at every step, and
+         * integrated with dt clamped to (0, 1] (never a silent wrap) */
+        st->flags |= FX_F_DOMAIN;
+        if (st->events != UINT32_MAX) {
+            st->events++;
+        }
+        dt = r_clamp(dt, RC(1e-9), R_ONE);
+    }
+    half = r_mul(st, dt, RC(0.5));
     real_t t0 = d->time_s;
     int32_t i;
     int32_t s;
-    state_get(d, x0);
+    int32_t nx;
+    nx = state_get(m, d, x0);
     for (s = 0; s < 4; ++s) {
         d->stage = s;
         evaluate(m, d);
@@ -338,22 +426,37 @@ void gm_step(const gm_model *m, gm_data *d)
         }
         gm_outputs_stage(m, d, ((s == 1) || (s == 2)) ? 2 : 1);
         state_rate(m, d, k);
-        for (i = 0; i < GM_NX; ++i) {
-            /* weights 1, 2, 2, 1 */
-            real_t kk = ((s == 1) || (s == 2)) ? r_mul_i(st, k[i], 2) : k[i];
-            acc[i] = (s == 0) ? kk : r_add(st, acc[i], kk);
-            /* next stage point: x0 + dt/2 k (stages 1, 2), x0 + dt k (3) */
-            xs[i] = r_add(st, x0[i], r_mul(st, k[i], (s == 2) ? dt : half));
+        /* weights 1, 2, 2, 1 (2 k as k + k); the next stage point is
+         * x0 + dt/2 k (stages 1, 2), x0 + dt k (3). dt/2 and dt are at most
+         * 1 (s), so k h cannot leave the range (r_mul_unit) */
+        if (s == 0) {
+            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+                acc[i] = k[i];
+                xs[i] = r_add(st, x0[i], r_mul_unit(st, k[i], half));
+            }
+        } else if (s < 3) {
+            real_t h = (s == 2) ? dt : half;
+            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+                acc[i] = r_add(st, acc[i], r_add(st, k[i], k[i]));
+                xs[i] = r_add(st, x0[i], r_mul_unit(st, k[i], h));
+            }
+        } else {
+            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+                acc[i] = r_add(st, acc[i], k[i]);
+            }
         }
         if (s < 3) {
-            state_set(d, xs);
+            state_set(m, d, xs);
             d->time_s = r_add(st, t0, (s == 2) ? dt : half);
         }
     }
-    for (i = 0; i < GM_NX; ++i) {
-        xs[i] = r_add(st, x0[i], r_mul(st, acc[i], r_mul(st, dt, RC(1.0 / 6.0))));
+    {
+        real_t dt6 = r_mul(st, dt, RC(1.0 / 6.0));
+        for (i = 0; (i < nx) && (i < GM_NX); ++i) {
+            xs[i] = r_add(st, x0[i], r_mul_unit(st, acc[i], dt6));
+        }
     }
-    state_set(d, xs);
+    state_set(m, d, xs);
     gm_outputs_finish(m, d);
     d->stage = 0;
     d->time_s = r_add(st, t0, dt);

@@ -15,8 +15,8 @@ real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
     /* delay_s (0 unless an electromechanical delay is modelled) shifts the
      * ramp; before it the level is the start level */
     real_t x = r_clamp(r_mul(st, r_sub(st, t_s, r->delay_s), r->inv_duration_per_s), R_ZERO, R_ONE);
-    /* q(x) = x^3 (x (6x - 15) + 10) */
-    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul_i(st, x, 6), RC(15.0))), RC(10.0));
+    /* q(x) = x^3 (x (6x - 15) + 10); 6x as x 6.0, exact */
+    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul(st, x, RC(6.0)), RC(15.0))), RC(10.0));
     real_t q = r_mul(st, r_mul(st, r_mul(st, x, x), x), inner);
     return r_add(st, r->start, r_mul(st, r_sub(st, r->end, r->start), q));
 }
@@ -31,6 +31,7 @@ void muscle_ninep_derive(num_status *st, gm_ninep *fn)
     fn->we_dps = r_mul(st, r_div(st, r_sub(st, MUSCLE_TMAX_RATIO, R_ONE), MUSCLE_K_SLOPE),
                        r_div(st, r_mul(st, fn->wmax_dps, fn->wc_dps), sum));
     fn->amid = r_mul(st, r_add(st, fn->amin, R_ONE), RC(0.5));
+    fn->ecc_num_nm_dps = r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
 }
 
 real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, real_t *slope)
@@ -143,72 +144,133 @@ real_t muscle_torque_direct(num_status *st, const gm_ninep *fn, real_t activatio
     return r_mul(st, r_mul(st, activation, f), r_mul(st, a, t));
 }
 
-/* G(a) = A f a T(ω(a)) - max(0, K θsec + R (ρ + ω(a))) and dG/da */
-static real_t cc_residual(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t af, real_t a,
-                          real_t *dg_da, real_t *w_out, real_t *t_sec)
+/* The CC solve works on one branch of T(ω) at a time (chosen once per
+ * solve, below), written as T = base + num / (k0 + σ ω), σ = +1 concentric
+ * (base -Tc, num C, k0 ωc), -1 eccentric (base Tmax, num -(Tmax - T0) ωe,
+ * k0 ωe). With ω = ω1 + m n / p, n = a - amid, p = (1 - a)(a - amin) > 0:
+ *     k0 + σ ω = D / p,   D = k1 p + σ m n,   k1 = k0 + σ ω1,
+ * and D > 0 inside the branch's bracket (k0 + σ ω > 0 there). So one
+ * division X = 1/(p D) gives both reciprocals a point needs:
+ * 1/p = D X and 1/(k0 + σ ω) = p/D = p (p X). */
+void muscle_cc_branch_of(num_status *st, const gm_ninep *fn, int32_t sigma, gm_cc_branch *br)
 {
-    real_t dw_da;
-    real_t slope;
-    real_t w = muscle_omega_of_a(st, fn, a, &dw_da);
-    real_t t = muscle_velocity_torque(st, fn, w, &slope);
-    real_t sec = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
-                       r_mul(st, in->sec_r_nms_per_deg, r_add(st, in->sec_rate_joint_dps, w)));
-    int taut = (sec > R_ZERO);
-    real_t d_sec = taut ? r_mul(st, in->sec_r_nms_per_deg, dw_da) : R_ZERO;
-    real_t lhs = r_mul(st, af, r_mul(st, a, t));
-    real_t d_lhs = r_mul(st, af, r_add(st, t, r_mul(st, a, r_mul(st, slope, dw_da))));
-    *w_out = w;
-    *t_sec = taut ? sec : R_ZERO;
-    *dg_da = r_sub(st, d_lhs, d_sec);
-    return r_sub(st, lhs, *t_sec);
+    int conc = (sigma > 0);
+    br->base_nm = conc ? r_neg(st, fn->tc_nm) : fn->tmax_nm;
+    br->num_nm_dps = conc ? fn->c_nm_dps : fn->ecc_num_nm_dps;
+    br->k1_dps = conc ? r_add(st, fn->wc_dps, fn->w1_dps) : r_sub(st, fn->we_dps, fn->w1_dps);
+    br->msig_dps = conc ? fn->m_dps : r_neg(st, fn->m_dps);
 }
 
-real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, real_t *a_state,
+#if defined(__GNUC__)
+#define MUSCLE_INLINE static inline __attribute__((always_inline))
+#else
+#define MUSCLE_INLINE static inline
+#endif
+
+MUSCLE_INLINE void cc_point(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, int32_t sigma, real_t a,
+                            gm_cc_point *out)
+{
+    real_t p = r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin));
+    real_t n = r_sub(st, a, fn->amid);
+    real_t dd = r_dot2(st, br->k1_dps, p, br->msig_dps, n);
+    real_t x = r_div(st, R_ONE, r_mul(st, p, dd));
+    real_t inv_p = r_mul(st, dd, x);
+    real_t inv_den = r_mul(st, p, r_mul(st, p, x));
+    real_t t = r_mul(st, n, inv_p);
+    real_t ratio = r_mul(st, br->num_nm_dps, inv_den);
+    real_t tq = r_add(st, br->base_nm, ratio);
+    /* dω/da = m (1 - t p') / p, p' = 1 + amin - 2a; dT/dω = -σ num/(k0 + σ ω)^2 */
+    real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_add(st, a, a));
+    real_t dw = r_mul(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), inv_p);
+    real_t d = r_mul(st, ratio, inv_den);
+    real_t slope = (sigma > 0) ? r_neg(st, d) : d;
+    out->w_dps = r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
+    out->at_nm = r_mul(st, a, tq);
+    out->dat_nm = r_add(st, tq, r_mul(st, a, r_mul(st, slope, dw)));
+    out->dw_dps = dw;
+}
+
+void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a, gm_cc_point *out)
+{
+    gm_cc_branch br;
+    muscle_cc_branch_of(st, fn, sigma, &br);
+    cc_point(st, fn, &br, sigma, a, out);
+}
+
+/* the SEC torque K θsec + R (ρ + ω) = sec0 + R ω, if taut (> 0), else 0 */
+static real_t sec_torque(num_status *st, const muscle_cc_in *in, real_t sec0, real_t w, int *taut)
+{
+    real_t sec = r_add(st, sec0, r_mul(st, in->sec_r_nms_per_deg, w));
+    *taut = (sec > R_ZERO);
+    return *taut ? sec : R_ZERO;
+}
+
+real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
                        real_t *t_sec, real_t *residual_nm)
 {
     real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
+    /* the SEC torque less its damping by the CC: K θsec + R ρ */
+    real_t sec0 = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
+                        r_mul(st, in->sec_r_nms_per_deg, in->sec_rate_joint_dps));
+    int32_t sigma;
     real_t lo;
     real_t hi;
     real_t a;
+    real_t g;
+    real_t dg;
+    real_t mid;
+    real_t next;
+    real_t ts;
+    int taut;
+    gm_cc_point p0;
+    gm_cc_point p1;
     {
         /* Which branch holds the root? At ω = 0 (a = a_zero) the curve has
          * its kink (the eccentric slope is 4.3 times the concentric one);
-         * G there decides, and Newton then works on one smooth branch, so
-         * it converges quadratically instead of stalling on the kink. */
-        real_t sec0 = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
-                            r_mul(st, in->sec_r_nms_per_deg, in->sec_rate_joint_dps));
-        real_t g0 = r_sub(st, r_mul(st, af, r_mul(st, in->a_zero, fn->t0_nm)), r_max(sec0, R_ZERO));
+         * G there, A f a_zero T0 - max(0, sec0), decides, and Newton then
+         * works on one smooth branch. */
+        real_t g0 = r_sub(st, r_mul(st, af, in->at_zero[0].at_nm), r_max(sec0, R_ZERO));
         int concentric = (g0 > R_ZERO);
+        sigma = concentric ? 1 : -1;
         lo = concentric ? in->a_zero : in->a_lo;
         hi = concentric ? in->a_hi : in->a_zero;
-        a = r_clamp(*a_state, lo, hi);
     }
-    real_t w;
-    real_t g;
-    real_t dg;
-    int i;
-    /* MUSCLE_NEWTON_ITERS evaluations; the answer is the last point
-     * evaluated (its residual is what is reported) */
-    for (i = 0; i < MUSCLE_NEWTON_ITERS; ++i) {
-        real_t next;
-        real_t mid;
-        g = cc_residual(st, fn, in, af, a, &dg, &w, t_sec);
-        if (i == MUSCLE_NEWTON_ITERS - 1) {
-            break;
-        }
-        if (g > R_ZERO) {
-            lo = a; /* G decreases with a: the root is above */
-        } else if (g < R_ZERO) {
-            hi = a;
-        } else {
-            lo = a; /* exact root: stay */
-            hi = a;
-        }
-        mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-        next = newton_or_mid(st, a, g, dg, mid);
-        a = ((next >= lo) && (next <= hi)) ? next : mid;
+    /* The warm start is the previous evaluation's answer, a quarter or half
+     * step ago; the a-only part of its point is kept (ms->at). It lies in
+     * the bracket of ms->branch, so on the same branch it is the start
+     * itself, and on the other branch the start clamps to a_zero, whose
+     * point is a model constant: either way no evaluation is needed for
+     * the Newton step. */
+    a = r_clamp(ms->a_prev, lo, hi);
+    p0 = (ms->branch == sigma) ? ms->at : in->at_zero[(sigma > 0) ? 0 : 1];
+    ts = sec_torque(st, in, sec0, p0.w_dps, &taut);
+    g = r_sub(st, r_mul(st, af, p0.at_nm), ts);
+    dg = r_sub(st, r_mul(st, af, p0.dat_nm), taut ? r_mul(st, in->sec_r_nms_per_deg, p0.dw_dps) : R_ZERO);
+    if (g > R_ZERO) {
+        lo = a; /* G decreases with a: the root is above */
+    } else if (g < R_ZERO) {
+        hi = a;
+    } else {
+        lo = a; /* exact root: stay */
+        hi = a;
     }
-    *a_state = a;
-    *residual_nm = r_abs(st, g);
-    return w;
+    mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
+    next = newton_or_mid(st, a, g, dg, mid);
+    a = ((next >= lo) && (next <= hi)) ? next : mid;
+    /* the answer: its point (kept for the next solve), SEC torque, residual */
+    cc_point(st, fn, &in->branch[(sigma > 0) ? 0 : 1], sigma, a, &p1);
+    ts = sec_torque(st, in, sec0, p1.w_dps, &taut);
+    ms->a_prev = a;
+    ms->at = p1;
+    ms->branch = sigma;
+    *t_sec = ts;
+    *residual_nm = r_abs(st, r_sub(st, r_mul(st, af, p1.at_nm), ts));
+    return p1.w_dps;
+}
+
+void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms)
+{
+    ms->branch = (ms->a_prev >= in->a_zero) ? 1 : -1;
+    ms->a_prev = r_clamp(ms->a_prev, in->a_lo, in->a_hi);
+    cc_point(st, fn, &in->branch[(ms->branch > 0) ? 0 : 1], ms->branch, ms->a_prev, &ms->at);
 }
