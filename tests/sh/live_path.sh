@@ -26,13 +26,14 @@ for ini in data/trials/recorded/*.log.ini; do
             --pred-out "$D/$b-$mode.pred" --events "$D/$b-$mode.ev"
         "$CHECKER" accuracy "$D/$b-$mode.pred" >"$D/$b-$mode.acc"
         echo "  $b $mode: $(tr '\n' ' ' <"$D/$b-$mode.acc")"
-        if awk -v m="$(val min_pred_n "$D/$b-$mode.acc")" 'BEGIN { exit !(m >= 0) }'; then
+        # an empty value (rig-check wrote nothing) must not read as 0
+        if awk -v m="$(val min_pred_n "$D/$b-$mode.acc")" 'BEGIN { exit !(m != "" && m >= 0) }'; then
             pass "$b ($mode): no negative PredFz (min $(val min_pred_n "$D/$b-$mode.acc") N)"
         else fail "$b ($mode): PredFz down to $(val min_pred_n "$D/$b-$mode.acc") N"; fi
     done
     A=$D/$b-ramps.acc
     if awk -v r="$(val rms_pct "$A")" -v e="$(val peak_err_pct "$A")" -v t="$(val peak_dt_ms "$A")" \
-        'BEGIN { if (e < 0) e = -e; if (t < 0) t = -t; exit !(r <= 2.0 && e <= 1.0 && t <= 1) }'; then
+        'BEGIN { if (r == "" || e == "" || t == "") exit 1; if (e < 0) e = -e; if (t < 0) t = -t; exit !(r <= 2.0 && e <= 1.0 && t <= 1) }'; then
         pass "$b: PRED_GRF vs recorded Fz: RMS $(val rms_pct "$A") % of peak, peak $(val peak_err_pct "$A") %, $(val peak_dt_ms "$A") ms"
     else fail "$b: RMS $(val rms_pct "$A") %, peak $(val peak_err_pct "$A") %, $(val peak_dt_ms "$A") ms"; fi
     # the contact: the sidecar's touchdown_t_us against the trigger sample's time less the fitted lag

@@ -56,10 +56,18 @@ expect_grep "a saturated peak: said to be saturated" "$T_TMP/out" "^peak Fz:  1[
 # every line from sample 300 on stamped 10 s earlier
 awk '{ if ($1 ~ /^\(/) { t = substr($1, 2, 17) + 0; if (t >= 1700000000.3) t -= 10; $1 = sprintf("(%.6f)", t) } print }' \
     "$R" >"$D/back.log"
+# judged against the same replay of the unaltered log (the stored trials are regenerated
+# when the model changes: no number of theirs is written here)
+"$LANDING" replay "$R" >"$D/orig.out" 2>/dev/null
 expect_status "a 10 s step back: replay reads it" 0 "$LANDING" replay "$D/back.log"
-expect_grep "a 10 s step back: touchdown at 0.504 s, not -9.5 s" "$T_TMP/out" "^touchdown: sample 504 .* at 0.504 s from the first sample"
+td_orig=$(grep '^touchdown:' "$D/orig.out")
+if [ -n "$td_orig" ] && [ "$(grep '^touchdown:' "$T_TMP/out")" = "$td_orig" ] && grep -q ' at 0\.[0-9]* s from the first sample' "$D/orig.out"
+then pass "a 10 s step back: touchdown where it is ($(echo "$td_orig" | cut -d'(' -f1)), not 9.5 s before the first sample"
+else fail "a 10 s step back: touchdown moved" "unaltered: $td_orig" "stepped:   $(grep '^touchdown:' "$T_TMP/out")"; fi
 expect_grep "a 10 s step back: reported" "$T_TMP/err" "timestamp jump: .*stepped -10.000"
-expect_grep "a 10 s step back: peak Fz where it is" "$T_TMP/out" "^peak Fz:  6808.1 N at \+43.0 ms"
+pk_orig=$(grep '^peak Fz:' "$D/orig.out")
+if [ -n "$pk_orig" ] && [ "$(grep '^peak Fz:' "$T_TMP/out")" = "$pk_orig" ]; then pass "a 10 s step back: peak Fz where it is ($pk_orig)"
+else fail "a 10 s step back: peak Fz moved" "unaltered: $pk_orig" "stepped:   $(grep '^peak Fz:' "$T_TMP/out")"; fi
 
 # ---- timed replay of a far-future stamp (item 4), a directory (item 10) --------------------
 awk 'NR == 1000 { print "(9999999999.000000) synthetic 300#0100" } { print }' "$R" >"$D/far.log"
