@@ -69,6 +69,25 @@ pk_orig=$(grep '^peak Fz:' "$D/orig.out")
 if [ -n "$pk_orig" ] && [ "$(grep '^peak Fz:' "$T_TMP/out")" = "$pk_orig" ]; then pass "a 10 s step back: peak Fz where it is ($pk_orig)"
 else fail "a 10 s step back: peak Fz moved" "unaltered: $pk_orig" "stepped:   $(grep '^peak Fz:' "$T_TMP/out")"; fi
 
+# ---- the same on a plate-only log (issue 16's merge into the same assembler) --------------
+# EMG frames removed: a bad stamp and a seq restart still cost no sample
+grep -v ' [^ ]* 11[01]#' "$R" >"$D/po.log"
+"$LANDING" replay "$D/po.log" >"$D/po.out" 2>/dev/null
+awk '$3 ~ /^100#/ && ++n == 431 { t = substr($1, 2, 17) + 100; $1 = sprintf("(%.6f)", t) } { print }' "$D/po.log" >"$D/po-stamp.log"
+awk '$3 ~ /^10[01]#/ { k = int((substr($1, 2, 17) - 1700000000) * 1000 + 0.5);
+         s = sprintf("%02X", k < 420 ? (k + 152) % 256 : (k - 420) % 256); $3 = substr($3, 1, 16) s substr($3, 19) }
+     { print }' "$D/po.log" >"$D/po-restart.log"
+for c in stamp restart; do
+    "$LANDING" replay "$D/po-$c.log" >"$D/po-$c.out" 2>"$D/po-$c.err"
+    if [ -n "$(grep '^samples:' "$D/po.out")" ] && grep -q '^samples:  [0-9]* ([0-9]* complete, 0 incomplete); 0 missing' "$D/po.out" &&
+        [ "$(grep '^samples:' "$D/po-$c.out")" = "$(grep '^samples:' "$D/po.out")" ] &&
+        [ "$(grep '^peak Fz:' "$D/po-$c.out")" = "$(grep '^peak Fz:' "$D/po.out")" ]; then
+        pass "plate-only, $c: the samples and the peak of the unaltered log ($(grep '^samples:' "$D/po.out" | cut -d';' -f1))"
+    else fail "plate-only, $c: samples or peak changed" "$(grep '^samples:' "$D/po.out")" "$(grep '^samples:' "$D/po-$c.out")"; fi
+done
+expect_grep "plate-only, stamp: reported at its line" "$D/po-stamp.err" "po-stamp.log:[0-9]+: timestamp jump: frame 0x100 seq 174 sample 430"
+expect_grep "plate-only, restart: reported and re-synchronised" "$D/po-restart.err" "seq restart: .*seq went from 59 to 0 .*this is sample 572"
+
 # ---- timed replay of a far-future stamp (item 4), a directory (item 10) --------------------
 awk 'NR == 1000 { print "(9999999999.000000) synthetic 300#0100" } { print }' "$R" >"$D/far.log"
 start=$(date +%s)
