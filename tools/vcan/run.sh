@@ -87,7 +87,7 @@ if [ "${VCAN_PREPARE_ONLY:-0}" != 1 ] && "$GUEST" probe 2>/dev/null && ip link a
     [ -x "$GUEST-asan" ] && cp "$GUEST-asan" "$work/vcan-guest-asan"
     cp "$TRIAL" "$work/trial.log"
     cp "$here/scenarios.sh" "$work/"
-    (cd "$work" && sh ./scenarios.sh vcanhal0 "$work"; echo "VCAN-EXIT $?") 2>&1 | tee "$V/host.log"
+    (cd "$work" && VCAN_HOST=1 sh ./scenarios.sh vcanhal0 "$work"; echo "VCAN-EXIT $?") 2>&1 | tee "$V/host.log"
     ip link del vcanhal0 2>/dev/null
     rm -rf "$work"
     summarise "$V/host.log"

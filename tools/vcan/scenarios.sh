@@ -11,7 +11,10 @@ rc=0
 asan_steps=0
 [ -x ./vcan-guest-asan ] && asan_steps=5
 # the runner checks that this many summaries arrive
-echo "VCAN-PLAN $((7 + asan_steps))"
+# clockstep steps the wall clock: only in the qemu guest, never on a host (run.sh sets VCAN_HOST)
+clock_steps=1
+[ "${VCAN_HOST:-0}" = 1 ] && clock_steps=0
+echo "VCAN-PLAN $((7 + clock_steps + asan_steps))"
 step() {
     echo "VCAN-STEP $*"
     ./vcan-guest "$@" || rc=1
@@ -28,6 +31,9 @@ step replay "$iface" trial.log fast "$tmp/recorded-fast.log"
 step candump "$iface" "$tmp/sent.log" 2000
 step errors "$iface"
 step link "$iface"
+# it steps the guest's wall clock (+5 s, then -10 s): after the steps that keep a pace
+if [ "$clock_steps" -eq 1 ]; then step clockstep "$iface"
+else echo "vcan: clockstep skipped on a host (it would step this machine's wall clock)"; fi
 if [ "$asan_steps" -gt 0 ]; then
     # the SocketCAN backend itself under ASan + UBSan (a dynamic build with its runtimes)
     export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1

@@ -16,6 +16,8 @@
  *   vcan-guest errors IFACE               unknown id, wrong DLC, RTR, error frame,
  *                                         CAN FD and 29-bit frames from cansend
  *   vcan-guest link IFACE                 interface down/up and deleted/re-created
+ *   vcan-guest clockstep IFACE            the wall clock stepped +5 s and -10 s while
+ *                                         receiving: samples judged on CLOCK_MONOTONIC
  *
  * Each command prints check.h's "ok"/"FAIL" lines and one "N passed, N
  * failed" summary. It drives can-utils and busybox `ip` as child
@@ -706,6 +708,146 @@ static int cmd_link(const char *iface)
     return test_summary("vcan-link");
 }
 
+/* ---- a step of the wall clock while receiving (issue 15 item 1) ------------ */
+
+/* Samples of the clock-step run: the kernel's stamp (CLOCK_REALTIME, the
+ * log's time) and the time the HAL judged the sample by (mono_us). */
+#define STEP_SAMPLES 600
+static int64_t step_t_us[STEP_SAMPLES];
+static int64_t step_judged_us[STEP_SAMPLES];
+static int step_n;
+static int step_out_of_order;
+
+static void on_step_sample(void *ctx, const rig_processed *p)
+{
+    (void)ctx;
+    if (step_n < STEP_SAMPLES) {
+        if (p->sample->index != step_n) {
+            step_out_of_order++;
+        }
+        step_t_us[step_n] = p->sample->t_us;
+        step_judged_us[step_n] = p->sample->mono_us;
+        step_n++;
+    }
+}
+
+/* CLOCK_REALTIME stepped by delta_us, as NTP (or an operator's `date -s`) steps it */
+static int step_wall_clock(int64_t delta_us)
+{
+    struct timespec ts;
+    int64_t us;
+    if (clock_gettime(CLOCK_REALTIME, &ts) != 0) {
+        return -1;
+    }
+    us = (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000 + delta_us;
+    ts.tv_sec = (time_t)(us / 1000000);
+    ts.tv_nsec = (long)(us % 1000000) * 1000;
+    return clock_settime(CLOCK_REALTIME, &ts);
+}
+
+/* one sample's four frames, as a node sends them (seq in byte 6, a loaded plate) */
+static int send_sample(hal_can *tx, unsigned seq)
+{
+    static const uint32_t ids[4] = { RIG_ID_FP_FORCE, RIG_ID_FP_MOMENT, RIG_ID_EMG_A, RIG_ID_EMG_B };
+    int p;
+    for (p = 0; p < 4; ++p) {
+        hal_can_frame f;
+        memset(&f, 0, sizeof f);
+        f.id = ids[p];
+        f.len = 8;
+        f.data[4] = 0x40;
+        f.data[6] = (uint8_t)seq;
+        if (hal_can_send(tx, &f) != 0) {
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* receive until `frames` sensor frames are in (or timeout_ms) */
+static void receive_until(hal_can *rx, rig_input *ri, uint64_t frames, int timeout_ms)
+{
+    int64_t t0 = clock_mono_us() / 1000;
+    while (ri->assembly.stats.frames < frames && clock_mono_us() / 1000 - t0 < timeout_ms) {
+        hal_can_wait(rx, 5);
+        rig_input_poll(ri, 1 << 16);
+    }
+}
+
+/* The largest step between consecutive samples' times, in ms (signed: the
+ * one of largest magnitude). */
+static double largest_step_ms(const int64_t *t_us, int n)
+{
+    double worst = 0.0;
+    int i;
+    for (i = 1; i < n; ++i) {
+        double d = (double)(t_us[i] - t_us[i - 1]) / 1000.0;
+        if ((d < 0 ? -d : d) > (worst < 0 ? -worst : worst)) {
+            worst = d;
+        }
+    }
+    return worst;
+}
+
+/* A sender at about 1 kHz; between samples 199 and 200 the wall clock is
+ * stepped +5 s, between 399 and 400 -10 s, each with nothing in flight (a
+ * frame stamped before a step and read after it is judged with the new
+ * offset: hal/README.md). Before issue 15 the HAL judged the kernel's
+ * CLOCK_REALTIME stamp: the +5 s step made ~5000 missing samples and
+ * aborted a landing; the -10 s step went unreported. */
+static int cmd_clockstep(const char *iface)
+{
+    hal_can *tx = NULL;
+    hal_can *rx = NULL;
+    static rig_input ri;
+    int k;
+    int stepped = 0;
+    double wall_ms;
+    double judged_ms;
+    TEST_CASE("clockstep: HAL sockets open");
+    CHECK(hal_socketcan_open(&tx, iface, NULL) == 0);
+    CHECK(hal_socketcan_open(&rx, iface, NULL) == 0);
+    if (tx == NULL || rx == NULL) {
+        return test_summary("vcan-clockstep");
+    }
+    CHECK(rig_input_init(&ri, rx, NULL, NULL, iface, 10, hal_issue_print_file, stdout, on_step_sample, NULL) == 0);
+    step_n = 0;
+    step_out_of_order = 0;
+    for (k = 0; k < STEP_SAMPLES; ++k) {
+        if (k == 200 || k == 400) {
+            receive_until(rx, &ri, (uint64_t)k * 4, 5000);
+            stepped += step_wall_clock(k == 200 ? 5000000 : -10000000) == 0;
+        }
+        if (send_sample(tx, (unsigned)(k % 256)) != 0) {
+            break;
+        }
+        sleep_ms(1);
+        rig_input_poll(&ri, 1 << 16);
+    }
+    receive_until(rx, &ri, (uint64_t)STEP_SAMPLES * 4, 5000);
+    rig_input_finish(&ri);
+    wall_ms = largest_step_ms(step_t_us, step_n);
+    judged_ms = largest_step_ms(step_judged_us, step_n);
+    printf("  %d samples (%llu missing, %llu time jumps, %llu steps back, %llu restarts, %llu stalls); largest step "
+           "between samples: kernel stamp %+.1f ms, judged time %+.1f ms\n",
+           step_n, (unsigned long long)ri.assembly.stats.missing, (unsigned long long)ri.issues.events[HAL_ISSUE_TIME_JUMP],
+           (unsigned long long)ri.issues.events[HAL_ISSUE_TIME_BACKWARDS],
+           (unsigned long long)ri.issues.events[HAL_ISSUE_SEQ_RESTART], (unsigned long long)ri.assembly.stats.stalls,
+           wall_ms, judged_ms);
+    TEST_CASE("clockstep: the wall clock stepped +5 s and -10 s, and the kernel's stamps show it");
+    CHECK(stepped == 2);
+    CHECK(step_n >= 401 && step_t_us[200] - step_t_us[199] > 4000000 && step_t_us[400] - step_t_us[399] < -9000000);
+    TEST_CASE("clockstep: every sample in order and complete, none missing, no restart; judged on the monotonic "
+              "clock (no step of a second or more between samples)");
+    CHECK(step_n == STEP_SAMPLES && step_out_of_order == 0 && ri.assembly.stats.complete == STEP_SAMPLES);
+    CHECK(ri.assembly.stats.missing == 0 && ri.issues.events[HAL_ISSUE_SEQ_RESTART] == 0);
+    /* a sender stall in the loaded emulator is < 1 s (up to 185 ms measured, docs/PLATFORM.md) */
+    CHECK_MSG(judged_ms > -1000.0 && judged_ms < 1000.0, "judged time stepped %+.1f ms", judged_ms);
+    hal_can_close(tx);
+    hal_can_close(rx);
+    return test_summary("vcan-clockstep");
+}
+
 int main(int argc, char **argv)
 {
     (void)check_rand_uniform;
@@ -736,7 +878,10 @@ int main(int argc, char **argv)
     if (argc == 3 && strcmp(argv[1], "link") == 0) {
         return cmd_link(argv[2]);
     }
+    if (argc == 3 && strcmp(argv[1], "clockstep") == 0) {
+        return cmd_clockstep(argv[2]);
+    }
     fprintf(stderr, "usage: vcan-guest probe | roundtrip IFACE N | burst IFACE N | replay IFACE LOG timed|fast RECORD [RCVBUF [SPEED]] |\n"
-                    "       candump IFACE OUT N | errors IFACE | link IFACE\n");
+                    "       candump IFACE OUT N | errors IFACE | link IFACE | clockstep IFACE\n");
     return 2;
 }
