@@ -74,4 +74,9 @@ else fail "--record: steps back and sent frames outside the log's time: $(cat "$
 expect_status "a log ending in a landing" 0 "$LANDING" rig --offline data/trials/recorded/handspring.log \
     --profile handspring-ramps --events "$D/end.ev"
 expect_grep "a log ending in a landing: the landing gets its line" "$D/end.ev" "landing 1 ended with the input after 97 samples"
+# ---- a directory as the profile (item 10: it said "out of memory") -----------------------
+expect_status "a directory as the profile: exit 1" 1 "$LANDING" rig --offline data/trials/recorded/handspring.log --profile /tmp
+expect_grep "a directory as the profile: named as one" "$T_TMP/err" "^/tmp: error: is a directory, not a data file"
+if grep -q "out of memory" "$T_TMP/err"; then fail "a directory as the profile: 'out of memory'"
+else pass "a directory as the profile: not 'out of memory'"; fi
 finish
