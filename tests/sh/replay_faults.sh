@@ -18,7 +18,10 @@ expect_grep "--csv on a full disk: named" "$T_TMP/err" "/dev/full: write error"
 # SIGTERM while a timed replay is reading (0.6 s of log): the summary, whole CSV rows
 "$LANDING" replay "$R" --timed --csv "$D/term.csv" >"$D/term.out" 2>"$D/term.err" &
 pid=$!
-sleep 0.3
+# the signal once rows are written (the handlers are set before the first row; a fixed
+# 0.3 s could fall before that on a loaded machine): at most 10 s
+i=0
+while [ "$(cat "$D/term.csv" 2>/dev/null | wc -l)" -lt 2 ] && [ $i -lt 200 ]; do sleep 0.05; i=$((i + 1)); done
 kill -TERM $pid
 wait $pid
 rc=$?
