@@ -731,15 +731,12 @@ static void on_step_sample(void *ctx, const rig_processed *p)
     }
 }
 
-/* CLOCK_REALTIME stepped by delta_us, as NTP (or an operator's `date -s`) steps it */
+/* CLOCK_REALTIME stepped by delta_us, as NTP (or an operator's `date -s`) steps it
+ * (read through hal/clock.h; setting it is this test's alone) */
 static int step_wall_clock(int64_t delta_us)
 {
     struct timespec ts;
-    int64_t us;
-    if (clock_gettime(CLOCK_REALTIME, &ts) != 0) {
-        return -1;
-    }
-    us = (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000 + delta_us;
+    int64_t us = clock_real_us() + delta_us;
     ts.tv_sec = (time_t)(us / 1000000);
     ts.tv_nsec = (long)(us % 1000000) * 1000;
     return clock_settime(CLOCK_REALTIME, &ts);
