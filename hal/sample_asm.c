@@ -373,6 +373,20 @@ static void report_change(sample_asm *sa, const sample_held *h, seq_decision d, 
     }
 }
 
+/* Whether the frames held after the first came as a burst: the samples they
+ * span arrived in less than a quarter of their periods (a sender catching up
+ * after a stall; a node back from a silence sends at its own pace). */
+static int held_burst(const sample_asm *sa)
+{
+    const sample_held *first = &sa->held[1];
+    const sample_held *last = &sa->held[sa->n_held - 1];
+    int64_t span_samples = last->v.a_index - first->v.a_index;
+    if (sa->n_held < 3 || first->v.t_us == 0 || last->v.t_us == 0 || span_samples < 1) {
+        return 0;
+    }
+    return (last->v.t_us - first->v.t_us) * 4 < span_samples * sa->tl.period_us;
+}
+
 /* A frame of a later sample agreed with the held ones: the timeline changed at the first. */
 static void confirm(sample_asm *sa)
 {
@@ -380,6 +394,13 @@ static void confirm(sample_asm *sa)
     int n = sa->n_held;
     int i;
     seq_decision d = seq_decide(&sa->tl, &sa->held[0].v, &index);
+    if (d == SEQ_OUTAGE && sa->held[0].v.a_step >= 0 && sa->held[0].v.a_step <= SEQ_TOL_PERIODS && held_burst(sa)) {
+        /* seq went on and the frames after it catch up in a burst: the sender
+         * stalled (measured in the vcan guest: ~256 periods mid-sample), it did
+         * not lose 256 samples whose seq happens to agree modulo 256 */
+        d = SEQ_TIME_STEP;
+        index = sa->held[0].v.a_index;
+    }
     sa->n_held = 0;
     report_change(sa, &sa->held[0], d, index);
     if (d == SEQ_RESTARTED) {

@@ -396,6 +396,48 @@ static void test_seq_faults(void)
     CHECK(n_got == 260 && ri.assembly.stats.missing == 40 && ri.assembly.stats.duplicates == 1 && accounted());
 }
 
+/* Found in make test's vcan run (2 CPU hogs): canplayer stalled ~256 sample
+ * periods between the EMG_A and EMG_B frames of one sample, then caught up
+ * in a burst; seq agrees modulo 256, and that was taken for a 256-sample
+ * outage: 255 missing, every later sample 256 too late. */
+static void test_stall_of_a_wrap(void)
+{
+    int k;
+    int p;
+    TEST_CASE("a 256 ms sender stall mid-sample, then the burst that catches up: taken by seq "
+              "(600 continuous, none missing), not a 256-sample outage");
+    setup();
+    for (k = 0; k < 600; ++k) {
+        for (p = 0; p < 4; ++p) {
+            int64_t t = T0_US + k * 1000 + p * 120;
+            if (k == 300 && p == 3) {
+                t += 256000;
+            } else if (k > 300) {
+                int64_t burst = T0_US + 300 * 1000 + 256000 + (k - 300) * 20 + p * 5;
+                t = burst > t ? burst : t;
+            }
+            inject(ids[p], (unsigned)(k % 256), t);
+        }
+    }
+    run();
+    CHECK(continuous(0, 600) && ri.assembly.stats.missing == 0 && accounted());
+    CHECK(ev(HAL_ISSUE_SEQ_GAP) == 0 && ev(HAL_ISSUE_SEQ_RESTART) == 0);
+
+    TEST_CASE("a node silent for 256 samples that resumes at its pace (seq agreeing modulo 256): "
+              "still a 256-sample gap");
+    setup();
+    for (k = 0; k < 600; ++k) {
+        if (k >= 300 && k < 556) {
+            continue;
+        }
+        sample((unsigned)(k % 256), T0_US + k * 1000);
+    }
+    run();
+    CHECK_MSG(n_got == 344 && got_index[300] == 556 && ri.assembly.stats.missing == 256 && accounted(),
+              "%d samples, [300] = %lld, %llu missing", n_got, n_got > 300 ? (long long)got_index[300] : -1LL,
+              (unsigned long long)ri.assembly.stats.missing);
+}
+
 int main(void)
 {
     (void)check_rand_uniform;
@@ -404,6 +446,7 @@ int main(void)
     test_clock_steps();
     test_restarts();
     test_seq_faults();
+    test_stall_of_a_wrap();
     hal_can_close(can);
     return test_summary("test_hal_timeline");
 }
