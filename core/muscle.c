@@ -80,11 +80,41 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
  * data-dependent cost a step would otherwise have (tests/target/README.md,
  * "Deterministic time"). g / -1 can neither overflow nor divide by zero, so
  * no flag is set and the result is exactly that of the branching form. */
-static real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)
+#if defined(__GNUC__)
+#define MUSCLE_INLINE static inline __attribute__((always_inline))
+#else
+#define MUSCLE_INLINE static inline
+#endif
+
+MUSCLE_INLINE real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)
 {
     int newton = (dg < R_ZERO);
     real_t q = r_div(st, g, newton ? dg : RC(-1.0));
     return newton ? r_sub(st, a, q) : mid;
+}
+
+/* One step of the safeguarded Newton solve of a function that decreases
+ * through its root, shared by a(omega) (diff_activation_iters) and the CC
+ * solve: g = G(a) narrows the bracket [lo, hi] to the side that holds the
+ * root (g = 0: a is the root, the bracket closes on it); the next iterate
+ * is Newton's where it stays inside, else the bracket's midpoint. Q32.32
+ * throughout; the one division is newton_or_mid's (never by zero, flags as
+ * r_div). */
+MUSCLE_INLINE real_t bracketed_step(num_status *st, real_t a, real_t g, real_t dg, real_t *lo, real_t *hi)
+{
+    real_t mid;
+    real_t next;
+    if (g > R_ZERO) {
+        *lo = a; /* the root is above a */
+    } else if (g < R_ZERO) {
+        *hi = a;
+    } else {
+        *lo = a; /* exact root: stay */
+        *hi = a;
+    }
+    mid = r_mul(st, r_add(st, *lo, *hi), RC(0.5));
+    next = newton_or_mid(st, a, g, dg, mid);
+    return ((next >= *lo) && (next <= *hi)) ? next : mid;
 }
 
 /* a(ω) as the root of g(a) = u (1-a)(a-amin) - m (a - amid), u = ω - ω1:
@@ -102,20 +132,7 @@ static real_t diff_activation_iters(num_status *st, const gm_ninep *fn, real_t w
         real_t g = r_sub(st, r_mul(st, u, r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin))),
                          r_mul(st, fn->m_dps, r_sub(st, a, fn->amid)));
         real_t dg = r_sub(st, r_mul(st, u, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, a, 2))), fn->m_dps);
-        real_t next;
-        real_t mid;
-        /* g decreases through the root: g > 0 means the root is above a */
-        if (g > R_ZERO) {
-            lo = a;
-        } else if (g < R_ZERO) {
-            hi = a;
-        } else {
-            lo = a; /* exact root: stay */
-            hi = a;
-        }
-        mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-        next = newton_or_mid(st, a, g, dg, mid);
-        a = ((next >= lo) && (next <= hi)) ? next : mid;
+        a = bracketed_step(st, a, g, dg, &lo, &hi);
     }
     return a;
 }
@@ -160,12 +177,6 @@ void muscle_cc_branch_of(num_status *st, const gm_ninep *fn, int32_t sigma, gm_c
     br->k1_dps = conc ? r_add(st, fn->wc_dps, fn->w1_dps) : r_sub(st, fn->we_dps, fn->w1_dps);
     br->msig_dps = conc ? fn->m_dps : r_neg(st, fn->m_dps);
 }
-
-#if defined(__GNUC__)
-#define MUSCLE_INLINE static inline __attribute__((always_inline))
-#else
-#define MUSCLE_INLINE static inline
-#endif
 
 MUSCLE_INLINE void cc_point(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, int32_t sigma, real_t a,
                             gm_cc_point *out)
@@ -218,8 +229,6 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
     real_t a;
     real_t g;
     real_t dg;
-    real_t mid;
-    real_t next;
     real_t ts;
     int taut;
     gm_cc_point p0;
@@ -246,17 +255,7 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
     ts = sec_torque(st, in, sec0, p0.w_dps, &taut);
     g = r_sub(st, r_mul(st, af, p0.at_nm), ts);
     dg = r_sub(st, r_mul(st, af, p0.dat_nm), taut ? r_mul(st, in->sec_r_nms_per_deg, p0.dw_dps) : R_ZERO);
-    if (g > R_ZERO) {
-        lo = a; /* G decreases with a: the root is above */
-    } else if (g < R_ZERO) {
-        hi = a;
-    } else {
-        lo = a; /* exact root: stay */
-        hi = a;
-    }
-    mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
-    next = newton_or_mid(st, a, g, dg, mid);
-    a = ((next >= lo) && (next <= hi)) ? next : mid;
+    a = bracketed_step(st, a, g, dg, &lo, &hi); /* G decreases with a */
     /* the answer: its point (kept for the next solve), SEC torque, residual */
     cc_point(st, fn, &in->branch[(sigma > 0) ? 0 : 1], sigma, a, &p1);
     ts = sec_torque(st, in, sec0, p1.w_dps, &taut);
