@@ -16,7 +16,8 @@
 #   3. one definition of each shared helper: the OS clock is read only in
 #      hal/clock.c, decimal numbers are read only in host/model/numtext.c,
 #      the rig loop options are defaulted only in host/cli/rig_opts.c, a
-#      uniform series is interpolated only in host/model/series.c;
+#      uniform series is interpolated only in host/model/series.c; the
+#      muscle solves' safeguarded Newton bracket is written once;
 #   4. no reference to notes outside the repository (docs/ holds them).
 # Ends with "layers: N passed, N failed"; exits 1 on any failure.
 set -u
@@ -190,6 +191,22 @@ one_place "decimal numbers (strtod)" '\bstrto(d|f|ld)[[:space:]]*\(' host/model/
 one_place "whole numbers of options (strtol)" '\bstrto(l|ll|ul|ull|imax|umax)[[:space:]]*\(|\bato(i|l|ll|f)[[:space:]]*\(' \
     host/model/numtext.c host
 one_place "rig loop option defaults" 'forecast_mode = -1' host/cli/rig_opts.c host
+# one_use WHAT REGEX HOME DIRS...: REGEX matches exactly one line, in HOME
+one_use() {
+    what=$1; re=$2; home=$3; shift 3
+    hits=$(cd "$ROOT" && grep -rnE "$re" --include='*.c' --include='*.h' "$@" 2>/dev/null |
+           grep -vE '^[^:]+:[0-9]+:[[:space:]]*(/?\*|//)')
+    n=$(printf '%s' "$hits" | grep -c .)
+    if [ "$n" -eq 1 ] && echo "$hits" | grep -q "^$home:"; then
+        ok "$what: one use ($home)"
+    else
+        bad "$what: exactly one use in $home expected, found $n:"
+        echo "$hits" | sed 's/^/    /'
+    fi
+}
+# the safeguarded Newton step of the muscle solves (bracket, midpoint,
+# Newton inside it): core/muscle.c's bracketed_step, used by both solves
+one_use "safeguarded Newton bracket" '\? next : mid' core/muscle.c core
 one_place "uniform-series interpolation" '\[[a-z]+\] \+ [a-z]+ \* \([a-z]+\[[a-z]+ \+ 1\] - [a-z]+\[[a-z]+\]\)' \
     host/model/series.c host hal
 

@@ -50,6 +50,13 @@ expect_status "a second clock reader and a second strtod fail" 1 sh tools/layers
 expect_grep "... the clock reader named" "$T_TMP/out" 'host/opt/progress\.c:[0-9]+:.*clock_gettime'
 expect_grep "... the number parser named" "$T_TMP/out" 'host/cli/cmd_bench\.c:[0-9]+:.*strtod'
 
+# planted second copy of the Newton bracket in the core
+copy_tree
+printf 'static int b(int next, int lo, int hi, int mid) { return ((next >= lo) && (next <= hi)) ? next : mid; }\n' \
+    >>"$T_TMP/tree/core/linsolve.c"
+expect_status "a second safeguarded Newton bracket in the core fails" 1 sh tools/layers.sh --root "$T_TMP/tree" --no-symbols
+expect_grep "... naming it" "$T_TMP/out" 'core/linsolve\.c:[0-9]+:.*next : mid'
+
 # planted wrong-way symbol: libmodel.a taking a function of the CLI
 mkdir -p "$T_TMP/lib"
 cp "$BUILD"/lib/lib*.a "$T_TMP/lib/"
