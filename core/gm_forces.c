@@ -303,13 +303,133 @@ static void book_reanchor(num_status *st, const gm_model *m, gm_work *w, int32_t
     w->reanchor_j = r_add(st, w->reanchor_j, r_mul(st, m->contact[c].horiz_share, de));
 }
 
-void gm_force_contact(const gm_model *m, gm_data *d)
+#if defined(__GNUC__)
+#define CONTACT_STEP static inline __attribute__((always_inline))
+#else
+#define CONTACT_STEP static inline
+#endif
+
+/* The vertical force of contact point c at (pos, vel): its column's top
+ * spring compressed by z (how far the point is below the top layer's
+ * surface, y = -u_top), plus the dense-foam floor past the bottoming onset
+ * (a 0.20 m mat cannot compress further than its thickness: the column
+ * then pushes back like the floor beneath it). Sets work.bottom_force and
+ * d->in_contact; returns fv, and z, zd for the bookkeeping. */
+CONTACT_STEP real_t contact_vertical(const gm_model *m, gm_data *d, int32_t c, const gm_vec *pos, const gm_vec *vel,
+                                     real_t *z_out, real_t *zd_out)
+{
+    num_status *st = &d->num;
+    int32_t n = m->mat.n_springs;
+    real_t u_top = (n > 1) ? d->mat[c].disp_m[n - 2] : R_ZERO;
+    real_t ud_top = (n > 1) ? d->mat[c].vel_mps[n - 2] : R_ZERO;
+    real_t z = r_sub(st, r_neg(st, pos->y), u_top);
+    real_t zd = r_sub(st, r_neg(st, vel->y), ud_top);
+    /* (= mat_spring_force unless a series element is modelled, gm_extra.h) */
+    real_t fv = m->on.contact ? gm_series_contact_force(st, &m->extra.series[c], &m->mat_col[c].spring[n - 1], z, zd)
+                              : R_ZERO;
+    real_t past = r_max(r_sub(st, r_neg(st, pos->y), m->bottom_onset_m), R_ZERO);
+    real_t fb = r_mul(st, m->drv.bottom_k[c], past);
+    fv = m->on.contact ? r_add(st, fv, fb) : R_ZERO;
+    d->work.bottom_force[c] = m->on.contact ? fb : R_ZERO;
+    d->in_contact[c] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
+    *z_out = z;
+    *zd_out = zd;
+    return fv;
+}
+
+/* The horizontal force of contact point c: the mat's horizontal element
+ * stretched from the point's anchor, held at the friction limit mu fv (the
+ * point then slides: at stage 0 the anchor is pulled in by the same ratio).
+ * At stage 0 an unloaded point drags its anchor along, so it touches down
+ * with zero horizontal deformation; the anchor then stays fixed through the
+ * step's stages, and the energy its move takes from the element is booked
+ * (book_reanchor). */
+CONTACT_STEP real_t contact_horizontal(const gm_model *m, gm_data *d, int32_t c, const gm_vec *pos, const gm_vec *vel,
+                                       real_t fv)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    real_t x_before = r_sub(st, pos->x, d->anchor_x_m[c]);
+    real_t fh;
+    real_t limit;
+    real_t afh;
+    int slip;
+    if (d->stage == 0 && !d->in_contact[c]) {
+        d->anchor_x_m[c] = pos->x;
+    }
+    /* evaluated whether or not the point touches, so the step's cost
+     * does not depend on the contact state */
+    fh = r_mul(st, m->contact[c].horiz_share, mat_horiz_force(st, &m->mat_h, r_sub(st, pos->x, d->anchor_x_m[c]), vel->x));
+    fh = d->in_contact[c] ? fh : R_ZERO;
+    limit = r_mul(st, m->friction_coeff, fv);
+    afh = r_abs(st, fh);
+    slip = (afh > limit);
+    fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
+    if (d->stage == 0) {
+        /* the anchor moves at stage 0 only, so the ratio is needed there only
+         * (work.slip_ratio: stage 0's) */
+        real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
+        real_t xrel = r_sub(st, pos->x, d->anchor_x_m[c]);
+        w->slip_ratio[c] = slip ? ratio : R_ONE;
+        if (slip) {
+            d->anchor_x_m[c] = r_sub(st, pos->x, r_mul(st, xrel, ratio));
+            d->flags |= GM_F_SLIP;
+        }
+        book_reanchor(st, m, w, c, x_before, r_sub(st, pos->x, d->anchor_x_m[c]));
+    }
+    return fh;
+}
+
+/* The column's springs below the top one (each layer on the one below it)
+ * and the passive power of their dampers and clamps, -(f - k z+) zd; the top
+ * spring carries fv less what the dense foam passes straight to the floor. */
+CONTACT_STEP void column_springs(const gm_model *m, gm_data *d, int32_t c, real_t fv)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
+    const mat_vert *col = &m->mat_col[c];
+    int32_t top = m->mat.n_springs - 1;
+    real_t below = R_ZERO;
+    real_t below_v = R_ZERO;
+    int32_t i;
+    LM_UNROLL
+    for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
+        if ((i < top) && (i < MAT_MAX_MASSES)) { /* (top <= MAT_MAX_MASSES; the second test tells the compiler) */
+            real_t zd_i = r_sub(st, d->mat[c].vel_mps[i], below_v);
+            real_t f_el = r_mul(st, col->spring[i].stiffness_n_per_m, r_max(r_sub(st, d->mat[c].disp_m[i], below), R_ZERO));
+            w->layer_z[c][i] = r_sub(st, d->mat[c].disp_m[i], below);
+            w->spring_force[c][i] = mat_spring_force(st, &col->spring[i], w->layer_z[c][i], zd_i);
+            w->power_passive_w = r_sub(st, w->power_passive_w, r_mul(st, r_sub(st, w->spring_force[c][i], f_el), zd_i));
+            below = d->mat[c].disp_m[i];
+            below_v = d->mat[c].vel_mps[i];
+        } else {
+            w->layer_z[c][i] = R_ZERO; /* the top spring: contact_z */
+            w->spring_force[c][i] = (i == top) ? r_sub(st, fv, w->bottom_force[c]) : R_ZERO;
+        }
+    }
+}
+
+/* the layers: pushed down by the spring above, up by the one below
+ * (mat_vert_layer_accel with the masses' reciprocals) */
+CONTACT_STEP void layer_accels(const gm_model *m, gm_data *d, int32_t c)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     int32_t n = m->mat.n_springs;
-    int32_t top = n - 1;           /* the spring under the foot */
     int32_t i;
+    LM_UNROLL
+    for (i = 0; i < MAT_MAX_MASSES; ++i) {
+        w->layer_acc[c][i] = (i < n - 1) ? r_add(st, r_mul(st, r_sub(st, w->spring_force[c][i + 1], w->spring_force[c][i]),
+                                                           m->drv.inv_layer_mass[c][i]),
+                                                 m->gravity_mps2)
+                                         : R_ZERO;
+    }
+}
+
+void gm_force_contact(const gm_model *m, gm_data *d)
+{
+    num_status *st = &d->num;
+    gm_work *w = &d->work;
     int32_t c;
     if (d->stage == 0) {
         w->reanchor_j = R_ZERO;
@@ -317,10 +437,6 @@ void gm_force_contact(const gm_model *m, gm_data *d)
     LM_UNROLL
     for (c = 0; c < GM_NC; ++c) {
         const gm_contact_params *cp = &m->contact[c];
-        const mat_vert *col = &m->mat_col[c];
-        real_t x_before;
-        real_t u_top = (n > 1) ? d->mat[c].disp_m[n - 2] : R_ZERO;
-        real_t ud_top = (n > 1) ? d->mat[c].vel_mps[n - 2] : R_ZERO;
         gm_vec pos;
         gm_vec vel;
         gm_vec arm;
@@ -328,59 +444,9 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         real_t zd;
         real_t fv;
         real_t fh;
-        real_t limit;
-        real_t afh;
         gm_point_world(st, m, d, cp->body, &cp->at, &pos, &vel, &arm);
-        /* compression of the column's top spring: how far the point is
-         * below its top layer's surface (y = -u_top) */
-        z = r_sub(st, r_neg(st, pos.y), u_top);
-        zd = r_sub(st, r_neg(st, vel.y), ud_top);
-        /* (= mat_spring_force unless a series element is modelled, gm_extra.h) */
-        fv = m->on.contact ? gm_series_contact_force(st, &m->extra.series[c], &col->spring[top], z, zd) : R_ZERO;
-        {
-            /* a 0.20 m mat cannot compress further than its thickness: past
-             * the onset the foam is fully dense and the column pushes back
-             * on the point like the floor beneath it */
-            real_t past = r_max(r_sub(st, r_neg(st, pos.y), m->bottom_onset_m), R_ZERO);
-            real_t fb = r_mul(st, m->drv.bottom_k[c], past);
-            fv = m->on.contact ? r_add(st, fv, fb) : R_ZERO;
-            w->bottom_force[c] = m->on.contact ? fb : R_ZERO;
-        }
-        d->in_contact[c] = (m->on.contact && (z > R_ZERO)) ? 1 : 0;
-        x_before = r_sub(st, pos.x, d->anchor_x_m[c]);
-        /* at the start of a step (stage 0) an unloaded point drags its
-         * anchor along, so it touches down with zero horizontal deformation;
-         * the anchor then stays fixed through the step's stages */
-        if (d->stage == 0 && !d->in_contact[c]) {
-            d->anchor_x_m[c] = pos.x;
-        }
-        /* evaluated whether or not the point touches, so the step's cost
-         * does not depend on the contact state */
-        fh = r_mul(st, cp->horiz_share, mat_horiz_force(st, &m->mat_h, r_sub(st, pos.x, d->anchor_x_m[c]), vel.x));
-        fh = d->in_contact[c] ? fh : R_ZERO;
-        /* the foot sticks unless |Fh| exceeds μ Fv; then the force is held
-         * at the limit and (at stage 0) the anchor is pulled in by the
-         * same ratio: the point slides */
-        limit = r_mul(st, m->friction_coeff, fv);
-        afh = r_abs(st, fh);
-        {
-            int slip = (afh > limit);
-            fh = slip ? ((fh < R_ZERO) ? r_neg(st, limit) : limit) : fh;
-            if (d->stage == 0) {
-                /* the anchor moves at stage 0 only, so the ratio is needed there only
-                 * (work.slip_ratio: stage 0's) */
-                real_t ratio = r_div(st, limit, r_max(afh, RC(1e-6)));
-                real_t xrel = r_sub(st, pos.x, d->anchor_x_m[c]);
-                w->slip_ratio[c] = slip ? ratio : R_ONE;
-                if (slip) {
-                    d->anchor_x_m[c] = r_sub(st, pos.x, r_mul(st, xrel, ratio));
-                    d->flags |= GM_F_SLIP;
-                }
-            }
-        }
-        if (d->stage == 0) {
-            book_reanchor(st, m, w, c, x_before, r_sub(st, pos.x, d->anchor_x_m[c]));
-        }
+        fv = contact_vertical(m, d, c, &pos, &vel, &z, &zd);
+        fh = contact_horizontal(m, d, c, &pos, &vel, fv);
         w->power_passive_w = r_add(st, w->power_passive_w,
                                    contact_power(st, m, c, fh, r_sub(st, pos.x, d->anchor_x_m[c]), vel.x,
                                                  r_sub(st, fv, w->bottom_force[c]), z, zd));
@@ -390,38 +456,7 @@ void gm_force_contact(const gm_model *m, gm_data *d)
         w->contact_xrel[c] = d->in_contact[c] ? r_sub(st, pos.x, d->anchor_x_m[c]) : R_ZERO;
         w->contact_force[c] = v2(fh, fv);
         gm_apply_point_force(st, m, d, cp->body, arm, w->contact_force[c]);
-        /* the column's springs below the top one, and its layers */
-        {
-            real_t below = R_ZERO;
-            real_t below_v = R_ZERO;
-            LM_UNROLL
-            for (i = 0; i < MAT_MAX_SPRINGS; ++i) {
-                if ((i < top) && (i < MAT_MAX_MASSES)) { /* (top <= MAT_MAX_MASSES; the second test tells the compiler) */
-                    real_t zd_i = r_sub(st, d->mat[c].vel_mps[i], below_v);
-                    real_t f_el = r_mul(st, col->spring[i].stiffness_n_per_m, r_max(r_sub(st, d->mat[c].disp_m[i], below), R_ZERO));
-                    w->layer_z[c][i] = r_sub(st, d->mat[c].disp_m[i], below);
-                    w->spring_force[c][i] = mat_spring_force(st, &col->spring[i], w->layer_z[c][i], zd_i);
-                    /* its damper and clamp: −(f − k z⁺) ż */
-                    w->power_passive_w = r_sub(st, w->power_passive_w,
-                                               r_mul(st, r_sub(st, w->spring_force[c][i], f_el), zd_i));
-                    below = d->mat[c].disp_m[i];
-                    below_v = d->mat[c].vel_mps[i];
-                } else {
-                    w->layer_z[c][i] = R_ZERO; /* the top spring: contact_z */
-                    /* the top spring carries fv less what the dense foam
-                     * passes straight to the floor */
-                    w->spring_force[c][i] = (i == top) ? r_sub(st, fv, w->bottom_force[c]) : R_ZERO;
-                }
-            }
-        }
-        /* the layers: pushed down by the spring above, up by the one below
-         * (mat_vert_layer_accel with the masses' reciprocals) */
-        LM_UNROLL
-        for (i = 0; i < MAT_MAX_MASSES; ++i) {
-            w->layer_acc[c][i] = (i < n - 1) ? r_add(st, r_mul(st, r_sub(st, w->spring_force[c][i + 1], w->spring_force[c][i]),
-                                                               m->drv.inv_layer_mass[c][i]),
-                                                     m->gravity_mps2)
-                                             : R_ZERO;
-        }
+        column_springs(m, d, c, fv);
+        layer_accels(m, d, c);
     }
 }
