@@ -24,7 +24,7 @@ static void help(void)
            "                        [--window S] [--fit-base KNOB,...] [--materiality K]\n"
            "                        [--rounds N] [--threads N] [--no-heldout]\n"
            "       landing diagnose --self-test [--independent] [--full] [--format md|csv] [--cases N]\n"
-           "                        [--threads N] [--only TEXT] [--keep DIR]\n"
+           "                        [--threads N] [--only TEXT] [--keep DIR] [--progress]\n"
            "       landing diagnose --list | --effect-sizes\n\n"
            "Compares the base model with recorded trials (candump -l logs with their LOG.ini\n"
            "sidecars), says where and how they disagree, fits every candidate effect of the\n"
@@ -49,6 +49,8 @@ static void help(void)
            "  --keep DIR        self-test: keep the synthesised trials and each case's report in DIR\n"
            "  --only TEXT       self-test and --effect-sizes --independent: only the rows whose name\n"
            "                    contains TEXT\n"
+           "  --progress        self-test: a line on stderr as each case ends (its verdict, what was\n"
+           "                    named, the gaps), every row's first case first\n"
            "  --opensim DIR     also write, per trial, the measured ground reaction and the base and\n"
            "                    extended models' landings as OpenSim .mot files and CSV (docs/OPENSIM.md)\n\n"
            "A trial without EMG frames (force plate only) is read as complete; the EMG comparison\n"
@@ -108,7 +110,7 @@ typedef struct diag_cli {
     const char *logs[DIAG_MAX_TRIALS];
     int n_logs;
     const char *base_path, *out_dir, *keep_dir, *only, *opensim_dir;
-    int csv, self_test, independent, sizes, full, cases;
+    int csv, self_test, independent, sizes, full, cases, progress;
     double window;
     diag_options o;
 } diag_cli;
@@ -143,6 +145,7 @@ static int parse_one(int opt, const char *arg, diag_cli *c)
     case 'c': return cli_arg_int("diagnose", "--cases", arg, 1, 1000, &c->cases);
     case 'K': c->keep_dir = arg; return CLI_OK;
     case 'O': c->only = arg; return CLI_OK;
+    case 'P': c->progress = 1; return CLI_OK;
     case 'l': list_effects(); return -1;
     case 'Z': c->sizes = 1; return CLI_OK;
     case 'h': help(); return -1;
@@ -163,6 +166,7 @@ static int parse_args(int argc, char **argv, diag_cli *c)
         { "format", required_argument, NULL, 'f' },    { "cases", required_argument, NULL, 'c' },
         { "list", no_argument, NULL, 'l' },            { "keep", required_argument, NULL, 'K' },
         { "only", required_argument, NULL, 'O' },      { "effect-sizes", no_argument, NULL, 'Z' },
+        { "progress", no_argument, NULL, 'P' },
         { "help", no_argument, NULL, 'h' },            { NULL, 0, NULL, 0 } };
     int opt;
     memset(c, 0, sizeof *c);
@@ -196,6 +200,7 @@ static int run_self_test(const diag_cli *c)
     so.threads = c->o.threads;
     so.keep_dir = c->keep_dir;
     so.only = c->only;
+    so.progress = c->progress;
     so.diag = c->o;
     return diag_selftest_run(&so, stdout) == 0 ? CLI_OK : CLI_FAIL;
 }

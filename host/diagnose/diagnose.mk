@@ -7,6 +7,7 @@
 #                            independent generator, host/diagnose/alt.h, one case each;
 #                            make test runs it): build/diag/selftest-independent.{md,csv}
 #   make diag-selftest-independent-full  10 cases a form: build/diag/selftest-independent-full.{md,csv}
+#                            (both full targets: a line a finished case in build/diag/*.progress)
 #   make diag-sizes          each effect's size against the noise floor over its
 #                            self-test range: build/diag/effect-sizes.md
 #   make diag-sizes-independent  the same for the generator's forms:
@@ -30,7 +31,8 @@ diag-selftest: all
 
 diag-selftest-full: all
 	@mkdir -p $(DIAG_DIR)
-	nice $(BUILD)/landing diagnose --self-test --full --threads $(DIAG_THREADS) > $(DIAG_DIR)/selftest-full.md; \
+	nice $(BUILD)/landing diagnose --self-test --full --threads $(DIAG_THREADS) --progress \
+	    > $(DIAG_DIR)/selftest-full.md 2> $(DIAG_DIR)/selftest-full.progress; \
 	    rc=$$?; sed -n '1,/^$$/p' $(DIAG_DIR)/selftest-full.md > $(DIAG_DIR)/selftest-full.csv; \
 	    cat $(DIAG_DIR)/selftest-full.md; exit $$rc
 
@@ -43,8 +45,8 @@ diag-selftest-independent: all
 
 diag-selftest-independent-full: all
 	@mkdir -p $(DIAG_DIR)
-	nice $(BUILD)/landing diagnose --self-test --independent --full --threads $(DIAG_THREADS) \
-	    > $(DIAG_DIR)/selftest-independent-full.md; \
+	nice $(BUILD)/landing diagnose --self-test --independent --full --threads $(DIAG_THREADS) --progress \
+	    > $(DIAG_DIR)/selftest-independent-full.md 2> $(DIAG_DIR)/selftest-independent-full.progress; \
 	    rc=$$?; sed -n '1,/^$$/p' $(DIAG_DIR)/selftest-independent-full.md > $(DIAG_DIR)/selftest-independent-full.csv; \
 	    cat $(DIAG_DIR)/selftest-independent-full.md; exit $$rc
 

@@ -277,9 +277,26 @@ static const char *work_dir(const diag_selftest_options *o, char *tmp, size_t n)
     return tmp;
 }
 
+/* the order the cases run in: every row's case 0, then every row's case 1, ...
+ * (each case is seeded by its row and index, so the order changes no result) */
+static void interleave(const st_case *cases, int n_cases, int *order)
+{
+    int n = 0;
+    int round;
+    int i;
+    for (round = 0; n < n_cases && round < ST_MAX_CASES; ++round) {
+        for (i = 0; i < n_cases; ++i) {
+            if (cases[i].index == round) {
+                order[n++] = i;
+            }
+        }
+    }
+}
+
 int diag_selftest_run(const diag_selftest_options *o, FILE *out)
 {
     static st_row rows[ST_MAX_ROWS];
+    static int order[ST_MAX_CASES];
     st_case *cases = calloc(ST_MAX_CASES, sizeof *cases);
     st_tally t;
     st_job job;
@@ -299,12 +316,18 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
     job.dir = dir;
     job.rows = rows;
     job.cases = cases;
+    job.order = order;
+    job.n_cases = n_cases;
+    job.done = 0;
+    interleave(cases, n_cases, order);
     if (!o->csv) {
         fprintf(stderr, "diagnose --self-test%s: %d cases of %d trials each, %d rows, in %s\n",
                 o->independent ? " --independent" : "", n_cases, ST_TRIALS, n_rows, dir);
     }
     t0_s = clock_mono_s();
+    pthread_mutex_init(&job.done_lock, NULL);
     diag_parallel(st_run_case, &job, n_cases, o->threads);
+    pthread_mutex_destroy(&job.done_lock);
     seconds = clock_mono_s() - t0_s;
     memset(&t, 0, sizeof t);
     print_table(out, rows, n_rows, cases, n_cases, &t);

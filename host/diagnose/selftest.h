@@ -44,6 +44,8 @@ typedef struct diag_selftest_options {
     int threads;          /* cases run in parallel (0: online processors) */
     const char *keep_dir; /* keep the synthesised trials and reports here (NULL: temporary, removed) */
     const char *only;     /* run only rows whose name contains this (NULL: all) */
+    int progress;         /* 1: a line on stderr as each case ends (a long matrix stopped early
+                             still leaves its finished cases) */
     diag_options diag;    /* the diagnosis's options (threads forced to 1 per case) */
 } diag_selftest_options;
 

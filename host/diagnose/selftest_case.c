@@ -260,9 +260,35 @@ static void classify(const st_row *r, st_case *c)
     }
 }
 
-void st_run_case(void *vjob, int index)
+/* one line as a case ends: enough to tally a matrix that was stopped early */
+static void print_progress(st_job *job, const st_row *r, const st_case *c)
+{
+    static const char *const vname[V_COUNT] = { "correct", "other", "nothing", "undecided", "error" };
+    char line[512];
+    int n = 0;
+    int done;
+    int k;
+    pthread_mutex_lock(&job->done_lock);
+    done = ++job->done;
+    pthread_mutex_unlock(&job->done_lock);
+    n += snprintf(line + n, sizeof line - (size_t)n, "case %d/%d: %s #%d: %s; named", done, job->n_cases, r->name,
+                  c->index, vname[c->verdict]);
+    for (k = 0; k < c->n_named && n < (int)sizeof line - 80; ++k) {
+        n += snprintf(line + n, sizeof line - (size_t)n, " %s", c->named[k]);
+    }
+    n += snprintf(line + n, sizeof line - (size_t)n, "%s; undecided", c->n_named ? "" : " nothing");
+    for (k = 0; k < c->n_undecided && n < (int)sizeof line - 80; ++k) {
+        n += snprintf(line + n, sizeof line - (size_t)n, "%s%s", k ? " or " : " ", c->undecided[k]);
+    }
+    snprintf(line + n, sizeof line - (size_t)n, "%s; gap %.2f -> %.2f %%; floor %.2f %%; %.1f s\n",
+             c->n_undecided ? "" : " -", c->gap_before, c->gap_after, c->floor, c->seconds);
+    fputs(line, stderr);
+}
+
+void st_run_case(void *vjob, int task)
 {
     st_job *job = vjob;
+    int index = job->order[task];
     st_case *c = &job->cases[index];
     const st_row *r = &job->rows[c->row];
     st_work *w = calloc(1, sizeof *w);
@@ -294,4 +320,7 @@ void st_run_case(void *vjob, int index)
     c->seconds = clock_mono_s() - t0_s;
     classify(r, c);
     free(w);
+    if (job->o->progress) {
+        print_progress(job, r, c);
+    }
 }

@@ -6,6 +6,8 @@
 #ifndef LM_DIAGNOSE_SELFTEST_INT_H
 #define LM_DIAGNOSE_SELFTEST_INT_H
 
+#include <pthread.h>
+
 #include "alt.h"
 #include "selftest.h"
 
@@ -68,6 +70,11 @@ typedef struct st_job {
     const char *dir;
     const st_row *rows;
     st_case *cases;
+    const int *order;     /* task k runs case order[k]: every row's first case, then every
+                             row's second, ... (a matrix stopped early covers every row) */
+    int n_cases;
+    int done;             /* cases finished (under done_lock) */
+    pthread_mutex_t done_lock;
 } st_job;
 
 /* selftest_rows.c: the rows of the matrix; returns their number */
