@@ -177,6 +177,32 @@ static int write_gap_chart(const char *path, diag_trial *trials, int n_trials, c
     return (fclose(f) == 0 && rc == 0) ? 0 : -1;
 }
 
+/* how each plate was zeroed: a log that starts shortly before the impact
+ * has fewer quiet samples than the window, and the offset says how many
+ * it averaged (the impact never enters it: hal/forceplate.h) */
+static void report_zero(FILE *out, diag_trial *trials, int n_trials)
+{
+    int short_logs = 0;
+    int i;
+    for (i = 0; i < n_trials; ++i) {
+        short_logs += trials[i].data->zero_used < trials[i].data->zero_window;
+    }
+    if (short_logs == 0) {
+        fprintf(out, "Plate zero: the mean of the full %d-sample window ending %d samples before the trigger, in "
+                     "every trial.\n\n",
+                trials[0].data->zero_window, trials[0].data->zero_pretrigger);
+        return;
+    }
+    fprintf(out, "Plate zero: the mean of the quiet samples before the trigger (the window adapts to the data "
+                 "there is):");
+    for (i = 0; i < n_trials; ++i) {
+        const trial_data *d = trials[i].data;
+        fprintf(out, "%s %s %d of %d samples ending %d before it", i ? ";" : "", d->name, d->zero_used, d->zero_window,
+                d->zero_pretrigger);
+    }
+    fprintf(out, ".\n\n");
+}
+
 static void report_base(FILE *out, const diag_options *o, diag_trial *trials, int n_trials, const model_spec *spec)
 {
     int i;
@@ -196,6 +222,7 @@ static void report_base(FILE *out, const diag_options *o, diag_trial *trials, in
         fprintf(out, "%s`%s`", i ? ", " : "", trials[i].data->log_path);
     }
     fprintf(out, ".\n\n");
+    report_zero(out, trials, n_trials);
     if (b->kind == EFFECT_LANDING) {
         fprintf(out, "Base model: the gymnast-mat landing (each trial with the gymnast and activations of the skill "
                      "its sidecar names, Appendix K), actuator model %d, wobbling masses %s",

@@ -225,6 +225,9 @@ int trial_read(const char *log_path, trial_data *t, char *err, size_t err_size)
                  ri->plate.cfg.zero_min, ri->plate.cfg.pretrigger);
         r = -1;
     }
+    t->zero_used = ri->plate.zero_used;
+    t->zero_window = ri->plate.cfg.zero_window;
+    t->zero_pretrigger = ri->plate.cfg.pretrigger;
     t->conditions = hal_issues_total(&ri->issues);
     t->samples_missing = (long)ri->assembly.stats.missing;
     free(ri);

@@ -58,6 +58,10 @@ typedef struct trial_data {
     int plate_touched_down;
     long samples_total, samples_incomplete, samples_saturated, samples_missing;
     long samples_with_emg;                 /* 0: a plate-only recording (the EMG comparison is skipped) */
+    int zero_used;                         /* samples the plate's offset averaged (hal/forceplate.h: fewer
+                                              than zero_window when the log starts shortly before impact) */
+    int zero_window, zero_pretrigger;      /* the zero window asked for, and the samples it ends before
+                                              the trigger */
     unsigned long long conditions;         /* HAL conditions counted */
 } trial_data;
 

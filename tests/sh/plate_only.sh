@@ -4,6 +4,8 @@
 #   - a log with only 200 quiet samples before the impact: the zero window
 #     adapts (and says how many samples it used), the impact stays out of
 #     the offset, touchdown and peak come out right;
+#   - diagnose on such logs: says how many samples the zero used, finds
+#     nothing in effect-free ones, names and sizes an effect hidden in them;
 #   - too little quiet data: replay, rig --offline and diagnose stop with an
 #     error naming the window.
 # Made from SYNTHETIC landing and drop logs (landing synth), cut to 200 ms
@@ -68,6 +70,12 @@ for k in drop land; do
     else fail "$k: against awk" "awk: seq $1 peak $2; replay: seq $td_cut peak $pk_cut"; fi
     expect_status "$k: diagnose runs on the plate-only log" 0 "$LANDING" diagnose --trial "$L" --threads 2
     cp "$T_TMP/out" "$D/$k.diag.md"
+    # the same count replay printed: the offset's samples, fewer than the 200 of the window
+    n0=$(sed -n 's/^plate: .*(mean of \([0-9]*\) samples ending.*/\1/p' "$D/$k.cut.out")
+    expect_grep "$k: diagnose says how many samples the plate zero used (replay's $n0 of 200)" "$D/$k.diag.md" \
+        "^Plate zero: .*${k}200.log ${n0:-none} of 200 samples ending 100 before it"
+    expect_grep "$k: diagnose finds nothing missing on the effect-free plate-only log" "$D/$k.diag.md" \
+        '^Nothing is missing beyond noise'
 done
 expect_grep "landing: diagnose says the EMG comparison is skipped" "$D/land.diag.md" \
     '^EMG: no recording carries EMG frames \(plate only\): the EMG comparison is skipped'
@@ -81,6 +89,25 @@ expect_status "landing: rig --offline, EMG-driven profile: runs" 0 \
     "$LANDING" rig --offline "$D/land200.log" --profile handspring-emg --events "$D/ev2.log"
 expect_grep "landing: rig, EMG profile: says the recording has no EMG for it" "$D/ev2.log" \
     'no EMG in this sample \(a plate-only recording\?\)'
+
+# a hidden effect in plate-only logs with 200 samples before impact: named and sized as in a full
+# recording (the landing's EMG evidence is absent, the plate's forces carry the effect)
+for v in 4.30 5.25 6.50; do
+    "$LANDING" synth --out "$D/dm$v.log" --drop model.1 --v-down $v --seed 11 --effect mat_mass=3 >/dev/null 2>&1
+    cut_log "$D/dm$v.log" 200 "$D/dm${v}c.log"
+done
+expect_status "drops with 3 kg of mat mass hidden, plate only, 200 ms: diagnose" 0 "$LANDING" diagnose \
+    --trial "$D/dm4.30c.log" --trial "$D/dm5.25c.log" --trial "$D/dm6.50c.log" --threads 2
+m=$(sed -n 's/^| \*\*mat_mass\*\* | added_mass_kg = \([0-9.]*\) .*ADDED.*/\1/p' "$T_TMP/out")
+if [ -n "$m" ] && awk -v m="$m" 'BEGIN { exit !(m > 2.7 && m < 3.3) }'; then pass "  ... mat_mass named, $m kg (hidden 3)"
+else fail "  ... mat_mass named and sized within 10 %" "got '$m'"; fi
+"$LANDING" synth --out "$D/ls.log" --trial handspring --seed 5 --effect strength:ankle=0.55 >/dev/null 2>&1
+cut_log "$D/ls.log" 200 "$D/lsc.log"
+expect_status "a landing with ankle strength x0.55 hidden, plate only, 200 ms: diagnose" 0 \
+    "$LANDING" diagnose --trial "$D/lsc.log" --threads 2
+f=$(sed -n 's/^- \*\*strength error at one joint\*\*: ankle plantar-flexor strength x\([0-9.]*\) .*/\1/p' "$T_TMP/out")
+if [ -n "$f" ] && awk -v f="$f" 'BEGIN { exit !(f > 0.5 && f < 0.6) }'; then pass "  ... strength:ankle named, x$f (hidden 0.55)"
+else fail "  ... strength:ankle named and sized within 10 %" "got '$f'"; fi
 
 # too little quiet data: 50 samples before the impact (the window needs 20 + the 100 pretrigger)
 cut_log "$D/drop.log" 50 "$D/drop50.log"
