@@ -62,6 +62,23 @@ t_p=$(sed -n 's/^touchdown_t_us = \([0-9]*\) .*/\1/p' "$D/v.log.ini")
 if [ $((t_c - t_p)) -eq 4000 ]; then pass "  ... by 4000 us (trial 0 of a drifting clock: half the offset)"; else
     fail "  ... stated touchdown moved" "by $((t_c - t_p)) us"; fi
 
+# --- --progress: a line a finished case, every row's first case first ---------
+nice "$LANDING" diagnose --self-test --independent --only drop:plate_gain --cases 2 --progress --threads 1 \
+    >"$D/pg.md" 2>"$D/pg.err"
+n=$(grep -c '^case [0-9]*/4: ' "$D/pg.err")
+if [ "$n" -eq 4 ]; then pass "--progress: one line a case (4)"; else fail "--progress: one line a case" "got $n"; fi
+# the cases are seeded by row and index, so the order only decides what a stopped run leaves;
+# on one thread it is every row's case 0, then every row's case 1
+order=$(sed -n 's/^case [0-9]*\/4: drop:plate_gain@\([a-z_]*\) #\([0-9]\):.*/\1\2/p' "$D/pg.err" | tr '\n' ' ')
+if [ "$order" = "fz_channel0 load_dependent0 fz_channel1 load_dependent1 " ]; then
+    pass "  ... every row's first case first"; else fail "  ... every row's first case first" "got '$order'"; fi
+for row in drop:plate_gain@fz_channel drop:plate_gain@load_dependent; do
+    ok_p=$(grep -c "^case [0-9]*/4: $row #[0-9]*: correct;" "$D/pg.err")
+    ok_t=$(sed -n "s/^$row,2,\([0-9]*\),.*/\1/p" "$D/pg.md")
+    if [ "$ok_p" = "$ok_t" ]; then pass "  ... $row: the lines' verdicts are the table's ($ok_t correct)"; else
+        fail "  ... $row: lines and table agree" "lines $ok_p, table '$ok_t'"; fi
+done
+
 # --- the reduced alternate-form matrix ----------------------------------------
 expect_status "diagnose --effect-sizes --independent runs" 0 \
     nice "$LANDING" diagnose --effect-sizes --independent --only drop:mat_mass --threads 2
