@@ -73,6 +73,8 @@ expect_status "diagnose --effect-sizes runs" 0 "$LANDING" diagnose --effect-size
 expect_status "diagnose --self-test (reduced matrix, one case per row) meets the acceptance criteria" 0 \
     nice "$LANDING" diagnose --self-test --cases 1 --threads 2
 cp "$T_TMP/out" "$D/selftest.md"
+# kept beside the test logs: the own-form matrix this run measured
+mkdir -p "$BUILD/test-logs" && cp "$D/selftest.md" "$BUILD/test-logs/diag-matrix.md"
 if [ "$(head -n 1 "$D/selftest.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
     pass "self-test header is exact"; else fail "self-test header" "got: $(head -n 1 "$D/selftest.md")"; fi
 for row in none mat_mass mat_layer shock_delay horiz_nonlin wobble tendon strength:ankle strength:knee heel_pad \

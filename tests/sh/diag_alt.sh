@@ -85,6 +85,8 @@ expect_status "diagnose --effect-sizes --independent runs" 0 \
 expect_grep "  ... with the sizes of a drop form" "$T_TMP/out" '^\| mat_mass@foam_split \| drop \| 4 \|'
 nice "$LANDING" diagnose --self-test --independent --cases 1 --threads 2 >"$D/ind.md" 2>"$D/ind.err"
 rc=$?
+# kept beside the test logs: the matrix this run measured (its cases and confusion matrix)
+mkdir -p "$BUILD/test-logs" && cp "$D/ind.md" "$BUILD/test-logs/diag_alt-matrix.md"
 if [ "$(head -n 1 "$D/ind.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
     pass "independent self-test: the header (today's and 'undecided')"; else fail "independent self-test header" "got: $(head -n 1 "$D/ind.md")"; fi
 for row in plate_lowpass@butter4_causal shock_delay@dispersive mat_mass@foam_split strength:ankle@angle_curve \
