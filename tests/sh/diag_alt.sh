@@ -89,9 +89,11 @@ rc=$?
 mkdir -p "$BUILD/test-logs" && cp "$D/ind.md" "$BUILD/test-logs/diag_alt-matrix.md"
 if [ "$(head -n 1 "$D/ind.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
     pass "independent self-test: the header (today's and 'undecided')"; else fail "independent self-test header" "got: $(head -n 1 "$D/ind.md")"; fi
-for row in plate_lowpass@butter4_causal shock_delay@dispersive mat_mass@foam_split strength:ankle@angle_curve \
-    td_velocity:vertical@camera_scale plate_gain@fz_channel none drop:mat_layer@kelvin_voigt drop:none; do
-    if grep -q "^$row,1," "$D/ind.md"; then pass "  ... row $row"; else fail "  ... row $row"; fi
+# one case a row, but two for the landings' effect-free row (selftest_rows.c: 2 x the cases a row)
+for row in plate_lowpass@butter4_causal,1 shock_delay@dispersive,1 mat_mass@foam_split,1 strength:ankle@angle_curve,1 \
+    td_velocity:vertical@camera_scale,1 plate_gain@fz_channel,1 none,2 none:kinematic_error,1 \
+    drop:mat_layer@kelvin_voigt,1 drop:none,1; do
+    if grep -q "^$row," "$D/ind.md"; then pass "  ... row ${row%,*} (${row##*,} case(s))"; else fail "  ... row $row"; fi
 done
 expect_grep "  ... the confusion matrix" "$D/ind.md" '^\| hidden \\ named \|'
 grep -E '^(- |Run time)' "$D/ind.md" | sed 's/^/    /'
