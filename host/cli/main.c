@@ -1,7 +1,6 @@
 /*
  * main.c — `landing`, the host harness: dispatches to subcommands.
  */
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -21,17 +20,6 @@ static const cli_command commands[] = {
     { "synth", cmd_synth, "write a SYNTHETIC recorded trial from the model with chosen effects hidden" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
-
-int cli_usage_error(const char *cmd, const char *fmt, ...)
-{
-    va_list ap;
-    fprintf(stderr, "landing %s: ", cmd);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "\n(see 'landing %s --help')\n", cmd);
-    return CLI_USAGE;
-}
 
 static void usage(FILE *out)
 {

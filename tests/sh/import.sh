@@ -6,13 +6,18 @@
 #     one-column file, plate 1 alone; the countermovement and squat jumps cropped to their
 #     flight phase (they start with the person standing on the plate);
 #   - the c3d.org sample suite (tests/data/c3d): all six Intel/DEC/SGI integer/real
-#     variants of one trial give the same analog values; the TYPE-2 and TYPE-4 plate
+#     variants of one trial give the same analog values and markers, and each the values an
+#     independent reader (tests/sh/import/c3d_read.py) finds in it; the TYPE-2 and TYPE-4 plate
 #     computations give the outputs the sample's own spreadsheet (TYPE-4.XLS, read with
 #     python3-xlrd) states, through a C3D written by an independent writer; the sample
-#     plates' vertical force against a computation in awk of the raw counts;
+#     plates' vertical force against a computation in awk of their channels, and those
+#     channels against the independent reader;
 #   - truncated and corrupted C3D files: a clear error with the byte offset, exit 1, no crash;
 #   - text input: CRLF, comma, tab, OpenSim .mot with two plates (summed or chosen),
-#     a bad number reported at file:line:column.
+#     a bad number reported at file:line:column, an OpenSim header whose row or column count
+#     is not the file's refused at its line;
+#   - diagnose on an imported trial (a stored trial's plate through an OpenSim .mot) with its
+#     sidecar completed: the stored trial's gaps and verdict.
 . tests/sh/lib.inc
 D=$T_TMP
 PY=/usr/bin/python3
@@ -75,14 +80,22 @@ for j in CMJ SJ; do
         END { for (i = 0; i < n && fz[i] > 25; i++); off = i
               for (; i < n && fz[i] < 25; i++); td = i
               m = -1; for (k = td; k < n && k < td + 1000; k++) if (fz[k] > m) { m = fz[k]; ip = k }
-              printf "%d %d %d %.3f\n", off, td, ip, m }' "$R/Dual-$j-Fz.txt")
-    off=$1; td=$2; ip=$3
+              for (k = off + 20; k < td; k++) { b += fz[k]; nb++ } b /= nb   # the flight: the unloaded plate
+              for (k = n - 500; k < n; k++) w += fz[k]; w /= 500           # standing after the landing
+              printf "%d %d %d %.4f %.4f\n", off, td, ip, m - b, (m - b) / w }' "$R/Dual-$j-Fz.txt")
+    off=$1; td=$2; ip=$3; a_pk=$4; a_bw=$5
     start=$(awk -v o="$off" 'BEGIN { printf "%.3f", (o + 20) / 1000 }')
     expect_status "$j: import cropped to the flight (--start ${start} s: take-off at sample $off + 20)" 0 \
         "$LANDING" import "$R/Dual-$j-Fz.txt" --rate 1000 --start "$start" --out "$D/$j.log"
     expect_status "$j: replay" 0 "$LANDING" replay "$D/$j.log"
     got=$(sed -n 's/^touchdown: sample \([0-9]*\) .*/\1/p' "$T_TMP/out")
     gt=$(sed -n 's/^peak Fz: .* at +\([0-9.]*\) ms from touchdown/\1/p' "$T_TMP/out")
+    r_pk=$(sed -n 's/^peak Fz: *\([0-9.]*\) N = .*/\1/p' "$T_TMP/out")
+    r_bw=$(sed -n 's/^peak Fz: .* = \([0-9.]*\) BW .*/\1/p' "$T_TMP/out")
+    if awk -v a="$r_pk" -v b="$a_pk" -v c="$r_bw" -v d="$a_bw" 'BEGIN { e = (a - b) / b; f = (c - d) / d
+            exit !(a > 0 && c > 0 && e < 0.005 && e > -0.005 && f < 0.005 && f > -0.005) }'
+    then pass "$j: peak $r_pk N = $r_bw BW (replay) vs $a_pk N = $a_bw BW (awk: above the flight's mean, over the last 0.5 s standing): within 0.5 %"
+    else fail "$j: peak" "replay '$r_pk' N '$r_bw' BW, awk '$a_pk' N '$a_bw' BW"; fi
     if [ -n "$got" ] && [ $((got + off + 20)) -eq "$td" ] && awk -v t="$gt" -v d=$((ip - td)) 'BEGIN { exit !(t - d <= 1 && d - t <= 1) }'
     then pass "$j: landing touchdown at file sample $td and peak at +$gt ms, as awk finds them"
     else fail "$j: touchdown/peak" "replay: td $got (+$off+20) peak +$gt ms; awk: td $td peak +$((ip - td)) ms"; fi
@@ -95,14 +108,32 @@ for v in pi pr vi vr si sr; do
 done
 expect_grep "Eb015vr: read as DEC float" "$D/e_vr.out" 'C3D, DEC, float data, 26 points at 50 Hz, 16 analog channels at 200 Hz'
 expect_grep "Eb015si: read as SGI integer" "$D/e_si.out" 'C3D, SGI/MIPS, 16-bit integer data'
+CMP=tests/sh/import/csv_cmp.awk
 for v in pr vi vr si sr; do
-    res=$(awk -F, 'NR == FNR { for (i = 1; i <= NF; i++) a[FNR, i] = $i; n = FNR; next }
-        { for (i = 1; i <= NF; i++) { d = $i - a[FNR, i]; if (d < 0) d = -d; m = ($i < 0 ? -$i : $i)
-              if (FNR > 1 && d > 1e-7 * m + 1e-9) bad++; if (FNR > 1 && d > md) md = d } rows++ }
-        END { printf "%d %d %g %d", rows, n, md, bad }' "$D/a_pi.csv" "$D/a_$v.csv")
-    set -- $res
-    if [ "$1" -eq "$2" ] && [ "$1" -gt 1000 ] && [ "$4" -eq 0 ]; then pass "Eb015$v: every analog value as Eb015pi's ($1 rows x 17 columns, largest difference $3)"
-    else fail "Eb015$v: analog values differ from Eb015pi" "rows $1 vs $2, largest difference $3, $4 over 1e-7 relative"; fi
+    set -- $(awk -v rel=1e-7 -v abs=1e-9 -f $CMP "$D/a_pi.csv" "$D/a_$v.csv")
+    if [ "$1" -eq "$2" ] && [ "$1" -gt 1000 ] && [ "$3" -eq 17 ] && [ "$4" -eq 17 ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v: every analog value as Eb015pi's ($(($1 - 1)) rows x $3 columns, largest difference $5)"
+    else fail "Eb015$v: analog values differ from Eb015pi" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 over 1e-7 relative"; fi
+    # markers: the stored precision is the points file's 6 decimals (5e-7 m) plus float32 (< 1.5e-7 m under 2.5 m)
+    set -- $(awk -v rel=0 -v abs=1e-6 -f $CMP "$D/e_pi.log.points.csv" "$D/e_$v.log.points.csv")
+    if [ "$1" -eq 451 ] && [ "$2" -eq 451 ] && [ "$3" -eq 80 ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v: every marker coordinate as Eb015pi's (450 frames x 26 markers, largest difference $5 m, gaps alike)"
+    else fail "Eb015$v: markers differ from Eb015pi" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-6 m"; fi
+done
+# and each variant against an independent reader (tests/sh/import/c3d_read.py: its own parameter
+# parser, VAX F floats decoded bit by bit): the absolute values, not only their agreement
+for v in pi pr vi vr si sr; do
+    if ! info=$($PY tests/sh/import/c3d_read.py "$C/Eb015$v.c3d" "$D/py_$v.csv" "$D/pyp_$v.csv" 2>&1); then
+        fail "Eb015$v: the independent reader" "$info"; continue; fi
+    # ours prints 9 significant digits (5e-9 relative)
+    set -- $(awk -v rel=1e-8 -v abs=1e-12 -f $CMP "$D/py_$v.csv" "$D/a_$v.csv")
+    if [ "$1" -eq "$2" ] && [ "$1" -eq 1801 ] && [ "$3" -eq "$4" ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v ($info): analog values as the independent reader's ((raw - OFFSET) x SCALE x GEN_SCALE; $(($1 - 1)) rows, largest difference $5)"
+    else fail "Eb015$v: analog values against the independent reader" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-8 relative"; fi
+    set -- $(awk -v rel=0 -v abs=1e-6 -f $CMP "$D/pyp_$v.csv" "$D/e_$v.log.points.csv")
+    if [ "$1" -eq "$2" ] && [ "$1" -eq 451 ] && [ "$3" -eq "$4" ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "Eb015$v: markers as the independent reader's (m, gaps where the residual is negative; largest difference $5 m)"
+    else fail "Eb015$v: markers against the independent reader" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-6 m"; fi
 done
 if cmp -s "$D/e_pi.log" "$D/e_sr.log" && cmp -s "$D/e_pi.log" "$D/e_vi.log"; then pass "Eb015: the rig logs of Intel, DEC and SGI are byte-identical"
 else fail "Eb015: rig logs differ between processors"; fi
@@ -181,6 +212,16 @@ set -- $res
 if awk -v d="$1" -v p="$2" 'BEGIN { exit !(p > 100 && d < 1e-3) }'; then pass "FP1.C3D: Fz = fz1 + fz2 + fz3 + fz4 (difference $1 N, peak $2 N)"
 else fail "FP1.C3D: TYPE 3 Fz" "difference $1, peak $2"; fi
 expect_grep "FP1.C3D: says its ORIGIN gives no sensor offsets" "$T_TMP/out" 'TYPE 3'
+# the channels the plate checks above started from, against the independent reader
+for s in TYPE-2.C3D:s2.analog TYPE-4.C3D:s4.analog FP1.C3D:k.analog; do
+    f=${s%%:*}; ours=$D/${s#*:}
+    if ! info=$($PY tests/sh/import/c3d_read.py "$C/$f" "$D/py_$f.csv" "$D/pyp_$f.csv" 2>&1); then
+        fail "$f: the independent reader" "$info"; continue; fi
+    set -- $(awk -v rel=1e-8 -v abs=1e-12 -f $CMP "$D/py_$f.csv" "$ours")
+    if [ "$1" -eq "$2" ] && [ "$1" -gt 1000 ] && [ "$3" -eq "$4" ] && [ "$6" -eq 0 ] && [ "$7" -eq 1 ]
+    then pass "$f ($info): every analog channel as the independent reader's ($(($1 - 1)) rows x $(($3 - 1)) channels, largest difference $5)"
+    else fail "$f: analog values against the independent reader" "rows $1 vs $2, columns $3 vs $4, largest difference $5, $6 beyond 1e-8 relative"; fi
+done
 
 # --- C3D: truncated and corrupted ----------------------------------------------------------
 bad_case() { # NAME FILE: exit 1, a byte offset in the message, no crash
@@ -262,4 +303,44 @@ else fail "OpenSim .mot: moment" "$row"; fi
 expect_status "OpenSim .mot, --plate 2" 0 "$LANDING" import "$D/loads.mot" --plate 2 --csv "$D/m2.csv"
 if [ "$(sed -n 2p "$D/m2.csv" | cut -d, -f4)" = "300" ]; then pass "OpenSim .mot: plate 2 alone (300 N)"; else fail "--plate 2" "$(sed -n 2p "$D/m2.csv")"; fi
 expect_status "OpenSim .mot, --plate 3: refused" 1 "$LANDING" import "$D/loads.mot" --plate 3 --csv "$D/m3.csv"
+# the header's counts are the file's: a file cut short (the last row lost), a column too many in
+# the header, a count that is not a number: refused at the header's line
+head -n -1 "$D/loads.mot" >"$D/short.mot"
+expect_status "OpenSim .mot cut short (nRows=4, 3 rows): refused" 1 "$LANDING" import "$D/short.mot" --csv "$D/x.csv"
+expect_grep "cut short: at the nRows line, with both counts" "$T_TMP/err" 'short.mot:3: the header says 4 row\(s\), the file has 3 \(cut short, or rows lost\)'
+sed 's/^nColumns=19/nColumns=20/' "$D/loads.mot" >"$D/cols.mot"
+expect_status "OpenSim .mot with nColumns=20 for 19 columns: refused" 1 "$LANDING" import "$D/cols.mot" --csv "$D/x.csv"
+expect_grep "nColumns: at its line" "$T_TMP/err" 'cols.mot:4: the header says 20 column\(s\), the file has 19'
+sed 's/^nRows=4/nRows=four/' "$D/loads.mot" >"$D/nan.mot"
+expect_status "OpenSim .mot with nRows=four: refused" 1 "$LANDING" import "$D/nan.mot" --csv "$D/x.csv"
+expect_grep "nRows=four: at its line" "$T_TMP/err" "nan.mot:3: the header's row or column count is not a whole number"
+# --- diagnose on an imported trial, its sidecar completed ----------------------------------------
+# A stored (SYNTHETIC) trial's plate frames written as an OpenSim external-loads .mot by awk
+# from rig-check's decode (bus y -> vx, z -> vy, x -> vz; moments as torques, p = 0), imported,
+# its sidecar completed with the keys the importer says diagnose needs (copied from the stored
+# trial's own sidecar): diagnose must reach the same verdict and gaps as on the stored trial.
+T=data/trials/recorded/tsukahara.log
+"${BUILD:-build}/tools/rig-check" decode "$T" | awk -F, 'BEGIN { OFS = "\t"; n = 0 }
+    $2 == 256 { fx = $3; fy = $4; fz = $5; have = 1 }
+    $2 == 257 && have { r[n] = sprintf("%.3f\t%s\t%s\t%s\t0\t0\t0\t%.1f\t%.1f\t%.1f", n / 1000, fy, fz, fx, $4, $5, $3); n++; have = 0 }
+    END { print "plate.mot"; print "version=1"; print "nRows=" n; print "nColumns=10"; print "inDegrees=no"; print "endheader"
+          print "time", "ground_force_vx", "ground_force_vy", "ground_force_vz", "ground_force_px", "ground_force_py",
+                "ground_force_pz", "ground_torque_x", "ground_torque_y", "ground_torque_z"
+          for (i = 0; i < n; i++) print r[i] }' >"$D/plate.mot"
+expect_status "a stored trial's plate as a .mot: import" 0 "$LANDING" import "$D/plate.mot" --out "$D/ts.log"
+awk '/^\[recording\]/ { f = 1; next } /^\[/ { f = 0 }
+     f && /^(kind|data_trial|touchdown_t_us|mp_on_plate_y_m|pre_touchdown_s|duration_s|sigma_[a-z_]*) =/' "$T.ini" >>"$D/ts.log.ini"
+sed -n '/^\[touchdown\]/,$p' "$T.ini" >>"$D/ts.log.ini"
+expect_status "diagnose on the imported trial, sidecar completed" 0 "$LANDING" diagnose --trial "$D/ts.log" --threads 2 --out "$D/dgi"
+cp "$T_TMP/out" "$D/dgi.out"
+expect_grep "diagnose: the imported trial has no EMG and says so" "$D/dgi.out" 'no EMG to time against the model'
+expect_status "diagnose on the stored trial" 0 "$LANDING" diagnose --trial "$T" --threads 2 --out "$D/dgo"
+cp "$T_TMP/out" "$D/dgo.out"
+gaps() { sed -n '/^## 3\. Before and after/,/^## /p' "$1" | awk -F'|' 'NF > 5 && $2 !~ /trial|---/ { print $3, $4, $5, $6 }'; }
+verdict() { grep -E '^(Nothing is missing|Missing|Nothing more is added)' "$1" | sed 's/ts\.log\|tsukahara\.log/TRIAL/g'; }
+if [ "$(gaps "$D/dgi.out" | wc -l)" -ge 4 ] && [ "$(gaps "$D/dgi.out")" = "$(gaps "$D/dgo.out")" ] && [ -n "$(verdict "$D/dgo.out")" ] &&
+   [ "$(verdict "$D/dgi.out")" = "$(verdict "$D/dgo.out")" ]
+then pass "diagnose: the imported trial's gaps per channel and verdict are the stored trial's ($(gaps "$D/dgi.out" | tail -1 | tr -s ' '))"
+else fail "diagnose: imported and stored trial differ" "imported: $(gaps "$D/dgi.out" | tr '\n' ';')" "stored: $(gaps "$D/dgo.out" | tr '\n' ';')" \
+    "$(verdict "$D/dgi.out" | head -c 300)" "$(verdict "$D/dgo.out" | head -c 300)"; fi
 finish
