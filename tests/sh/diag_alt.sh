@@ -62,17 +62,38 @@ t_p=$(sed -n 's/^touchdown_t_us = \([0-9]*\) .*/\1/p' "$D/v.log.ini")
 if [ $((t_c - t_p)) -eq 4000 ]; then pass "  ... by 4000 us (trial 0 of a drifting clock: half the offset)"; else
     fail "  ... stated touchdown moved" "by $((t_c - t_p)) us"; fi
 
+# --- --progress: a line a finished case, every row's first case first ---------
+nice "$LANDING" diagnose --self-test --independent --only drop:plate_gain --cases 2 --progress --threads 1 \
+    >"$D/pg.md" 2>"$D/pg.err"
+n=$(grep -c '^case [0-9]*/4: ' "$D/pg.err")
+if [ "$n" -eq 4 ]; then pass "--progress: one line a case (4)"; else fail "--progress: one line a case" "got $n"; fi
+# the cases are seeded by row and index, so the order only decides what a stopped run leaves;
+# on one thread it is every row's case 0, then every row's case 1
+order=$(sed -n 's/^case [0-9]*\/4: drop:plate_gain@\([a-z_]*\) #\([0-9]\):.*/\1\2/p' "$D/pg.err" | tr '\n' ' ')
+if [ "$order" = "fz_channel0 load_dependent0 fz_channel1 load_dependent1 " ]; then
+    pass "  ... every row's first case first"; else fail "  ... every row's first case first" "got '$order'"; fi
+for row in drop:plate_gain@fz_channel drop:plate_gain@load_dependent; do
+    ok_p=$(grep -c "^case [0-9]*/4: $row #[0-9]*: correct;" "$D/pg.err")
+    ok_t=$(sed -n "s/^$row,2,\([0-9]*\),.*/\1/p" "$D/pg.md")
+    if [ "$ok_p" = "$ok_t" ]; then pass "  ... $row: the lines' verdicts are the table's ($ok_t correct)"; else
+        fail "  ... $row: lines and table agree" "lines $ok_p, table '$ok_t'"; fi
+done
+
 # --- the reduced alternate-form matrix ----------------------------------------
 expect_status "diagnose --effect-sizes --independent runs" 0 \
     nice "$LANDING" diagnose --effect-sizes --independent --only drop:mat_mass --threads 2
 expect_grep "  ... with the sizes of a drop form" "$T_TMP/out" '^\| mat_mass@foam_split \| drop \| 4 \|'
 nice "$LANDING" diagnose --self-test --independent --cases 1 --threads 2 >"$D/ind.md" 2>"$D/ind.err"
 rc=$?
+# kept beside the test logs: the matrix this run measured (its cases and confusion matrix)
+mkdir -p "$BUILD/test-logs" && cp "$D/ind.md" "$BUILD/test-logs/diag_alt-matrix.md"
 if [ "$(head -n 1 "$D/ind.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
     pass "independent self-test: the header (today's and 'undecided')"; else fail "independent self-test header" "got: $(head -n 1 "$D/ind.md")"; fi
-for row in plate_lowpass@butter4_causal shock_delay@dispersive mat_mass@foam_split strength:ankle@angle_curve \
-    td_velocity:vertical@camera_scale plate_gain@fz_channel none drop:mat_layer@kelvin_voigt drop:none; do
-    if grep -q "^$row,1," "$D/ind.md"; then pass "  ... row $row"; else fail "  ... row $row"; fi
+# one case a row, but two for the landings' effect-free row (selftest_rows.c: 2 x the cases a row)
+for row in plate_lowpass@butter4_causal,1 shock_delay@dispersive,1 mat_mass@foam_split,1 strength:ankle@angle_curve,1 \
+    td_velocity:vertical@camera_scale,1 plate_gain@fz_channel,1 none,2 none:kinematic_error,1 \
+    drop:mat_layer@kelvin_voigt,1 drop:none,1; do
+    if grep -q "^$row," "$D/ind.md"; then pass "  ... row ${row%,*} (${row##*,} case(s))"; else fail "  ... row $row"; fi
 done
 expect_grep "  ... the confusion matrix" "$D/ind.md" '^\| hidden \\ named \|'
 grep -E '^(- |Run time)' "$D/ind.md" | sed 's/^/    /'
