@@ -93,15 +93,15 @@ static int write_plot(const repro_state *st, FILE *md, const char *file, const c
 
 static plot_buf pb; /* large: one at a time, never concurrently */
 
-int repro_write_plots(const repro_state *st, FILE *md)
+/* file stems and joint names shared by the figures below */
+static const char *const trial_file[REPRO_N_TRIALS] = { "back", "front", "handspring", "tsukahara" };
+static const char *const joint_name[4] = { "ankle", "knee", "hip", "shoulder" };
+
+/* GRF, every skill, model 3, with the measured peaks */
+static int plot_grf_model3(const repro_state *st, FILE *md)
 {
     int written = 0;
-    int ti, mi, j, k;
-    static const char *const tfile[REPRO_N_TRIALS] = { "back", "front", "handspring", "tsukahara" };
-    static const char *const jn[4] = { "ankle", "knee", "hip", "shoulder" };
-    fprintf(md, "## Figures\n\n");
-
-    /* GRF, every skill, model 3, with the measured peaks */
+    int ti, k;
     for (k = 0; k < 2; ++k) {
         double mx[REPRO_N_TRIALS], my[REPRO_N_TRIALS];
         svg_markers mk;
@@ -122,7 +122,13 @@ int repro_write_plots(const repro_state *st, FILE *md)
                               k ? "horizontal GRF (N, - = braking)" : "vertical GRF (N)", &pb, &mk, 1,
                               "Lines: our fitted landings (fixed point). Symbols: the measured peaks and their times.");
     }
-    /* GRF per model, front somersault */
+    return written;
+}
+
+/* GRF per model, front somersault */
+static int plot_vgrf_models_front(const repro_state *st, FILE *md)
+{
+    int mi;
     memset(&pb, 0, sizeof pb);
     for (mi = 0; mi < REPRO_N_MODELS; ++mi) {
         char l[64];
@@ -131,33 +137,46 @@ int repro_write_plots(const repro_state *st, FILE *md)
         snprintf(l, sizeof l, "model %d at Appendix K", mi + 1);
         add_line(&pb, &st->eval[mi][1].start_trace, CH_VGRF, l, mi + 1, SVG_DASH_DOTTED);
     }
-    written += write_plot(st, md, "vgrf_models_front.svg", "Vertical GRF, front somersault, models 1-3",
-                          "vertical GRF (N)", &pb, NULL, 0,
-                          "Solid: fitted; dotted: driven by Appendix K's activations before fitting.");
-    /* joint angles per skill, model 3 */
+    return write_plot(st, md, "vgrf_models_front.svg", "Vertical GRF, front somersault, models 1-3",
+                      "vertical GRF (N)", &pb, NULL, 0,
+                      "Solid: fitted; dotted: driven by Appendix K's activations before fitting.");
+}
+
+/* joint angles per skill, model 3 */
+static int plot_angles(const repro_state *st, FILE *md)
+{
+    int written = 0;
+    int ti, j;
     for (ti = 0; ti < REPRO_N_TRIALS; ++ti) {
         char file[64], title[96];
         memset(&pb, 0, sizeof pb);
         for (j = 0; j < 4; ++j) {
-            add_line(&pb, &st->eval[2][ti].best_trace, CH_ANKLE + j, jn[j], j + 1, SVG_DASH_SOLID);
+            add_line(&pb, &st->eval[2][ti].best_trace, CH_ANKLE + j, joint_name[j], j + 1, SVG_DASH_SOLID);
         }
         add_line(&pb, &st->eval[2][ti].best_trace, CH_TRUNK, "trunk (from the vertical)", 5, SVG_DASH_DASHED);
-        snprintf(file, sizeof file, "angles_%s.svg", tfile[ti]);
+        snprintf(file, sizeof file, "angles_%s.svg", trial_file[ti]);
         snprintf(title, sizeof title, "Joint angles, %s, model 3 (fitted)", repro_trial_labels[ti]);
         written += write_plot(st, md, file, title, "angle (deg)", &pb, NULL, 0,
                               "Joint angles as the thesis defines them (180 = straight); the measured histories are lost.");
     }
-    /* activations: evaluation, S1, S2, front somersault */
+    return written;
+}
+
+/* activations: evaluation, S1, S2, front somersault */
+static int plot_activations(const repro_state *st, FILE *md)
+{
+    int written = 0;
+    int j, k;
     for (k = 0; k < REPRO_CH6_SKILLS; ++k) {
         char file[64], title[96];
         memset(&pb, 0, sizeof pb);
         for (j = 0; j < 3; ++j) {
             char l[64];
-            snprintf(l, sizeof l, "%s ext, evaluation", jn[j]);
+            snprintf(l, sizeof l, "%s ext, evaluation", joint_name[j]);
             add_line(&pb, &st->eval[2][repro_ch6_trial[k]].best_trace, CH_ACT0 + 2 * j, l, j + 1, SVG_DASH_SOLID);
-            snprintf(l, sizeof l, "%s ext, S1", jn[j]);
+            snprintf(l, sizeof l, "%s ext, S1", joint_name[j]);
             add_line(&pb, &st->ch6.s1[k].best_trace, CH_ACT0 + 2 * j, l, j + 1, SVG_DASH_DASHED);
-            snprintf(l, sizeof l, "%s ext, S2", jn[j]);
+            snprintf(l, sizeof l, "%s ext, S2", joint_name[j]);
             add_line(&pb, &st->ch6.s2[k].best_trace, CH_ACT0 + 2 * j, l, j + 1, SVG_DASH_DOTTED);
         }
         snprintf(file, sizeof file, "activations_%s.svg", k ? "back" : "front");
@@ -166,18 +185,30 @@ int repro_write_plots(const repro_state *st, FILE *md)
         written += write_plot(st, md, file, title, "activation (0-2 scale)", &pb, NULL, 0,
                               "cf. Figures 6.2 and 6.7.");
     }
-    /* joint reaction forces, models 1 and 3, front somersault (cf. Figure 5.19) */
+    return written;
+}
+
+/* joint reaction forces, models 1 and 3, front somersault (cf. Figure 5.19) */
+static int plot_jrf_front(const repro_state *st, FILE *md)
+{
+    int j;
     memset(&pb, 0, sizeof pb);
     for (j = 0; j < 3; ++j) {
         char l[64];
-        snprintf(l, sizeof l, "%s, model 3", jn[j]);
+        snprintf(l, sizeof l, "%s, model 3", joint_name[j]);
         add_line(&pb, &st->eval[2][1].best_trace, CH_JRF_A + j, l, j + 1, SVG_DASH_SOLID);
-        snprintf(l, sizeof l, "%s, model 1", jn[j]);
+        snprintf(l, sizeof l, "%s, model 1", joint_name[j]);
         add_line(&pb, &st->eval[0][1].best_trace, CH_JRF_A + j, l, j + 1, SVG_DASH_DASHED);
     }
-    written += write_plot(st, md, "jrf_front.svg", "Joint reaction forces, front somersault, models 1 and 3",
-                          "joint reaction force (N)", &pb, NULL, 0, "cf. Figure 5.19.");
-    /* bone torques: evaluation, S1, S2 */
+    return write_plot(st, md, "jrf_front.svg", "Joint reaction forces, front somersault, models 1 and 3",
+                      "joint reaction force (N)", &pb, NULL, 0, "cf. Figure 5.19.");
+}
+
+/* bone torques: evaluation, S1, S2 */
+static int plot_bone_torques(const repro_state *st, FILE *md)
+{
+    int written = 0;
+    int k;
     for (k = 0; k < REPRO_CH6_SKILLS; ++k) {
         char file[64], title[96];
         memset(&pb, 0, sizeof pb);
@@ -191,7 +222,14 @@ int repro_write_plots(const repro_state *st, FILE *md)
         snprintf(title, sizeof title, "Mid-bone bending torques, %s", k ? "back somersault" : "front somersault");
         written += write_plot(st, md, file, title, "bending torque (N m)", &pb, NULL, 0, "cf. Figures 6.4 and 6.9.");
     }
-    /* mat optimisation, front somersault */
+    return written;
+}
+
+/* mat optimisation, front somersault */
+static int plot_mat_opt(const repro_state *st, FILE *md)
+{
+    int written = 0;
+    int k;
     for (k = 0; k < 2; ++k) {
         memset(&pb, 0, sizeof pb);
         add_line(&pb, &st->eval[2][1].best_trace, k ? CH_FOOT_MAT : CH_VGRF, "evaluation mat", 1, SVG_DASH_SOLID);
@@ -205,43 +243,62 @@ int repro_write_plots(const repro_state *st, FILE *md)
                               k ? "cf. Figures 6.13 and 6.19: the initial force rises with damping."
                                 : "cf. Figures 6.11 and 6.17.");
     }
-    /* Table 5.6 as bars */
-    {
-        static const char *const groups[2] = { "thesis", "ours" };
-        static const char *cats[12];
-        static char catbuf[12][48];
-        double vals[24];
-        char path[1024];
-        FILE *f;
-        svg_bar_chart c;
-        for (ti = 0; ti < REPRO_N_TRIALS; ++ti) {
-            for (j = 0; j < 3; ++j) {
-                int i = 3 * ti + j;
-                const repro_fit *fi = &st->eval[2][ti];
-                snprintf(catbuf[i], sizeof catbuf[i], "%s %s", tfile[ti], jn[j]);
-                cats[i] = catbuf[i];
-                vals[2 * i] = fi->refs.thesis[3].has[GQ_PEAK_ANKLE_JRF + j] ? fi->refs.thesis[3].v[GQ_PEAK_ANKLE_JRF + j] : NAN;
-                vals[2 * i + 1] = fi->best.sum.v[GQ_PEAK_ANKLE_JRF + j];
-            }
-        }
-        memset(&c, 0, sizeof c);
-        c.title = "Peak joint reaction forces, model 3 (Table 5.6)";
-        c.y_label = "peak joint reaction force (N)";
-        c.categories = cats;
-        c.n_categories = 12;
-        c.groups = groups;
-        c.n_groups = 2;
-        c.values = vals;
-        c.show_values = 0;
-        snprintf(path, sizeof path, "%s/jrf_table_5_6.svg", st->o.out_dir);
-        f = fopen(path, "w");
-        if (f != NULL) {
-            int rc = svg_bar_chart_write(f, &c);
-            if (fclose(f) == 0 && rc == 0) {
-                fprintf(md, "![Table 5.6](jrf_table_5_6.svg)\n\n*Table 5.6 as bars.*\n\n");
-                written++;
-            }
+    return written;
+}
+
+/* Table 5.6 as bars */
+static int plot_jrf_table_5_6(const repro_state *st, FILE *md)
+{
+    static const char *const groups[2] = { "thesis", "ours" };
+    static const char *cats[12];
+    static char catbuf[12][48];
+    double vals[24];
+    char path[1024];
+    FILE *f;
+    svg_bar_chart c;
+    int ti, j;
+    for (ti = 0; ti < REPRO_N_TRIALS; ++ti) {
+        for (j = 0; j < 3; ++j) {
+            int i = 3 * ti + j;
+            const repro_fit *fi = &st->eval[2][ti];
+            snprintf(catbuf[i], sizeof catbuf[i], "%s %s", trial_file[ti], joint_name[j]);
+            cats[i] = catbuf[i];
+            vals[2 * i] = fi->refs.thesis[3].has[GQ_PEAK_ANKLE_JRF + j] ? fi->refs.thesis[3].v[GQ_PEAK_ANKLE_JRF + j] : NAN;
+            vals[2 * i + 1] = fi->best.sum.v[GQ_PEAK_ANKLE_JRF + j];
         }
     }
+    memset(&c, 0, sizeof c);
+    c.title = "Peak joint reaction forces, model 3 (Table 5.6)";
+    c.y_label = "peak joint reaction force (N)";
+    c.categories = cats;
+    c.n_categories = 12;
+    c.groups = groups;
+    c.n_groups = 2;
+    c.values = vals;
+    c.show_values = 0;
+    snprintf(path, sizeof path, "%s/jrf_table_5_6.svg", st->o.out_dir);
+    f = fopen(path, "w");
+    if (f != NULL) {
+        int rc = svg_bar_chart_write(f, &c);
+        if (fclose(f) == 0 && rc == 0) {
+            fprintf(md, "![Table 5.6](jrf_table_5_6.svg)\n\n*Table 5.6 as bars.*\n\n");
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int repro_write_plots(const repro_state *st, FILE *md)
+{
+    int written = 0;
+    fprintf(md, "## Figures\n\n");
+    written += plot_grf_model3(st, md);
+    written += plot_vgrf_models_front(st, md);
+    written += plot_angles(st, md);
+    written += plot_activations(st, md);
+    written += plot_jrf_front(st, md);
+    written += plot_bone_torques(st, md);
+    written += plot_mat_opt(st, md);
+    written += plot_jrf_table_5_6(st, md);
     return written;
 }
