@@ -150,74 +150,79 @@ static int export_fitted(const char *out_dir, const repro_state *st)
     return 0;
 }
 
-int cmd_reproduce(int argc, char **argv)
+typedef struct reproduce_opts {
+    const char *out_dir;
+    const char *data_root;  /* NULL: the embedded copy of data/ */
+    int threads;            /* 0: online processors */
+    long evals;             /* simplex evaluations per evaluation fit */
+    int quick;
+    int opensim;
+} reproduce_opts;
+
+/* the command line into o; CLI_OK, CLI_USAGE, or -1 for --help (printed) */
+static int parse_opts(int argc, char **argv, reproduce_opts *o)
 {
     static const struct option opts[] = {
         { "out", required_argument, NULL, 'o' }, { "threads", required_argument, NULL, 't' },
         { "evals", required_argument, NULL, 'e' }, { "quick", no_argument, NULL, 'q' },
         { "data", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
         { "opensim", no_argument, NULL, 'O' }, { NULL, 0, NULL, 0 } };
-    repro_state *st;
-    int opensim = 0;
-    const char *out_dir = "reproduce-out";
-    const char *data_root = NULL;
-    int threads = 0;
-    long evals = 4500;
-    int quick = 0;
     int opt;
-    int plots = 0;
-    int rc = CLI_OK;
-    double t0 = clock_mono_s(), t1;
-    char report[1100], csv[1100];
-    FILE *md;
-    report_ch3_result r3;
-    memset(&r3, 0, sizeof r3);
+    memset(o, 0, sizeof *o);
+    o->out_dir = "reproduce-out";
+    o->evals = 4500;
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
         switch (opt) {
-        case 'o': out_dir = optarg; break;
+        case 'o': o->out_dir = optarg; break;
         case 't':
-            if (cli_arg_int("reproduce", "--threads", optarg, 1, 64, &threads) != CLI_OK) {
+            if (cli_arg_int("reproduce", "--threads", optarg, 1, 64, &o->threads) != CLI_OK) {
                 return CLI_USAGE;
             }
             break;
         case 'e':
-            if (cli_arg_long("reproduce", "--evals", optarg, 10, 10000000, &evals) != CLI_OK) {
+            if (cli_arg_long("reproduce", "--evals", optarg, 10, 10000000, &o->evals) != CLI_OK) {
                 return CLI_USAGE;
             }
             break;
-        case 'q': quick = 1; break;
-        case 'O': opensim = 1; break;
-        case 'd': data_root = optarg; break;
-        case 'h': help(); return CLI_OK;
+        case 'q': o->quick = 1; break;
+        case 'O': o->opensim = 1; break;
+        case 'd': o->data_root = optarg; break;
+        case 'h': help(); return -1;
         default: return cli_usage_error("reproduce", "unknown or incomplete option '%s'", argv[optind - 1]);
         }
     }
     if (optind < argc) {
         return cli_usage_error("reproduce", "unexpected argument '%s'", argv[optind]);
     }
-    if (make_dir(out_dir) != 0) {
-        return CLI_FAIL;
-    }
-    if (opensim && export_opensim(out_dir, data_root) != 0) {
-        return CLI_FAIL;
-    }
-    st = calloc(1, sizeof *st);
+    return CLI_OK;
+}
+
+/* the state with the budgets of o; NULL (said) when out of memory */
+static repro_state *new_state(const reproduce_opts *o)
+{
+    repro_state *st = calloc(1, sizeof *st);
     if (st == NULL) {
         fprintf(stderr, "landing reproduce: out of memory\n");
-        return CLI_FAIL;
+        return NULL;
     }
-    st->o.data_root = data_root;
-    st->o.out_dir = out_dir;
-    st->o.threads = threads;
-    st->o.evals_eval = quick ? 60 : evals;
-    st->o.evals_strategy = quick ? 40 : evals * 2 / 3;
-    st->o.evals_mat = quick ? 30 : evals / 3;
+    st->o.data_root = o->data_root;
+    st->o.out_dir = o->out_dir;
+    st->o.threads = o->threads;
+    st->o.evals_eval = o->quick ? 60 : o->evals;
+    st->o.evals_strategy = o->quick ? 40 : o->evals * 2 / 3;
+    st->o.evals_mat = o->quick ? 30 : o->evals / 3;
     st->o.progress = 1;
-    snprintf(report, sizeof report, "%s/report.md", out_dir);
-    snprintf(csv, sizeof csv, "%s/findings.csv", out_dir);
+    return st;
+}
 
+/* chapters 3, 5 and 6, the sensitivity and the findings, each wall time kept in st;
+ * CLI_OK, CLI_FAIL (a step failed, the rest ran), or -1 (chapter 5's data errors: nothing to write) */
+static int run_chapters(repro_state *st, const reproduce_opts *o)
+{
+    int rc = CLI_OK;
+    double t1;
     fprintf(stderr, "landing reproduce: chapter 3, mat model 1 refitted by simulated annealing\n");
     if (repro_ch3fit_run(st) != 0) {
         fprintf(stderr, "landing reproduce: the chapter 3 refit failed (data errors above)\n");
@@ -227,11 +232,10 @@ int cmd_reproduce(int argc, char **argv)
     t1 = clock_mono_s();
     if (repro_ch5_run(st) != 0) {
         fprintf(stderr, "landing reproduce: %d data error(s); nothing written\n", st->data_errors);
-        free(st);
-        return CLI_FAIL;
+        return -1;
     }
     st->eval_wall_s = clock_mono_s() - t1;
-    if (opensim && export_fitted(out_dir, st) != 0) {
+    if (o->opensim && export_fitted(o->out_dir, st) != 0) {
         rc = CLI_FAIL;
     }
     fprintf(stderr, "landing reproduce: chapter 6, 7 optimisations\n");
@@ -245,60 +249,114 @@ int cmd_reproduce(int argc, char **argv)
     repro_sens_run(st);
     st->sens_wall_s = clock_mono_s() - t1;
     repro_findings(st);
+    return rc;
+}
 
-    md = fopen(report, "w");
+/* report.md's chapter 3 (tables into r3) and its drop-test figure (counted in *plots); CLI_OK or CLI_FAIL */
+static int write_ch3(FILE *md, const reproduce_opts *o, report_ch3_result *r3, int *plots)
+{
+    char svg[1100];
+    memset(r3, 0, sizeof *r3);
+    if (report_ch3_write(md, o->data_root, r3) != 0) {
+        fprintf(stderr, "landing reproduce: chapter 3 not written (data or write errors above)\n");
+        return CLI_FAIL;
+    }
+    snprintf(svg, sizeof svg, "%s/ch3_drop.svg", o->out_dir);
+    if (report_ch3_plot_drop(svg, o->data_root, NULL) == 0) {
+        fprintf(md, "![Chapter 3 drop test](ch3_drop.svg)\n\n*Drop test: models 1-4 on trial 2151 beside the "
+                    "measured peak and the thesis's model peaks.*\n\n");
+        (*plots)++;
+    }
+    return CLI_OK;
+}
+
+/* the report at path, its figures counted in *plots; CLI_OK or CLI_FAIL (said) */
+static int write_report(const char *path, const repro_state *st, const reproduce_opts *o, report_ch3_result *r3,
+                        int *plots)
+{
+    int rc = CLI_OK;
+    FILE *md = fopen(path, "w");
     if (md == NULL) {
-        fprintf(stderr, "landing reproduce: cannot write %s: %s\n", report, strerror(errno));
+        fprintf(stderr, "landing reproduce: cannot write %s: %s\n", path, strerror(errno));
+        return CLI_FAIL;
+    }
+    fprintf(md, "# Reproduction of Mills (2005), Chapters 3, 5 and 6\n\n");
+    fprintf(md, "Generated by `landing reproduce`%s from the embedded data (every value cites its thesis "
+                "table in data/). All our numbers come from the fixed-point build (the product) unless a column "
+                "says double. Differences are (ours − thesis)/|thesis|.\n\n",
+            o->quick ? " --quick (small optimisation budgets: the fits are NOT converged)" : "");
+    repro_write_findings_md(md, st);
+    if (write_ch3(md, o, r3, plots) != CLI_OK) {
         rc = CLI_FAIL;
-    } else {
-        fprintf(md, "# Reproduction of Mills (2005), Chapters 3, 5 and 6\n\n");
-        fprintf(md, "Generated by `landing reproduce`%s from the embedded data (every value cites its thesis "
-                    "table in data/). All our numbers come from the fixed-point build (the product) unless a column "
-                    "says double. Differences are (ours − thesis)/|thesis|.\n\n",
-                quick ? " --quick (small optimisation budgets: the fits are NOT converged)" : "");
-        repro_write_findings_md(md, st);
-        memset(&r3, 0, sizeof r3);
-        if (report_ch3_write(md, data_root, &r3) != 0) {
-            fprintf(stderr, "landing reproduce: chapter 3 not written (data or write errors above)\n");
-            rc = CLI_FAIL;
-        } else {
-            char svg[1100];
-            snprintf(svg, sizeof svg, "%s/ch3_drop.svg", out_dir);
-            if (report_ch3_plot_drop(svg, data_root, NULL) == 0) {
-                fprintf(md, "![Chapter 3 drop test](ch3_drop.svg)\n\n*Drop test: models 1-4 on trial 2151 beside the "
-                            "measured peak and the thesis's model peaks.*\n\n");
-                plots++;
-            }
+    }
+    repro_write_ch3fit(md, st);
+    repro_write_ch5(md, st);
+    repro_write_ch6(md, st);
+    repro_write_sens(md, st);
+    *plots += repro_write_plots(st, md);
+    if (fclose(md) != 0) {
+        fprintf(stderr, "landing reproduce: error writing %s\n", path);
+        rc = CLI_FAIL;
+    }
+    return rc;
+}
+
+/* the fits' time histories, then st */
+static void free_state(repro_state *st)
+{
+    int mi, ti;
+    for (mi = 0; mi < REPRO_N_MODELS; ++mi) {
+        for (ti = 0; ti < REPRO_N_TRIALS; ++ti) {
+            repro_fit_free(&st->eval[mi][ti]);
         }
-        repro_write_ch3fit(md, st);
-        repro_write_ch5(md, st);
-        repro_write_ch6(md, st);
-        repro_write_sens(md, st);
-        plots += repro_write_plots(st, md);
-        if (fclose(md) != 0) {
-            fprintf(stderr, "landing reproduce: error writing %s\n", report);
-            rc = CLI_FAIL;
-        }
+    }
+    for (mi = 0; mi < REPRO_CH6_SKILLS; ++mi) {
+        repro_fit_free(&st->ch6.s1[mi]);
+        repro_fit_free(&st->ch6.s2[mi]);
+        repro_fit_free(&st->ch6.mat20[mi]);
+    }
+    repro_fit_free(&st->ch6.mat1000);
+    free(st);
+}
+
+int cmd_reproduce(int argc, char **argv)
+{
+    reproduce_opts o;
+    repro_state *st;
+    int plots = 0;
+    double t0 = clock_mono_s();
+    char report[1100], csv[1100];
+    report_ch3_result r3;
+    int rc = parse_opts(argc, argv, &o);
+    if (rc != CLI_OK) {
+        return rc < 0 ? CLI_OK : rc;
+    }
+    memset(&r3, 0, sizeof r3);
+    if (make_dir(o.out_dir) != 0) {
+        return CLI_FAIL;
+    }
+    if (o.opensim && export_opensim(o.out_dir, o.data_root) != 0) {
+        return CLI_FAIL;
+    }
+    st = new_state(&o);
+    if (st == NULL) {
+        return CLI_FAIL;
+    }
+    snprintf(report, sizeof report, "%s/report.md", o.out_dir);
+    snprintf(csv, sizeof csv, "%s/findings.csv", o.out_dir);
+    rc = run_chapters(st, &o);
+    if (rc < 0) {
+        free(st);
+        return CLI_FAIL;
+    }
+    if (write_report(report, st, &o, &r3, &plots) != CLI_OK) {
+        rc = CLI_FAIL;
     }
     if (repro_write_findings_csv(csv, st) != 0) {
         fprintf(stderr, "landing reproduce: cannot write %s\n", csv);
         rc = CLI_FAIL;
     }
     summary(st, &r3, report, plots, clock_mono_s() - t0);
-    {
-        int mi, ti;
-        for (mi = 0; mi < REPRO_N_MODELS; ++mi) {
-            for (ti = 0; ti < REPRO_N_TRIALS; ++ti) {
-                repro_fit_free(&st->eval[mi][ti]);
-            }
-        }
-        for (mi = 0; mi < REPRO_CH6_SKILLS; ++mi) {
-            repro_fit_free(&st->ch6.s1[mi]);
-            repro_fit_free(&st->ch6.s2[mi]);
-            repro_fit_free(&st->ch6.mat20[mi]);
-        }
-        repro_fit_free(&st->ch6.mat1000);
-    }
-    free(st);
+    free_state(st);
     return rc;
 }
