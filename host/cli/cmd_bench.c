@@ -188,7 +188,45 @@ static void print_na_or(char *buf, size_t n, int have, int decimals, double v)
     }
 }
 
-int cmd_bench(int argc, char **argv)
+typedef struct bench_opts {
+    const char *format;     /* "text" or "csv" */
+    const char *data_root;  /* NULL: the embedded copy of data/ */
+    int repeats;            /* timed runs per row, best kept */
+    int only_model;         /* 0 all */
+    int only_number;        /* -1 both, 0 fixed, 1 double */
+    int no_callgrind;
+    int child;              /* --callgrind-child */
+} bench_opts;
+
+/* one option of getopt's; CLI_OK, CLI_USAGE, or -1 for --help */
+static int bench_opt(int opt, const char *arg, const char *bad, bench_opts *o)
+{
+    switch (opt) {
+    case 'f':
+        o->format = arg;
+        if (strcmp(o->format, "text") != 0 && strcmp(o->format, "csv") != 0) {
+            return cli_usage_error("bench", "--format must be text or csv, not '%s'", arg);
+        }
+        return CLI_OK;
+    case 'r':
+        return cli_arg_int("bench", "--repeats", arg, 1, 1000, &o->repeats) != CLI_OK ? CLI_USAGE : CLI_OK;
+    case 'm':
+        return cli_arg_int("bench", "--model", arg, 1, 3, &o->only_model) != CLI_OK ? CLI_USAGE : CLI_OK;
+    case 'n':
+        if (strcmp(arg, "fixed") != 0 && strcmp(arg, "double") != 0) {
+            return cli_usage_error("bench", "--number must be fixed or double, not '%s'", arg);
+        }
+        o->only_number = strcmp(arg, "double") == 0;
+        return CLI_OK;
+    case 'c': o->no_callgrind = 1; return CLI_OK;
+    case 'd': o->data_root = arg; return CLI_OK;
+    case 'C': o->child = 1; return CLI_OK;
+    case 'h': help(); return -1;
+    default: return cli_usage_error("bench", "unknown or incomplete option '%s'", bad);
+    }
+}
+
+static int parse_opts(int argc, char **argv, bench_opts *o)
 {
     static const struct option opts[] = {
         { "format", required_argument, NULL, 'f' }, { "repeats", required_argument, NULL, 'r' },
@@ -196,132 +234,143 @@ int cmd_bench(int argc, char **argv)
         { "no-callgrind", no_argument, NULL, 'c' }, { "data", required_argument, NULL, 'd' },
         { "callgrind-child", no_argument, NULL, 'C' }, { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 } };
-    const char *format = "text";
-    const char *data_root = NULL;
-    int repeats = 10;
-    int only_model = 0;
-    int only_number = -1; /* -1 both, 0 fixed, 1 double */
-    int no_callgrind = 0;
-    int child = 0;
-    char valgrind[4096];
-    int have_valgrind;
-    bench_row rows[N_MODELS * 2];
-    int n_rows = 0;
     int opt;
-    int i;
+    memset(o, 0, sizeof *o);
+    o->format = "text";
+    o->repeats = 10;
+    o->only_number = -1;
     optind = 1;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        switch (opt) {
-        case 'f':
-            format = optarg;
-            if (strcmp(format, "text") != 0 && strcmp(format, "csv") != 0) {
-                return cli_usage_error("bench", "--format must be text or csv, not '%s'", optarg);
-            }
-            break;
-        case 'r':
-            if (cli_arg_int("bench", "--repeats", optarg, 1, 1000, &repeats) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'm':
-            if (cli_arg_int("bench", "--model", optarg, 1, 3, &only_model) != CLI_OK) {
-                return CLI_USAGE;
-            }
-            break;
-        case 'n':
-            if (strcmp(optarg, "fixed") != 0 && strcmp(optarg, "double") != 0) {
-                return cli_usage_error("bench", "--number must be fixed or double, not '%s'", optarg);
-            }
-            only_number = strcmp(optarg, "double") == 0;
-            break;
-        case 'c': no_callgrind = 1; break;
-        case 'd': data_root = optarg; break;
-        case 'C': child = 1; break;
-        case 'h': help(); return CLI_OK;
-        default: return cli_usage_error("bench", "unknown or incomplete option '%s'", argv[optind - 1]);
+        int r = bench_opt(opt, optarg, argv[optind - 1], o);
+        if (r != CLI_OK) {
+            return r;
         }
     }
     if (optind < argc) {
         return cli_usage_error("bench", "unexpected argument '%s'", argv[optind]);
     }
-    if (child) {
-        if (only_model == 0 || only_number < 0) {
-            return cli_usage_error("bench", "--callgrind-child needs --model and --number");
-        }
-        return callgrind_child(data_root, only_model, only_number);
-    }
-    have_valgrind = !no_callgrind && bench_cg_find_valgrind(valgrind, sizeof valgrind);
-    if (no_callgrind) {
+    return CLI_OK;
+}
+
+/* valgrind's path into valgrind[n] unless --no-callgrind; 1 found, 0 not (stderr says why) */
+static int find_valgrind(const bench_opts *o, char *valgrind, size_t n)
+{
+    int have_valgrind = !o->no_callgrind && bench_cg_find_valgrind(valgrind, n);
+    if (o->no_callgrind) {
         fprintf(stderr, "landing bench: --no-callgrind: instruction counts not measured (NA)\n");
     } else if (!have_valgrind) {
         fprintf(stderr, "landing bench: valgrind not found on PATH (tools/deps.sh installs it): "
                         "instruction counts NA\n");
     }
+    return have_valgrind;
+}
+
+/* r's speed: the fastest of `repeats` runs of the four landings */
+static void time_row(run_fn run, const gm_spec specs[N_TRIALS], int repeats, bench_row *r)
+{
+    int k;
+    for (k = 0; k < repeats; ++k) {
+        double t0 = clock_mono_s();
+        long steps = run_all(run, specs, NULL, &r->sim_s);
+        double dt = clock_mono_s() - t0;
+        if (k == 0 || dt < r->best_wall_s) {
+            r->best_wall_s = dt;
+        }
+        r->steps = steps;
+    }
+}
+
+/* every row o asks for into rows (*n_rows of them), timed and, with valgrind
+ * (non-NULL), counted; CLI_OK or CLI_FAIL (data errors, said) */
+static int measure_rows(const bench_opts *o, const char *valgrind, bench_row rows[N_MODELS * 2], int *n_rows)
+{
+    int i;
+    *n_rows = 0;
     for (i = 1; i <= N_MODELS; ++i) {
         gm_spec specs[N_TRIALS];
         int nb;
-        if (only_model != 0 && i != only_model) {
+        if (o->only_model != 0 && i != o->only_model) {
             continue;
         }
-        if (load_specs(data_root, i, specs) != 0) {
+        if (load_specs(o->data_root, i, specs) != 0) {
             return CLI_FAIL;
         }
         for (nb = 0; nb <= 1; ++nb) {
-            bench_row *r = &rows[n_rows];
-            run_fn run = nb ? gm_run_d : gm_run_q;
-            int k;
-            if (only_number >= 0 && nb != only_number) {
+            bench_row *r = &rows[*n_rows];
+            if (o->only_number >= 0 && nb != o->only_number) {
                 continue;
             }
             memset(r, 0, sizeof *r);
             r->model = i;
             r->use_double = nb;
-            for (k = 0; k < repeats; ++k) {
-                double t0 = clock_mono_s();
-                long steps = run_all(run, specs, NULL, &r->sim_s);
-                double dt = clock_mono_s() - t0;
-                if (k == 0 || dt < r->best_wall_s) {
-                    r->best_wall_s = dt;
-                }
-                r->steps = steps;
+            time_row(nb ? gm_run_d : gm_run_q, specs, o->repeats, r);
+            if (valgrind != NULL) {
+                measure_insn(valgrind, o->data_root, r);
             }
-            if (have_valgrind) {
-                measure_insn(valgrind, data_root, r);
-            }
-            n_rows++;
+            (*n_rows)++;
         }
     }
-    if (strcmp(format, "csv") == 0) {
+    return CLI_OK;
+}
+
+static void print_header(const bench_opts *o)
+{
+    if (strcmp(o->format, "csv") == 0) {
         printf("model,number,sim_s_per_wall_s,insn_per_step,insn_step_max_over_min\n");
     } else {
         printf("# landing bench: four landings per row, each for its trial's default duration\n"
                "# speed: best of %d runs (CLOCK_MONOTONIC); insn: callgrind Ir per gm_step (x86-64)\n\n",
-               repeats);
+               o->repeats);
         printf("%-5s %-6s %6s %8s %12s %12s %11s %11s %10s  %s\n", "model", "number", "steps", "sim_s",
                "best_wall_s", "sim_s/wall_s", "insn/step", "insn_min", "max/min", "worst step (max)");
     }
-    for (i = 0; i < n_rows; ++i) {
-        const bench_row *r = &rows[i];
-        char speed[32], mean[32], ratio[32];
-        snprintf(speed, sizeof speed, "%.2f", r->sim_s / r->best_wall_s);
-        print_na_or(mean, sizeof mean, r->have_insn, 1, r->insn_mean);
-        print_na_or(ratio, sizeof ratio, r->have_insn, 4,
-                    r->have_insn ? (double)r->insn_max / (double)r->insn_min : 0.0);
-        if (strcmp(format, "csv") == 0) {
-            printf("%d,%s,%s,%s,%s\n", r->model, r->use_double ? "double" : "fixed", speed, mean, ratio);
-        } else {
-            char mn[32];
-            char worst[96] = "NA";
-            print_na_or(mn, sizeof mn, r->have_insn, 0, (double)r->insn_min);
-            if (r->have_insn) {
-                snprintf(worst, sizeof worst, "%s step %ld (%llu); min: %s step %ld", trial_names[r->max_trial],
-                         r->max_step, r->insn_max, trial_names[r->min_trial], r->min_step);
-            }
-            printf("%-5d %-6s %6ld %8.3f %12.6f %12s %11s %11s %10s  %s\n", r->model,
-                   r->use_double ? "double" : "fixed", r->steps, r->sim_s, r->best_wall_s, speed, mean, mn, ratio,
-                   worst);
+}
+
+static void print_row(const bench_opts *o, const bench_row *r)
+{
+    char speed[32], mean[32], ratio[32];
+    snprintf(speed, sizeof speed, "%.2f", r->sim_s / r->best_wall_s);
+    print_na_or(mean, sizeof mean, r->have_insn, 1, r->insn_mean);
+    print_na_or(ratio, sizeof ratio, r->have_insn, 4, r->have_insn ? (double)r->insn_max / (double)r->insn_min : 0.0);
+    if (strcmp(o->format, "csv") == 0) {
+        printf("%d,%s,%s,%s,%s\n", r->model, r->use_double ? "double" : "fixed", speed, mean, ratio);
+    } else {
+        char mn[32];
+        char worst[96] = "NA";
+        print_na_or(mn, sizeof mn, r->have_insn, 0, (double)r->insn_min);
+        if (r->have_insn) {
+            snprintf(worst, sizeof worst, "%s step %ld (%llu); min: %s step %ld", trial_names[r->max_trial],
+                     r->max_step, r->insn_max, trial_names[r->min_trial], r->min_step);
         }
+        printf("%-5d %-6s %6ld %8.3f %12.6f %12s %11s %11s %10s  %s\n", r->model, r->use_double ? "double" : "fixed",
+               r->steps, r->sim_s, r->best_wall_s, speed, mean, mn, ratio, worst);
+    }
+}
+
+int cmd_bench(int argc, char **argv)
+{
+    bench_opts o;
+    char valgrind[4096];
+    bench_row rows[N_MODELS * 2];
+    int n_rows = 0;
+    int i;
+    int rc = parse_opts(argc, argv, &o);
+    if (rc != CLI_OK) {
+        return rc < 0 ? CLI_OK : rc;
+    }
+    if (o.child) {
+        if (o.only_model == 0 || o.only_number < 0) {
+            return cli_usage_error("bench", "--callgrind-child needs --model and --number");
+        }
+        return callgrind_child(o.data_root, o.only_model, o.only_number);
+    }
+    if (measure_rows(&o, find_valgrind(&o, valgrind, sizeof valgrind) ? valgrind : NULL, rows, &n_rows) != CLI_OK) {
+        return CLI_FAIL;
+    }
+    print_header(&o);
+    for (i = 0; i < n_rows; ++i) {
+        print_row(&o, &rows[i]);
     }
     return CLI_OK;
 }
