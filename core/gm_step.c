@@ -172,6 +172,14 @@ static void init_muscle(const gm_model *m, gm_data *d, int32_t i, real_t angle, 
     {
         /* the CC solve's warm start: a in [a_lo, a_hi], its branch and point */
         muscle_cc_in in;
+        /* the inputs the start does not read are set too (no libc here: no memset) */
+        in.activation = R_ZERO;
+        in.cc_angle_deg = R_ZERO;
+        in.sec_angle_deg = R_ZERO;
+        in.sec_rate_joint_dps = R_ZERO;
+        in.sec_k_nm_per_deg = R_ZERO;
+        in.sec_r_nms_per_deg = R_ZERO;
+        in.floor = R_ZERO;
         in.a_lo = m->mus_a_lo[i];
         in.a_hi = m->mus_a_hi[i];
         in.a_zero = m->mus_a_zero[i];

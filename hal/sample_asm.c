@@ -477,6 +477,7 @@ static void take(sample_asm *sa, const rig_msg *m, const hal_can_frame *f, long 
     }
     if (v.consistent) {
         sample_held h;
+        memset(&h, 0, sizeof h);
         h.f = *f;
         h.line = line;
         h.v = v;

@@ -179,7 +179,7 @@ static int cmp_by_bic(const void *a, const void *b)
 /* the pairs of the best singles (two variants of one effect are not a pair) */
 static int make_pairs(diag_round *rd, const diag_options *o, int k_null)
 {
-    diag_candidate *top[DIAG_MAX_CAND];
+    diag_candidate *top[DIAG_MAX_CAND] = { NULL };
     int n_top = 0;
     int first = rd->n_cand;
     int a;
@@ -190,7 +190,9 @@ static int make_pairs(diag_round *rd, const diag_options *o, int k_null)
             top[n_top++] = &rd->cand[i];
         }
     }
-    qsort(top, (size_t)n_top, sizeof top[0], cmp_by_screen);
+    if (n_top > 1) {
+        qsort(top, (size_t)n_top, sizeof top[0], cmp_by_screen);
+    }
     n_top = n_top > o->pair_top ? o->pair_top : n_top;
     for (a = 0; a < n_top; ++a) {
         for (b = a + 1; b < n_top && rd->n_cand < DIAG_MAX_CAND; ++b) {

@@ -239,11 +239,13 @@ static void load_dependent_post(sim_record *r, const double *p)
 {
     long n = r->n;
     double *fz = malloc(sizeof(double) * 3 * (size_t)n);
-    double *fy = fz + n;
-    double *mz = fz + 2 * n;
+    double *fy;
+    double *mz;
     if (fz == NULL) {
         return;
     }
+    fy = fz + n;
+    mz = fz + 2 * n;
     memcpy(fz, r->fz_n, sizeof(double) * (size_t)n);
     memcpy(fy, r->fy_n, sizeof(double) * (size_t)n);
     memcpy(mz, r->mfz_nm, sizeof(double) * (size_t)n);

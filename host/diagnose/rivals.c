@@ -365,9 +365,12 @@ static int contradicted_by_emg(diag_candidate *cd, const diag_evidence *ev)
         }
     }
     if (fabs(ev->emg_lag_ms - pred) > fmax(EMG_LAG_TOL_MS, EMG_EVIDENCE_SE * ev->emg_lag_se_ms)) {
+        char id[sizeof cd->id];
+        /* a copy: the compiler cannot tell cd->id from cd->contra (-Wrestrict) */
+        memcpy(id, cd->id, sizeof id);
         snprintf(cd->contra, sizeof cd->contra,
                  "the EMG is %.1f ms late against the model's activation (+-%.1f); %s predicts %.1f ms", ev->emg_lag_ms,
-                 ev->emg_lag_se_ms, cd->id, pred);
+                 ev->emg_lag_se_ms, id, pred);
         return 1;
     }
     return 0;
@@ -619,13 +622,17 @@ static int contenders(diag_round *rd, diag_trial *trials, int n_trials, const di
             continue;
         }
         if (within_uncertainty(cd, trials) || contradicted_by_emg(cd, ev) || contradicted_by_noise(cd, ev)) {
-            snprintf(cd->verdict, sizeof cd->verdict, "contradicted: %.140s", cd->contra);
+            char why[sizeof cd->contra];
+            memcpy(why, cd->contra, sizeof why); /* -Wrestrict cannot tell the two fields apart */
+            snprintf(cd->verdict, sizeof cd->verdict, "contradicted: %.140s", why);
             continue;
         }
         cd->contender = 1;
         out[n++] = cd;
     }
-    qsort(out, (size_t)n, sizeof out[0], cmp_by_gap);
+    if (n > 1) {
+        qsort(out, (size_t)n, sizeof out[0], cmp_by_gap);
+    }
     return n;
 }
 

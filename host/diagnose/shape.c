@@ -326,7 +326,7 @@ int diag_emg_predict(const diag_trial *dt, const effect_use *uses, int n_uses, i
         }
     }
     for (; j < t->n; ++j) {
-        pred[j] = pred[j > 0 ? j - 1 : 0];
+        pred[j] = j > 0 ? pred[j - 1] : 0.0; /* no sample reached: no activation */
     }
     return 1;
 }
