@@ -234,6 +234,13 @@ static int fast_paths_agree(fx_t a, fx_t b)
     return ok;
 }
 
+
+/* v if it fits an fx_t, else fallback */
+static fx_t fit_or(i128 v, fx_t fallback)
+{
+    return (v >= (i128)INT64_MIN && v <= (i128)INT64_MAX) ? (fx_t)v : fallback;
+}
+
 static void test_fast_paths(void)
 {
     int i;
@@ -254,10 +261,12 @@ static void test_fast_paths(void)
         fx_t d = (fx_t)(check_rand64() % 5u) - 2;
         /* b with a + b or a - b within 2 of FX_MAX / FX_MIN_SAT / INT64_MIN */
         switch (n % 6) {
-        case 0: b = (a > 0) ? (FX_MAX - a + d) : a; break;
-        case 1: b = (a < 0) ? (FX_MIN_SAT - a + d) : a; break;
-        case 2: b = (a > 0) ? (a - FX_MAX + d) : a; break;
-        case 3: b = (a >= 0) ? (a - FX_MIN_SAT + d) : a; break;
+        /* each b computed in 128 bits: where it does not fit an fx_t, b = a (the
+         * test's own arithmetic must not overflow: -fsanitize=undefined) */
+        case 0: b = (a > 0) ? fit_or((i128)FX_MAX - a + d, a) : a; break;
+        case 1: b = (a < 0) ? fit_or((i128)FX_MIN_SAT - a + d, a) : a; break;
+        case 2: b = (a > 0) ? fit_or((i128)a - FX_MAX + d, a) : a; break;
+        case 3: b = (a >= 0) ? fit_or((i128)a - FX_MIN_SAT + d, a) : a; break;
         default: {
             /* b with |a b| / 2^32 near 2^63 (saturation) or 2^62 (the
              * fast multiply's test) */

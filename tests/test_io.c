@@ -21,6 +21,19 @@
 #include "host/io/trial_write.h"
 #include "check.h"
 
+
+/* NAME beside the test binaries of this build (BUILD: build, build/asan, ...);
+ * four buffers, so a call may use a few at once */
+static const char *tpath(const char *name)
+{
+    static char buf[4][512];
+    static int k;
+    const char *b = getenv("BUILD");
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/tests/%s", b != NULL ? b : "build", name);
+    return buf[k];
+}
+
 static void test_floats(void)
 {
     c3d_file f;
@@ -238,9 +251,13 @@ static void test_axes(void)
 static void test_text_and_storage(void)
 {
     static text_table t;
-    const char *path = "build/tests/test_io.txt";
+    const char *path = tpath("test_io.txt");
     char err[640];
     FILE *f = fopen(path, "wb");
+    if (f == NULL) {
+        CHECK_MSG(0, "cannot write %s", path);
+        return;
+    }
     static const char *const labels[2] = { "time", "x" };
     double rows[6] = { 0.0, 1.0, 0.1, 2.0, 0.1, 3.0 };
     io_table tab = { "t", 2, labels, 3, rows, 0 };
@@ -256,12 +273,12 @@ static void test_text_and_storage(void)
     CHECK(text_table_read(path, &t, err, sizeof err) != 0 && strstr(err, "1 bad row") != NULL);
     text_table_free(&t);
     TEST_CASE("storage: a time that does not increase, or a NaN, is refused and nothing is written");
-    CHECK(io_write_mot("build/tests/test_io.mot", &tab, err, sizeof err) != 0 && strstr(err, "row 3") != NULL);
+    CHECK(io_write_mot(tpath("test_io.mot"), &tab, err, sizeof err) != 0 && strstr(err, "row 3") != NULL);
     rows[4] = 0.2;
     rows[5] = NAN;
-    CHECK(io_write_csv("build/tests/test_io.csv", &tab, err, sizeof err) != 0 && strstr(err, "not a number") != NULL);
+    CHECK(io_write_csv(tpath("test_io.csv"), &tab, err, sizeof err) != 0 && strstr(err, "not a number") != NULL);
     rows[5] = 3.0;
-    CHECK(io_write_mot("build/tests/test_io.mot", &tab, err, sizeof err) == 0);
+    CHECK(io_write_mot(tpath("test_io.mot"), &tab, err, sizeof err) == 0);
 }
 
 static void test_body_weight_and_trial(void)
@@ -289,9 +306,9 @@ static void test_body_weight_and_trial(void)
     io_body_weight_find(&r, &bw);
     CHECK(bw.found && fabs(bw.weight_n - 700.0) < 1.0 && bw.from_s >= 1.3);
     TEST_CASE("trial writer: 1 kHz log with plate frames only; a value beyond the bus range clamped and counted");
-    CHECK(io_trial_write(&r, "build/tests/test_io.log", NULL, &res, err, sizeof err) == 0);
+    CHECK(io_trial_write(&r, tpath("test_io.log"), NULL, &res, err, sizeof err) == 0);
     CHECK(res.samples == 3000 && res.frames == 6000 && res.saturated == 1 && res.trigger_t_us == IO_T0_US + 1001000);
-    f = fopen("build/tests/test_io.log", "r");
+    f = fopen(tpath("test_io.log"), "r");
     while (f != NULL && fgets(line, sizeof line, f) != NULL) {
         /* FP_FORCE with status byte bit 0 (saturated) set: the last byte's low bit */
         size_t len = strlen(line);
