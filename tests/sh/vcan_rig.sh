@@ -3,5 +3,7 @@
 # rig-vm-test): end to end canplayer -> rig -> candump, bit-equal to the
 # offline run in the guest and on this host; interface down/up, kernel
 # drops, bus errors, a burst, SIGINT (tools/rig/vm.sh, tools/rig/scenarios.sh).
-# Its last line is "vcan-rig: N passed, N failed".
-BUILD=${BUILD:-build} exec sh tools/rig/vm.sh test
+# It runs under two CPU hogs (RIG_VM_HOG=2, as tests/sh/vcan.sh): the live
+# run is judged against what the rig received, each loss counted. Its last
+# line is "vcan-rig: N passed, N failed".
+BUILD=${BUILD:-build} RIG_VM_HOG=${RIG_VM_HOG:-2} exec sh tools/rig/vm.sh test

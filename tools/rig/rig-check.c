@@ -124,6 +124,13 @@ static int compare(const char *a_path, const char *b_path)
             diffs++;
         }
     }
+    for (i = n; i < a.n + b.n - n && i < n + 3; ++i) { /* the first frames only one of them has */
+        const out_frames *longer = a.n > b.n ? &a : &b;
+        char t[64];
+        candump_format_frame(t, sizeof t, &longer->f[i]);
+        printf("  prediction frame %ld only in %s: %s at %.6f s\n", i + 1, a.n > b.n ? a_path : b_path, t,
+               (double)longer->f[i].t_us / 1e6);
+    }
     printf("compare: %ld prediction frames in %s, %ld in %s; %ld of the first %ld differ; %ld unreadable lines\n",
            a.n, a_path, b.n, b_path, diffs, n, a.bad_lines + b.bad_lines);
     free(a.f);

@@ -6,8 +6,9 @@
 # initramfs; VCAN_PREPARE_ONLY=1 makes it stop there). The run archive holds
 # the static landing binary, rig-check, SYNTHETIC trial logs made here by
 # rig-trial, and tools/rig/scenarios.sh, which the guest's /init runs.
-#   test   the rig's vcan tests; the prediction frames the guest's candump
-#          saw are also compared, here, with this host's own offline run
+#   test   the rig's vcan tests; the guest's offline run of the e2e trial is
+#          also compared, here, with this host's own (the guest checks its
+#          live run against its offline runs, tools/rig/scenarios.sh)
 #   bench  landing bench-rig --backend vcan for BENCH_SECONDS (default 60)
 # On a host whose kernel has CAN the scenarios run here on vcanrig0.
 # Ends with "vcan-rig: N passed, N failed".
@@ -23,6 +24,9 @@ W=$BUILD/rig-vm
 LANDING=$BUILD/landing
 TIMEOUT_S=${RIG_VM_TIMEOUT_S:-$((2 * BENCH_SECONDS + 300))}
 start=$(date +%s)
+# RIG_VM_HOG=N: N busy loops on this machine for the whole run (tools/vcan/hog.sh)
+. "$root/tools/vcan/hog.sh"
+start_hogs vcan-rig "${RIG_VM_HOG:-0}"
 P=0
 F=0
 ok() { P=$((P + 1)); echo "ok   $1"; }
@@ -78,9 +82,9 @@ summarise() { # summarise LOG
     if [ "$MODE" = test ]; then
         awk '/^RIG-PRED-BEGIN/{on=1; next} /^RIG-PRED-END/{on=0} on' "$log" | tr -d '\r' >"$W/guest-candump.log"
         if "$BUILD/tools/rig-check" compare "$W/guest-candump.log" "$W/host-offline.log"; then
-            ok "e2e: the guest's candump prediction frames equal this host's offline run bit for bit"
+            ok "e2e: the guest's offline prediction frames equal this host's offline run bit for bit"
         else
-            bad "e2e: the guest's candump prediction frames differ from this host's offline run"
+            bad "e2e: the guest's offline prediction frames differ from this host's offline run"
         fi
     fi
 }

@@ -26,23 +26,9 @@ TIMEOUT_S=${VCAN_TIMEOUT_S:-900}
 mkdir -p "$C"
 start=$(date +%s)
 
-# VCAN_HOG=N: N busy loops on this machine for the whole run (same priority
-# as the test), so that the suite shows it holds on a loaded machine: the
-# steps that keep a pace judge it against the emulator's measured speed
-# (vcan-guest roundtrip -> VCAN-SPEED), not against the wall clock
-HOG_PIDS=""
-stop_hogs() {
-    for p in $HOG_PIDS; do kill "$p" 2>/dev/null; done
-    HOG_PIDS=""
-}
-trap stop_hogs EXIT INT TERM
-i=0
-while [ "$i" -lt "${VCAN_HOG:-0}" ]; do
-    sh -c 'while :; do :; done' &
-    HOG_PIDS="$HOG_PIDS $!"
-    i=$((i + 1))
-done
-[ -n "$HOG_PIDS" ] && echo "vcan: ${VCAN_HOG} CPU hog(s) running (pids$HOG_PIDS) for the whole run"
+# VCAN_HOG=N: N busy loops on this machine for the whole run (tools/vcan/hog.sh)
+. "$(dirname "$0")/hog.sh"
+start_hogs vcan "${VCAN_HOG:-0}"
 
 fail() {
     echo "vcan: $*"
