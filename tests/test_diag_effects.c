@@ -92,7 +92,8 @@ static void test_off_values(void)
     int i;
     TEST_CASE("every effect at its off value leaves the landing bit for bit as it was");
     trial_model_run(&base, &rec_a);
-    CHECK(rec_a.n == 201 && rec_a.finite);
+    /* one record per step, duration / dt + 1 of them (0.1 s at the model's step) */
+    CHECK(rec_a.n == (int)(base.duration_s / base.gm.dt_s + 0.5) + 1 && rec_a.n > 100 && rec_a.finite);
     for (i = 0; i < effect_count; ++i) {
         const effect_def *d = effect_table[i];
         double p[EFFECT_MAX_PARAMS];

@@ -44,9 +44,12 @@ static void bounds_from_tables(void)
     }
     i = fit_space_find(&s, "knee.ext.duration_s"); /* model 3: 0.01 s lower bound */
     CHECK(i >= 0 && fabs(s.p[i].lower - 0.01) < 1e-12 && fabs(s.p[i].upper - 0.50) < 1e-12);
-    /* front somersault: Appendix K's hip flexor ends at 0.6 > 2 x 0.25 */
+    /* front somersault: Appendix K's hip flexor ends at 0.6 > 2 x 0.25, both
+     * times the data's reading of the Flexion column (model.ini) */
     i = fit_space_find(&s, "hip.flex.end");
-    CHECK(i >= 0 && s.p[i].widened && fabs(s.p[i].upper - 0.6) < 1e-12 && fabs(s.p[i].lower - 0.1) < 1e-12);
+    CHECK(spec.flexion_scale > 0.0);
+    CHECK(i >= 0 && s.p[i].widened && fabs(s.p[i].upper - 0.6 * spec.flexion_scale) < 1e-12 &&
+          fabs(s.p[i].lower - 0.1 * spec.flexion_scale) < 1e-12);
     for (i = 0; i < s.n; ++i) {
         CHECK_MSG(s.p[i].lower <= s.p[i].x0 && s.p[i].x0 <= s.p[i].upper, "%s", s.p[i].name);
     }
@@ -107,7 +110,7 @@ static void scores_compose(void)
     gm_touchdown_d(&spec);
     landing_run(&spec, 0, &refs, &q, NULL);
     landing_run(&spec, 1, &refs, &d, NULL);
-    CHECK(q.info.steps == 200);
+    CHECK(q.info.steps == (long)(spec.td.duration_s / spec.dt_s + 0.5));
     for (i = 0; i < 6; ++i) {
         pen_sum += q.pen[i];
     }
@@ -120,8 +123,13 @@ static void scores_compose(void)
     } else {
         CHECK_NEAR(q.eval_score, q.pt.score + q.eval_pen + q.angle_pen, 1e-9);
     }
-    /* the starting landing (Appendix K) collapses: knee below 80 deg costs the angle term */
-    CHECK(q.sum.v[GQ_MIN_KNEE] < 80.0 && q.angle_pen >= LE_ANGLE_PEN_PER_DEG * (80.0 - q.sum.v[GQ_MIN_KNEE]) - 1e-9);
+    /* the starting landing (Appendix K) folds at the hip: every degree below
+     * the section 6.1 limits (ankle 60, knee, hip 80) costs the angle term */
+    CHECK(q.sum.v[GQ_MIN_HIP] < 80.0);
+    CHECK_NEAR(q.angle_pen,
+               LE_ANGLE_PEN_PER_DEG * (fmax(60.0 - q.sum.v[GQ_MIN_ANKLE], 0.0) + fmax(80.0 - q.sum.v[GQ_MIN_KNEE], 0.0) +
+                                       fmax(80.0 - q.sum.v[GQ_MIN_HIP], 0.0)),
+               1e-9);
     CHECK(q.initial_foot_mat_n > 0.0 && q.initial_foot_mat_n <= q.sum.v[GQ_PEAK_FOOT_MAT]);
     TEST_CASE("fixed point and double agree on the scored landing");
     CHECK(fabs(q.sum.v[GQ_PEAK_VGRF] - d.sum.v[GQ_PEAK_VGRF]) < 1e-3 * q.sum.v[GQ_PEAK_VGRF]);

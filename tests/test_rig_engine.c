@@ -158,12 +158,12 @@ static void test_ramps_equal_simulate(void)
     h_finish(&h);
     tr.n = 0;
     gm_run_q(&ms_ramps.spec[0], prof_ramps.landing_samples * 0.001, on_sim, &tr, &info);
-    CHECK(tr.n == 2 * prof_ramps.landing_samples);
+    CHECK(tr.n == ms_ramps.n_sub * prof_ramps.landing_samples);
     CHECK(h_count(&h, RIG_ID_PRED_GRF, 0) == prof_ramps.landing_samples);
     for (i = 0; i < h.n_out; ++i) {
         const hal_can_frame *f = &h.out[i];
         if (f->id == RIG_ID_PRED_GRF) {
-            int k = 2 * j; /* the first of the sample's two model steps */
+            int k = ms_ramps.n_sub * j; /* the first of the sample's model steps */
             if (raw16(f, 0) != enc(tr.fz[k], 0.5)) {
                 if (mism++ < 3) {
                     printf("  sample %d: PRED_GRF Fz raw %d, simulate %d\n", j, raw16(f, 0), enc(tr.fz[k], 0.5));
@@ -171,7 +171,7 @@ static void test_ramps_equal_simulate(void)
             }
             j++;
         } else if (f->id == RIG_ID_PRED_INTERNAL) {
-            int k = 2 * (j - 1);
+            int k = ms_ramps.n_sub * (j - 1);
             if (raw16(f, 0) != enc(tr.jrf_ankle[k], 1.0) || raw16(f, 2) != enc(tr.jrf_knee[k], 1.0) ||
                 raw16(f, 4) != enc(tr.shank[k], 0.1)) {
                 mism_int++;

@@ -132,7 +132,8 @@ static void test_profile_errors(void)
     char err[4096];
     TEST_CASE("profile: the examples load; the EMG map of handspring-emg as documented");
     CHECK(rig_profile_load("handspring-emg", NULL, &prof, &models) == 0);
-    CHECK(prof.model == 3 && models.n_sub == 2 && prof.n_trials == 4 && prof.act.source == RIG_ACT_EMG);
+    /* model 3 steps 0.25 ms: four steps per 1 kHz sample (data/gymnast/model.ini, issue 12) */
+    CHECK(prof.model == 3 && models.n_sub == 4 && prof.n_trials == 4 && prof.act.source == RIG_ACT_EMG);
     CHECK(prof.act.weight[2][3] == 0.6 && prof.act.weight[2][4] == 0.4 && prof.act.from_ramp[6] == 1);
     CHECK(prof.select_to_trial[2] == 1 && prof.select_to_trial[5] == -1 && prof.landing_samples == 100);
     CHECK(rig_profile_load("handspring-ramps", NULL, &prof, &models) == 0 && prof.act.source == RIG_ACT_RAMPS);

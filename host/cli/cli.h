@@ -32,5 +32,6 @@ int cmd_rig(int argc, char **argv);
 int cmd_bench_rig(int argc, char **argv);
 int cmd_synth(int argc, char **argv);
 int cmd_diagnose(int argc, char **argv);
+int cmd_identify(int argc, char **argv);
 
 #endif

@@ -32,7 +32,9 @@ static void help(void)
            "and prints a one-screen summary. Chapter 3: the tables from the thesis's mat\n"
            "parameters, and mat model 1 refitted from scratch by simulated annealing (section\n"
            "3.7.1). Chapter 5: models 1-3 x four skills, activations\n"
-           "(and the two touchdown estimates) fitted by Nelder-Mead from Appendix K's values.\n"
+           "fitted by Nelder-Mead from Appendix K's values (the touchdown as the data hold it:\n"
+           "identified by 'landing identify'). Issue 12: the readings x outcomes table and the\n"
+           "identification of the lost touchdown quantities.\n"
            "Chapter 6: landing strategy with S1 and S2, mat with S1 (+-20 %%, then +1000 %%\n"
            "damping), front and back somersault, model 3. Sensitivity: +-10 %% of each mat and\n"
            "gymnast parameter. About 3 minutes on 2 cores with the defaults.\n\n"
@@ -181,6 +183,13 @@ int cmd_reproduce(int argc, char **argv)
         rc = CLI_FAIL;
     }
     st->ch6_wall_s = clock_mono_s() - t1;
+    fprintf(stderr, "landing reproduce: issue 12, the readings table and the identified touchdown\n");
+    t1 = clock_mono_s();
+    if (repro_readings_run(st) != 0) {
+        fprintf(stderr, "landing reproduce: the readings table failed (data errors above)\n");
+        rc = CLI_FAIL;
+    }
+    st->issue12_wall_s = clock_mono_s() - t1;
     fprintf(stderr, "landing reproduce: sensitivity\n");
     t1 = clock_mono_s();
     repro_sens_run(st);
@@ -214,6 +223,7 @@ int cmd_reproduce(int argc, char **argv)
         repro_write_ch3fit(md, st);
         repro_write_ch5(md, st);
         repro_write_ch6(md, st);
+        repro_write_readings(md, st);
         repro_write_sens(md, st);
         plots += repro_write_plots(st, md);
         if (fclose(md) != 0) {
@@ -240,6 +250,7 @@ int cmd_reproduce(int argc, char **argv)
         }
         repro_fit_free(&st->ch6.mat1000);
     }
+    repro_readings_free(st);
     free(st);
     return rc;
 }

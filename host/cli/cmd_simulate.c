@@ -15,6 +15,7 @@
 #include "host/model/invariants.h"
 #include "host/model/gm_run.h"
 #include "host/model/touchdown.h"
+#include "host/reproduce/landing_eval.h"
 
 /* the quantities the summary prints, in order (the first 15 are the
  * issue's required set) */
@@ -73,6 +74,68 @@ static void on_sample(void *vctx, const gm_sample *s)
     }
 }
 
+/* The thesis column: the model's printed value (Appendix K, Tables 5.3,
+ * 5.6-5.8, 6.1, 6.2 via the trial data), and for the times of the peaks,
+ * which the thesis prints only for the measurement its fits matched, Table
+ * 4.21's. */
+static int thesis_has(const gm_trial_refs *r, int model, int q)
+{
+    if (r->thesis[model].has[q]) {
+        return 1;
+    }
+    return (q == GQ_TIME_PEAK_VGRF || q == GQ_TIME_PEAK_HGRF) && r->measured.has[q];
+}
+
+static double thesis_value(const gm_trial_refs *r, int model, int q)
+{
+    return r->thesis[model].has[q] ? r->thesis[model].v[q] : r->measured.v[q];
+}
+
+/* rows beyond the summary: the score (Table 5.3) and the bone
+ * deformations (Table 5.8) */
+#define N_EXTRA 3
+static const char *const extra_names[N_EXTRA] = { "score_pct", "max_shank_deformation_cm", "max_thigh_deformation_cm" };
+
+typedef struct extra_rows {
+    int has_thesis[N_EXTRA];
+    double thesis[N_EXTRA];
+    double ours[N_EXTRA];
+} extra_rows;
+
+static void extra_rows_compute(const gm_spec *spec, const gm_trial_refs *refs, int model, int use_double,
+                               const gm_summary *sum, extra_rows *x)
+{
+    landing_eval le;
+    double sxy = 0.0, sxx = 0.0, cm_per_nm;
+    int m, b;
+    memset(x, 0, sizeof *x);
+    /* ours: the peak-and-timing evaluation score of landing_eval.h (eq. 5.1
+     * needs the measured time histories, lost with the figures) */
+    landing_run(spec, use_double, refs, &le, NULL);
+    x->ours[0] = le.eval_score;
+    x->has_thesis[0] = refs->thesis_score_pct[model] >= 0.0;
+    x->thesis[0] = refs->thesis_score_pct[model];
+    /* Table 5.8 from Table 5.7 by the thesis's linear load-strain relation:
+     * its cm per N m, least squares over this skill's Table 5.7/5.8 rows */
+    for (m = 1; m <= 3; ++m) {
+        for (b = 0; b < 2; ++b) {
+            int q = GQ_PEAK_SHANK_T + b;
+            double d = refs->thesis_bone_def_cm[m][b];
+            if (refs->thesis[m].has[q] && isfinite(d)) {
+                sxy += refs->thesis[m].v[q] * d;
+                sxx += refs->thesis[m].v[q] * refs->thesis[m].v[q];
+            }
+        }
+    }
+    cm_per_nm = sxx > 0.0 ? sxy / sxx : NAN;
+    for (b = 0; b < 2; ++b) {
+        double d = refs->thesis_bone_def_cm[model][b];
+        x->ours[1 + b] = sum->v[GQ_PEAK_SHANK_T + b] * cm_per_nm;
+        x->has_thesis[1 + b] = isfinite(d);
+        x->thesis[1 + b] = d;
+    }
+}
+
 static void help(void)
 {
     printf("usage: landing simulate --trial NAME|FILE --model 1|2|3 [--format md|csv] [--trace FILE]\n"
@@ -82,7 +145,10 @@ static void help(void)
            "2 (contractile + rotational series elastic component) or 3 (lumped linear muscles),\n"
            "driven by the thesis's own activation parameters (Appendix K), and prints a summary\n"
            "beside the thesis's values for that skill and model and what was measured.\n\n"
-           "  --format md     Markdown (default); csv: quantity,thesis,ours\n"
+           "  --format md     Markdown (default); csv: quantity,thesis,ours (thesis: the value the\n"
+           "                  thesis prints for its model; for the times of the peaks, Table 4.21's\n"
+           "                  measured ones; score_pct ours is the peak-and-timing score; the bone\n"
+           "                  deformations are our torques times Table 5.8/5.7's cm per N m)\n"
            "  --trace FILE    write every step's outputs as CSV: the state at t and the forces,\n"
            "                  torques and powers that acted over [t, t + dt] (Runge-Kutta means)\n"
            "  --number T      fixed (default, the product) or double (the reference)\n"
@@ -202,23 +268,35 @@ int cmd_simulate(int argc, char **argv)
         return gm_inv_ok(&ctx.inv) ? CLI_OK : CLI_FAIL;
     }
     if (strcmp(format, "csv") == 0) {
+        extra_rows x;
+        extra_rows_compute(&spec, &refs, model, use_double, &ctx.summary, &x);
         printf("quantity,thesis,ours\n");
         for (i = 0; i < N_SHOWN; ++i) {
             q = shown[i];
-            if (refs.thesis[model].has[q]) {
-                printf("%s,%.6g,%.6g\n", gm_quantity_names[q], refs.thesis[model].v[q], ctx.summary.v[q]);
+            if (thesis_has(&refs, model, q)) {
+                printf("%s,%.6g,%.6g\n", gm_quantity_names[q], thesis_value(&refs, model, q), ctx.summary.v[q]);
             } else {
                 printf("%s,,%.6g\n", gm_quantity_names[q], ctx.summary.v[q]);
+            }
+        }
+        for (i = 0; i < N_EXTRA; ++i) {
+            if (x.has_thesis[i]) {
+                printf("%s,%.6g,%.6g\n", extra_names[i], x.thesis[i], x.ours[i]);
+            } else {
+                printf("%s,,%.6g\n", extra_names[i], x.ours[i]);
             }
         }
     } else {
         const double deg = 180.0 / 3.14159265358979323846;
         printf("# %s, model %d (%s build)\n\n", spec.td.name, model, use_double ? "double" : "fixed-point");
-        printf("Touchdown (Tables 4.18-4.20): %.2f m/s down, %.2f m/s %s. Estimated (not in the text): trunk "
-               "%.1f deg from the vertical (CoM over the MP joint), whole-body angular momentum 0 -> common "
-               "rotation %.1f deg/s. Duration %.3f s, dt %.2g s, %ld steps.\n\n",
+        printf("Touchdown (Tables 4.18-4.20): %.2f m/s down, %.2f m/s %s. Lost with Figure 4.28 (the data's "
+               "values, identified by `landing identify` or estimated, see the trial file): CoM %.3f m ahead of the "
+               "MP joint -> trunk %.1f deg from the vertical, sole pitched %.1f deg; whole-body angular momentum "
+               "%.1f kg m^2/s -> common rotation %.1f deg/s; MP rate %.0f deg/s. Duration %.3f s, dt %.2g s, %ld "
+               "steps.\n\n",
                spec.td.v_down_mps, spec.td.v_horiz_mps, spec.td.travel_forward ? "forward" : "backward",
-               90.0 - spec.q0[6] * deg, spec.qd0[6] * deg, duration, spec.dt_s, info.steps);
+               spec.td.com_ahead_of_mp_m, 90.0 - spec.q0[6] * deg, -spec.q0[3] * deg, spec.td.angular_momentum_kgm2ps,
+               spec.qd0[6] * deg, spec.td.mp_dps, duration, spec.dt_s, info.steps);
         printf("| quantity | thesis (model %d) | measured | ours | ours vs thesis %% |\n|---|---:|---:|---:|---:|\n", model);
         for (i = 0; i < N_SHOWN; ++i) {
             char th[32];

@@ -18,6 +18,7 @@ static const cli_command commands[] = {
     { "bench-rig", cmd_bench_rig, "latency of the rig loop at 1 kHz (loopback or vcan), CPU time per sample" },
     { "diagnose", cmd_diagnose, "find the effect the model is missing from recorded trials; --self-test" },
     { "synth", cmd_synth, "write a SYNTHETIC recorded trial from the model with chosen effects hidden" },
+    { "identify", cmd_identify, "identify the touchdown quantities lost with Figure 4.28 (model 3); the readings table" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
 

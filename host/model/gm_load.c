@@ -110,6 +110,7 @@ static void read_model(ini_doc *d, gm_spec *s)
     num(d, "model", "angle_factor_floor", 0.0, 1.0, &s->angle_factor_floor);
     num(d, "model", "cc_speed_limit_dps", 100.0, 20000.0, &s->cc_speed_limit_dps);
     num(d, "model", "sec_damping_time_s", 0.0, 0.1, &s->sec_damping_time_s);
+    num(d, "model", "appendix_k_flexion_scale", 0.0, 1.0, &s->flexion_scale);
     num(d, "model", "friction_coeff", 0.0, 10.0, &s->friction_coeff);
     ini_get_enum(d, "model", "plate_zeroed", 1, yes_no, &s->plate_zeroed);
     for (i = 0; i < 3; ++i) {
@@ -284,6 +285,11 @@ int gm_load(const char *data_root, const char *trial, int model, gm_spec *spec, 
         read_model(&docs[2], spec);
         read_trial(&docs[3], model, spec, refs);
         errors = docs[0].errors + docs[1].errors + docs[2].errors + docs[3].errors;
+        for (i = 1; i < GM_SPEC_NM; i += 2) {
+            /* the reading of Appendix K's "Flexion" column (model.ini) */
+            spec->mus[i].act_start *= spec->flexion_scale;
+            spec->mus[i].act_end *= spec->flexion_scale;
+        }
     }
     for (i = 0; i < 4; ++i) {
         ini_free(&docs[i]);

@@ -107,6 +107,8 @@ typedef struct gm_spec {
     double angle_factor_floor;
     double cc_speed_limit_dps;
     double sec_damping_time_s;  /* model 3: SEC damping = k × this (not given in the thesis) */
+    double flexion_scale;       /* the flexor ramps are Appendix K's "Flexion" column × this
+                                   (data/gymnast/model.ini says which reading) */
     gm_spec_mat mat;
     double contact_vert_share[3];  /* heel, MP, toe */
     double contact_horiz_share[3];

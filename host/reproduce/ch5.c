@@ -4,7 +4,7 @@
  * fitted landings (§5.4–5.5, Tables 5.6–5.8).
  *
  * Every fit starts from the thesis's own fitted activations (Appendix K)
- * and the trial's touchdown estimates, and minimises the evaluation score
+ * at the trial's identified touchdown state, and minimises the evaluation score
  * of landing_eval.h with the simplex (fit.c) inside the bounds of
  * Tables 5.1/5.2 (fit_space.h). The twelve fits are independent and run
  * two at a time (jobs.h).
@@ -78,8 +78,10 @@ int repro_ch5_run(repro_state *st)
             snprintf(f->label, sizeof f->label, "%s, model %d", repro_trial_labels[ti], mi + 1);
             f->score = REPRO_SCORE_EVAL;
             f->max_evals = st->o.evals_eval;
+            /* activations only, as the thesis's evaluation: the touchdown
+             * quantities Figure 4.28 lost are identified once, by `landing
+             * identify` (issue 12), and stored in the trial data */
             fit_space_add_activation(&f->space, &f->base, &b);
-            fit_space_add_touchdown(&f->space, &f->base);
         }
     }
     if (errors != 0) {
@@ -296,12 +298,35 @@ static void write_appendix_k(FILE *md, const repro_state *st)
                     fprintf(md, "| %s | %.3f → %.3f in %.3f s | %.3f → %.3f in %.3f s | %.3f → %.3f in %.3f s | %.3f → %.3f in %.3f s |\n",
                             jn[j], p[0].x0, p[1].x0, p[2].x0, x[0], x[1], x[2], p[3].x0, p[4].x0, p[5].x0, x[3], x[4], x[5]);
                 }
-                fprintf(md, "\nTouchdown: CoM %.3f m ahead of the MP joint (estimate %.3f), angular momentum %.1f kg m²/s "
-                            "(estimate %.1f).\n\n",
-                        f->x[24], f->space.p[24].x0, f->x[25], f->space.p[25].x0);
+                fprintf(md, "\nTouchdown (the trial data's, identified by `landing identify`; not fitted here): CoM %.3f m "
+                            "ahead of the MP joint, angular momentum %.1f kg m²/s, MP rate %.0f °/s. Flexor levels: "
+                            "Appendix K's Flexion column × %.2f (data/gymnast/model.ini). At a bound after the fit: %s.\n\n",
+                        f->base.td.com_ahead_of_mp_m, f->base.td.angular_momentum_kgm2ps, f->base.td.mp_dps,
+                        f->base.flexion_scale, repro_at_bounds(f));
             }
         }
     }
+}
+
+const char *repro_at_bounds(const repro_fit *f)
+{
+    static char buf[512]; /* the report is written on one thread */
+    size_t u = 0;
+    int i;
+    buf[0] = '\0';
+    for (i = 0; i < f->space.n; ++i) {
+        const fit_param *p = &f->space.p[i];
+        double w = p->upper - p->lower;
+        int lo = f->x[i] <= p->lower + 1e-3 * w, hi = f->x[i] >= p->upper - 1e-3 * w;
+        if ((lo || hi) && u < sizeof buf - 48) {
+            u += (size_t)snprintf(buf + u, sizeof buf - u, "%s%s (%s %.3g)", u ? ", " : "", p->name, lo ? "lower" : "upper",
+                                  f->x[i]);
+        }
+    }
+    if (u == 0) {
+        snprintf(buf, sizeof buf, "none");
+    }
+    return buf;
 }
 
 static void write_jrf(FILE *md, const repro_state *st)

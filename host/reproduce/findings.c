@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "repro.h"
+#include "core/mat.h"
 
 static double bone_sum(const landing_eval *le)
 {
@@ -110,11 +111,14 @@ void repro_findings(repro_state *st)
     {
         double i0 = c->mat1000.start.initial_foot_mat_n, i1 = c->mat1000.best.initial_foot_mat_n;
         double d = repro_pct_diff(i1, i0);
+        int kv = c->mat1000.base.mat.law[c->mat1000.base.mat.n_springs - 1] == MAT_LAW_KELVIN_VOIGT;
         snprintf(f[3].ours, sizeof f[3].ours,
                  "peak foot-mat force over the first %.0f ms: %.0f -> %.0f N (%+.1f %%) at the +1000 %% optimum; "
-                 "%.0f N with every damping x11 (the damping term r z dz/dt of the mat law is zero at first contact, "
-                 "so damping can raise only the later part of the initial force)",
-                 1000.0 * LE_INITIAL_WINDOW_S, i0, i1, d, c->damp1000_front.initial_foot_mat_n);
+                 "%.0f N with every damping x11 (%s)",
+                 1000.0 * LE_INITIAL_WINDOW_S, i0, i1, d, c->damp1000_front.initial_foot_mat_n,
+                 kv ? "the Kelvin-Voigt mat of section 3.2.5: its damper r dz/dt acts from the first contact"
+                    : "the damping term r z dz/dt of the Hunt-Crossley law is zero at first contact, so damping can "
+                      "raise only the later part of the initial force");
         f[3].reproduced = d >= 20.0 ? "yes" : d > 0.0 ? "partly" : "no";
     }
 

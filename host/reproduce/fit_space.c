@@ -76,8 +76,11 @@ void fit_space_add_activation(fit_space *s, const gm_spec *base, const fit_act_b
     const double ext_lo[3] = { 2.0 * b->ext_start_lo, 2.0 * b->ext_end_lo,
                                base->actuator_model == 1 ? b->ext_time_lo_model1_s : b->ext_time_lo_model23_s };
     const double ext_hi[3] = { 2.0 * b->ext_start_hi, 2.0 * b->ext_end_hi, b->ext_time_hi_s };
-    const double flex_lo[3] = { 2.0 * b->flex_start_lo, 2.0 * b->flex_end_lo, b->flex_time_lo_s };
-    const double flex_hi[3] = { 2.0 * b->flex_start_hi, 2.0 * b->flex_end_hi, b->flex_time_hi_s };
+    /* the flexor levels as the data read Appendix K's Flexion column
+     * (model.ini appendix_k_flexion_scale: 1 = the doubled scale) */
+    const double fs = base->flexion_scale > 0.0 ? base->flexion_scale : 1.0;
+    const double flex_lo[3] = { 2.0 * fs * b->flex_start_lo, 2.0 * fs * b->flex_end_lo, b->flex_time_lo_s };
+    const double flex_hi[3] = { 2.0 * fs * b->flex_start_hi, 2.0 * fs * b->flex_end_hi, b->flex_time_hi_s };
     static const char *const field_name[3] = { "start", "end", "duration_s" };
     int j, side, f;
     for (j = 0; j < 4; ++j) {

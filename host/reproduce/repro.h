@@ -118,6 +118,8 @@ typedef struct repro_state {
     double bone_cm_per_nm;       /* the thesis's torque → deformation ratio (Tables 5.7/5.8) */
     double bone_ratio_spread_pct;
     int data_errors;
+    void *issue12;               /* repro_readings.c: the readings table and the identification */
+    double issue12_wall_s;
 } repro_state;
 
 int repro_ch3fit_run(repro_state *st);
@@ -125,6 +127,11 @@ int repro_ch5_run(repro_state *st);
 int repro_ch6_run(repro_state *st);
 int repro_sens_run(repro_state *st);
 void repro_findings(repro_state *st);
+/* Issue 12: the readings x outcomes table and the identification of the
+ * lost touchdown quantities (landing identify's, at reproduce's budget). */
+int repro_readings_run(repro_state *st);
+void repro_write_readings(FILE *md, const repro_state *st);
+void repro_readings_free(repro_state *st);
 
 void repro_write_ch3fit(FILE *md, const repro_state *st);
 /* One paragraph: does the SA refit recover the thesis's k, r? (report and summary) */
@@ -141,5 +148,7 @@ int repro_write_plots(const repro_state *st, FILE *md);
 double repro_pct_diff(double ours, double thesis);   /* (ours − thesis)/|thesis| × 100, NaN if thesis is 0/NaN */
 void repro_fmt(char *buf, size_t n, double v);      /* "%.4g" or "-" for NaN */
 void repro_progress(const repro_state *st, const char *what, const repro_fit *f);
+/* The fitted parameters at a bound ("none", or "knee.ext.end (upper 2)", ...). Not reentrant (a static buffer). */
+const char *repro_at_bounds(const repro_fit *f);
 
 #endif

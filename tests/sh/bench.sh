@@ -44,7 +44,9 @@ elif command -v valgrind >/dev/null 2>&1; then
     fi
     expect_status "bench text format (model 3, fixed)" 0 "$LANDING" bench --repeats 1 --model 3 --number fixed
     expect_grep "text names the repeats and the worst step" "$T_TMP/out" 'best of 1 runs'
-    expect_grep "text row for model 3 fixed with the worst step" "$T_TMP/out" '^3 +fixed +800 .* step [0-9]+ \([0-9]+\); min: '
+    # four landings of 0.1 s at the data's model-3 step
+    steps=$(sed -n 's/^dt_s.model3 *= *\([0-9.e-]*\).*/\1/p' data/gymnast/model.ini | awk '{ printf "%d", 4 * 0.1 / $1 + 0.5 }')
+    expect_grep "text row for model 3 fixed with the worst step ($steps steps)" "$T_TMP/out" "^3 +fixed +$steps .* step [0-9]+ \\([0-9]+\\); min: "
 else
     fail "valgrind installed (tools/deps.sh installs it)"
 fi
