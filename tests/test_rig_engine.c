@@ -460,10 +460,13 @@ static void test_overflow(void)
     TEST_CASE("overflow: a 300 ms landing saturates the core: frames flagged (bit 1), counted, no crash");
     CHECK(h_profile_text(text, &p, &m) == 0);
     /* The landings of data/ no longer saturate (issue 17 made the ankle's
-     * plantarflexion stop critically damped). With the 0.5 N m s/deg it
-     * had, this one's foot mode sits at RK4's stability limit and the run
-     * diverges from about 0.17 s: a model known to saturate. */
+     * plantarflexion stop critically damped; issue 12 halved model 3's
+     * step to 0.25 ms). With the 0.5 N m s/deg the stop had and the 0.5 ms
+     * step it ran at, this one's foot mode sits at RK4's stability limit
+     * and the run diverges from about 0.17 s: a model known to saturate. */
     m.spec[0].limit_c_max_nms_per_deg[0] = 0.5;
+    m.spec[0].dt_s = 0.0005;
+    m.n_sub = 2;
     gm_build(&m.spec[0], &m.model[0]);
     cycle(&c, 1);
     h_init(&h, &p, &m, RIG_FC_SYNC);
