@@ -1,5 +1,5 @@
 /*
- * test_identify.c — `landing identify` (issue 12, host/identify.c):
+ * test_identify.c — `landing identify` (issue 12, host/reproduce/identify.c):
  *   - each reading sets what it names, absolutely, whatever the data hold;
  *   - the bounds of the lost quantities are what identify.h states (the CoM
  *     range is the sole pitched 0° … 60°, the angular momentum in the

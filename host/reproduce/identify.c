@@ -397,6 +397,20 @@ static void minimise(fit_ctx *c, const double lo[ID_NX], const double hi[ID_NX],
     }
 }
 
+int id_x_decimals(int i)
+{
+    return i == 0 ? 6 : 4;
+}
+
+void id_x_round_written(double x[ID_NX])
+{
+    int i;
+    for (i = 0; i < ID_NX; ++i) {
+        double scale = pow(10.0, id_x_decimals(i));
+        x[i] = round(x[i] * scale) / scale;
+    }
+}
+
 int id_fit(const id_trial *tr, const gm_spec *spec, const id_fit_opts *o, int alone, id_fit_result *res)
 {
     fit_ctx c;
@@ -415,6 +429,7 @@ int id_fit(const id_trial *tr, const gm_spec *spec, const id_fit_opts *o, int al
     c.only_q = -1;
     minimise(&c, res->lo, res->hi, x0, o->evals, o->threads, o->seed, x, &n);
     res->evaluations = n;
+    id_x_round_written(x);
     s = *spec;
     id_set_touchdown(&s, x);
     id_evaluate(tr, &s, 0, &res->best);

@@ -176,6 +176,13 @@ void id_set_touchdown(gm_spec *spec, const double x[ID_NX]);
 /* x of issue 3's estimate and of the data. */
 void id_x_estimate(const id_trial *tr, double x[ID_NX]);
 void id_x_data(const id_trial *tr, double x[ID_NX]);
+/* Decimals `landing identify --write` stores for x[i] (6 for the CoM
+ * offset in m, 4 for the angular momentum and the MP rate). */
+int id_x_decimals(int i);
+/* x rounded to those decimals: the fit reports the landing of the value
+ * it writes (the objective has steps: a 1e-6 m change of the CoM offset
+ * can move the front somersault's peak VGRF by 4 N). */
+void id_x_round_written(double x[ID_NX]);
 /* The bounds of x (the CoM range follows from the foot-pitch range). */
 void id_bounds(const id_trial *tr, const gm_spec *spec, double lo[ID_NX], double hi[ID_NX]);
 /* Run spec (touchdown set) and score it. */

@@ -79,7 +79,7 @@ static void write_bounds_and_fit(FILE *out, const id_report *r)
             "Fitted per trial: the CoM offset ahead of the MP joint (sets the orientation of Table 4.19's posture), "
             "the whole-body angular momentum about the CoM (+ = rotating forward in the facing sense) and the MP "
             "joint's rate. Objective: the sum of the squared errors of every printed outcome in units of its "
-            "tolerance, plus the two constraints' penalties (host/identify.c). Search (double, about %ld evaluations "
+            "tolerance, plus the two constraints' penalties (host/reproduce/identify.c). Search (double, about %ld evaluations "
             "per trial): a 9 x 9 grid over CoM offset x angular momentum, Nelder-Mead from its three best points, "
             "simulated annealing from the best with the rest of the budget; the outcomes below are the fixed-point "
             "(product) run of the fitted state.\n\n",
@@ -360,8 +360,8 @@ int id_write_trials(const char *root, const id_report *r, FILE *log)
                                                              "+ = rotating forward; not in the text",
                                                              "not measured (Table 4.20)" };
                     fprintf(f, "%s = %.*f ; identified (landing identify --write, issue 12; %s; objective %.2f, %d of "
-                               "%d within tolerance; %ld evaluations): %s; host/identify.c, docs/IDENTIFY.md\n",
-                            x_name[i], i == 0 ? 6 : 4, o->x[i], rs, o->objective, o->n_pass, o->n_accepted, r->evals,
+                               "%d within tolerance; %ld evaluations): %s; host/reproduce/identify.c, docs/IDENTIFY.md\n",
+                            x_name[i], id_x_decimals(i), o->x[i], rs, o->objective, o->n_pass, o->n_accepted, r->evals,
                             what[i]);
                     found[i] = replaced = 1;
                 }

@@ -1,5 +1,5 @@
 /*
- * repro_readings.c — issue 12 in the reproduction: the readings × outcomes
+ * readings.c — issue 12 in the reproduction: the readings × outcomes
  * table (every combination of the gymnast's mat law, Appendix K's Flexion
  * column, the foot–mat contact and the MP stop, with issue 3's touchdown
  * estimates and identified anew) and the identification of the lost
@@ -58,7 +58,7 @@ void repro_write_readings(FILE *md, const repro_state *st)
         return;
     }
     fprintf(md, "## Issue 12 — readings of the thesis and the lost touchdown quantities (model 3)\n\n"
-                "What `landing identify --table` computes (host/identify.c says why each bound is what it is; "
+                "What `landing identify --table` computes (host/reproduce/identify.c says why each bound is what it is; "
                 "docs/IDENTIFY.md has the full-budget run). Identification: %ld evaluations per trial%s; the "
                 "readings table: %ld per fit%s. %.0f s.\n\n",
             z->evals, z->evals > 0 ? "" : " (none: --quick shows the data's identified values)", z->table_evals,
