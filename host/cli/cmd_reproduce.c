@@ -37,11 +37,13 @@ static void help(void)
            "identification of the lost touchdown quantities.\n"
            "Chapter 6: landing strategy with S1 and S2, mat with S1 (+-20 %%, then +1000 %%\n"
            "damping), front and back somersault, model 3. Sensitivity: +-10 %% of each mat and\n"
-           "gymnast parameter. About 3 minutes on 2 cores with the defaults.\n\n"
+           "gymnast parameter. Slow since issue 12 (model 3 at 0.25 ms, the identification):\n"
+           "3003 s measured with the defaults on 2 cores shared with other work.\n\n"
            "  --out DIR     output directory (default: reproduce-out; created)\n"
            "  --threads N   optimisations run at once (default: online processors)\n"
            "  --evals N     simplex evaluations per evaluation fit (default 4500; strategy\n"
-           "                optimisations get 2/3 of it, mat optimisations 1/3)\n"
+           "                optimisations get 2/3 of it, mat optimisations 1/3, the issue-12\n"
+           "                identification 2/3, its readings table's fits 1/15)\n"
            "  --quick       small budgets (for tests): the same pipeline, worse fits\n"
            "  --data DIR    read DIR/data/... instead of the embedded copy of data/\n");
 }

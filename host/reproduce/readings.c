@@ -39,11 +39,13 @@ int repro_readings_run(repro_state *st)
         return -1;
     }
     id_readings_of_data(&z->trials[0], &rd);
-    /* the identification at landing identify's default budget; the table's
-     * fits at a tenth of it (landing identify --table runs them in full);
-     * --quick: no fits, the data's identified values */
-    z->evals = quick ? 0 : 3000;
-    z->table_evals = quick ? 0 : 300;
+    /* the identification at 2/3 of the evaluation fits' budget (3000, landing
+     * identify's default, at reproduce's default 4500), the table's fits at a
+     * tenth of that (landing identify --table runs them in full), so that
+     * --evals scales every part of the run; --quick: no fits, the data's
+     * identified values */
+    z->evals = quick ? 0 : st->o.evals_eval * 2 / 3;
+    z->table_evals = quick ? 0 : z->evals / 10;
     if (id_run(&z->rep, z->trials, use, &rd, 1, 0, z->evals, z->table_evals, st->o.threads) != 0) {
         return -1;
     }
