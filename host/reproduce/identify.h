@@ -136,6 +136,8 @@ typedef struct id_fit_result {
     long evaluations;
     double wall_s;
     int at_bound[ID_NX];   /* 1 lower, 2 upper */
+    double edge_step_h;    /* the step of H that moved the result off a fixed/double-fragile edge (0: none needed) */
+    int edge_left;         /* 1: no step up to ID_EDGE_MAX_H made fixed and double agree */
     /* the best each accepted quantity can reach alone within the bounds
      * (its own fit): the binding constraints */
     int alone_done;
@@ -176,6 +178,13 @@ void id_set_touchdown(gm_spec *spec, const double x[ID_NX]);
 /* x of issue 3's estimate and of the data. */
 void id_x_estimate(const id_trial *tr, double x[ID_NX]);
 void id_x_data(const id_trial *tr, double x[ID_NX]);
+/* Moving a result off a fixed/double-fragile edge (id_fit): steps of H of
+ * ID_EDGE_STEP_H up to ID_EDGE_MAX_H, until the fixed and double
+ * objectives agree within ID_EDGE_REL. */
+#define ID_EDGE_STEP_H 0.01
+#define ID_EDGE_MAX_H 0.2
+#define ID_EDGE_REL 1e-3
+
 /* Decimals `landing identify --write` stores for x[i] (6 for the CoM
  * offset in m, 4 for the angular momentum and the MP rate). */
 int id_x_decimals(int i);

@@ -115,6 +115,18 @@ static void write_bounds_and_fit(FILE *out, const id_report *r)
     }
     fprintf(out, "\n");
     for (t = 0; t < ID_N_TRIALS; ++t) {
+        const id_fit_result *f = r->fit[t];
+        if (r->use[t] && (f->edge_step_h != 0.0 || f->edge_left)) {
+            fprintf(out, "%s: the fit ended on a fixed/double-fragile edge (a contact starting one step early or late); %s\n\n",
+                    trial_label[t], f->edge_left ? "no step of H up to 0.2 kg m^2/s left it: fixed and double disagree"
+                                                 : "moved off it by a step of H (kg m^2/s):");
+            if (!f->edge_left) {
+                fprintf(out, "%+.2f (objective %.3f fixed, %.3f double).\n\n", f->edge_step_h, f->best.objective,
+                        f->best_double.objective);
+            }
+        }
+    }
+    for (t = 0; t < ID_N_TRIALS; ++t) {
         const id_trial *tr = &r->trials[t];
         const id_outcome *e = r->estimate[t];
         const id_outcome *o = &r->fit[t]->best;
