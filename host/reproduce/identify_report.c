@@ -68,6 +68,24 @@ static void write_readings(FILE *out)
             "spring alone | no stop is named in the thesis |\n\n");
 }
 
+/* the results id_fit moved off a fixed/double-fragile edge (identify.h) */
+static void write_edge_notes(FILE *out, const id_report *r)
+{
+    int t;
+    for (t = 0; t < ID_N_TRIALS; ++t) {
+        const id_fit_result *f = r->fit[t];
+        if (r->use[t] && (f->edge_step_h != 0.0 || f->edge_left)) {
+            fprintf(out, "%s: the fit ended on a fixed/double-fragile edge (a contact starting one step early or late); %s\n\n",
+                    trial_label[t], f->edge_left ? "no step of H up to 0.2 kg m^2/s left it: fixed and double disagree"
+                                                 : "moved off it by a step of H (kg m^2/s):");
+            if (!f->edge_left) {
+                fprintf(out, "%+.2f (objective %.3f fixed, %.3f double).\n\n", f->edge_step_h, f->best.objective,
+                        f->best_double.objective);
+            }
+        }
+    }
+}
+
 static void write_bounds_and_fit(FILE *out, const id_report *r)
 {
     int t, i;
@@ -114,18 +132,7 @@ static void write_bounds_and_fit(FILE *out, const id_report *r)
                 o->mp_vx_travel_mps, 1000.0 * o->heel_lag_s, o->objective, u ? ab : "none", f->evaluations, f->wall_s);
     }
     fprintf(out, "\n");
-    for (t = 0; t < ID_N_TRIALS; ++t) {
-        const id_fit_result *f = r->fit[t];
-        if (r->use[t] && (f->edge_step_h != 0.0 || f->edge_left)) {
-            fprintf(out, "%s: the fit ended on a fixed/double-fragile edge (a contact starting one step early or late); %s\n\n",
-                    trial_label[t], f->edge_left ? "no step of H up to 0.2 kg m^2/s left it: fixed and double disagree"
-                                                 : "moved off it by a step of H (kg m^2/s):");
-            if (!f->edge_left) {
-                fprintf(out, "%+.2f (objective %.3f fixed, %.3f double).\n\n", f->edge_step_h, f->best.objective,
-                        f->best_double.objective);
-            }
-        }
-    }
+    write_edge_notes(out, r);
     for (t = 0; t < ID_N_TRIALS; ++t) {
         const id_trial *tr = &r->trials[t];
         const id_outcome *e = r->estimate[t];
