@@ -114,7 +114,15 @@ static void test_round_trip(void)
     /* 1 N noise and 0.5 N steps on a ~9 kN peak: RMS about 1.03 N */
     CHECK_MSG(g.rms[DIAG_FZ] < 1.5 && g.rms[DIAG_FY] < 1.5, "RMS Fz %.3f Fy %.3f N", g.rms[DIAG_FZ], g.rms[DIAG_FY]);
     CHECK_MSG(g.rms[DIAG_MP] < 0.5, "moment RMS %.3f N m", g.rms[DIAG_MP]);
-    CHECK(g.combined < 0.05);
+    /* and in the diagnosis's own units (% of each channel's peak), the gap
+     * is the plate noise's: within 10 % of the noise-alone gap (the 0.5 N
+     * steps add 1 % in quadrature to 1 N; the rest is the noise estimate
+     * from 300 samples before touchdown). A fixed % bound would depend on
+     * the landing's peaks, not on the recording. */
+    diag_floors(&dtr[0], 1, 1);
+    printf("  combined gap %.4f %%, plate noise alone %.4f %%\n", g.combined, dtr[0].noise_pct);
+    CHECK_MSG(g.combined <= 1.1 * dtr[0].noise_pct, "combined %.4f %% vs plate noise alone %.4f %% (floor %.4f %%)",
+              g.combined, dtr[0].noise_pct, dtr[0].floor);
     TEST_CASE("the EMG envelope reads what the model's activation predicts, within its noise");
     {
         double rms[TRIAL_N_EMG], noise[TRIAL_N_EMG], lag[TRIAL_N_EMG];

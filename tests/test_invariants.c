@@ -90,7 +90,9 @@ static void test_landing(const char *trial, int model, int dbl)
     }
 }
 
-/* The issue's case, with the stop's damper it had: the checks must fail. */
+/* The issue's case, with the stop's damper it had and the 0.5 ms step it
+ * ran at (issue 12 halved model 3's step, which alone takes that mode back
+ * inside RK4's stability region): the checks must fail. */
 static void test_catches_issue_case(int dbl)
 {
     gm_spec spec;
@@ -101,10 +103,16 @@ static void test_catches_issue_case(int dbl)
         return;
     }
     spec.limit_c_max_nms_per_deg[0] = 0.5;
+    spec.dt_s = 0.0005;
     run_landing(&spec, dbl, &iv);
     printf("  vx %.3f m/s, vy %.3f m/s, E %.1f J\n", iv.worst[GM_INV_VX].value, iv.worst[GM_INV_VY].value,
            iv.worst[GM_INV_E].value);
-    CHECK(gm_inv_ratio(&iv, GM_INV_VX) > 1.0);
+    /* Issue 17 measured this case on the Hunt-Crossley model with issue 3's
+     * touchdown: +0.36 m/s and -400 J. On issue 12's model (Kelvin-Voigt
+     * mat, identified touchdown) the same damper and step break the energy
+     * balance (39 J, 2.2 times its 1 % of the 1807 J peak KE) and move the momentum only
+     * 0.002 m/s, inside its 0.005: the energy check is the one that must
+     * catch it. */
     CHECK(gm_inv_ratio(&iv, GM_INV_E) > 1.0);
     CHECK(!gm_inv_ok(&iv));
 }
