@@ -97,15 +97,16 @@ else fail "faults: no fault state in RIG_STATUS"; fi
 expect_status "faults: live and offline agree bit for bit on the damaged log" 0 "$CHECKER" compare "$D/faults-live.log" "$D/faults-off.log"
 
 # arithmetic saturation: the trial's ramps run past the 0.1 s the model describes,
-# with the ankle's plantarflexion stop damped as before issue 17 (0.5 N m s/deg,
-# the foot's mode at RK4's stability limit): the run diverges from about 0.17 s
+# with the ankle's plantarflexion stop damped as before issue 17 (0.5 N m s/deg) and
+# model 3 at the 0.5 ms step it had before issue 12 (the foot's mode then at
+# RK4's stability limit): the run diverges
 # (landing simulate --trial handspring --model 3 --duration 0.3 --data "$D" saturates too)
 sed -e 's/^landing_ms = .*/landing_ms = 300 ; test: past the 0.1 s the model describes/' \
     -e 's/^forecast_every = .*/forecast_every = 50 ; test/' data/rig/handspring-ramps.ini >"$D/long.ini"
 mkdir -p "$D/data"
 cp -r data/gymnast data/trials data/rig data/mat data/thesis data/can "$D/data/"
-sed -i 's/^limit\.ankle\.c_max_nms_per_deg = .*/limit.ankle.c_max_nms_per_deg = 0.5 ; test: the damper before issue 17/' \
-    "$D/data/gymnast/model.ini"
+sed -i -e 's/^limit\.ankle\.c_max_nms_per_deg = .*/limit.ankle.c_max_nms_per_deg = 0.5 ; test: the damper before issue 17/' \
+    -e 's/^dt_s\.model3 = .*/dt_s.model3 = 0.0005 ; test: the step before issue 12/' "$D/data/gymnast/model.ini"
 "$TRIAL" --landings 1 "$D/one.log" >/dev/null 2>&1
 expect_status "overflow: the rig keeps going" 0 "$LANDING" rig --offline "$D/one.log" --profile "$D/long.ini" \
     --data "$D" --record "$D/long-rec.log" --events "$D/long.ev"
