@@ -144,9 +144,9 @@ static int frames_equal(const harness *a, const harness *b)
 }
 
 /* PRED_GRF / PRED_INTERNAL of h against simulate's run: sample j is the
- * model at n_back + 2 j steps from the contact (the first of the sample's
- * two steps; n_back: the steps from the fitted contact to the trigger
- * sample), as the zeroed plate reads it (never below zero). */
+ * model at n_back + n_sub j steps from the contact (the first of the
+ * sample's n_sub steps; n_back: the steps from the fitted contact to the
+ * trigger sample), as the zeroed plate reads it (never below zero). */
 static void check_vs_simulate(const harness *hh, int n_back)
 {
     gm_run_info info;
@@ -155,13 +155,14 @@ static void check_vs_simulate(const harness *hh, int n_back)
     int mism = 0;
     int mism_int = 0;
     tr.n = 0;
-    gm_run_q(&ms_ramps.spec[0], prof_ramps.landing_samples * 0.001 + n_back * 0.0005 + 0.001, on_sim, &tr, &info);
-    CHECK(tr.n >= n_back + 2 * prof_ramps.landing_samples);
+    gm_run_q(&ms_ramps.spec[0], prof_ramps.landing_samples * 0.001 + n_back * ms_ramps.spec[0].dt_s + 0.001, on_sim,
+             &tr, &info);
+    CHECK(tr.n >= n_back + ms_ramps.n_sub * prof_ramps.landing_samples);
     CHECK(h_count(hh, RIG_ID_PRED_GRF, 0) == prof_ramps.landing_samples);
     for (i = 0; i < hh->n_out; ++i) {
         const hal_can_frame *f = &hh->out[i];
         if (f->id == RIG_ID_PRED_GRF) {
-            int k = n_back + 2 * j; /* the first of the sample's two model steps */
+            int k = n_back + ms_ramps.n_sub * j; /* the first of the sample's model steps */
             double want = tr.fz[k] < 0.0 ? 0.0 : tr.fz[k];
             if (raw16(f, 0) != enc(want, 0.5)) {
                 if (mism++ < 3) {
@@ -170,7 +171,7 @@ static void check_vs_simulate(const harness *hh, int n_back)
             }
             j++;
         } else if (f->id == RIG_ID_PRED_INTERNAL) {
-            int k = n_back + 2 * (j - 1);
+            int k = n_back + ms_ramps.n_sub * (j - 1);
             if (raw16(f, 0) != enc(tr.jrf_ankle[k], 1.0) || raw16(f, 2) != enc(tr.jrf_knee[k], 1.0) ||
                 raw16(f, 4) != enc(tr.shank[k], 0.1)) {
                 mism_int++;
@@ -485,10 +486,13 @@ static void test_overflow(void)
     TEST_CASE("overflow: a 300 ms landing saturates the core: frames flagged (bit 1), counted, no crash");
     CHECK(h_profile_text(text, &p, &m) == 0);
     /* The landings of data/ no longer saturate (issue 17 made the ankle's
-     * plantarflexion stop critically damped). With the 0.5 N m s/deg it
-     * had, this one's foot mode sits at RK4's stability limit and the run
-     * diverges from about 0.17 s: a model known to saturate. */
+     * plantarflexion stop critically damped; issue 12 halved model 3's
+     * step to 0.25 ms). With the 0.5 N m s/deg the stop had and the 0.5 ms
+     * step it ran at, this one's foot mode sits at RK4's stability limit
+     * and the run diverges from about 0.17 s: a model known to saturate. */
     m.spec[0].limit_c_max_nms_per_deg[0] = 0.5;
+    m.spec[0].dt_s = 0.0005;
+    m.n_sub = 2;
     gm_build(&m.spec[0], &m.model[0]);
     cycle(&c, 1);
     h_init(&h, &p, &m, RIG_FC_SYNC);

@@ -33,5 +33,6 @@ int cmd_bench_rig(int argc, char **argv);
 int cmd_synth(int argc, char **argv);
 int cmd_diagnose(int argc, char **argv);
 int cmd_import(int argc, char **argv);
+int cmd_identify(int argc, char **argv);
 
 #endif

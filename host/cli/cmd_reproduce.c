@@ -33,14 +33,18 @@ static void help(void)
            "and prints a one-screen summary. Chapter 3: the tables from the thesis's mat\n"
            "parameters, and mat model 1 refitted from scratch by simulated annealing (section\n"
            "3.7.1). Chapter 5: models 1-3 x four skills, activations\n"
-           "(and the two touchdown estimates) fitted by Nelder-Mead from Appendix K's values.\n"
+           "fitted by Nelder-Mead from Appendix K's values (the touchdown as the data hold it:\n"
+           "identified by 'landing identify'). Issue 12: the readings x outcomes table and the\n"
+           "identification of the lost touchdown quantities.\n"
            "Chapter 6: landing strategy with S1 and S2, mat with S1 (+-20 %%, then +1000 %%\n"
            "damping), front and back somersault, model 3. Sensitivity: +-10 %% of each mat and\n"
-           "gymnast parameter. About 3 minutes on 2 cores with the defaults.\n\n"
+           "gymnast parameter. Slow since issue 12 (model 3 at 0.25 ms, the identification):\n"
+           "see docs/STATUS.md for the time measured with the defaults.\n\n"
            "  --out DIR     output directory (default: reproduce-out; created)\n"
            "  --threads N   optimisations run at once (default: online processors)\n"
            "  --evals N     simplex evaluations per evaluation fit (default 4500; strategy\n"
-           "                optimisations get 2/3 of it, mat optimisations 1/3)\n"
+           "                optimisations get 2/3 of it, mat optimisations 1/3, the issue-12\n"
+           "                identification 2/3, its readings table's fits 1/15)\n"
            "  --quick       small budgets (for tests): the same pipeline, worse fits\n"
            "  --data DIR    read DIR/data/... instead of the embedded copy of data/\n"
            "  --opensim     also write OUT/opensim/: the four landings with models 1-3 at the thesis's\n"
@@ -244,6 +248,13 @@ static int run_chapters(repro_state *st, const reproduce_opts *o)
         rc = CLI_FAIL;
     }
     st->ch6_wall_s = clock_mono_s() - t1;
+    fprintf(stderr, "landing reproduce: issue 12, the readings table and the identified touchdown\n");
+    t1 = clock_mono_s();
+    if (repro_readings_run(st) != 0) {
+        fprintf(stderr, "landing reproduce: the readings table failed (data errors above)\n");
+        rc = CLI_FAIL;
+    }
+    st->issue12_wall_s = clock_mono_s() - t1;
     fprintf(stderr, "landing reproduce: sensitivity\n");
     t1 = clock_mono_s();
     repro_sens_run(st);
@@ -292,6 +303,7 @@ static int write_report(const char *path, const repro_state *st, const reproduce
     repro_write_ch3fit(md, st);
     repro_write_ch5(md, st);
     repro_write_ch6(md, st);
+    repro_write_readings(md, st);
     repro_write_sens(md, st);
     *plots += repro_write_plots(st, md);
     if (fclose(md) != 0) {
@@ -316,6 +328,7 @@ static void free_state(repro_state *st)
         repro_fit_free(&st->ch6.mat20[mi]);
     }
     repro_fit_free(&st->ch6.mat1000);
+    repro_readings_free(st);
     free(st);
 }
 

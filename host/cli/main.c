@@ -18,6 +18,7 @@ static const cli_command commands[] = {
     { "diagnose", cmd_diagnose, "find the effect the model is missing from recorded trials; --self-test" },
     { "import", cmd_import, "a lab's recording (C3D, CSV/text, OpenSim .mot) into the rig's trial form (log + sidecar)" },
     { "synth", cmd_synth, "write a SYNTHETIC recorded trial from the model with chosen effects hidden" },
+    { "identify", cmd_identify, "identify the touchdown quantities lost with Figure 4.28 (model 3); the readings table" },
 };
 #define N_COMMANDS ((int)(sizeof commands / sizeof commands[0]))
 

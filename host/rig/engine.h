@@ -22,7 +22,7 @@
  * profile model_start = contact; or the trigger sample, model_start =
  * trigger): on the trigger sample the model first catches up over the
  * n_back steps from the contact to it. Each sample then steps the model
- * n_sub times (1 ms / dt: 2 for models 2 and 3, 5 for model 1); the
+ * n_sub times (1 ms / dt: 4 for models 2 and 3, 5 for model 1); the
  * prediction of landing sample j is the model's output at n_back dt + j ms
  * after the contact (the first of those steps), the time that sample was
  * taken.
