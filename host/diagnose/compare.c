@@ -81,6 +81,11 @@ double diag_sim_at(const diag_trial *dt, const sim_record *r, int ch, int k)
     return series_at(sim_channel(r, ch), r->n, r->dt_s, dt->data->t_s[k]);
 }
 
+double diag_weight(const diag_trial *dt, int ch)
+{
+    return dt->weight_ch[ch] > 0.0 ? dt->weight_ch[ch] : 1.0;
+}
+
 void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double (*resid)[TRIAL_MAX_SAMPLES])
 {
     const trial_data *t = dt->data;
@@ -102,14 +107,15 @@ void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double
                 n++;
             }
             if (resid != NULL) {
-                resid[ch][k] = dt->scale[ch] > 0.0 ? 100.0 * d / dt->scale[ch] : 0.0;
+                resid[ch][k] = dt->scale[ch] > 0.0 ? diag_weight(dt, ch) * 100.0 * d / dt->scale[ch] : 0.0;
             }
         }
         g->rms[ch] = n > 0 ? sqrt(ss / n) : 0.0;
         g->ch[ch] = dt->scale[ch] > 0.0 ? 100.0 * g->rms[ch] / dt->scale[ch] : 0.0;
         if (dt->scale[ch] > 0.0) {
+            double wc = diag_weight(dt, ch) * g->ch[ch];
             wsum += 1.0;
-            csum += g->ch[ch] * g->ch[ch];
+            csum += wc * wc;
         }
     }
     g->combined = wsum > 0.0 ? sqrt(csum / wsum) : 0.0;
@@ -310,6 +316,18 @@ void diag_floors(diag_trial *trials, int n, int threads)
     }
     free(recs);
     free(gaps);
+}
+
+void diag_set_weights(diag_trial *trials, int n, double set_floor)
+{
+    int i;
+    int ch;
+    for (i = 0; i < n; ++i) {
+        for (ch = 0; ch < DIAG_N_CH; ++ch) {
+            double f = trials[i].floor_ch[ch];
+            trials[i].weight_ch[ch] = (f > 0.0 && set_floor > 0.0) ? set_floor / f : 0.0;
+        }
+    }
 }
 
 /* ------------------------------------------------------ n_eff ------ */

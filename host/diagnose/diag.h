@@ -99,6 +99,14 @@ typedef struct diag_trial {
     double floor_ch[DIAG_N_CH];/* noise floor per channel, % */
     double floor;              /* combined */
     double noise_pct;          /* the plate noise alone, combined % */
+    /* each channel's weight in the combined gap: the set's noise floor
+     * over the channel's own (run.c sets it once the floors are known; 0
+     * before, read as 1), so that every channel of every trial counts in
+     * units of what its touchdown uncertainty and plate noise already
+     * explain. Without it one hypersensitive channel (issue 12's back
+     * somersault: a 1 deg knee error moves its horizontal force by 64 % of
+     * its peak) sets the floor of the whole set and masks every effect. */
+    double weight_ch[DIAG_N_CH];
     /* what each touchdown input, moved by one sigma, does to the base
      * model's plate series at the compared samples (N, N m): how far a
      * touchdown within its stated uncertainty could move a comparison
@@ -109,7 +117,7 @@ typedef struct diag_trial {
 typedef struct diag_gap {
     double ch[DIAG_N_CH];      /* RMS difference, % of the measured peak */
     double rms[DIAG_N_CH];     /* in N, N, N m */
-    double combined;           /* sqrt(mean ch^2) */
+    double combined;           /* sqrt(mean (weight_ch ch)^2) */
 } diag_gap;
 
 typedef struct diag_candidate {
@@ -206,6 +214,11 @@ double diag_sim_at(const diag_trial *dt, const sim_record *r, int ch, int k);
 int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, diag_gap *g, sim_record *rec);
 /* The noise floor of each trial (fills floor_ch, floor, noise_pct). */
 void diag_floors(diag_trial *trials, int n, int threads);
+/* Each channel's weight in the combined gap (diag_trial.weight_ch): the
+ * set's floor over the channel's own; call after diag_floors. */
+void diag_set_weights(diag_trial *trials, int n, double set_floor);
+/* weight_ch of ch, 1 while unset */
+double diag_weight(const diag_trial *dt, int ch);
 /* Effective number of independent residual samples (AR(1) per channel). */
 double diag_neff(const diag_trial *trials, int n, const effect_use *uses, int n_uses);
 /* set-level gap: sqrt(mean over trials of combined^2) */

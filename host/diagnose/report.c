@@ -252,10 +252,13 @@ static void report_base(FILE *out, const diag_options *o, diag_trial *trials, in
         fprintf(out, ".");
     }
     fprintf(out, "\n\nHow to read the numbers: a channel's *gap* is its RMS difference as a %% of the measured peak "
-                 "(%%VGRF of eq. 5.1 for the vertical force); a trial's gap combines its channels. The *noise floor* "
+                 "(%%VGRF of eq. 5.1 for the vertical force). The *noise floor* "
                  "is what the plate noise and the stated uncertainty of the touchdown kinematics (%.2g deg, %.2g deg/s, "
                  "%.2g m/s) alone would produce: a disagreement within %.1f x the floor cannot be told from a "
-                 "mis-measured touchdown.\n\n",
+                 "mis-measured touchdown. A trial's *combined* gap weights each channel by the set's floor over that "
+                 "channel's own, so that every channel counts in units of what its touchdown uncertainty already "
+                 "explains (a channel the touchdown moves a lot counts less); the set's floor is the RMS of the "
+                 "trials' floors, and the candidates' fits, gaps and BIC are in these weighted units.\n\n",
             trials[0].data->sigma_angle_deg, trials[0].data->sigma_rate_dps, trials[0].data->sigma_velocity_mps,
             o->materiality);
 }

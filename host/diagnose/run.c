@@ -259,10 +259,13 @@ static int run_start(const diag_options *o, diag_trial *trials, int n_trials, di
     diag_floors(trials, n_trials, o->threads);
     for (i = 0; i < n_trials; ++i) {
         floor_sq += trials[i].floor * trials[i].floor;
+    }
+    res->floor = sqrt(floor_sq / n_trials);
+    diag_set_weights(trials, n_trials, res->floor);
+    for (i = 0; i < n_trials; ++i) {
         diag_eval_uses(&trials[i], NULL, 0, &res->before[i], rec);
     }
     free(rec);
-    res->floor = sqrt(floor_sq / n_trials);
     res->gap_before = diag_set_gap(res->before, n_trials);
     res->within_noise = res->gap_before < o->materiality * res->floor;
     diag_measure_evidence(trials, n_trials, &res->ev);
