@@ -640,7 +640,7 @@ static int contenders(diag_round *rd, diag_trial *trials, int n_trials, const di
  * noise) could move the comparison of two fitted models: the difference of
  * their set gaps^2 changes, to first order, by (2/T) sum over the samples of
  * w (a - b) delta when the data move by delta, w the gap's weight of the
- * sample ((100 / peak)^2 / (samples x channels)). Each of the trial's 11
+ * sample ((weight x 100 / peak)^2 / (samples x channels)). Each of the trial's 11
  * one-sigma inputs is an independent delta (diag_trial.td_sens), each trial
  * its own; the noise is white. Returns the standard deviation, in %^2. */
 static double spread_of_difference(const diag_candidate *a, const diag_candidate *b, const diag_trial *trials,
@@ -664,7 +664,8 @@ static double spread_of_difference(const diag_candidate *a, const diag_candidate
         memset(proj, 0, sizeof proj);
         for (ch = 0; ch < DIAG_N_CH && nch > 0; ++ch) {
             int n = dt->n < DIAG_SENS_MAX ? dt->n : DIAG_SENS_MAX;
-            double w = dt->scale[ch] > 0.0 ? 1e4 / (dt->scale[ch] * dt->scale[ch] * n * nch) : 0.0;
+            double wc = diag_weight(dt, ch); /* the channel's weight in the combined gap (compare.c) */
+            double w = dt->scale[ch] > 0.0 ? wc * wc * 1e4 / (dt->scale[ch] * dt->scale[ch] * n * nch) : 0.0;
             for (k = 0; k < n && w > 0.0; ++k) {
                 double diff = diag_sim_at(dt, ra, ch, dt->i0 + k) - diag_sim_at(dt, rb, ch, dt->i0 + k);
                 if (!d->valid[dt->i0 + k]) {

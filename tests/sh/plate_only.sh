@@ -101,10 +101,15 @@ expect_status "drops with 3 kg of mat mass hidden, plate only, 200 ms: diagnose"
 m=$(sed -n 's/^| \*\*mat_mass\*\* | added_mass_kg = \([0-9.]*\) .*ADDED.*/\1/p' "$T_TMP/out")
 if [ -n "$m" ] && awk -v m="$m" 'BEGIN { exit !(m > 2.7 && m < 3.3) }'; then pass "  ... mat_mass named, $m kg (hidden 3)"
 else fail "  ... mat_mass named and sized within 10 %" "got '$m'"; fi
+# two landings: since issue 12's model one plate-only handspring cannot tell the ankle's
+# strength from an electromechanical delay within its touchdown's stated uncertainty (the
+# diagnosis says "undecided", emd 1.1 sd behind); a second skill tells them apart
 "$LANDING" synth --out "$D/ls.log" --trial handspring --seed 5 --effect strength:ankle=0.55 >/dev/null 2>&1
+"$LANDING" synth --out "$D/lf.log" --trial front-somersault --seed 5 --effect strength:ankle=0.55 >/dev/null 2>&1
 cut_log "$D/ls.log" 200 "$D/lsc.log"
-expect_status "a landing with ankle strength x0.55 hidden, plate only, 200 ms: diagnose" 0 \
-    "$LANDING" diagnose --trial "$D/lsc.log" --threads 2
+cut_log "$D/lf.log" 200 "$D/lfc.log"
+expect_status "two landings with ankle strength x0.55 hidden, plate only, 200 ms: diagnose" 0 \
+    "$LANDING" diagnose --trial "$D/lsc.log" --trial "$D/lfc.log" --threads 2
 f=$(sed -n 's/^- \*\*strength error at one joint\*\*: ankle plantar-flexor strength x\([0-9.]*\) .*/\1/p' "$T_TMP/out")
 if [ -n "$f" ] && awk -v f="$f" 'BEGIN { exit !(f > 0.5 && f < 0.6) }'; then pass "  ... strength:ankle named, x$f (hidden 0.55)"
 else fail "  ... strength:ankle named and sized within 10 %" "got '$f'"; fi
