@@ -43,7 +43,12 @@ n_pred=$(wc -l <"$D/pred.ref")
 if [ "$n_pred" -ge 100 ]; then pass "the rig's output: $n_pred frames compared"; else fail "rig output frames" "$n_pred"; fi
 # cantools' PRED_GRF against the rig's own event log: "peak predicted Fz X N at T ms"
 ev=$(sed -n 's/^landing 1 ended .*: peak predicted Fz \([0-9.]*\) N at \([0-9]*\) ms.*/\1 \2/p' "$D/pred.ev")
-if ct=$($PY $CHK pred "$DBC" "$D/pred.log" 2>&1) && [ -n "$ev" ] && [ "$(echo "$ct" | cut -d' ' -f3,4)" = "$ev" ]
+# (the event log prints the model's value to 0.1 N; the frame carries it in PRED_GRF's 0.5 N
+# steps: equal to within half a step, at the same ms)
+same_peak() { # same_peak "CT_N CT_MS" "EV_N EV_MS"
+    echo "$1 $2" | awk '{ d = $1 - $3; if (d < 0) d = -d; exit !(d <= 0.25 + 1e-9 && $2 == $4) }'
+}
+if ct=$($PY $CHK pred "$DBC" "$D/pred.log" 2>&1) && [ -n "$ev" ] && same_peak "$(echo "$ct" | cut -d' ' -f3,4)" "$ev"
 then pass "the rig's output: cantools' largest PredFz and its time ($(echo "$ct" | cut -d' ' -f3) N at +$(echo "$ct" | cut -d' ' -f4) ms, $(echo "$ct" | cut -d' ' -f2) frames) are the event log's"
 else fail "the rig's output: cantools' PRED_GRF peak against the event log" "cantools: $ct" "events: '$ev'"; fi
 # an imported real trial too (plate frames only)

@@ -50,10 +50,18 @@ if grep -q "% MVC" "$T_TMP/out"; then fail "EMG all 0, no --mvc-uv: a % MVC prin
 else pass "EMG all 0, no --mvc-uv: no % MVC"; fi
 expect_status "with --mvc-uv" 0 "$LANDING" replay "$R" --mvc-uv 500,400,300,600,450,400
 expect_grep "with --mvc-uv: % MVC printed" "$T_TMP/out" "envelope peak .* % MVC at"
-# the recording's peak Fz (sample 547, 43 ms after touchdown) at full scale (0x7FFF)
-awk '$1 == "(1700000000.547000)" && $3 ~ /^100#/ { $3 = substr($3, 1, 12) "FF7F" substr($3, 17) } { print }' "$R" >"$D/sat.log"
+# the recording's peak Fz frame (the largest raw Fz, FP_FORCE bytes 4-5 little-endian; the
+# replay of the unaltered log says when it is) set to full scale (0x7FFF)
+"$LANDING" replay "$R" >"$D/orig.out" 2>&1
+peak_ms=$(sed -n 's/^peak Fz: .* N at +\([0-9.]*\) ms from touchdown.*/\1/p' "$D/orig.out" | head -n 1)
+peak_t=$(awk 'function h(c) { return index("0123456789ABCDEF", toupper(c)) - 1 }
+    $3 ~ /^100#/ { d = substr($3, 5); v = (h(substr(d, 11, 1)) * 16 + h(substr(d, 12, 1))) * 256 + h(substr(d, 9, 1)) * 16 + h(substr(d, 10, 1))
+                   if (v >= 32768) v -= 65536; if (n == 0 || v > best) { best = v; t = $1 }; n++ }
+    END { print t }' "$R")
+awk -v t="$peak_t" '$1 == t && $3 ~ /^100#/ { $3 = substr($3, 1, 12) "FF7F" substr($3, 17) } { print }' "$R" >"$D/sat.log"
 expect_status "a saturated peak: replay reads it" 0 "$LANDING" replay "$D/sat.log"
-expect_grep "a saturated peak: said to be saturated" "$T_TMP/out" "^peak Fz:  1[0-9]{4}\.[0-9] N at \+43.0 ms from touchdown \(saturated"
+expect_grep "a saturated peak: said to be saturated (at the unaltered peak's +$peak_ms ms)" "$T_TMP/out" \
+    "^peak Fz:  1[0-9]{4}\.[0-9] N at \+$peak_ms ms from touchdown \(saturated"
 
 # ---- times by seq (item 9) -------------------------------------------------------
 # every line from sample 300 on stamped 10 s earlier

@@ -73,7 +73,11 @@ else fail "--record: steps back and sent frames outside the log's time: $(cat "$
 # ---- the end of the input in a landing (item 10) ---------------------------------------------
 expect_status "a log ending in a landing" 0 "$LANDING" rig --offline data/trials/recorded/handspring.log \
     --profile handspring-ramps --events "$D/end.ev"
-expect_grep "a log ending in a landing: the landing gets its line" "$D/end.ev" "landing 1 ended with the input after 97 samples"
+# the log's samples after the trigger sample (its sidecar's count minus the event log's touchdown sample)
+td_s=$(sed -n 's/^landing 1: touchdown at sample \([0-9]*\) .*/\1/p' "$D/end.ev")
+n_s=$(sed -n 's/^samples = \([0-9]*\) .*/\1/p' data/trials/recorded/handspring.log.ini)
+expect_grep "a log ending in a landing: the landing gets its line" "$D/end.ev" \
+    "landing 1 ended with the input after $((${n_s:-0} - ${td_s:-0})) samples"
 # ---- a directory as the profile (item 10: it said "out of memory") -----------------------
 expect_status "a directory as the profile: exit 1" 1 "$LANDING" rig --offline data/trials/recorded/handspring.log --profile /tmp
 expect_grep "a directory as the profile: named as one" "$T_TMP/err" "^/tmp: error: is a directory, not a data file"
