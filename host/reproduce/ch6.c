@@ -20,6 +20,7 @@
 #include "host/model/data_src.h"
 #include "host/opt/jobs.h"
 #include "repro.h"
+#include "core/mat.h"
 
 enum { CH6_JOBS = 3 * REPRO_CH6_SKILLS + 1 };
 
@@ -227,8 +228,10 @@ static void write_mat(FILE *md, ini_doc *doc, const char *table, const char *eva
     fprintf(md, "| peak shank / thigh torque (N m) | - | %.0f / %.0f | | - | %.0f / %.0f |\n\n",
             f->best.sum.v[GQ_PEAK_SHANK_T], f->best.sum.v[GQ_PEAK_THIGH_T], f->start.sum.v[GQ_PEAK_SHANK_T],
             f->start.sum.v[GQ_PEAK_THIGH_T]);
-    fprintf(md, "\\* = at a bound. %ld evaluations (%s, %.1f s). Damping is the r of F = k z + r z ż.\n\n",
-            f->res.evaluations, opt_stop_name(f->res.stop), f->wall_s);
+    fprintf(md, "\\* = at a bound. %ld evaluations (%s, %.1f s). Damping is the r of %s.\n\n",
+            f->res.evaluations, opt_stop_name(f->res.stop), f->wall_s,
+            f->base.mat.law[0] == MAT_LAW_KELVIN_VOIGT ? "F = k z + r ż (Kelvin–Voigt, section 3.2.5)"
+                                                       : "F = k z + r z ż (Hunt–Crossley)");
 }
 
 void repro_write_ch6(FILE *md, const repro_state *st)
