@@ -36,10 +36,35 @@ typedef double real_t;
 #define R_ZERO 0.0
 #define R_ONE 1.0
 
+/* Out of the Q32.32 range (|v| > FX_MAX / 2^32 = 2^31 - 2^-32), or NaN:
+ * the test of every checked operation. No double lies strictly between
+ * 2^31 - 2^-32 and 2^31 (their spacing there is 2^-22), so the test is
+ * !(|v| < 2^31). (The literal R_MAX_VALUE rounds to 2^31 itself, so the
+ * former test, |v| <= R_MAX_VALUE, let +-2^31 pass, which the fixed build
+ * would have saturated: it now flags them too.) On x86-64 the test is one
+ * truncating conversion to int32, which gives INT32_MIN exactly for
+ * v <= -2^31, v >= 2^31 and NaN (the "integer indefinite" of an
+ * out-of-range conversion, or -2^31 itself), and a compare whose overflow
+ * flag says "INT32_MIN": three instructions for the two compares and
+ * branches of the C form, which other hosts run. Same answer for every v
+ * (tests/test_real_d.c). */
+static inline int r_out_of_range(real_t v)
+{
+#if defined(__GNUC__) && defined(__x86_64__) && (defined(__clang__) || (__GNUC__ >= 6))
+    int32_t t;
+    int o;
+    __asm__("cvttsd2si %[v], %[t]\n\tcmpl $1, %[t]" : [t] "=r"(t), "=@cco"(o) : [v] "x"(v));
+    (void)t;
+    return o;
+#else
+    /* written so that NaN (which compares false) is flagged too */
+    return !((v < 2147483648.0) && (v > -2147483648.0));
+#endif
+}
+
 static inline real_t r_check(num_status *st, real_t v, uint32_t bit)
 {
-    /* written so that NaN (which compares false) is flagged too */
-    if (!((v <= R_MAX_VALUE) && (v >= -R_MAX_VALUE))) {
+    if (r_out_of_range(v)) {
         st->flags |= bit;
         if (st->events != UINT32_MAX) {
             st->events++;
@@ -55,16 +80,79 @@ static inline real_t r_mul(num_status *st, real_t a, real_t b) { return r_check(
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return r_check(st, a * (double)k, FX_F_MUL_OVF); }
 /* a b + c d, a b - c d (each product and the result checked, as the
  * composite of r_mul and r_add / r_sub) */
-static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d)
+static inline real_t r_dot2_slow(num_status *st, real_t a, real_t b, real_t c, real_t d)
 {
     return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) + r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
 }
-static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d)
+static inline real_t r_crs2_slow(num_status *st, real_t a, real_t b, real_t c, real_t d)
 {
     return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) - r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
 }
+/* the same, checked once (as fx_mul_add2, fx.h): if both |products| are
+ * below 2^29, their sum or difference is below 2^30, so none of the
+ * composite's three checks would fire, and a NaN anywhere reaches the
+ * result (s != s); otherwise the checked composite, with its flags and
+ * events. Same value either way. */
+#define R_DOT2_BOUND 536870912.0
+static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d)
+{
+    real_t p = a * b;
+    real_t q = c * d;
+    real_t s = p + q;
+    real_t ap = fabs(p);
+    real_t aq = fabs(q);
+    if (!(((ap > aq) ? ap : aq) < R_DOT2_BOUND) || (s != s)) {
+        return r_dot2_slow(st, a, b, c, d);
+    }
+    return s;
+}
+static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d)
+{
+    real_t p = a * b;
+    real_t q = c * d;
+    real_t s = p - q;
+    real_t ap = fabs(p);
+    real_t aq = fabs(q);
+    if (!(((ap > aq) ? ap : aq) < R_DOT2_BOUND) || (s != s)) {
+        return r_crs2_slow(st, a, b, c, d);
+    }
+    return s;
+}
 /* a u with |u| <= 1: never beyond |a|, so no check */
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; return a * u; }
+/* c - a[0] b[0] - a[sa] b[sb] - ... (n terms): the composite of r_sub and
+ * r_mul (same order, so the same value), checked once: if |c| and every
+ * |product| are below 2^27 (R_DOT_BOUND), no partial sum of at most 8 terms
+ * reaches 2^30, so none of the composite's checks would fire; a NaN
+ * anywhere reaches the result (s != s). Otherwise the checked composite:
+ * the same flags and events as written out. As fx_sub_dot (fx.h). */
+#define R_DOT_BOUND 134217728.0
+static inline real_t r_sub_dot_slow(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b,
+                                    int32_t sb, int32_t n)
+{
+    int32_t k;
+    for (k = 0; k < n; ++k) {
+        c = r_sub(st, c, r_mul(st, a[k * sa], b[k * sb]));
+    }
+    return c;
+}
+static inline real_t r_sub_dot(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b, int32_t sb,
+                               int32_t n)
+{
+    real_t s = c;
+    real_t m = fabs(c);
+    int32_t k;
+    for (k = 0; (k < n) && (k < FX_DOT_MAX); ++k) {
+        real_t p = a[k * sa] * b[k * sb];
+        real_t ap = fabs(p);
+        s = s - p;
+        m = (ap > m) ? ap : m;
+    }
+    if (!(m < R_DOT_BOUND) || (s != s) || (n > FX_DOT_MAX)) {
+        return r_sub_dot_slow(st, c, a, sa, b, sb, n);
+    }
+    return s;
+}
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {
     if (b == 0.0) {
@@ -116,6 +204,11 @@ static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return fx_mu
 static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_add2(st, a, b, c, d); }
 static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_sub2(st, a, b, c, d); }
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { return fx_mul_unit(st, a, u); }
+static inline real_t r_sub_dot(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b, int32_t sb,
+                               int32_t n)
+{
+    return fx_sub_dot(st, c, a, sa, b, sb, n);
+}
 static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
 static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }

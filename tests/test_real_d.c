@@ -1,0 +1,117 @@
+/*
+ * test_real_d.c — the double build's checked operations (core/real.h with
+ * LM_REAL_DOUBLE): the range test r_out_of_range (x86-64: one truncating
+ * conversion) against the two compares of its C form, and the once-checked
+ * fused forms r_dot2, r_crs2, r_sub_dot against their checked composites
+ * (value bit for bit, flags, events), on edges, NaN, infinities and random
+ * operands (issue 14).
+ */
+#define LM_REAL_DOUBLE 1
+#include "core/real.h"
+#include "tests/check.h"
+
+#include <math.h>
+#include <string.h>
+
+/* the C form: |v| < 2^31 is the Q32.32 range for a double (real.h) */
+static int out_of_range_ref(double v)
+{
+    return !((v < 2147483648.0) && (v > -2147483648.0));
+}
+
+static const double edges[] = {
+    0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, 2147483647.0, -2147483647.0, 2147483647.5, -2147483647.5,
+    2147483648.0, -2147483648.0, 2147483648.5, -2147483648.5, 2147483649.0, -2147483649.0, 4294967296.0,
+    -4294967296.0, 1e10, -1e10, 1e300, -1e300, 134217727.0, 134217728.0, -134217728.0, 536870911.9,
+    536870912.0, -536870912.0,
+};
+#define N_EDGES ((int)(sizeof edges / sizeof edges[0]))
+
+static int same(double r1, const num_status *s1, double r2, const num_status *s2)
+{
+    /* bit for bit (NaN == NaN, -0 != +0) */
+    return (memcmp(&r1, &r2, sizeof r1) == 0 || (r1 != r1 && r2 != r2)) && s1->flags == s2->flags &&
+           s1->events == s2->events;
+}
+
+static void test_range(void)
+{
+    int i;
+    long n;
+    int bad = 0;
+    TEST_CASE("r_out_of_range == !(|v| < 2^31) at the edges, NaN, inf and random values");
+    for (i = 0; i < N_EDGES; ++i) {
+        double v = edges[i];
+        CHECK_MSG(r_out_of_range(v) == out_of_range_ref(v), "v=%.17g", v);
+        CHECK_MSG(r_out_of_range(nextafter(v, 0.0)) == out_of_range_ref(nextafter(v, 0.0)), "v=%.17g-", v);
+        CHECK_MSG(r_out_of_range(nextafter(v, 1e308)) == out_of_range_ref(nextafter(v, 1e308)), "v=%.17g+", v);
+        CHECK_MSG(r_out_of_range(nextafter(v, -1e308)) == out_of_range_ref(nextafter(v, -1e308)), "v=%.17g+", v);
+    }
+    /* the largest in-range doubles, and +-2^31 (= the literal R_MAX_VALUE), which saturate in Q32.32 */
+    CHECK(r_out_of_range(2147483648.0 - 0x1p-22) == 0 && r_out_of_range(-2147483648.0 + 0x1p-22) == 0);
+    CHECK(r_out_of_range(2147483648.0) == 1 && r_out_of_range(-2147483648.0) == 1);
+    CHECK(R_MAX_VALUE == 2147483648.0);
+    CHECK(r_out_of_range(NAN) == 1 && r_out_of_range(-NAN) == 1);
+    CHECK(r_out_of_range(INFINITY) == 1 && r_out_of_range(-INFINITY) == 1);
+    for (n = 0; n < 400000; ++n) {
+        /* random magnitudes over 2^-40 .. 2^40, either sign */
+        double v = ldexp(check_rand_uniform(1.0, 2.0), (int)(check_rand64() % 81u) - 40);
+        v = (check_rand64() & 1u) ? -v : v;
+        bad += (r_out_of_range(v) != out_of_range_ref(v));
+    }
+    CHECK_MSG(bad == 0, "%d random values disagree", bad);
+}
+
+static double pick(void)
+{
+    uint64_t r = check_rand64();
+    if ((r & 7u) == 0u) {
+        return edges[(r >> 3) % (uint64_t)N_EDGES];
+    }
+    if ((r & 7u) == 1u) {
+        return ((r >> 3) & 1u) ? NAN : (((r >> 4) & 1u) ? INFINITY : -INFINITY);
+    }
+    return ldexp(check_rand_uniform(-2.0, 2.0), (int)((r >> 8) % 41u) - 10);
+}
+
+static void test_fused(void)
+{
+    long n;
+    int bad = 0;
+    TEST_CASE("r_dot2, r_crs2, r_sub_dot == their checked composites (value, flags, events)");
+    for (n = 0; n < 200000; ++n) {
+        double a[FX_DOT_MAX + 1];
+        double b[FX_DOT_MAX + 1];
+        double c = pick();
+        num_status s1 = { FX_F_DOMAIN, 5u };
+        num_status s2 = { FX_F_DOMAIN, 5u };
+        double r1;
+        double r2;
+        int32_t len = (int32_t)(check_rand64() % (uint64_t)(FX_DOT_MAX + 2));
+        int32_t k;
+        for (k = 0; k < FX_DOT_MAX + 1; ++k) {
+            a[k] = pick();
+            b[k] = pick();
+        }
+        r1 = r_dot2(&s1, a[0], b[0], a[1], b[1]);
+        r2 = r_add(&s2, r_mul(&s2, a[0], b[0]), r_mul(&s2, a[1], b[1]));
+        bad += !same(r1, &s1, r2, &s2);
+        r1 = r_crs2(&s1, a[0], b[0], a[1], b[1]);
+        r2 = r_sub(&s2, r_mul(&s2, a[0], b[0]), r_mul(&s2, a[1], b[1]));
+        bad += !same(r1, &s1, r2, &s2);
+        r1 = r_sub_dot(&s1, c, a, 1, b, 1, len);
+        r2 = c;
+        for (k = 0; k < len; ++k) {
+            r2 = r_sub(&s2, r2, r_mul(&s2, a[k], b[k]));
+        }
+        bad += !same(r1, &s1, r2, &s2);
+    }
+    CHECK_MSG(bad == 0, "%d of 600000 fused results differ from their composites", bad);
+}
+
+int main(void)
+{
+    test_range();
+    test_fused();
+    return test_summary("test_real_d");
+}
