@@ -74,8 +74,8 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
             gm_vec f;
             gm_vec f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
             /* F = -k |Δ|² Δ - c Δ̇ (the large k first keeps precision) */
-            real_t k_r2 = r_add(st, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x),
-                                r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
+            real_t k_r2 = r_dot2(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x,
+                                 r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y);
             if (d->stage == 0) {
                 w->wob_r2[i][e] = v_dot(st, delta, delta); /* (for the outputs' elastic energy, a state output) */
             }
@@ -292,7 +292,7 @@ static real_t contact_power(num_status *st, const gm_model *m, int32_t c, real_t
     real_t fh_el = r_mul(st, m->contact[c].horiz_share, mat_horiz_force(st, &m->mat_h, x, R_ZERO));
     real_t k = m->mat_col[c].spring[m->mat.n_springs - 1].stiffness_n_per_m;
     real_t fv_el = m->on.contact ? r_mul(st, k, r_max(z, R_ZERO)) : R_ZERO;
-    return r_sub(st, r_mul(st, r_sub(st, fh, fh_el), vx), r_mul(st, r_sub(st, f_top, fv_el), zd));
+    return r_crs2(st, r_sub(st, fh, fh_el), vx, r_sub(st, f_top, fv_el), zd);
 }
 
 /* Energy of the horizontal element moved by the stage-0 anchor update

@@ -228,7 +228,7 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
         real_t om = (i < GM_NB) ? d->qd[2 + i] : d->wob_vel[i - GM_NB][2];
         mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
         mv_sum = v_add(st, mv_sum, v_scale(st, vel[i], mass[i]));
-        ke = r_add(st, ke, r_mul(st, RC(0.5), r_add(st, r_mul(st, mass[i], v_dot(st, vel[i], vel[i])), r_mul(st, spin[i], om))));
+        ke = r_add(st, ke, r_mul(st, RC(0.5), r_dot2(st, mass[i], v_dot(st, vel[i], vel[i]), spin[i], om)));
         pe = r_add(st, pe, r_mul(st, r_mul(st, mass[i], m->gravity_mps2), pos[i].y));
     }
     for (k = 0; k < GM_NC; ++k) {

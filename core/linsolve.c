@@ -84,13 +84,13 @@ LS_STEP void eliminate_base(num_status *st, real_t inv_mb, real_t a[GM_NQ][GM_NQ
     for (j = 0; j < NA; ++j) {
         t[j][0] = r_mul(st, a[0][2 + j], inv_mb);
         t[j][1] = r_mul(st, a[1][2 + j], inv_mb);
-        r[j] = r_sub(st, b[2 + j], r_add(st, r_mul(st, t[j][0], b[0]), r_mul(st, t[j][1], b[1])));
+        r[j] = r_sub(st, b[2 + j], r_dot2(st, t[j][0], b[0], t[j][1], b[1]));
     }
     LM_UNROLL
     for (i = 1; i < NA; ++i) {
         LM_UNROLL
         for (j = 0; j < i; ++j) {
-            l[i][j] = r_sub(st, a[2 + i][2 + j], r_add(st, r_mul(st, a[0][2 + i], t[j][0]), r_mul(st, a[1][2 + i], t[j][1])));
+            l[i][j] = r_sub(st, a[2 + i][2 + j], r_dot2(st, a[0][2 + i], t[j][0], a[1][2 + i], t[j][1]));
         }
     }
 }

@@ -101,7 +101,7 @@ real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_
         elastic = r_mul(st, h->k1, x_m);
     } else if (h->law == MAT_HLAW_LINEAR_CUBIC) {
         /* k1 x + k2 x^3, the large k2 multiplied first (k2 x ~ 1e6 at most) */
-        elastic = r_add(st, r_mul(st, h->k1, x_m), r_mul(st, r_mul(st, r_mul(st, h->k2, x_m), x_m), x_m));
+        elastic = r_dot2(st, h->k1, x_m, r_mul(st, r_mul(st, h->k2, x_m), x_m), x_m);
     } else {
         return R_ZERO;
     }
@@ -117,8 +117,7 @@ real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m)
     real_t x2 = r_mul(st, x_m, x_m);
     if (h->law == MAT_HLAW_POLY) {
         /* k1 |x|^3 / 3 + k2 x^4 / 4 + k3 |x|^5 / 5 */
-        real_t p = r_add(st, r_mul(st, r_add(st, r_mul(st, r_mul(st, h->k3, RC(0.2)), ax), r_mul(st, h->k2, RC(0.25))), ax),
-                         r_mul(st, h->k1, RC(1.0 / 3.0)));
+        real_t p = r_dot2(st, r_dot2(st, r_mul(st, h->k3, RC(0.2)), ax, h->k2, RC(0.25)), ax, h->k1, RC(1.0 / 3.0));
         return r_mul(st, r_mul(st, p, ax), x2);
     }
     if (h->law == MAT_HLAW_LINEAR) {
@@ -126,7 +125,7 @@ real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m)
     }
     if (h->law == MAT_HLAW_LINEAR_CUBIC) {
         /* k1 x^2 / 2 + k2 x^4 / 4 */
-        return r_mul(st, r_add(st, r_mul(st, r_mul(st, h->k2, RC(0.25)), x2), r_mul(st, h->k1, RC(0.5))), x2);
+        return r_mul(st, r_dot2(st, r_mul(st, h->k2, RC(0.25)), x2, h->k1, RC(0.5)), x2);
     }
     return R_ZERO;
 }

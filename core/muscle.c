@@ -221,8 +221,7 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
 {
     real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
     /* the SEC torque less its damping by the CC: K θsec + R ρ */
-    real_t sec0 = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
-                        r_mul(st, in->sec_r_nms_per_deg, in->sec_rate_joint_dps));
+    real_t sec0 = r_dot2(st, in->sec_k_nm_per_deg, in->sec_angle_deg, in->sec_r_nms_per_deg, in->sec_rate_joint_dps);
     int32_t sigma;
     real_t lo;
     real_t hi;

@@ -79,79 +79,28 @@ static inline real_t r_abs(num_status *st, real_t a) { (void)st; return (a < 0.0
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return r_check(st, a * b, FX_F_MUL_OVF); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return r_check(st, a * (double)k, FX_F_MUL_OVF); }
 /* a b + c d, a b - c d (each product and the result checked, as the
- * composite of r_mul and r_add / r_sub) */
-static inline real_t r_dot2_slow(num_status *st, real_t a, real_t b, real_t c, real_t d)
+ * composite of r_mul and r_add / r_sub; with the three-instruction check
+ * a once-checked form measured more instructions, issue 14) */
+static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d)
 {
     return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) + r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
 }
-static inline real_t r_crs2_slow(num_status *st, real_t a, real_t b, real_t c, real_t d)
-{
-    return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) - r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
-}
-/* the same, checked once (as fx_mul_add2, fx.h): if both |products| are
- * below 2^29, their sum or difference is below 2^30, so none of the
- * composite's three checks would fire, and a NaN anywhere reaches the
- * result (s != s); otherwise the checked composite, with its flags and
- * events. Same value either way. */
-#define R_DOT2_BOUND 536870912.0
-static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d)
-{
-    real_t p = a * b;
-    real_t q = c * d;
-    real_t s = p + q;
-    real_t ap = fabs(p);
-    real_t aq = fabs(q);
-    if (!(((ap > aq) ? ap : aq) < R_DOT2_BOUND) || (s != s)) {
-        return r_dot2_slow(st, a, b, c, d);
-    }
-    return s;
-}
 static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d)
 {
-    real_t p = a * b;
-    real_t q = c * d;
-    real_t s = p - q;
-    real_t ap = fabs(p);
-    real_t aq = fabs(q);
-    if (!(((ap > aq) ? ap : aq) < R_DOT2_BOUND) || (s != s)) {
-        return r_crs2_slow(st, a, b, c, d);
-    }
-    return s;
+    return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) - r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
 }
 /* a u with |u| <= 1: never beyond |a|, so no check */
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; return a * u; }
 /* c - a[0] b[0] - a[sa] b[sb] - ... (n terms): the composite of r_sub and
- * r_mul (same order, so the same value), checked once: if |c| and every
- * |product| are below 2^27 (R_DOT_BOUND), no partial sum of at most 8 terms
- * reaches 2^30, so none of the composite's checks would fire; a NaN
- * anywhere reaches the result (s != s). Otherwise the checked composite:
- * the same flags and events as written out. As fx_sub_dot (fx.h). */
-#define R_DOT_BOUND 134217728.0
-static inline real_t r_sub_dot_slow(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b,
-                                    int32_t sb, int32_t n)
+ * r_mul, each checked (fx_sub_dot's fixed-point form checks once) */
+static inline real_t r_sub_dot(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b, int32_t sb,
+                               int32_t n)
 {
     int32_t k;
     for (k = 0; k < n; ++k) {
         c = r_sub(st, c, r_mul(st, a[k * sa], b[k * sb]));
     }
     return c;
-}
-static inline real_t r_sub_dot(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b, int32_t sb,
-                               int32_t n)
-{
-    real_t s = c;
-    real_t m = fabs(c);
-    int32_t k;
-    for (k = 0; (k < n) && (k < FX_DOT_MAX); ++k) {
-        real_t p = a[k * sa] * b[k * sb];
-        real_t ap = fabs(p);
-        s = s - p;
-        m = (ap > m) ? ap : m;
-    }
-    if (!(m < R_DOT_BOUND) || (s != s) || (n > FX_DOT_MAX)) {
-        return r_sub_dot_slow(st, c, a, sa, b, sb, n);
-    }
-    return s;
 }
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {

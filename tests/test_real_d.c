@@ -1,10 +1,10 @@
 /*
  * test_real_d.c — the double build's checked operations (core/real.h with
  * LM_REAL_DOUBLE): the range test r_out_of_range (x86-64: one truncating
- * conversion) against the two compares of its C form, and the once-checked
- * fused forms r_dot2, r_crs2, r_sub_dot against their checked composites
- * (value bit for bit, flags, events), on edges, NaN, infinities and random
- * operands (issue 14).
+ * conversion) against the two compares of its C form, and r_dot2, r_crs2,
+ * r_sub_dot against the checked composites they stand for (value bit for
+ * bit, flags, events), on edges, NaN, infinities and random operands
+ * (issue 14).
  */
 #define LM_REAL_DOUBLE 1
 #include "core/real.h"
