@@ -168,15 +168,6 @@ fx_t fx_mul_sub2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
     return fx_sub(st, p, fx_mul(st, c, d));
 }
 
-fx_t fx_sub_dot_slow(fx_status *st, fx_t c, const fx_t *a, int32_t sa, const fx_t *b, int32_t sb, int32_t n)
-{
-    int32_t k;
-    for (k = 0; k < n; ++k) {
-        c = fx_sub(st, c, fx_mul(st, a[k * sa], b[k * sb]));
-    }
-    return c;
-}
-
 fx_t fx_neg_slow(fx_status *st, fx_t a)
 {
     if (a < FX_MIN_SAT) { /* only INT64_MIN */

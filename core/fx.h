@@ -466,40 +466,6 @@ static inline fx_t fx_mul_sub2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
 #endif
 }
 
-/* c - a[0] b[0] - a[sa] b[sb] - ... - a[(n-1) sa] b[(n-1) sb]: exactly the
- * composite fx_sub(st, ... fx_sub(st, c, fx_mul(st, a[0], b[0])) ...)
- * (value, flags, events), with one test for the chain instead of 2 n.
- * If c and every product's integer part h lie in [-2^27, 2^27), each
- * product is at most 2^59 in magnitude (raw), |c| < 2^59, and with at most
- * FX_DOT_MAX = 7 products no partial sum of the composite leaves +-2^62:
- * none of its fx_sub saturates (nor reaches INT64_MIN) and each fx_mul is
- * its fast path, so the plain wrapped-free difference is its result;
- * otherwise (or for n > FX_DOT_MAX) the composite itself (fx.c). The
- * terms are a[k sa], b[k sb]: strides let a column of a matrix be one
- * operand. tests/test_fx.c checks it against the composite. */
-#define FX_DOT_MAX 7
-fx_t fx_sub_dot_slow(fx_status *st, fx_t c, const fx_t *a, int32_t sa, const fx_t *b, int32_t sb, int32_t n);
-
-static inline fx_t fx_sub_dot(fx_status *st, fx_t c, const fx_t *a, int32_t sa, const fx_t *b, int32_t sb,
-                              int32_t n)
-{
-    /* c in [-2^59, 2^59) iff (c + 2^59) >> 32 < 2^28: folded into the
-     * products' test word t */
-    uint64_t t = ((uint64_t)c + ((uint64_t)1 << 59)) >> 32;
-    uint64_t r = (uint64_t)c;
-    int32_t k;
-    for (k = 0; (k < n) && (k < FX_DOT_MAX); ++k) {
-        uint64_t h;
-        fx_t q = fx_mul_fast_q(a[k * sa], b[k * sb], &h);
-        t |= h + 0x08000000u;
-        r -= (uint64_t)q;
-    }
-    if (FX_UNLIKELY(((t >> 28) != 0u) || (n > FX_DOT_MAX))) {
-        return fx_sub_dot_slow(st, c, a, sa, b, sb, n);
-    }
-    return (fx_t)r;
-}
-
 /* a u for |u| <= 1 (raw |u| <= 2^32) and a in [FX_MIN_SAT, FX_MAX]: the
  * rounded |a u| never exceeds |a|, so the result is in range and the fast
  * path needs no test (the caller guarantees |u| <= 1: constants such as

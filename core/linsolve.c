@@ -115,8 +115,8 @@ LS_STEP int ldlt_schur(num_status *st, const real_t schur_diag[NA], real_t l[NA]
         LM_UNROLL
         for (k = 0; k < j; ++k) {
             ld[k] = r_mul(st, l[j][k], dd[k]);
+            dj = r_sub(st, dj, r_mul(st, l[j][k], ld[k]));
         }
-        dj = r_sub_dot(st, dj, l[j], 1, ld, 1, j);
         if (!(dj > R_ZERO)) {
             ok = 0;
             dj = R_ONE;
@@ -125,7 +125,11 @@ LS_STEP int ldlt_schur(num_status *st, const real_t schur_diag[NA], real_t l[NA]
         dinv[j] = r_div(st, R_ONE, dj);
         LM_UNROLL
         for (i = j + 1; i < NA; ++i) {
-            real_t v = r_sub_dot(st, l[i][j], l[i], 1, ld, 1, j);
+            real_t v = l[i][j];
+            LM_UNROLL
+            for (k = 0; k < j; ++k) {
+                v = r_sub(st, v, r_mul(st, l[i][k], ld[k]));
+            }
             l[i][j] = r_mul(st, v, dinv[j]);
         }
     }
@@ -140,18 +144,33 @@ LS_STEP void back_substitute(num_status *st, real_t inv_mb, const real_t b[GM_NQ
     real_t ax = r_mul(st, b[0], inv_mb);
     real_t ay = r_mul(st, b[1], inv_mb);
     int i;
+    int j;
+    int k;
     LM_UNROLL
     for (i = 0; i < NA; ++i) {
-        r[i] = r_sub_dot(st, r[i], l[i], 1, r, 1, i);
+        real_t v = r[i];
+        LM_UNROLL
+        for (k = 0; k < i; ++k) {
+            v = r_sub(st, v, r_mul(st, l[i][k], r[k]));
+        }
+        r[i] = v;
     }
     LM_UNROLL
     for (i = NA - 1; i >= 0; --i) {
         real_t v = r_mul(st, r[i], dinv[i]);
-        /* column i of L below the diagonal: stride NA */
-        x[2 + i] = (i + 1 < NA) ? r_sub_dot(st, v, &l[i + 1][i], NA, &x[3 + i], 1, NA - 1 - i) : v;
+        LM_UNROLL
+        for (k = i + 1; k < NA; ++k) {
+            v = r_sub(st, v, r_mul(st, l[k][i], x[2 + k]));
+        }
+        x[2 + i] = v;
     }
-    x[0] = r_sub_dot(st, ax, &t[0][0], 2, &x[2], 1, NA);
-    x[1] = r_sub_dot(st, ay, &t[0][1], 2, &x[2], 1, NA);
+    LM_UNROLL
+    for (j = 0; j < NA; ++j) {
+        ax = r_sub(st, ax, r_mul(st, t[j][0], x[2 + j]));
+        ay = r_sub(st, ay, r_mul(st, t[j][1], x[2 + j]));
+    }
+    x[0] = ax;
+    x[1] = ay;
 }
 
 int linsolve_floating_base(num_status *st, real_t inv_mb, const real_t schur_diag[NA], real_t a[GM_NQ][GM_NQ],

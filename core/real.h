@@ -91,17 +91,6 @@ static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t
 }
 /* a u with |u| <= 1: never beyond |a|, so no check */
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; return a * u; }
-/* c - a[0] b[0] - a[sa] b[sb] - ... (n terms): the composite of r_sub and
- * r_mul, each checked (fx_sub_dot's fixed-point form checks once) */
-static inline real_t r_sub_dot(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b, int32_t sb,
-                               int32_t n)
-{
-    int32_t k;
-    for (k = 0; k < n; ++k) {
-        c = r_sub(st, c, r_mul(st, a[k * sa], b[k * sb]));
-    }
-    return c;
-}
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {
     if (b == 0.0) {
@@ -153,11 +142,6 @@ static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return fx_mu
 static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_add2(st, a, b, c, d); }
 static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_sub2(st, a, b, c, d); }
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { return fx_mul_unit(st, a, u); }
-static inline real_t r_sub_dot(num_status *st, real_t c, const real_t *a, int32_t sa, const real_t *b, int32_t sb,
-                               int32_t n)
-{
-    return fx_sub_dot(st, c, a, sa, b, sb, n);
-}
 static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
 static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }

@@ -307,50 +307,6 @@ static void test_fast_paths(void)
     CHECK_MSG(bad == 0, "%d mismatches", bad);
 }
 
-/* operands for the chains: around the fused test's bound 2^59 (raw, for
- * c and for each product), edges, and the usual mix */
-static fx_t dot_operand(void)
-{
-    unsigned long long r = check_rand64();
-    switch (r % 5u) {
-    case 0: return edges[(r >> 3) % (unsigned long long)N_EDGES];
-    case 1: return (fx_t)(((i128)1 << 59) + (i128)(fx_t)((r >> 8) % 4096u) - 2048) * ((r & 8u) ? 1 : -1);
-    case 2: return (fx_t)((i128)1 << (43 + (int)((r >> 8) % 4u))) * ((r & 8u) ? 1 : -1); /* products near 2^59 */
-    default: return rand_fx();
-    }
-}
-
-static void test_sub_dot(void)
-{
-    long n;
-    int bad = 0;
-    TEST_CASE("fused c - sum a_k b_k (fx_sub_dot) == the composite of fx_sub and fx_mul (value, flags, events)");
-    for (n = 0; n < 400000; ++n) {
-        fx_t a[2 * (FX_DOT_MAX + 1)];
-        fx_t b[FX_DOT_MAX + 1];
-        fx_t c = dot_operand();
-        fx_status s1 = { FX_F_DOMAIN, 3u };
-        fx_status s2 = { FX_F_DOMAIN, 3u };
-        int32_t len = (int32_t)(check_rand64() % (unsigned long long)(FX_DOT_MAX + 2));
-        int32_t stride = 1 + (int32_t)(n & 1);
-        fx_t r1;
-        fx_t r2 = c;
-        int32_t k;
-        for (k = 0; k < 2 * (FX_DOT_MAX + 1); ++k) {
-            a[k] = dot_operand();
-        }
-        for (k = 0; k < FX_DOT_MAX + 1; ++k) {
-            b[k] = dot_operand();
-        }
-        r1 = fx_sub_dot(&s1, c, a, stride, b, 1, len);
-        for (k = 0; k < len; ++k) {
-            r2 = fx_sub_slow(&s2, r2, fx_mul_slow(&s2, a[k * stride], b[k]));
-        }
-        bad += !same_op(r1, &s1, r2, &s2);
-    }
-    CHECK_MSG(bad == 0, "%d of 400000 chains differ", bad);
-}
-
 static void test_div(void)
 {
     fx_status st;
@@ -587,7 +543,6 @@ int main(void)
     test_add_sub();
     test_mul();
     test_fast_paths();
-    test_sub_dot();
     test_div();
     test_portable();
     test_sqrt();

@@ -1,10 +1,9 @@
 /*
  * test_real_d.c — the double build's checked operations (core/real.h with
  * LM_REAL_DOUBLE): the range test r_out_of_range (x86-64: one truncating
- * conversion) against the two compares of its C form, and r_dot2, r_crs2,
- * r_sub_dot against the checked composites they stand for (value bit for
- * bit, flags, events), on edges, NaN, infinities and random operands
- * (issue 14).
+ * conversion) against the two compares of its C form, and r_dot2, r_crs2
+ * against the checked composites they stand for (value bit for bit,
+ * flags, events), on edges, NaN, infinities and random operands (issue 14).
  */
 #define LM_REAL_DOUBLE 1
 #include "core/real.h"
@@ -78,18 +77,16 @@ static void test_fused(void)
 {
     long n;
     int bad = 0;
-    TEST_CASE("r_dot2, r_crs2, r_sub_dot == their checked composites (value, flags, events)");
+    TEST_CASE("r_dot2, r_crs2 == their checked composites (value, flags, events)");
     for (n = 0; n < 200000; ++n) {
-        double a[FX_DOT_MAX + 1];
-        double b[FX_DOT_MAX + 1];
-        double c = pick();
+        double a[2];
+        double b[2];
         num_status s1 = { FX_F_DOMAIN, 5u };
         num_status s2 = { FX_F_DOMAIN, 5u };
         double r1;
         double r2;
-        int32_t len = (int32_t)(check_rand64() % (uint64_t)(FX_DOT_MAX + 2));
         int32_t k;
-        for (k = 0; k < FX_DOT_MAX + 1; ++k) {
+        for (k = 0; k < 2; ++k) {
             a[k] = pick();
             b[k] = pick();
         }
@@ -99,14 +96,8 @@ static void test_fused(void)
         r1 = r_crs2(&s1, a[0], b[0], a[1], b[1]);
         r2 = r_sub(&s2, r_mul(&s2, a[0], b[0]), r_mul(&s2, a[1], b[1]));
         bad += !same(r1, &s1, r2, &s2);
-        r1 = r_sub_dot(&s1, c, a, 1, b, 1, len);
-        r2 = c;
-        for (k = 0; k < len; ++k) {
-            r2 = r_sub(&s2, r2, r_mul(&s2, a[k], b[k]));
-        }
-        bad += !same(r1, &s1, r2, &s2);
     }
-    CHECK_MSG(bad == 0, "%d of 600000 fused results differ from their composites", bad);
+    CHECK_MSG(bad == 0, "%d of 400000 fused results differ from their composites", bad);
 }
 
 int main(void)
