@@ -747,6 +747,12 @@ void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out)
     for (i = 4; i >= 0; --i) {
         c = cos_c[i] + fx_mul62(r2, c);
     }
+    /* |s|, |c| <= 1 exactly (fx.h): for |r| <= pi/4 (+ an ulp) the Horner
+     * sum c is in [-1/2, -0.47] (r2 <= 0.62), so r2 c <= 0 and its floor
+     * (fx_mul62) too: the cosine is at most 2^62 (1 in Q2.62), and at least
+     * 0.7 2^62; the sine's correction has the sign opposite to r, so
+     * |s| <= |r62| + 1 < 2^62. Rounded to Q32.32, 2^62 gives 2^32 = FX_ONE:
+     * no magnitude exceeds it, and the quadrant only swaps and negates. */
     c = ((int64_t)1 << 62) + fx_mul62(r2, c);
     sn = fx_q62_to_q32(s);
     cs = fx_q62_to_q32(c);

@@ -87,7 +87,10 @@ fx_t fx_div(fx_status *st, fx_t a, fx_t b);
 fx_t fx_sqrt(fx_status *st, fx_t a);
 /* sin and cos of an angle in radians (any angle in range); both at once
  * share the range reduction. Max abs error ≤ 3e-10 (tested over a grid and
- * random angles in ±1000 rad; see tests/test_fx.c). */
+ * random angles in ±1000 rad; see tests/test_fx.c). Both are at most 1 in
+ * magnitude, exactly (raw |s|, |c| <= FX_ONE; the argument is above the
+ * cosine's Horner form in fx.c, the test in tests/test_fx.c): a product
+ * with either is an fx_mul_unit, which cannot overflow. */
 void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out);
 fx_t fx_sin(fx_status *st, fx_t angle_rad);
 fx_t fx_cos(fx_status *st, fx_t angle_rad);

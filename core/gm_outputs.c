@@ -383,11 +383,12 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
                         (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_KNEE]) : w->joint_torque[GM_J_KNEE]),
         weight);
     if (m->actuator_model == GM_ACT_LUMPED) {
+        /* along the bone: its unit axis (cos, sin: |.| <= 1, unit multiplies, vec2.h) */
         gm_vec e_shank = v2(w->cs[GM_SHANK], w->sn[GM_SHANK]);
         gm_vec e_thigh = v2(w->cs[GM_THIGH], w->sn[GM_THIGH]);
-        f_ankle = v_madd(st, f_ankle, e_shank, r_add(st, w->muscle_force[0], w->muscle_force[1]));
-        f_knee = v_madd(st, f_knee, e_thigh, r_add(st, w->muscle_force[2], w->muscle_force[3]));
-        f_hip = v_madd(st, f_hip, e_thigh, r_add(st, w->muscle_force[4], w->muscle_force[5]));
+        f_ankle = v_madd_unit(st, f_ankle, e_shank, r_add(st, w->muscle_force[0], w->muscle_force[1]));
+        f_knee = v_madd_unit(st, f_knee, e_thigh, r_add(st, w->muscle_force[2], w->muscle_force[3]));
+        f_hip = v_madd_unit(st, f_hip, e_thigh, r_add(st, w->muscle_force[4], w->muscle_force[5]));
     }
     w->jrf_sum[0] = acc_vec(st, w->jrf_sum[0], f_ankle, weight);
     w->jrf_sum[1] = acc_vec(st, w->jrf_sum[1], f_knee, weight);

@@ -28,12 +28,24 @@ static inline real_t v_dot(num_status *st, gm_vec a, gm_vec b)
 {
     return r_dot2(st, a.x, b.x, a.y, b.y);
 }
-/* body-frame point (u along the axis, v along its normal) rotated to world */
+/* body-frame point (u along the axis, v along its normal) rotated to world
+ * by c, s = cos, sin of the body's angle, from r_sincos: |c|, |s| <= 1
+ * exactly (fx.h, fx_sincos; tested in tests/test_fx.c), so each product
+ * is a unit multiply (|c u| <= |u|, no test, no overflow); the sum of the
+ * two is checked as any sum (it is at most |u| + |v|). Same value as the
+ * checked products. */
 static inline gm_vec v_rot(num_status *st, real_t c, real_t s, const gm_point *p)
 {
-    return v2(r_crs2(st, c, p->u_m, s, p->v_m), r_dot2(st, s, p->u_m, c, p->v_m));
+    return v2(r_sub(st, r_mul_unit(st, p->u_m, c), r_mul_unit(st, p->v_m, s)),
+              r_add(st, r_mul_unit(st, p->u_m, s), r_mul_unit(st, p->v_m, c)));
 }
 /* a + w * k (scaled accumulate) */
 static inline gm_vec v_madd(num_status *st, gm_vec a, gm_vec w, real_t k) { return v_add(st, a, v_scale(st, w, k)); }
+/* the same for a unit vector e (|e.x|, |e.y| <= 1: cos and sin from
+ * r_sincos): unit multiplies, the sums checked */
+static inline gm_vec v_madd_unit(num_status *st, gm_vec a, gm_vec e, real_t k)
+{
+    return v_add(st, a, v2(r_mul_unit(st, k, e.x), r_mul_unit(st, k, e.y)));
+}
 
 #endif

@@ -481,6 +481,50 @@ static void test_sqrt(void)
     CHECK(st.flags == FX_F_DOMAIN);
 }
 
+/* |sin|, |cos| <= 1 exactly (raw <= FX_ONE), the bound the unit
+ * multiplies of vec2.h (v_rot, v_madd_unit) rely on: every raw angle within
+ * +-4096 of each multiple k pi/4 (|k| <= 4000: the quadrant edges and the
+ * reduction's boundaries, where the results are nearest 1), a grid, random
+ * angles over the whole range, and the range's ends */
+static void test_sincos_bound(void)
+{
+    fx_status st = { 0u, 0u };
+    long n;
+    long bad = 0;
+    long k;
+    TEST_CASE("sin/cos: |sin|, |cos| <= 1 exactly (raw <= FX_ONE) near k pi/4, on a grid, at random, at the ends");
+    for (k = -4000; k <= 4000; ++k) {
+        fx_t base = from_d((double)k * 0.78539816339744830962);
+        fx_t d;
+        for (d = -4096; d <= 4096; ++d) {
+            fx_t s;
+            fx_t c;
+            fx_sincos(&st, base + d, &s, &c);
+            bad += (llabs(s) > FX_ONE) || (llabs(c) > FX_ONE);
+        }
+    }
+    for (n = 0; n < 2000000; ++n) {
+        fx_t a = (n < 1000000) ? from_d(-100.0 + (double)n * 2e-4) : (fx_t)check_rand64();
+        fx_t s;
+        fx_t c;
+        if (a == INT64_MIN) {
+            a = FX_MIN_SAT;
+        }
+        fx_sincos(&st, a, &s, &c);
+        bad += (llabs(s) > FX_ONE) || (llabs(c) > FX_ONE);
+    }
+    {
+        const fx_t ends[4] = { FX_MAX, FX_MIN_SAT, FX_MAX - 1, FX_MIN_SAT + 1 };
+        for (n = 0; n < 4; ++n) {
+            fx_t s;
+            fx_t c;
+            fx_sincos(&st, ends[n], &s, &c);
+            bad += (llabs(s) > FX_ONE) || (llabs(c) > FX_ONE);
+        }
+    }
+    CHECK_MSG(bad == 0, "%ld results beyond 1", bad);
+}
+
 static void test_sincos(void)
 {
     fx_status st;
@@ -515,6 +559,7 @@ static void test_sincos(void)
     CHECK(llabs(fx_sin(&st, FX_CONST(1.5707963267948966)) - FX_ONE) <= 1);
     CHECK(llabs(fx_cos(&st, FX_CONST(3.141592653589793)) + FX_ONE) <= 1);
     CHECK(st.flags == 0u);
+    test_sincos_bound();
 }
 
 static void test_conv(void)
