@@ -469,6 +469,18 @@ static inline fx_t fx_mul_sub2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
 #endif
 }
 
+/* 2 a: exactly fx_mul_int(st, a, 2) (value, flags, events), inline: 2 a
+ * leaves the range iff bit 63 of a and of 2 a differ, or 2 a is INT64_MIN
+ * (the range is symmetric); then the exact version. */
+static inline fx_t fx_twice(fx_status *st, fx_t a)
+{
+    uint64_t r = (uint64_t)a << 1;
+    if (FX_UNLIKELY(((((uint64_t)a ^ r) >> 63) != 0u) || (r == ((uint64_t)1 << 63)))) {
+        return fx_mul_int(st, a, 2);
+    }
+    return (fx_t)r;
+}
+
 /* a u for |u| <= 1 (raw |u| <= 2^32) and a in [FX_MIN_SAT, FX_MAX]: the
  * rounded |a u| never exceeds |a|, so the result is in range and the fast
  * path needs no test (the caller guarantees |u| <= 1: constants such as

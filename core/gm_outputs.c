@@ -296,7 +296,7 @@ void gm_outputs_state(const gm_model *m, gm_data *d)
  * far inside ±2^31; an overflow would saturate and set the sticky flag. */
 static void acc(num_status *st, real_t *sum, real_t v, int32_t weight)
 {
-    *sum = r_add(st, *sum, (weight == 2) ? r_mul_i(st, v, 2) : v);
+    *sum = r_add(st, *sum, (weight == 2) ? r_twice(st, v) : v);
 }
 
 static gm_vec acc_vec(num_status *st, gm_vec sum, gm_vec v, int32_t weight)

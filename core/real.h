@@ -78,6 +78,8 @@ static inline real_t r_neg(num_status *st, real_t a) { (void)st; return -a; }
 static inline real_t r_abs(num_status *st, real_t a) { (void)st; return (a < 0.0) ? -a : a; }
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return r_check(st, a * b, FX_F_MUL_OVF); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return r_check(st, a * (double)k, FX_F_MUL_OVF); }
+/* 2 a, as r_mul_i(st, a, 2) (fixed point: inline) */
+static inline real_t r_twice(num_status *st, real_t a) { return r_mul_i(st, a, 2); }
 /* a b + c d, a b - c d (each product and the result checked, as the
  * composite of r_mul and r_add / r_sub; with the three-instruction check
  * a once-checked form measured more instructions, issue 14) */
@@ -139,6 +141,7 @@ static inline real_t r_neg(num_status *st, real_t a) { return fx_neg(st, a); }
 static inline real_t r_abs(num_status *st, real_t a) { return fx_abs(st, a); }
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return fx_mul(st, a, b); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return fx_mul_int(st, a, k); }
+static inline real_t r_twice(num_status *st, real_t a) { return fx_twice(st, a); }
 static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_add2(st, a, b, c, d); }
 static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_sub2(st, a, b, c, d); }
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { return fx_mul_unit(st, a, u); }

@@ -222,6 +222,13 @@ static int fast_paths_agree(fx_t a, fx_t b)
     r1 = fx_mul_add2(&s1, a, FX_ONE / 2, b, -(FX_ONE / 2));
     r2 = fx_add_slow(&s2, fx_mul_slow(&s2, a, FX_ONE / 2), fx_mul_slow(&s2, b, -(FX_ONE / 2)));
     ok &= same_op(r1, &s1, r2, &s2);
+    /* doubling equals the exact integer multiply by 2 */
+    r1 = fx_twice(&s1, a);
+    r2 = fx_mul_int(&s2, a, 2);
+    ok &= same_op(r1, &s1, r2, &s2);
+    r1 = fx_twice(&s1, b);
+    r2 = fx_mul_int(&s2, b, 2);
+    ok &= same_op(r1, &s1, r2, &s2);
     /* the unit multiply (|u| <= 1) equals fx_mul, with no event */
     if (a != INT64_MIN) {
         fx_t u = (fx_t)(((uint64_t)b) % ((uint64_t)FX_ONE + 1u)) * ((b < 0) ? -1 : 1);
@@ -247,7 +254,7 @@ static void test_fast_paths(void)
     int j;
     long n;
     int bad = 0;
-    TEST_CASE("fast add/sub/mul, fused a b +- c d, unit mul == the exact out-of-line versions (value, flags, events)");
+    TEST_CASE("fast add/sub/mul, fused a b +- c d, unit mul, 2 a == the exact out-of-line versions (value, flags, events)");
     for (i = 0; i < N_EDGES; ++i) {
         for (j = 0; j < N_EDGES; ++j) {
             CHECK_MSG(fast_paths_agree(edges[i], edges[j]), "a=%lld b=%lld", (long long)edges[i],
