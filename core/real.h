@@ -93,6 +93,10 @@ static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t
 }
 /* a u with |u| <= 1: never beyond |a|, so no check */
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; return a * u; }
+/* a + b, a - b where the caller has shown |a|, |b| < 2^30 (as the fixed
+ * build, below): no check */
+static inline real_t r_add_b(num_status *st, real_t a, real_t b) { (void)st; return a + b; }
+static inline real_t r_sub_b(num_status *st, real_t a, real_t b) { (void)st; return a - b; }
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {
     if (b == 0.0) {
@@ -145,6 +149,20 @@ static inline real_t r_twice(num_status *st, real_t a) { return fx_twice(st, a);
 static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_add2(st, a, b, c, d); }
 static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_sub2(st, a, b, c, d); }
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { return fx_mul_unit(st, a, u); }
+/* a + b, a - b for operands the caller has shown to be below 2^30 in
+ * magnitude (say where, with the bound and why, at the use): the result is
+ * below 2^31 (raw 2^63), so it can neither overflow nor reach INT64_MIN,
+ * and the plain sum is fx_add's result without its test */
+static inline real_t r_add_b(num_status *st, real_t a, real_t b)
+{
+    (void)st;
+    return (fx_t)((uint64_t)a + (uint64_t)b);
+}
+static inline real_t r_sub_b(num_status *st, real_t a, real_t b)
+{
+    (void)st;
+    return (fx_t)((uint64_t)a - (uint64_t)b);
+}
 static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
 static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }

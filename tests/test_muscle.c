@@ -66,6 +66,41 @@ static void test_ramp(void)
     CHECK(st.flags == 0u);
 }
 
+/* the ramp as written before its range analysis (every operation checked) */
+static real_t ramp_checked(num_status *st, const gm_ramp *r, real_t t_s)
+{
+    real_t x = r_clamp(r_mul(st, r_sub(st, t_s, r->delay_s), r->inv_duration_per_s), R_ZERO, R_ONE);
+    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul(st, x, RC(6.0)), RC(15.0))), RC(10.0));
+    real_t q = r_mul(st, r_mul(st, r_mul(st, x, x), x), inner);
+    return r_add(st, r->start, r_mul(st, r_sub(st, r->end, r->start), q));
+}
+
+static void test_ramp_bounds(void)
+{
+    long n;
+    long bad = 0;
+    TEST_CASE("ramp with unchecked bounded steps == every step checked (value, flags), t over and past the ramp");
+    for (n = 0; n < 200000; ++n) {
+        num_status s1 = { 0u, 0u };
+        num_status s2 = { 0u, 0u };
+        gm_ramp r;
+        double dur = check_rand_uniform(0.001, 0.5);
+        double t = check_rand_uniform(-0.2, 1.2);
+        memset(&r, 0, sizeof r);
+        r.start = r_from_double(check_rand_uniform(0.0, 2.0));
+        r.end = r_from_double(check_rand_uniform(0.0, 2.0));
+        r.duration_s = r_from_double(dur);
+        r.inv_duration_per_s = r_from_double(1.0 / dur);
+        r.delay_s = r_from_double((n & 1) ? check_rand_uniform(0.0, 0.05) : 0.0);
+        if (n < 1000) {
+            t = (double)n * 1e-4; /* a grid over the first 0.1 s */
+        }
+        bad += (muscle_ramp_level(&s1, &r, r_from_double(t)) != ramp_checked(&s2, &r, r_from_double(t))) ||
+               (s1.flags != s2.flags) || (s2.flags != 0u);
+    }
+    CHECK_MSG(bad == 0, "%ld of 200000 differ", bad);
+}
+
 static void test_velocity(void)
 {
     gm_ninep f = knee_ext();
@@ -280,6 +315,7 @@ static void test_cc_solve(void)
 int main(void)
 {
     test_ramp();
+    test_ramp_bounds();
     test_velocity();
     test_diff_activation();
     test_angle_factor();
