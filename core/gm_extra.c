@@ -23,7 +23,7 @@ void gm_force_joint_damping(const gm_model *m, gm_data *d)
         real_t t = r_neg(st, r_mul(st, m->extra.joint_damping_nms_per_deg[j], rate));
         gm_apply_joint_torque(st, d, &m->joint[j], t);
         /* its power t ω (N·m × °/s × π/180 = W), gm_forces.c */
-        d->work.power_passive_w = r_add(st, d->work.power_passive_w, r_mul(st, r_mul(st, t, RC(0.017453292519943295)), rate));
+        d->work.power_passive_w = r_add(st, d->work.power_passive_w, r_mul(st, r_mul_unit(st, t, RC(0.017453292519943295)), rate));
     }
 }
 
@@ -65,7 +65,7 @@ real_t gm_series_contact_force(num_status *st, const gm_series_elem *e, const ma
     }
     /* mm and N/mm: the pad's coefficients are in those units */
     z_mm = r_max(r_mul_i(st, z_m, 1000), R_ZERO);
-    k_n_per_mm = r_mul(st, s->stiffness_n_per_m, RC(0.001));
+    k_n_per_mm = r_mul_unit(st, s->stiffness_n_per_m, RC(0.001));
     inv_k = r_div(st, R_ONE, k_n_per_mm);
     compl_sum = r_add(st, inv_k, e->compliance_mm_per_n);
     if (e->has_pad) {
@@ -82,7 +82,7 @@ real_t gm_series_contact_force(num_status *st, const gm_series_elem *e, const ma
             real_t hi = r_min(z_mm, e->max_mm);
             real_t cx = r_mul(st, e->damping_n_s_per_mm2, xdot_mm_s); /* damper force per mm of x */
             for (i = 0; i < GM_SERIES_BISECT_STEPS; ++i) {
-                real_t mid = r_mul(st, r_add(st, lo, hi), RC(0.5));
+                real_t mid = r_mul_unit(st, r_add(st, lo, hi), RC(0.5));
                 real_t dummy;
                 real_t f = r_add(st, gm_series_pad_force(st, e, mid, &dummy), r_max(r_mul(st, cx, mid), R_ZERO));
                 real_t h = r_sub(st, r_add(st, mid, r_mul(st, f, compl_sum)), z_mm);
@@ -90,7 +90,7 @@ real_t gm_series_contact_force(num_status *st, const gm_series_elem *e, const ma
                 hi = above ? mid : hi;
                 lo = above ? lo : mid;
             }
-            x = r_mul(st, r_add(st, lo, hi), RC(0.5));
+            x = r_mul_unit(st, r_add(st, lo, hi), RC(0.5));
             (void)gm_series_pad_force(st, e, x, &slope);
             /* the damper stiffens the pad dynamically by C ẋ */
             slope = r_add(st, slope, r_max(cx, R_ZERO));
@@ -106,7 +106,7 @@ real_t gm_series_contact_force(num_status *st, const gm_series_elem *e, const ma
     /* what the pad does not take is shared by the compliance and the mat
      * spring in proportion to their compliances */
     mat_share = r_div(st, inv_k, compl_sum);
-    zm = r_mul(st, r_mul(st, r_sub(st, z_mm, x), mat_share), RC(0.001));
+    zm = r_mul_unit(st, r_mul(st, r_sub(st, z_mm, x), mat_share), RC(0.001));
     /* out of contact (z <= 0) the spring sees the true, negative compression */
     zm = (z_m > R_ZERO) ? zm : z_m;
     return mat_spring_force(st, s, zm, r_mul(st, zd_mps, rate_share));

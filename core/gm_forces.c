@@ -132,13 +132,13 @@ void gm_force_limits(const gm_model *m, gm_data *d)
         real_t pen = r_add(st, below, above);
         /* the damper fades in over the first 2° past the limit, so meeting
          * the stop at speed is not an impulse the fixed step cannot follow */
-        real_t fade = r_min(r_mul(st, r_abs(st, pen), RC(0.5)), R_ONE);
+        real_t fade = r_min(r_mul_unit(st, r_abs(st, pen), RC(0.5)), R_ONE);
         real_t c = (pen > R_ZERO) ? m->limit_c_max_nms_per_deg[j] : m->limit_c_nms_per_deg[j];
         real_t damp = r_mul(st, r_mul(st, c, fade), rate);
         real_t t = r_neg(st, r_add(st, r_mul(st, m->limit_k_nm_per_deg[j], pen), damp));
         d->work.limit_torque[j] = t;
         /* the damper's power −c f ω² (N·m × °/s × π/180 = W) */
-        d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, r_mul(st, damp, DEG_TO_RAD), rate));
+        d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, r_mul_unit(st, damp, DEG_TO_RAD), rate));
         gm_apply_joint_torque(st, d, jp, t);
     }
 }
@@ -148,17 +148,17 @@ void gm_force_mp(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     real_t angle = d->work.joint_deg[GM_NJ];
     real_t rate = d->work.joint_dps[GM_NJ];
-    real_t rate_rad = r_mul(st, rate, DEG_TO_RAD);
+    real_t rate_rad = r_mul_unit(st, rate, DEG_TO_RAD);
     /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
     real_t damp = r_mul(st, m->mp_damping_nms_per_rad, rate_rad);
-    real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+    real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul_unit(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
                                damp));
     d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, damp, rate_rad));
     if (m->hold_nm_per_rad > R_ZERO) {
         /* test fixture: hold the MP too (gm_model.h) */
         /* the toes are light (0.3 g m^2): a softer hold keeps the step stable */
-        real_t hold = r_add(st, r_mul(st, RC(1000.0), r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
-                            r_mul(st, RC(0.05), rate_rad));
+        real_t hold = r_add(st, r_mul(st, RC(1000.0), r_mul_unit(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+                            r_mul_unit(st, rate_rad, RC(0.05)));
         t = r_sub(st, t, hold);
         /* a fixture, not part of the body: its power counts as put in */
         d->work.power_active_w = r_sub(st, d->work.power_active_w, r_mul(st, hold, rate_rad));
@@ -189,9 +189,9 @@ static void cc_sec_power(num_status *st, gm_work *w, const gm_muscle_params *mp,
                          real_t sec_rate_dps, real_t w_cc_dps)
 {
     real_t elastic = r_mul(st, mp->sec_nm_per_deg, r_max(sec_deg, R_ZERO));
-    w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul(st, t_nm, DEG_TO_RAD), w_cc_dps));
+    w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul_unit(st, t_nm, DEG_TO_RAD), w_cc_dps));
     w->power_passive_w = r_sub(st, w->power_passive_w,
-                               r_mul(st, r_mul(st, r_sub(st, t_nm, elastic), DEG_TO_RAD), sec_rate_dps));
+                               r_mul(st, r_mul_unit(st, r_sub(st, t_nm, elastic), DEG_TO_RAD), sec_rate_dps));
 }
 
 void gm_force_muscles(const gm_model *m, gm_data *d)
@@ -264,16 +264,16 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
         }
         if (m->actuator_model == GM_ACT_TORQUE) {
             /* a torque generator is all active: its power is the joint's */
-            w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul(st, net, DEG_TO_RAD), rate));
+            w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul_unit(st, net, DEG_TO_RAD), rate));
         }
         if (m->hold_nm_per_rad > R_ZERO) {
             /* test fixture: a stiff posture-holding spring (deg -> rad) */
-            real_t err = r_mul(st, r_sub(st, angle, m->hold_angle_deg[j]), RC(0.017453292519943295));
+            real_t err = r_mul_unit(st, r_sub(st, angle, m->hold_angle_deg[j]), RC(0.017453292519943295));
             real_t hold = r_add(st, r_mul(st, m->hold_nm_per_rad, err),
-                                r_mul(st, m->hold_nms_per_rad, r_mul(st, rate, RC(0.017453292519943295))));
+                                r_mul(st, m->hold_nms_per_rad, r_mul_unit(st, rate, RC(0.017453292519943295))));
             net = r_sub(st, net, hold);
             /* a fixture, not part of the body: its power counts as put in */
-            w->power_active_w = r_sub(st, w->power_active_w, r_mul(st, r_mul(st, hold, DEG_TO_RAD), rate));
+            w->power_active_w = r_sub(st, w->power_active_w, r_mul(st, r_mul_unit(st, hold, DEG_TO_RAD), rate));
         }
         w->joint_torque[j] = net;
         gm_apply_joint_torque(st, d, &m->joint[j], net);

@@ -59,15 +59,15 @@ static real_t mid_bone_moment(const gm_model *m, gm_data *d, int32_t bone, int32
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
-    real_t half_mass = r_mul(st, m->body[bone].mass_kg, RC(0.5));
+    real_t half_mass = r_mul_unit(st, m->body[bone].mass_kg, RC(0.5));
     real_t half_inertia = r_mul(st, m->body[bone].inertia_kgm2, m->half_bone_inertia_frac);
-    gm_vec to_end = v_scale(st, w->to_distal[bone], RC(-0.5));    /* mid -> joint */
-    gm_vec to_half_com = v_scale(st, w->to_distal[bone], RC(-0.25)); /* mid -> half's CoM */
+    gm_vec to_end = v_scale_unit(st, w->to_distal[bone], RC(-0.5));    /* mid -> joint */
+    gm_vec to_half_com = v_scale_unit(st, w->to_distal[bone], RC(-0.25)); /* mid -> half's CoM */
     real_t rate = d->qd[2 + bone];
     real_t alpha = d->qdd[2 + bone];
     /* acceleration of the half's CoM: the bone's CoM (its middle) moved by
      * -D/4 on the rigid body */
-    gm_vec quarter = v_scale(st, w->to_distal[bone], RC(-0.25));
+    gm_vec quarter = v_scale_unit(st, w->to_distal[bone], RC(-0.25));
     gm_vec acc = v_add(st, w->com_acc[bone],
                        v_sub(st, v_scale(st, v_perp(st, quarter), alpha), v_scale(st, quarter, r_mul(st, rate, rate))));
     gm_vec end_force = joint_force;
@@ -94,19 +94,19 @@ static real_t elastic_body(const gm_model *m, gm_data *d)
     if (m->on.wobble) {
         for (i = 0; i < GM_NW; ++i) {
             /* ∫ k r^3 dr = k r^4 / 4 for each end */
-            e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->wob[i].stiffness_n_per_m3, w->wob_r2[i][0]), w->wob_r2[i][0]), RC(0.25)));
-            e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->wob[i].stiffness_n_per_m3, w->wob_r2[i][1]), w->wob_r2[i][1]), RC(0.25)));
+            e = r_add(st, e, r_mul_unit(st, r_mul(st, r_mul(st, m->wob[i].stiffness_n_per_m3, w->wob_r2[i][0]), w->wob_r2[i][0]), RC(0.25)));
+            e = r_add(st, e, r_mul_unit(st, r_mul(st, r_mul(st, m->wob[i].stiffness_n_per_m3, w->wob_r2[i][1]), w->wob_r2[i][1]), RC(0.25)));
         }
     }
     {
-        real_t th = r_mul(st, r_sub(st, gm_joint_angle_deg(st, d, &m->mp_joint), m->mp_rest_deg), DEG_TO_RAD);
-        e = r_add(st, e, r_mul(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, th, th)), RC(0.5)));
+        real_t th = r_mul_unit(st, r_sub(st, gm_joint_angle_deg(st, d, &m->mp_joint), m->mp_rest_deg), DEG_TO_RAD);
+        e = r_add(st, e, r_mul_unit(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, th, th)), RC(0.5)));
     }
     if (m->actuator_model != GM_ACT_TORQUE) {
         for (i = 0; i < GM_NM; ++i) {
             real_t s = r_max(w->sec_deg[i], R_ZERO);
             /* ½ K θ² with K in N·m/°, θ in °: × π/180 for joules */
-            e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->mus[i].sec_nm_per_deg, r_mul(st, s, s)), RC(0.5)), DEG_TO_RAD));
+            e = r_add(st, e, r_mul_unit(st, r_mul_unit(st, r_mul(st, m->mus[i].sec_nm_per_deg, r_mul(st, s, s)), RC(0.5)), DEG_TO_RAD));
         }
     }
     for (i = 0; i <= GM_NJ; ++i) {
@@ -116,7 +116,7 @@ static real_t elastic_body(const gm_model *m, gm_data *d)
         real_t angle = gm_joint_angle_deg(st, d, jp);
         real_t pen = r_add(st, r_min(r_sub(st, angle, m->limit_min_deg[i]), R_ZERO),
                            r_max(r_sub(st, angle, m->limit_max_deg[i]), R_ZERO));
-        e = r_add(st, e, r_mul(st, r_mul(st, r_mul(st, m->limit_k_nm_per_deg[i], r_mul(st, pen, pen)), RC(0.5)), DEG_TO_RAD));
+        e = r_add(st, e, r_mul_unit(st, r_mul_unit(st, r_mul(st, m->limit_k_nm_per_deg[i], r_mul(st, pen, pen)), RC(0.5)), DEG_TO_RAD));
     }
     return e;
 }
@@ -135,14 +135,14 @@ static real_t elastic_mat(const gm_model *m, gm_data *d)
         const mat_vert *col = &m->mat_col[c];
         for (i = 0; i < top; ++i) {
             real_t z = r_max(w->layer_z[c][i], R_ZERO);
-            e = r_add(st, e, r_mul(st, r_mul(st, col->spring[i].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
+            e = r_add(st, e, r_mul_unit(st, r_mul(st, col->spring[i].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
         }
         {
             real_t z = m->on.contact ? r_max(w->contact_z[c], R_ZERO) : R_ZERO;
             /* the bottoming-out spring F = k_b s past: ½ F past */
             real_t past = r_max(r_sub(st, r_neg(st, w->contact_pos[c].y), m->bottom_onset_m), R_ZERO);
-            e = r_add(st, e, r_mul(st, r_mul(st, col->spring[top].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
-            e = r_add(st, e, r_mul(st, r_mul(st, w->bottom_force[c], past), RC(0.5)));
+            e = r_add(st, e, r_mul_unit(st, r_mul(st, col->spring[top].stiffness_n_per_m, r_mul(st, z, z)), RC(0.5)));
+            e = r_add(st, e, r_mul_unit(st, r_mul(st, w->bottom_force[c], past), RC(0.5)));
         }
         /* contact_xrel is 0 for a point out of contact (its anchor follows it) */
         e = r_add(st, e, r_mul(st, m->contact[c].horiz_share, mat_horiz_energy(st, &m->mat_h, w->contact_xrel[c])));
@@ -228,14 +228,14 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
         real_t om = (i < GM_NB) ? d->qd[2 + i] : d->wob_vel[i - GM_NB][2];
         mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
         mv_sum = v_add(st, mv_sum, v_scale(st, vel[i], mass[i]));
-        ke = r_add(st, ke, r_mul(st, RC(0.5), r_dot2(st, mass[i], v_dot(st, vel[i], vel[i]), spin[i], om)));
+        ke = r_add(st, ke, r_mul_unit(st, r_dot2(st, mass[i], v_dot(st, vel[i], vel[i]), spin[i], om), RC(0.5)));
         pe = r_add(st, pe, r_mul(st, r_mul(st, mass[i], m->gravity_mps2), pos[i].y));
     }
     for (k = 0; k < GM_NC; ++k) {
         for (i = 0; i < m->mat.n_springs - 1; ++i) {
             real_t v = d->mat[k].vel_mps[i];
             real_t lm = m->mat_col[k].layer_mass_kg[i];
-            ke = r_add(st, ke, r_mul(st, RC(0.5), r_mul(st, lm, r_mul(st, v, v))));
+            ke = r_add(st, ke, r_mul_unit(st, r_mul(st, lm, r_mul(st, v, v)), RC(0.5)));
             pe = r_sub(st, pe, r_mul(st, r_mul(st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
         }
     }
@@ -403,23 +403,23 @@ void gm_outputs_finish(const gm_model *m, gm_data *d)
     const real_t sixth = RC(1.0 / 6.0); /* the weights 1, 2, 2, 1 sum to 6 */
     int32_t i;
     (void)m;
-    o->grf_vert_n = r_mul(st, o->grf_vert_n, sixth);
-    o->grf_horiz_n = r_mul(st, o->grf_horiz_n, sixth);
-    o->foot_mat_force_n = r_mul(st, o->foot_mat_force_n, sixth);
+    o->grf_vert_n = r_mul_unit(st, o->grf_vert_n, sixth);
+    o->grf_horiz_n = r_mul_unit(st, o->grf_horiz_n, sixth);
+    o->foot_mat_force_n = r_mul_unit(st, o->foot_mat_force_n, sixth);
     o->foot_mat_force_step_n = o->foot_mat_force_n;
-    o->torque_com_ext_nm = r_mul(st, o->torque_com_ext_nm, sixth);
-    o->power_active_w = r_mul(st, o->power_active_w, sixth);
-    o->power_passive_w = r_mul(st, o->power_passive_w, sixth);
-    o->bone_torque_nm[0] = r_mul(st, o->bone_torque_nm[0], sixth);
-    o->bone_torque_nm[1] = r_mul(st, o->bone_torque_nm[1], sixth);
+    o->torque_com_ext_nm = r_mul_unit(st, o->torque_com_ext_nm, sixth);
+    o->power_active_w = r_mul_unit(st, o->power_active_w, sixth);
+    o->power_passive_w = r_mul_unit(st, o->power_passive_w, sixth);
+    o->bone_torque_nm[0] = r_mul_unit(st, o->bone_torque_nm[0], sixth);
+    o->bone_torque_nm[1] = r_mul_unit(st, o->bone_torque_nm[1], sixth);
     for (i = 0; i < GM_NJ; ++i) {
-        o->joint_torque_nm[i] = r_mul(st, o->joint_torque_nm[i], sixth);
+        o->joint_torque_nm[i] = r_mul_unit(st, o->joint_torque_nm[i], sixth);
     }
     for (i = 0; i < GM_NM; ++i) {
-        o->muscle_force_n[i] = r_mul(st, o->muscle_force_n[i], sixth);
+        o->muscle_force_n[i] = r_mul_unit(st, o->muscle_force_n[i], sixth);
     }
     for (i = 0; i < 3; ++i) {
-        o->jrf_n[i] = magnitude(st, v_scale(st, w->jrf_sum[i], sixth));
+        o->jrf_n[i] = magnitude(st, v_scale_unit(st, w->jrf_sum[i], sixth));
     }
     o->contact_flags = r_from_int(w->contact_any);
     o->bottomed_out = w->bottomed_any ? R_ONE : R_ZERO;

@@ -40,7 +40,7 @@ static void gm_derive_consts(gm_model *m)
         muscle_cc_point(st, &mp->fn, 1, m->mus_a_zero[j], &k->at_zero[j][0]);
         muscle_cc_point(st, &mp->fn, -1, m->mus_a_zero[j], &k->at_zero[j][1]);
         k->inv_moment_arm[j] = r_div(st, R_ONE, mp->moment_arm_m);
-        k->residual_tol_nm[j] = r_mul(st, RC(0.001), mp->fn.t0_nm);
+        k->residual_tol_nm[j] = r_mul_unit(st, mp->fn.t0_nm, RC(0.001));
     }
     for (j = 0; j < GM_NW; ++j) {
         const gm_wobble_params *wp = &m->wob[j];
@@ -419,7 +419,7 @@ void gm_step(const gm_model *m, gm_data *d)
         }
         dt = r_clamp(dt, RC(1e-9), R_ONE);
     }
-    half = r_mul(st, dt, RC(0.5));
+    half = r_mul_unit(st, dt, RC(0.5));
     real_t t0 = d->time_s;
     int32_t i;
     int32_t s;
@@ -459,7 +459,7 @@ void gm_step(const gm_model *m, gm_data *d)
         }
     }
     {
-        real_t dt6 = r_mul(st, dt, RC(1.0 / 6.0));
+        real_t dt6 = r_mul_unit(st, dt, RC(1.0 / 6.0));
         for (i = 0; (i < nx) && (i < GM_NX); ++i) {
             xs[i] = r_add(st, x0[i], r_mul_unit(st, acc[i], dt6));
         }

@@ -117,15 +117,15 @@ real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m)
     real_t x2 = r_mul(st, x_m, x_m);
     if (h->law == MAT_HLAW_POLY) {
         /* k1 |x|^3 / 3 + k2 x^4 / 4 + k3 |x|^5 / 5 */
-        real_t p = r_dot2(st, r_dot2(st, r_mul(st, h->k3, RC(0.2)), ax, h->k2, RC(0.25)), ax, h->k1, RC(1.0 / 3.0));
+        real_t p = r_dot2(st, r_dot2(st, r_mul_unit(st, h->k3, RC(0.2)), ax, h->k2, RC(0.25)), ax, h->k1, RC(1.0 / 3.0));
         return r_mul(st, r_mul(st, p, ax), x2);
     }
     if (h->law == MAT_HLAW_LINEAR) {
-        return r_mul(st, r_mul(st, h->k1, x2), RC(0.5));
+        return r_mul_unit(st, r_mul(st, h->k1, x2), RC(0.5));
     }
     if (h->law == MAT_HLAW_LINEAR_CUBIC) {
         /* k1 x^2 / 2 + k2 x^4 / 4 */
-        return r_mul(st, r_dot2(st, r_mul(st, h->k2, RC(0.25)), x2, h->k1, RC(0.5)), x2);
+        return r_mul(st, r_dot2(st, r_mul_unit(st, h->k2, RC(0.25)), x2, h->k1, RC(0.5)), x2);
     }
     return R_ZERO;
 }

@@ -38,7 +38,7 @@ void muscle_ninep_derive(num_status *st, gm_ninep *fn)
     /* ωe = (Tmax - T0)/(k T0) · ωmax ωc/(ωmax + ωc) = (0.5/k) · ωmax ωc/(ωmax + ωc) */
     fn->we_dps = r_mul(st, r_div(st, r_sub(st, MUSCLE_TMAX_RATIO, R_ONE), MUSCLE_K_SLOPE),
                        r_div(st, r_mul(st, fn->wmax_dps, fn->wc_dps), sum));
-    fn->amid = r_mul(st, r_add(st, fn->amin, R_ONE), RC(0.5));
+    fn->amid = r_mul_unit(st, r_add(st, fn->amin, R_ONE), RC(0.5));
     fn->ecc_num_nm_dps = r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
 }
 
@@ -120,7 +120,7 @@ MUSCLE_INLINE real_t bracketed_step(num_status *st, real_t a, real_t g, real_t d
         *lo = a; /* exact root: stay */
         *hi = a;
     }
-    mid = r_mul(st, r_add(st, *lo, *hi), RC(0.5));
+    mid = r_mul_unit(st, r_add(st, *lo, *hi), RC(0.5));
     next = newton_or_mid(st, a, g, dg, mid);
     return ((next >= *lo) && (next <= *hi)) ? next : mid;
 }

@@ -16,6 +16,12 @@ static inline gm_vec v2(real_t x, real_t y)
 static inline gm_vec v_add(num_status *st, gm_vec a, gm_vec b) { return v2(r_add(st, a.x, b.x), r_add(st, a.y, b.y)); }
 static inline gm_vec v_sub(num_status *st, gm_vec a, gm_vec b) { return v2(r_sub(st, a.x, b.x), r_sub(st, a.y, b.y)); }
 static inline gm_vec v_scale(num_status *st, gm_vec a, real_t k) { return v2(r_mul(st, a.x, k), r_mul(st, a.y, k)); }
+/* a k for a constant |k| <= 1 (1/2, 1/4, 1/6...): unit multiplies (fx.h,
+ * fx_mul_unit: |a k| <= |a|, no test) */
+static inline gm_vec v_scale_unit(num_status *st, gm_vec a, real_t k)
+{
+    return v2(r_mul_unit(st, a.x, k), r_mul_unit(st, a.y, k));
+}
 static inline gm_vec v_neg(num_status *st, gm_vec a) { return v2(r_neg(st, a.x), r_neg(st, a.y)); }
 /* the left normal, i.e. a rotated by +90° */
 static inline gm_vec v_perp(num_status *st, gm_vec a) { return v2(r_neg(st, a.y), a.x); }
