@@ -134,7 +134,8 @@ void gm_force_limits(const gm_model *m, gm_data *d)
          * the stop at speed is not an impulse the fixed step cannot follow */
         real_t fade = r_min(r_mul_unit(st, r_abs(st, pen), RC(0.5)), R_ONE);
         real_t c = (pen > R_ZERO) ? m->limit_c_max_nms_per_deg[j] : m->limit_c_nms_per_deg[j];
-        real_t damp = r_mul(st, r_mul(st, c, fade), rate);
+        /* fade is clamped to [0, 1]: a unit multiply (no test) */
+        real_t damp = r_mul(st, r_mul_unit(st, c, fade), rate);
         real_t t = r_neg(st, r_add(st, r_mul(st, m->limit_k_nm_per_deg[j], pen), damp));
         d->work.limit_torque[j] = t;
         /* the damper's power −c f ω² (N·m × °/s × π/180 = W) */
