@@ -162,8 +162,8 @@ uint64_t fx_sqrt_floor_est(uint64_t a);
  *     32-bit targets (and FX_PORTABLE_128) four 32x32->64 unsigned partial
  *     products with the two's-complement correction of the upper half,
  *     (a < 0 ? b : 0) + (b < 0 ? a : 0). Test: the upper 64 bits h of
- *     a b + bias (x86: of a b - [a b < 0], see fx_mul_fast_q; either is
- *     the result's integer part or one less) must lie in [-2^30, 2^30),
+ *     a b + bias (on x86 too, see fx_mul_fast_q; h is the result's
+ *     integer part, rounded down) must lie in [-2^30, 2^30),
  *     so that |q| <= 2^62: results of magnitude >= 2^30
  *     (1.07e9) take the slow path even when they fit (no value of the
  *     gymnast model comes near that: its largest are ~2.3e8), and that
@@ -378,22 +378,21 @@ static inline int fx_mul_test(uint64_t h)
 static inline fx_t fx_mul_fast_q(fx_t a, fx_t b, uint64_t *h)
 {
 #if FX_ASM_X86
-    /* p = a b in rdx:rax; x = p - [p < 0] (adding the sign word t = 0 or
-     * -1 to both halves); q = floor((x + 2^31) / 2^32) = (x >> 32) + bit 31
-     * of x, which SHRD leaves in the carry flag. h is x's upper half: if it
-     * is in [-2^30, 2^30), x >> 32 is in [-2^62, 2^62) and adding the carry
-     * cannot wrap. */
+    /* p = a b in rdx:rax; the bias 2^31 - [p < 0] added in place: BT puts
+     * p's sign in the carry, SBB of -2^31 (sign-extended: 2^64 - 2^31) then
+     * adds 2^31 - carry to the low half and leaves a borrow exactly when
+     * that sum does not carry, SBB of -1 adds the carry to the high half
+     * (rdx + 1 - borrow); SHRD takes bits 32..95: q = floor((p + bias) /
+     * 2^32), and h = rdx the upper 64 bits of p + bias, as in the C below
+     * (four instructions after the multiply, issue 14; were six). */
     uint64_t lo;
     uint64_t hi;
-    uint64_t t;
     __asm__("imulq %[b]\n\t"
-            "movq %%rdx, %[t]\n\t"
-            "sarq $63, %[t]\n\t"
-            "addq %[t], %%rax\n\t"
-            "adcq %[t], %%rdx\n\t"
-            "shrdq $32, %%rdx, %%rax\n\t"
-            "adcq $0, %%rax"
-            : "=a"(lo), "=&d"(hi), [t] "=&r"(t)
+            "btq $63, %%rdx\n\t"
+            "sbbq $-0x80000000, %%rax\n\t"
+            "sbbq $-1, %%rdx\n\t"
+            "shrdq $32, %%rdx, %%rax"
+            : "=a"(lo), "=&d"(hi)
             : "0"(a), [b] "rm"(b)
             : "cc");
     *h = hi;
