@@ -370,7 +370,16 @@ static inline uint64_t fx_smul_hi_parts32(fx_t a, fx_t b, uint32_t bias, uint32_
 /* the fast path's test on h = bits 64..127: h not in [-2^30, 2^30) */
 static inline int fx_mul_test(uint64_t h)
 {
+#if FX_ASM_ARM
+    /* u = h + 2^30 < 2^31 iff its upper word is 0 and bit 31 of its lower
+     * word too: written so that GCC forms ADDS, ADC, one ORRS with a
+     * shifted operand and the branch (it splits the 64-bit shift into
+     * two instructions otherwise) */
+    uint64_t u = h + 0x40000000u;
+    return (((uint32_t)(u >> 32)) | ((uint32_t)u >> 31)) != 0u;
+#else
     return ((h + 0x40000000u) >> 31) != 0u;
+#endif
 }
 
 /* q = (a b + bias) >> 32 (bits 32..95) and h = bits 64..127, by the
