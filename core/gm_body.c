@@ -29,7 +29,7 @@ void gm_kinematics(const gm_model *m, gm_data *d)
             w->origin_vel[k] = v2(d->qd[0], d->qd[1]);
         } else {
             w->origin[k] = v_add(st, w->origin[p], w->to_distal[p]);
-            w->origin_vel[k] = v_madd(st, w->origin_vel[p], v_perp(st, w->to_distal[p]), d->qd[2 + p]);
+            w->origin_vel[k] = v_madd_perp(st, w->origin_vel[p], w->to_distal[p], d->qd[2 + p]);
         }
     }
     LM_UNROLL
@@ -47,7 +47,7 @@ void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t
     (void)m;
     *arm = v_rot(st, w->cs[k], w->sn[k], p);
     *pos = v_add(st, w->origin[k], *arm);
-    *vel = v_madd(st, w->origin_vel[k], v_perp(st, *arm), d->qd[2 + k]);
+    *vel = v_madd_perp(st, w->origin_vel[k], *arm, d->qd[2 + k]);
 }
 
 void gm_mass_matrix(const gm_model *m, gm_data *d)
@@ -144,7 +144,7 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
             origin_acc[k] = v2(d->qdd[0], d->qdd[1]);
             w->origin_bias[k] = v2(R_ZERO, R_ZERO);
         } else {
-            origin_acc[k] = v_madd(st, origin_acc[p], v_perp(st, w->to_distal[p]), d->qdd[2 + p]);
+            origin_acc[k] = v_madd_perp(st, origin_acc[p], w->to_distal[p], d->qdd[2 + p]);
             /* centripetal term of the parent's rotation: -phidot_p^2 (origin->distal) */
             w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, rate2[p]));
         }
@@ -154,7 +154,7 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
         if ((k != GM_TOES) && (k != GM_FOOT)) {
             w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, rate2[k]));
             /* linear part in qdd plus the velocity-product part (com_bias) */
-            w->com_acc[k] = v_add(st, v_madd(st, origin_acc[k], v_perp(st, w->to_com[k]), d->qdd[2 + k]), w->com_bias[k]);
+            w->com_acc[k] = v_add(st, v_madd_perp(st, origin_acc[k], w->to_com[k], d->qdd[2 + k]), w->com_bias[k]);
         } else {
             w->com_bias[k] = v2(R_ZERO, R_ZERO);
             w->com_acc[k] = v2(R_ZERO, R_ZERO);

@@ -66,9 +66,9 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
             gm_vec arm_w = v_rot(st, c, s, &m->drv.wob_off[i][e]);
             gm_vec arm_b = v_rot(st, w->cs[b], w->sn[b], &wp->end[e]);
             gm_vec p_w = v_add(st, pos, arm_w);
-            gm_vec v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
+            gm_vec v_w = v_madd_perp(st, vel, arm_w, rate);
             gm_vec p_b = v_add(st, w->origin[b], arm_b);
-            gm_vec v_b = v_madd(st, w->origin_vel[b], v_perp(st, arm_b), d->qd[2 + b]);
+            gm_vec v_b = v_madd_perp(st, w->origin_vel[b], arm_b, d->qd[2 + b]);
             gm_vec delta = v_sub(st, p_w, p_b);
             gm_vec delta_v = v_sub(st, v_w, v_b);
             gm_vec f;
@@ -85,7 +85,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
              * Δ̇ − ω⊥Δ relative to the bone; the elastic pair, along Δ, does
              * −d/dt(k|Δ|⁴/4) there, the damper −c Δ̇·(Δ̇ − ω⊥Δ) (N × m/s) */
             w->power_passive_w = r_sub(st, w->power_passive_w,
-                                       v_dot(st, f_damp, v_sub(st, delta_v, v_scale(st, v_perp(st, delta), rate))));
+                                       v_dot(st, f_damp, v_msub_perp(st, delta_v, delta, rate)));
             net = v_add(st, net, f);
             /* the pair (f on the wobbling mass, -f on the bone) acts at one
              * point, the bone's attachment, so it carries no net moment and

@@ -161,7 +161,7 @@ static void mass_points(const gm_model *m, gm_data *d, gm_vec pos[GM_NB + GM_NW]
     for (i = 0; i < GM_NB; ++i) {
         real_t rate = d->qd[2 + i];
         pos[i] = v_add(st, w->origin[i], w->to_com[i]);
-        vel[i] = v_madd(st, w->origin_vel[i], v_perp(st, w->to_com[i]), rate);
+        vel[i] = v_madd_perp(st, w->origin_vel[i], w->to_com[i], rate);
         mass[i] = m->body[i].mass_kg;
         spin[i] = r_mul(st, m->body[i].inertia_kgm2, rate);
     }

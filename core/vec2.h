@@ -47,6 +47,18 @@ static inline gm_vec v_rot(num_status *st, real_t c, real_t s, const gm_point *p
 }
 /* a + w * k (scaled accumulate) */
 static inline gm_vec v_madd(num_status *st, gm_vec a, gm_vec w, real_t k) { return v_add(st, a, v_scale(st, w, k)); }
+/* a + perp(w) k = (a.x - w.y k, a.y + w.x k) and a - perp(w) k: the values
+ * of v_madd(a, v_perp(w), k) and v_sub(a, v_scale(v_perp(w), k)) without
+ * the negation (fx_mul is odd in each operand, f(-a, b) = -f(a, b) exactly,
+ * and a + (-p) is a - p, saturation included; double likewise) */
+static inline gm_vec v_madd_perp(num_status *st, gm_vec a, gm_vec w, real_t k)
+{
+    return v2(r_sub(st, a.x, r_mul(st, w.y, k)), r_add(st, a.y, r_mul(st, w.x, k)));
+}
+static inline gm_vec v_msub_perp(num_status *st, gm_vec a, gm_vec w, real_t k)
+{
+    return v2(r_add(st, a.x, r_mul(st, w.y, k)), r_sub(st, a.y, r_mul(st, w.x, k)));
+}
 /* the same for a unit vector e (|e.x|, |e.y| <= 1: cos and sin from
  * r_sincos): unit multiplies, the sums checked */
 static inline gm_vec v_madd_unit(num_status *st, gm_vec a, gm_vec e, real_t k)
