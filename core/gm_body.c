@@ -7,8 +7,6 @@
 
 #include "vec2.h"
 
-#define RAD_TO_DEG RC(57.29577951308232)
-
 void gm_kinematics(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
@@ -40,15 +38,6 @@ void gm_kinematics(const gm_model *m, gm_data *d)
     }
 }
 
-void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t k, const gm_point *p,
-                    gm_vec *pos, gm_vec *vel, gm_vec *arm)
-{
-    const gm_work *w = &d->work;
-    (void)m;
-    *arm = v_rot(st, w->cs[k], w->sn[k], p);
-    *pos = v_add(st, w->origin[k], *arm);
-    *vel = v_madd_perp(st, w->origin_vel[k], *arm, d->qd[2 + k]);
-}
 
 void gm_mass_matrix(const gm_model *m, gm_data *d)
 {
@@ -120,13 +109,6 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
     }
 }
 
-void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm)
-{
-    gm_work *w = &d->work;
-    real_t t_abs = (j->sign < 0) ? r_neg(st, torque_nm) : torque_nm;
-    w->force[2 + j->child] = r_add(st, w->force[2 + j->child], t_abs);
-    w->force[2 + j->parent] = r_sub(st, w->force[2 + j->parent], t_abs);
-}
 
 void gm_com_accelerations(const gm_model *m, gm_data *d)
 {
@@ -162,14 +144,4 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
     }
 }
 
-real_t gm_joint_angle_deg(num_status *st, const gm_data *d, const gm_joint_params *j)
-{
-    real_t rel = r_mul(st, r_sub(st, d->q[2 + j->child], d->q[2 + j->parent]), RAD_TO_DEG);
-    return (j->sign < 0) ? r_sub(st, j->offset_deg, rel) : r_add(st, j->offset_deg, rel);
-}
 
-real_t gm_joint_rate_dps(num_status *st, const gm_data *d, const gm_joint_params *j)
-{
-    real_t rel = r_mul(st, r_sub(st, d->qd[2 + j->child], d->qd[2 + j->parent]), RAD_TO_DEG);
-    return (j->sign < 0) ? r_neg(st, rel) : rel;
-}

@@ -14,6 +14,14 @@
 #define LM_GM_BODY_H
 
 #include "gm_model.h"
+#include "vec2.h"
+
+/* The small per-stage helpers below (a point's world position and
+ * velocity, a joint torque's generalised forces, joint angle and rate) are
+ * inline here, not in gm_body.c: called from the force and output files,
+ * the calls cost more than their arithmetic (issue 14: -1.9k x86
+ * instructions per model-3 step, -0.7k on the Cortex-M4; same bits). */
+#define GM_BODY_RAD_TO_DEG RC(57.29577951308232)
 
 #define gm_kinematics LM_NS(gm_kinematics)
 #define gm_point_world LM_NS(gm_point_world)
@@ -30,8 +38,15 @@ void gm_kinematics(const gm_model *m, gm_data *d);
 
 /* World position, velocity and the body-frame-to-world vector (origin ->
  * point) of a point fixed in body k. Needs gm_kinematics first. */
-void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t k, const gm_point *p,
-                    gm_vec *pos, gm_vec *vel, gm_vec *arm);
+static inline void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t k, const gm_point *p,
+                                  gm_vec *pos, gm_vec *vel, gm_vec *arm)
+{
+    const gm_work *w = &d->work;
+    (void)m;
+    *arm = v_rot(st, w->cs[k], w->sn[k], p);
+    *pos = v_add(st, w->origin[k], *arm);
+    *vel = v_madd_perp(st, w->origin_vel[k], *arm, d->qd[2 + k]);
+}
 
 /* Mass matrix (work->mass) and velocity-product forces (work->bias). */
 void gm_mass_matrix(const gm_model *m, gm_data *d);
@@ -42,7 +57,13 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
 
 /* Add the generalised forces of a torque acting across a joint, positive in
  * the direction that increases the joint angle. */
-void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm);
+static inline void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm)
+{
+    gm_work *w = &d->work;
+    real_t t_abs = (j->sign < 0) ? r_neg(st, torque_nm) : torque_nm;
+    w->force[2 + j->child] = r_add(st, w->force[2 + j->child], t_abs);
+    w->force[2 + j->parent] = r_sub(st, w->force[2 + j->parent], t_abs);
+}
 
 /* World CoM accelerations (work->com_acc, with their velocity-product
  * parts work->origin_bias, com_bias) from d->qdd, of the bodies the
@@ -50,7 +71,15 @@ void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j,
 void gm_com_accelerations(const gm_model *m, gm_data *d);
 
 /* Joint angle (deg) and rate (deg/s) in the thesis's conventions. */
-real_t gm_joint_angle_deg(num_status *st, const gm_data *d, const gm_joint_params *j);
-real_t gm_joint_rate_dps(num_status *st, const gm_data *d, const gm_joint_params *j);
+static inline real_t gm_joint_angle_deg(num_status *st, const gm_data *d, const gm_joint_params *j)
+{
+    real_t rel = r_mul(st, r_sub(st, d->q[2 + j->child], d->q[2 + j->parent]), GM_BODY_RAD_TO_DEG);
+    return (j->sign < 0) ? r_sub(st, j->offset_deg, rel) : r_add(st, j->offset_deg, rel);
+}
+static inline real_t gm_joint_rate_dps(num_status *st, const gm_data *d, const gm_joint_params *j)
+{
+    real_t rel = r_mul(st, r_sub(st, d->qd[2 + j->child], d->qd[2 + j->parent]), GM_BODY_RAD_TO_DEG);
+    return (j->sign < 0) ? r_neg(st, rel) : rel;
+}
 
 #endif
