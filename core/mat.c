@@ -3,17 +3,6 @@
  */
 #include "mat.h"
 
-real_t mat_spring_force(num_status *st, const mat_spring *s, real_t z_m, real_t zdot_mps)
-{
-    /* Both laws are evaluated every call (cheap) and the one in use is
-     * selected, so the cost does not depend on the data. */
-    real_t elastic = r_mul(st, s->stiffness_n_per_m, z_m);
-    real_t rate = (s->law == MAT_LAW_KELVIN_VOIGT) ? zdot_mps : r_mul(st, z_m, zdot_mps);
-    real_t f = r_add(st, elastic, r_mul(st, s->damping, rate));
-    /* compression only: no force out of contact, never a pull */
-    real_t in_contact = (z_m > R_ZERO) ? f : R_ZERO;
-    return r_max(in_contact, R_ZERO);
-}
 
 real_t mat_vert_surface_disp(const mat_vert *m, const mat_vert_state *s)
 {

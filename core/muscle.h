@@ -34,7 +34,25 @@
 
 /* Activation at time t: start + (end - start) q(t / duration),
  * q(x) = x^3 (6x^2 - 15x + 10), x clamped to [0, 1]. */
-real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s);
+/* (inline: called per muscle and stage from gm_forces.c, issue 14) */
+static inline real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
+{
+    /* delay_s (0 unless an electromechanical delay is modelled) shifts the
+     * ramp; before it the level is the start level */
+    real_t x = r_clamp(r_mul(st, r_sub(st, t_s, r->delay_s), r->inv_duration_per_s), R_ZERO, R_ONE);
+    /* q(x) = x^3 (x (6x - 15) + 10); 6x as x 6.0, exact. Range analysis
+     * (Q32.32, issue 14): x is clamped to [0, 1], so every product with x
+     * or a power of it is a unit multiply, and the sums are bounded: 6x in
+     * [0, 6], 6x - 15 in [-15, -9], x (6x - 15) in [-15, 0], inner in
+     * [-5, 10], x^2, x^3 in [0, 1], q in [-5, 10] (all far below 2^30): no
+     * test is needed and none could fire (the same values as the checked
+     * operations: tests/test_muscle.c). The last two steps take the
+     * model's levels and stay checked. */
+    real_t inner = r_add_b(st, r_mul_unit(st, r_sub_b(st, r_mul_unit(st, RC(6.0), x), RC(15.0)), x), RC(10.0));
+    real_t x3 = r_mul_unit(st, r_mul_unit(st, x, x), x);
+    real_t q = r_mul_unit(st, inner, x3);
+    return r_add(st, r->start, r_mul(st, r_sub(st, r->end, r->start), q));
+}
 
 /* Fill the derived fields of fn (Tc, C, Tmax = 1.5 T0, ωe with k = 4.3,
  * amid). Done once when a model is built. */
