@@ -143,5 +143,3 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
         }
     }
 }
-
-

@@ -41,14 +41,6 @@ real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, 
     return r_add(st, base, ratio);
 }
 
-real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
-{
-    real_t d = r_sub(st, angle_deg, fn->opt_deg);
-    int longer = fn->long_above ? (d > R_ZERO) : (d < R_ZERO);
-    real_t r = longer ? fn->r_long_per_deg2 : fn->r_per_deg2;
-    real_t f = r_sub(st, R_ONE, r_mul(st, r, r_mul(st, d, d)));
-    return r_max(f, floor);
-}
 
 real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *dw_da)
 {
@@ -75,6 +67,22 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
 #else
 #define MUSCLE_INLINE static inline
 #endif
+
+/* the torque-angle factor, inline in the CC solve (a call per muscle and
+ * stage cost more than its arithmetic, issue 14) */
+MUSCLE_INLINE real_t angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
+{
+    real_t d = r_sub(st, angle_deg, fn->opt_deg);
+    int longer = fn->long_above ? (d > R_ZERO) : (d < R_ZERO);
+    real_t r = longer ? fn->r_long_per_deg2 : fn->r_per_deg2;
+    real_t f = r_sub(st, R_ONE, r_mul(st, r, r_mul(st, d, d)));
+    return r_max(f, floor);
+}
+
+real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
+{
+    return angle_factor(st, fn, angle_deg, floor);
+}
 
 MUSCLE_INLINE real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)
 {
@@ -209,7 +217,7 @@ static real_t sec_torque(num_status *st, const muscle_cc_in *in, real_t sec0, re
 real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
                        real_t *t_sec, real_t *residual_nm)
 {
-    real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
+    real_t af = r_mul(st, in->activation, angle_factor(st, fn, in->cc_angle_deg, in->floor));
     /* the SEC torque less its damping by the CC: K θsec + R ρ */
     real_t sec0 = r_dot2(st, in->sec_k_nm_per_deg, in->sec_angle_deg, in->sec_r_nms_per_deg, in->sec_rate_joint_dps);
     int32_t sigma;
