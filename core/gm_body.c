@@ -7,8 +7,6 @@
 
 #include "vec2.h"
 
-#define RAD_TO_DEG RC(57.29577951308232)
-
 void gm_kinematics(const gm_model *m, gm_data *d)
 {
     num_status *st = &d->num;
@@ -29,7 +27,7 @@ void gm_kinematics(const gm_model *m, gm_data *d)
             w->origin_vel[k] = v2(d->qd[0], d->qd[1]);
         } else {
             w->origin[k] = v_add(st, w->origin[p], w->to_distal[p]);
-            w->origin_vel[k] = v_madd(st, w->origin_vel[p], v_perp(st, w->to_distal[p]), d->qd[2 + p]);
+            w->origin_vel[k] = v_madd_perp(st, w->origin_vel[p], w->to_distal[p], d->qd[2 + p]);
         }
     }
     LM_UNROLL
@@ -40,15 +38,6 @@ void gm_kinematics(const gm_model *m, gm_data *d)
     }
 }
 
-void gm_point_world(num_status *st, const gm_model *m, const gm_data *d, int32_t k, const gm_point *p,
-                    gm_vec *pos, gm_vec *vel, gm_vec *arm)
-{
-    const gm_work *w = &d->work;
-    (void)m;
-    *arm = v_rot(st, w->cs[k], w->sn[k], p);
-    *pos = v_add(st, w->origin[k], *arm);
-    *vel = v_madd(st, w->origin_vel[k], v_perp(st, *arm), d->qd[2 + k]);
-}
 
 void gm_mass_matrix(const gm_model *m, gm_data *d)
 {
@@ -120,13 +109,6 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
     }
 }
 
-void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_joint_params *j, real_t torque_nm)
-{
-    gm_work *w = &d->work;
-    real_t t_abs = (j->sign < 0) ? r_neg(st, torque_nm) : torque_nm;
-    w->force[2 + j->child] = r_add(st, w->force[2 + j->child], t_abs);
-    w->force[2 + j->parent] = r_sub(st, w->force[2 + j->parent], t_abs);
-}
 
 void gm_com_accelerations(const gm_model *m, gm_data *d)
 {
@@ -144,7 +126,7 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
             origin_acc[k] = v2(d->qdd[0], d->qdd[1]);
             w->origin_bias[k] = v2(R_ZERO, R_ZERO);
         } else {
-            origin_acc[k] = v_madd(st, origin_acc[p], v_perp(st, w->to_distal[p]), d->qdd[2 + p]);
+            origin_acc[k] = v_madd_perp(st, origin_acc[p], w->to_distal[p], d->qdd[2 + p]);
             /* centripetal term of the parent's rotation: -phidot_p^2 (origin->distal) */
             w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, rate2[p]));
         }
@@ -154,22 +136,10 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
         if ((k != GM_TOES) && (k != GM_FOOT)) {
             w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, rate2[k]));
             /* linear part in qdd plus the velocity-product part (com_bias) */
-            w->com_acc[k] = v_add(st, v_madd(st, origin_acc[k], v_perp(st, w->to_com[k]), d->qdd[2 + k]), w->com_bias[k]);
+            w->com_acc[k] = v_add(st, v_madd_perp(st, origin_acc[k], w->to_com[k], d->qdd[2 + k]), w->com_bias[k]);
         } else {
             w->com_bias[k] = v2(R_ZERO, R_ZERO);
             w->com_acc[k] = v2(R_ZERO, R_ZERO);
         }
     }
-}
-
-real_t gm_joint_angle_deg(num_status *st, const gm_data *d, const gm_joint_params *j)
-{
-    real_t rel = r_mul(st, r_sub(st, d->q[2 + j->child], d->q[2 + j->parent]), RAD_TO_DEG);
-    return (j->sign < 0) ? r_sub(st, j->offset_deg, rel) : r_add(st, j->offset_deg, rel);
-}
-
-real_t gm_joint_rate_dps(num_status *st, const gm_data *d, const gm_joint_params *j)
-{
-    real_t rel = r_mul(st, r_sub(st, d->qd[2 + j->child], d->qd[2 + j->parent]), RAD_TO_DEG);
-    return (j->sign < 0) ? r_neg(st, rel) : rel;
 }

@@ -66,16 +66,16 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
             gm_vec arm_w = v_rot(st, c, s, &m->drv.wob_off[i][e]);
             gm_vec arm_b = v_rot(st, w->cs[b], w->sn[b], &wp->end[e]);
             gm_vec p_w = v_add(st, pos, arm_w);
-            gm_vec v_w = v_madd(st, vel, v_perp(st, arm_w), rate);
+            gm_vec v_w = v_madd_perp(st, vel, arm_w, rate);
             gm_vec p_b = v_add(st, w->origin[b], arm_b);
-            gm_vec v_b = v_madd(st, w->origin_vel[b], v_perp(st, arm_b), d->qd[2 + b]);
+            gm_vec v_b = v_madd_perp(st, w->origin_vel[b], arm_b, d->qd[2 + b]);
             gm_vec delta = v_sub(st, p_w, p_b);
             gm_vec delta_v = v_sub(st, v_w, v_b);
             gm_vec f;
             gm_vec f_damp = v_scale(st, delta_v, wp->damping_ns_per_m);
             /* F = -k |Δ|² Δ - c Δ̇ (the large k first keeps precision) */
-            real_t k_r2 = r_add(st, r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x),
-                                r_mul(st, r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y));
+            real_t k_r2 = r_dot2(st, r_mul(st, wp->stiffness_n_per_m3, delta.x), delta.x,
+                                 r_mul(st, wp->stiffness_n_per_m3, delta.y), delta.y);
             if (d->stage == 0) {
                 w->wob_r2[i][e] = v_dot(st, delta, delta); /* (for the outputs' elastic energy, a state output) */
             }
@@ -85,7 +85,7 @@ void gm_force_wobble(const gm_model *m, gm_data *d)
              * Δ̇ − ω⊥Δ relative to the bone; the elastic pair, along Δ, does
              * −d/dt(k|Δ|⁴/4) there, the damper −c Δ̇·(Δ̇ − ω⊥Δ) (N × m/s) */
             w->power_passive_w = r_sub(st, w->power_passive_w,
-                                       v_dot(st, f_damp, v_sub(st, delta_v, v_scale(st, v_perp(st, delta), rate))));
+                                       v_dot(st, f_damp, v_msub_perp(st, delta_v, delta, rate)));
             net = v_add(st, net, f);
             /* the pair (f on the wobbling mass, -f on the bone) acts at one
              * point, the bone's attachment, so it carries no net moment and
@@ -132,13 +132,14 @@ void gm_force_limits(const gm_model *m, gm_data *d)
         real_t pen = r_add(st, below, above);
         /* the damper fades in over the first 2° past the limit, so meeting
          * the stop at speed is not an impulse the fixed step cannot follow */
-        real_t fade = r_min(r_mul(st, r_abs(st, pen), RC(0.5)), R_ONE);
+        real_t fade = r_min(r_mul_unit(st, r_abs(st, pen), RC(0.5)), R_ONE);
         real_t c = (pen > R_ZERO) ? m->limit_c_max_nms_per_deg[j] : m->limit_c_nms_per_deg[j];
-        real_t damp = r_mul(st, r_mul(st, c, fade), rate);
+        /* fade is clamped to [0, 1]: a unit multiply (no test) */
+        real_t damp = r_mul(st, r_mul_unit(st, c, fade), rate);
         real_t t = r_neg(st, r_add(st, r_mul(st, m->limit_k_nm_per_deg[j], pen), damp));
         d->work.limit_torque[j] = t;
         /* the damper's power −c f ω² (N·m × °/s × π/180 = W) */
-        d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, r_mul(st, damp, DEG_TO_RAD), rate));
+        d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, r_mul_unit(st, damp, DEG_TO_RAD), rate));
         gm_apply_joint_torque(st, d, jp, t);
     }
 }
@@ -148,17 +149,17 @@ void gm_force_mp(const gm_model *m, gm_data *d)
     num_status *st = &d->num;
     real_t angle = d->work.joint_deg[GM_NJ];
     real_t rate = d->work.joint_dps[GM_NJ];
-    real_t rate_rad = r_mul(st, rate, DEG_TO_RAD);
+    real_t rate_rad = r_mul_unit(st, rate, DEG_TO_RAD);
     /* T = -k θ - r ω about the neutral angle, in N·m with θ, ω in rad */
     real_t damp = r_mul(st, m->mp_damping_nms_per_rad, rate_rad);
-    real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+    real_t t = r_neg(st, r_add(st, r_mul(st, m->mp_stiffness_nm_per_rad, r_mul_unit(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
                                damp));
     d->work.power_passive_w = r_sub(st, d->work.power_passive_w, r_mul(st, damp, rate_rad));
     if (m->hold_nm_per_rad > R_ZERO) {
         /* test fixture: hold the MP too (gm_model.h) */
         /* the toes are light (0.3 g m^2): a softer hold keeps the step stable */
-        real_t hold = r_add(st, r_mul(st, RC(1000.0), r_mul(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
-                            r_mul(st, RC(0.05), rate_rad));
+        real_t hold = r_add(st, r_mul(st, RC(1000.0), r_mul_unit(st, r_sub(st, angle, m->mp_rest_deg), DEG_TO_RAD)),
+                            r_mul_unit(st, rate_rad, RC(0.05)));
         t = r_sub(st, t, hold);
         /* a fixture, not part of the body: its power counts as put in */
         d->work.power_active_w = r_sub(st, d->work.power_active_w, r_mul(st, hold, rate_rad));
@@ -189,9 +190,9 @@ static void cc_sec_power(num_status *st, gm_work *w, const gm_muscle_params *mp,
                          real_t sec_rate_dps, real_t w_cc_dps)
 {
     real_t elastic = r_mul(st, mp->sec_nm_per_deg, r_max(sec_deg, R_ZERO));
-    w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul(st, t_nm, DEG_TO_RAD), w_cc_dps));
+    w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul_unit(st, t_nm, DEG_TO_RAD), w_cc_dps));
     w->power_passive_w = r_sub(st, w->power_passive_w,
-                               r_mul(st, r_mul(st, r_sub(st, t_nm, elastic), DEG_TO_RAD), sec_rate_dps));
+                               r_mul(st, r_mul_unit(st, r_sub(st, t_nm, elastic), DEG_TO_RAD), sec_rate_dps));
 }
 
 void gm_force_muscles(const gm_model *m, gm_data *d)
@@ -264,16 +265,16 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
         }
         if (m->actuator_model == GM_ACT_TORQUE) {
             /* a torque generator is all active: its power is the joint's */
-            w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul(st, net, DEG_TO_RAD), rate));
+            w->power_active_w = r_add(st, w->power_active_w, r_mul(st, r_mul_unit(st, net, DEG_TO_RAD), rate));
         }
         if (m->hold_nm_per_rad > R_ZERO) {
             /* test fixture: a stiff posture-holding spring (deg -> rad) */
-            real_t err = r_mul(st, r_sub(st, angle, m->hold_angle_deg[j]), RC(0.017453292519943295));
+            real_t err = r_mul_unit(st, r_sub(st, angle, m->hold_angle_deg[j]), RC(0.017453292519943295));
             real_t hold = r_add(st, r_mul(st, m->hold_nm_per_rad, err),
-                                r_mul(st, m->hold_nms_per_rad, r_mul(st, rate, RC(0.017453292519943295))));
+                                r_mul(st, m->hold_nms_per_rad, r_mul_unit(st, rate, RC(0.017453292519943295))));
             net = r_sub(st, net, hold);
             /* a fixture, not part of the body: its power counts as put in */
-            w->power_active_w = r_sub(st, w->power_active_w, r_mul(st, r_mul(st, hold, DEG_TO_RAD), rate));
+            w->power_active_w = r_sub(st, w->power_active_w, r_mul(st, r_mul_unit(st, hold, DEG_TO_RAD), rate));
         }
         w->joint_torque[j] = net;
         gm_apply_joint_torque(st, d, &m->joint[j], net);
@@ -292,7 +293,7 @@ static real_t contact_power(num_status *st, const gm_model *m, int32_t c, real_t
     real_t fh_el = r_mul(st, m->contact[c].horiz_share, mat_horiz_force(st, &m->mat_h, x, R_ZERO));
     real_t k = m->mat_col[c].spring[m->mat.n_springs - 1].stiffness_n_per_m;
     real_t fv_el = m->on.contact ? r_mul(st, k, r_max(z, R_ZERO)) : R_ZERO;
-    return r_sub(st, r_mul(st, r_sub(st, fh, fh_el), vx), r_mul(st, r_sub(st, f_top, fv_el), zd));
+    return r_crs2(st, r_sub(st, fh, fh_el), vx, r_sub(st, f_top, fv_el), zd);
 }
 
 /* Energy of the horizontal element moved by the stage-0 anchor update

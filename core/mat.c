@@ -3,17 +3,6 @@
  */
 #include "mat.h"
 
-real_t mat_spring_force(num_status *st, const mat_spring *s, real_t z_m, real_t zdot_mps)
-{
-    /* Both laws are evaluated every call (cheap) and the one in use is
-     * selected, so the cost does not depend on the data. */
-    real_t elastic = r_mul(st, s->stiffness_n_per_m, z_m);
-    real_t rate = (s->law == MAT_LAW_KELVIN_VOIGT) ? zdot_mps : r_mul(st, z_m, zdot_mps);
-    real_t f = r_add(st, elastic, r_mul(st, s->damping, rate));
-    /* compression only: no force out of contact, never a pull */
-    real_t in_contact = (z_m > R_ZERO) ? f : R_ZERO;
-    return r_max(in_contact, R_ZERO);
-}
 
 real_t mat_vert_surface_disp(const mat_vert *m, const mat_vert_state *s)
 {
@@ -101,7 +90,7 @@ real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_
         elastic = r_mul(st, h->k1, x_m);
     } else if (h->law == MAT_HLAW_LINEAR_CUBIC) {
         /* k1 x + k2 x^3, the large k2 multiplied first (k2 x ~ 1e6 at most) */
-        elastic = r_add(st, r_mul(st, h->k1, x_m), r_mul(st, r_mul(st, r_mul(st, h->k2, x_m), x_m), x_m));
+        elastic = r_dot2(st, h->k1, x_m, r_mul(st, r_mul(st, h->k2, x_m), x_m), x_m);
     } else {
         return R_ZERO;
     }
@@ -117,16 +106,15 @@ real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m)
     real_t x2 = r_mul(st, x_m, x_m);
     if (h->law == MAT_HLAW_POLY) {
         /* k1 |x|^3 / 3 + k2 x^4 / 4 + k3 |x|^5 / 5 */
-        real_t p = r_add(st, r_mul(st, r_add(st, r_mul(st, r_mul(st, h->k3, RC(0.2)), ax), r_mul(st, h->k2, RC(0.25))), ax),
-                         r_mul(st, h->k1, RC(1.0 / 3.0)));
+        real_t p = r_dot2(st, r_dot2(st, r_mul_unit(st, h->k3, RC(0.2)), ax, h->k2, RC(0.25)), ax, h->k1, RC(1.0 / 3.0));
         return r_mul(st, r_mul(st, p, ax), x2);
     }
     if (h->law == MAT_HLAW_LINEAR) {
-        return r_mul(st, r_mul(st, h->k1, x2), RC(0.5));
+        return r_mul_unit(st, r_mul(st, h->k1, x2), RC(0.5));
     }
     if (h->law == MAT_HLAW_LINEAR_CUBIC) {
         /* k1 x^2 / 2 + k2 x^4 / 4 */
-        return r_mul(st, r_add(st, r_mul(st, r_mul(st, h->k2, RC(0.25)), x2), r_mul(st, h->k1, RC(0.5))), x2);
+        return r_mul(st, r_dot2(st, r_mul_unit(st, h->k2, RC(0.25)), x2, h->k1, RC(0.5)), x2);
     }
     return R_ZERO;
 }

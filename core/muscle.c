@@ -10,16 +10,6 @@
 /* Newton iterations used where no warm start exists (model set-up) */
 #define MUSCLE_COLD_ITERS 60
 
-real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
-{
-    /* delay_s (0 unless an electromechanical delay is modelled) shifts the
-     * ramp; before it the level is the start level */
-    real_t x = r_clamp(r_mul(st, r_sub(st, t_s, r->delay_s), r->inv_duration_per_s), R_ZERO, R_ONE);
-    /* q(x) = x^3 (x (6x - 15) + 10); 6x as x 6.0, exact */
-    real_t inner = r_add(st, r_mul(st, x, r_sub(st, r_mul(st, x, RC(6.0)), RC(15.0))), RC(10.0));
-    real_t q = r_mul(st, r_mul(st, r_mul(st, x, x), x), inner);
-    return r_add(st, r->start, r_mul(st, r_sub(st, r->end, r->start), q));
-}
 
 void muscle_ninep_derive(num_status *st, gm_ninep *fn)
 {
@@ -30,7 +20,7 @@ void muscle_ninep_derive(num_status *st, gm_ninep *fn)
     /* ωe = (Tmax - T0)/(k T0) · ωmax ωc/(ωmax + ωc) = (0.5/k) · ωmax ωc/(ωmax + ωc) */
     fn->we_dps = r_mul(st, r_div(st, r_sub(st, MUSCLE_TMAX_RATIO, R_ONE), MUSCLE_K_SLOPE),
                        r_div(st, r_mul(st, fn->wmax_dps, fn->wc_dps), sum));
-    fn->amid = r_mul(st, r_add(st, fn->amin, R_ONE), RC(0.5));
+    fn->amid = r_mul_unit(st, r_add(st, fn->amin, R_ONE), RC(0.5));
     fn->ecc_num_nm_dps = r_neg(st, r_mul(st, r_sub(st, fn->tmax_nm, fn->t0_nm), fn->we_dps));
 }
 
@@ -51,14 +41,6 @@ real_t muscle_velocity_torque(num_status *st, const gm_ninep *fn, real_t w_dps, 
     return r_add(st, base, ratio);
 }
 
-real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
-{
-    real_t d = r_sub(st, angle_deg, fn->opt_deg);
-    int longer = fn->long_above ? (d > R_ZERO) : (d < R_ZERO);
-    real_t r = longer ? fn->r_long_per_deg2 : fn->r_per_deg2;
-    real_t f = r_sub(st, R_ONE, r_mul(st, r, r_mul(st, d, d)));
-    return r_max(f, floor);
-}
 
 real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *dw_da)
 {
@@ -86,6 +68,22 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
 #define MUSCLE_INLINE static inline
 #endif
 
+/* the torque-angle factor, inline in the CC solve (a call per muscle and
+ * stage cost more than its arithmetic, issue 14) */
+MUSCLE_INLINE real_t angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
+{
+    real_t d = r_sub(st, angle_deg, fn->opt_deg);
+    int longer = fn->long_above ? (d > R_ZERO) : (d < R_ZERO);
+    real_t r = longer ? fn->r_long_per_deg2 : fn->r_per_deg2;
+    real_t f = r_sub(st, R_ONE, r_mul(st, r, r_mul(st, d, d)));
+    return r_max(f, floor);
+}
+
+real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
+{
+    return angle_factor(st, fn, angle_deg, floor);
+}
+
 MUSCLE_INLINE real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)
 {
     int newton = (dg < R_ZERO);
@@ -112,7 +110,7 @@ MUSCLE_INLINE real_t bracketed_step(num_status *st, real_t a, real_t g, real_t d
         *lo = a; /* exact root: stay */
         *hi = a;
     }
-    mid = r_mul(st, r_add(st, *lo, *hi), RC(0.5));
+    mid = r_mul_unit(st, r_add(st, *lo, *hi), RC(0.5));
     next = newton_or_mid(st, a, g, dg, mid);
     return ((next >= *lo) && (next <= *hi)) ? next : mid;
 }
@@ -219,10 +217,9 @@ static real_t sec_torque(num_status *st, const muscle_cc_in *in, real_t sec0, re
 real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
                        real_t *t_sec, real_t *residual_nm)
 {
-    real_t af = r_mul(st, in->activation, muscle_angle_factor(st, fn, in->cc_angle_deg, in->floor));
+    real_t af = r_mul(st, in->activation, angle_factor(st, fn, in->cc_angle_deg, in->floor));
     /* the SEC torque less its damping by the CC: K θsec + R ρ */
-    real_t sec0 = r_add(st, r_mul(st, in->sec_k_nm_per_deg, in->sec_angle_deg),
-                        r_mul(st, in->sec_r_nms_per_deg, in->sec_rate_joint_dps));
+    real_t sec0 = r_dot2(st, in->sec_k_nm_per_deg, in->sec_angle_deg, in->sec_r_nms_per_deg, in->sec_rate_joint_dps);
     int32_t sigma;
     real_t lo;
     real_t hi;

@@ -36,10 +36,35 @@ typedef double real_t;
 #define R_ZERO 0.0
 #define R_ONE 1.0
 
+/* Out of the Q32.32 range (|v| > FX_MAX / 2^32 = 2^31 - 2^-32), or NaN:
+ * the test of every checked operation. No double lies strictly between
+ * 2^31 - 2^-32 and 2^31 (their spacing there is 2^-22), so the test is
+ * !(|v| < 2^31). (The literal R_MAX_VALUE rounds to 2^31 itself, so the
+ * former test, |v| <= R_MAX_VALUE, let +-2^31 pass, which the fixed build
+ * would have saturated: it now flags them too.) On x86-64 the test is one
+ * truncating conversion to int32, which gives INT32_MIN exactly for
+ * v <= -2^31, v >= 2^31 and NaN (the "integer indefinite" of an
+ * out-of-range conversion, or -2^31 itself), and a compare whose overflow
+ * flag says "INT32_MIN": three instructions for the two compares and
+ * branches of the C form, which other hosts run. Same answer for every v
+ * (tests/test_real_d.c). */
+static inline int r_out_of_range(real_t v)
+{
+#if defined(__GNUC__) && defined(__x86_64__) && (defined(__clang__) || (__GNUC__ >= 6))
+    int32_t t;
+    int o;
+    __asm__("cvttsd2si %[v], %[t]\n\tcmpl $1, %[t]" : [t] "=r"(t), "=@cco"(o) : [v] "x"(v));
+    (void)t;
+    return o;
+#else
+    /* written so that NaN (which compares false) is flagged too */
+    return !((v < 2147483648.0) && (v > -2147483648.0));
+#endif
+}
+
 static inline real_t r_check(num_status *st, real_t v, uint32_t bit)
 {
-    /* written so that NaN (which compares false) is flagged too */
-    if (!((v <= R_MAX_VALUE) && (v >= -R_MAX_VALUE))) {
+    if (r_out_of_range(v)) {
         st->flags |= bit;
         if (st->events != UINT32_MAX) {
             st->events++;
@@ -53,8 +78,11 @@ static inline real_t r_neg(num_status *st, real_t a) { (void)st; return -a; }
 static inline real_t r_abs(num_status *st, real_t a) { (void)st; return (a < 0.0) ? -a : a; }
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return r_check(st, a * b, FX_F_MUL_OVF); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return r_check(st, a * (double)k, FX_F_MUL_OVF); }
+/* 2 a, as r_mul_i(st, a, 2) (fixed point: inline) */
+static inline real_t r_twice(num_status *st, real_t a) { return r_mul_i(st, a, 2); }
 /* a b + c d, a b - c d (each product and the result checked, as the
- * composite of r_mul and r_add / r_sub) */
+ * composite of r_mul and r_add / r_sub; with the three-instruction check
+ * a once-checked form measured more instructions, issue 14) */
 static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d)
 {
     return r_check(st, r_check(st, a * b, FX_F_MUL_OVF) + r_check(st, c * d, FX_F_MUL_OVF), FX_F_ADD_OVF);
@@ -65,6 +93,10 @@ static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t
 }
 /* a u with |u| <= 1: never beyond |a|, so no check */
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; return a * u; }
+/* a + b, a - b where the caller has shown |a|, |b| < 2^30 (as the fixed
+ * build, below): no check */
+static inline real_t r_add_b(num_status *st, real_t a, real_t b) { (void)st; return a + b; }
+static inline real_t r_sub_b(num_status *st, real_t a, real_t b) { (void)st; return a - b; }
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {
     if (b == 0.0) {
@@ -113,9 +145,24 @@ static inline real_t r_neg(num_status *st, real_t a) { return fx_neg(st, a); }
 static inline real_t r_abs(num_status *st, real_t a) { return fx_abs(st, a); }
 static inline real_t r_mul(num_status *st, real_t a, real_t b) { return fx_mul(st, a, b); }
 static inline real_t r_mul_i(num_status *st, real_t a, int32_t k) { return fx_mul_int(st, a, k); }
+static inline real_t r_twice(num_status *st, real_t a) { return fx_twice(st, a); }
 static inline real_t r_dot2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_add2(st, a, b, c, d); }
 static inline real_t r_crs2(num_status *st, real_t a, real_t b, real_t c, real_t d) { return fx_mul_sub2(st, a, b, c, d); }
 static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { return fx_mul_unit(st, a, u); }
+/* a + b, a - b for operands the caller has shown to be below 2^30 in
+ * magnitude (say where, with the bound and why, at the use): the result is
+ * below 2^31 (raw 2^63), so it can neither overflow nor reach INT64_MIN,
+ * and the plain sum is fx_add's result without its test */
+static inline real_t r_add_b(num_status *st, real_t a, real_t b)
+{
+    (void)st;
+    return (fx_t)((uint64_t)a + (uint64_t)b);
+}
+static inline real_t r_sub_b(num_status *st, real_t a, real_t b)
+{
+    (void)st;
+    return (fx_t)((uint64_t)a - (uint64_t)b);
+}
 static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
 static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }

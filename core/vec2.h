@@ -16,6 +16,12 @@ static inline gm_vec v2(real_t x, real_t y)
 static inline gm_vec v_add(num_status *st, gm_vec a, gm_vec b) { return v2(r_add(st, a.x, b.x), r_add(st, a.y, b.y)); }
 static inline gm_vec v_sub(num_status *st, gm_vec a, gm_vec b) { return v2(r_sub(st, a.x, b.x), r_sub(st, a.y, b.y)); }
 static inline gm_vec v_scale(num_status *st, gm_vec a, real_t k) { return v2(r_mul(st, a.x, k), r_mul(st, a.y, k)); }
+/* a k for a constant |k| <= 1 (1/2, 1/4, 1/6...): unit multiplies (fx.h,
+ * fx_mul_unit: |a k| <= |a|, no test) */
+static inline gm_vec v_scale_unit(num_status *st, gm_vec a, real_t k)
+{
+    return v2(r_mul_unit(st, a.x, k), r_mul_unit(st, a.y, k));
+}
 static inline gm_vec v_neg(num_status *st, gm_vec a) { return v2(r_neg(st, a.x), r_neg(st, a.y)); }
 /* the left normal, i.e. a rotated by +90° */
 static inline gm_vec v_perp(num_status *st, gm_vec a) { return v2(r_neg(st, a.y), a.x); }
@@ -28,12 +34,36 @@ static inline real_t v_dot(num_status *st, gm_vec a, gm_vec b)
 {
     return r_dot2(st, a.x, b.x, a.y, b.y);
 }
-/* body-frame point (u along the axis, v along its normal) rotated to world */
+/* body-frame point (u along the axis, v along its normal) rotated to world
+ * by c, s = cos, sin of the body's angle, from r_sincos: |c|, |s| <= 1
+ * exactly (fx.h, fx_sincos; tested in tests/test_fx.c), so each product
+ * is a unit multiply (|c u| <= |u|, no test, no overflow); the sum of the
+ * two is checked as any sum (it is at most |u| + |v|). Same value as the
+ * checked products. */
 static inline gm_vec v_rot(num_status *st, real_t c, real_t s, const gm_point *p)
 {
-    return v2(r_crs2(st, c, p->u_m, s, p->v_m), r_dot2(st, s, p->u_m, c, p->v_m));
+    return v2(r_sub(st, r_mul_unit(st, p->u_m, c), r_mul_unit(st, p->v_m, s)),
+              r_add(st, r_mul_unit(st, p->u_m, s), r_mul_unit(st, p->v_m, c)));
 }
 /* a + w * k (scaled accumulate) */
 static inline gm_vec v_madd(num_status *st, gm_vec a, gm_vec w, real_t k) { return v_add(st, a, v_scale(st, w, k)); }
+/* a + perp(w) k = (a.x - w.y k, a.y + w.x k) and a - perp(w) k: the values
+ * of v_madd(a, v_perp(w), k) and v_sub(a, v_scale(v_perp(w), k)) without
+ * the negation (fx_mul is odd in each operand, f(-a, b) = -f(a, b) exactly,
+ * and a + (-p) is a - p, saturation included; double likewise) */
+static inline gm_vec v_madd_perp(num_status *st, gm_vec a, gm_vec w, real_t k)
+{
+    return v2(r_sub(st, a.x, r_mul(st, w.y, k)), r_add(st, a.y, r_mul(st, w.x, k)));
+}
+static inline gm_vec v_msub_perp(num_status *st, gm_vec a, gm_vec w, real_t k)
+{
+    return v2(r_add(st, a.x, r_mul(st, w.y, k)), r_sub(st, a.y, r_mul(st, w.x, k)));
+}
+/* the same for a unit vector e (|e.x|, |e.y| <= 1: cos and sin from
+ * r_sincos): unit multiplies, the sums checked */
+static inline gm_vec v_madd_unit(num_status *st, gm_vec a, gm_vec e, real_t k)
+{
+    return v_add(st, a, v2(r_mul_unit(st, k, e.x), r_mul_unit(st, k, e.y)));
+}
 
 #endif
