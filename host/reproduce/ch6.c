@@ -230,7 +230,7 @@ static void write_mat(FILE *md, ini_doc *doc, const char *table, const char *eva
             f->start.sum.v[GQ_PEAK_THIGH_T]);
     fprintf(md, "\\* = at a bound. %ld evaluations (%s, %.1f s). Damping is the r of %s.\n\n",
             f->res.evaluations, opt_stop_name(f->res.stop), f->wall_s,
-            f->base.mat.law[0] == MAT_LAW_KELVIN_VOIGT ? "F = k z + r ż (Kelvin–Voigt, section 3.2.5)"
+            f->base.mat.n_springs > 0 && f->base.mat.law[0] == MAT_LAW_KELVIN_VOIGT ? "F = k z + r ż (Kelvin–Voigt, section 3.2.5)"
                                                        : "F = k z + r z ż (Hunt–Crossley)");
 }
 

@@ -119,7 +119,8 @@ static void finding_d(const repro_state *st, repro_finding *f)
     const repro_ch6 *c = &st->ch6;
     double i0 = c->mat1000.start.initial_foot_mat_n, i1 = c->mat1000.best.initial_foot_mat_n;
     double d = repro_pct_diff(i1, i0);
-    int kv = c->mat1000.base.mat.law[c->mat1000.base.mat.n_springs - 1] == MAT_LAW_KELVIN_VOIGT;
+    int ns = c->mat1000.base.mat.n_springs; /* 0 when the +1000 % fit did not run */
+    int kv = ns > 0 && c->mat1000.base.mat.law[ns - 1] == MAT_LAW_KELVIN_VOIGT;
     set(f, "d", "more damping raises the initial foot-mat force", "1253 -> 2580 N (+106 %), section 6.4");
     snprintf(f->ours, sizeof f->ours,
              "peak foot-mat force over the first %.0f ms: %.0f -> %.0f N (%+.1f %%) at the +1000 %% optimum; "
