@@ -152,7 +152,9 @@ static int stated_differ(const trial_model *a, const trial_model *b, double offs
            a->drop.v_down_mps != b->drop.v_down_mps;
 }
 
-/* a chain form's change of a raw plate record: a ramp on every channel */
+/* a chain form's change of a raw plate record: a load pulse on every
+ * force channel, the moments of that load 0.1 m along the plate's y
+ * (Mx = -0.1 Fz, My = 0: a centre of pressure on the plate) */
 static int chain_changes(const alt_form *f, const double *p)
 {
     static double ch[SYNTH_N_PLATE][600];
@@ -170,7 +172,8 @@ static int chain_changes(const alt_form *f, const double *p)
         raw.plate[c] = ch[c];
         for (k = 0; k < 600; ++k) {
             tau[k] = (k - 500) * 1e-3;
-            ch[c][k] = 20.0 + (k > 500 ? 3000.0 * sin((k - 500) * 0.03) : 0.0);
+            double load = k > 500 ? 3000.0 * sin((k - 500) * 0.03) : 0.0;
+            ch[c][k] = 20.0 + (c == 3 ? -0.1 * load : (c == 4 ? 0.0 : load));
         }
     }
     f->chain(&raw, p);
@@ -233,7 +236,7 @@ static void test_coverage(void)
             int forms = 0;
             int i;
             effect_id(id, sizeof id, d, v);
-            if ((d->kinds & EFFECT_INPUT) ? strcmp(id, "td_velocity:vertical") != 0 && strcmp(id, "plate_gain") != 0 &&
+            if ((d->kinds & EFFECT_INPUT) ? strcmp(id, "td_velocity:vertical") != 0 && strncmp(id, "plate_gain:", 11) != 0 &&
                                                 strcmp(id, "clock_offset") != 0 && strcmp(id, "plate_offset") != 0
                                           : strcmp(id, "strength:hip") == 0) {
                 continue; /* inputs the matrix does not hide; hip strength is below the floor (README) */

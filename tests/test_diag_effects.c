@@ -346,6 +346,54 @@ static void test_spec_file(void)
     remove(path);
 }
 
+/* the vertical channel's calibration (plate_gain:vertical) against the
+ * plate's own arithmetic, written out here: the raw channels as the plate
+ * would report a load (Fz, Mx = -(M_MP + Fz y_MP)), Fz alone scaled, then
+ * the moment about the MP read back the way trial_data.c does */
+static void test_plate_gain_vertical(void)
+{
+    static sim_record r;
+    static double fz0[SIMREC_MAX], m0[SIMREC_MAX];
+    const effect_def *d;
+    int v;
+    int k;
+    const double g = 1.23;
+    const double y_mp = 0.10;
+    TEST_CASE("plate_gain:vertical: Fz x g, and the moment about the MP as the plate's channels give it");
+    CHECK(effect_parse_id("plate_gain:vertical", &d, &v) && v == 1);
+    memset(&r, 0, sizeof r);
+    r.n = 300;
+    r.dt_s = 0.001;
+    r.mp_on_plate_y_m = y_mp;
+    for (k = 0; k < r.n; ++k) {
+        fz0[k] = r.fz_n[k] = 4000.0 * sin(0.02 * k) * sin(0.02 * k);
+        m0[k] = r.mfz_nm[k] = 150.0 * sin(0.05 * k);
+        r.fy_n[k] = 300.0 * cos(0.03 * k);
+    }
+    d->post(&r, v, &g);
+    for (k = 0; k < r.n; ++k) {
+        double fz_raw = g * fz0[k];
+        double mx_raw = -(m0[k] + fz0[k] * y_mp);
+        CHECK_NEAR(r.fz_n[k], fz_raw, 1e-9 * 4000.0);
+        CHECK_NEAR(r.mfz_nm[k], -mx_raw - fz_raw * y_mp, 1e-9 * 1000.0);
+        CHECK_NEAR(r.fy_n[k], 300.0 * cos(0.03 * k), 0.0);
+    }
+    TEST_CASE("plate_gain:all scales every channel; the two variants differ where y_MP != 0");
+    CHECK(effect_parse_id("plate_gain:all", &d, &v) && v == 0);
+    for (k = 0; k < r.n; ++k) {
+        r.fz_n[k] = fz0[k];
+        r.mfz_nm[k] = m0[k];
+        r.fy_n[k] = 300.0;
+    }
+    d->post(&r, v, &g);
+    for (k = 0; k < r.n; ++k) {
+        CHECK_NEAR(r.fz_n[k], g * fz0[k], 1e-9 * 4000.0);
+        CHECK_NEAR(r.mfz_nm[k], g * m0[k], 1e-9 * 1000.0);
+        CHECK_NEAR(r.fy_n[k], g * 300.0, 1e-9 * 300.0);
+    }
+    CHECK(!effect_parse_id("plate_gain", &d, &v)); /* a variant must be named */
+}
+
 int main(void)
 {
     test_table();
@@ -354,6 +402,7 @@ int main(void)
     test_ramp_and_law();
     test_landing_physics();
     test_post();
+    test_plate_gain_vertical();
     test_spec_file();
     return test_summary("test_diag_effects");
 }

@@ -28,7 +28,7 @@ extern const alt_form alt_emd_slow, alt_emd_latency;
 extern const alt_form alt_lowpass_butter4, alt_lowpass_rc2, alt_lowpass_average;
 /* misstated inputs */
 extern const alt_form alt_velocity_scale, alt_velocity_per_trial;
-extern const alt_form alt_gain_fz, alt_gain_load;
+extern const alt_form alt_gain_cell, alt_gain_load;
 extern const alt_form alt_offset_bad_zero, alt_offset_creep;
 extern const alt_form alt_clock_jitter, alt_clock_drift;
 
@@ -46,7 +46,7 @@ const alt_form *const alt_forms[] = {
     &alt_emd_slow, &alt_emd_latency,
     &alt_lowpass_butter4, &alt_lowpass_rc2, &alt_lowpass_average,
     &alt_velocity_scale, &alt_velocity_per_trial,
-    &alt_gain_fz, &alt_gain_load,
+    &alt_gain_cell, &alt_gain_load,
     &alt_offset_bad_zero, &alt_offset_creep,
     &alt_clock_jitter, &alt_clock_drift,
 };

@@ -10,9 +10,9 @@
  * the library gained that candidate — the forms must differ from it).
  * Misstated inputs: a camera scale error (every velocity and the CoM
  * placement off by one factor) or trial-by-trial velocity errors of one
- * sign (the candidate: one additive offset); the vertical channel's gain
- * alone or a load-dependent sensitivity (the candidate: one gain on every
- * channel); a load on the plate while it was zeroed or the mat
+ * sign (the candidate: one additive offset); one of the four vertical
+ * load cells misreading or a load-dependent sensitivity (the candidates:
+ * one gain on every channel, or on the vertical channel alone); a load on the plate while it was zeroed or the mat
  * settling onto it (the candidate: a constant offset); a clock offset with jitter or
  * drifting from trial to trial (the candidate: one constant offset).
  */
@@ -123,11 +123,52 @@ const alt_form alt_velocity_per_trial = {
 
 /* ----------------------------------------------------- plate gain --- */
 
-static void gain_fz_chain(synth_raw *raw, const double *p)
+/* One of the plate's four vertical load cells misreads (a piezo cell's
+ * charge amplifier set to the wrong sensitivity, or a cell failing). The
+ * plate sums the cells: Fz = F1 + F2 + F3 + F4, Mx = -sum F_i y_i, My =
+ * sum F_i x_i, so the error e F1 enters Fz and both moments, by a share
+ * of the load that moves with the centre of pressure (a rigid plate on
+ * four supports: F1 = Fz (1 + x/a)(1 + y/b) / 4). The cells sit at
+ * (+-a, +-b) = (+-0.12, +-0.20) m, a Kistler 9281's 40 x 60 cm plate; the
+ * one that misreads is the (+a, +b) cell. The share is of the load
+ * (each channel less its mean over the zeroing window), so it is 1/4 while
+ * the plate is unloaded. The library's candidates: one gain on every
+ * channel, or on the vertical channel alone. */
+#define CELL_X_M 0.12
+#define CELL_Y_M 0.20
+#define CELL_MIN_LOAD_N 50.0 /* below it the centre of pressure is noise: the share 1/4 */
+
+static double channel_zero(const synth_raw *raw, int c)
 {
+    double zero = 0.0;
+    long nz = raw->zero_n > 0 ? raw->zero_n : 1;
+    long k;
+    for (k = 0; k < nz && k < raw->n; ++k) {
+        zero += raw->plate[c][k];
+    }
+    return zero / (double)nz;
+}
+
+static void one_cell_chain(synth_raw *raw, const double *p)
+{
+    double z_fz = channel_zero(raw, 2);
+    double z_mx = channel_zero(raw, 3);
+    double z_my = channel_zero(raw, 4);
     long k;
     for (k = 0; k < raw->n; ++k) {
-        raw->plate[2][k] *= 1.0 + p[0];
+        double fz = raw->plate[2][k] - z_fz;
+        double share = 0.25;
+        double f1;
+        if (fz > CELL_MIN_LOAD_N) {
+            double y = -(raw->plate[3][k] - z_mx) / fz;
+            double x = (raw->plate[4][k] - z_my) / fz;
+            share = 0.25 * (1.0 + x / CELL_X_M) * (1.0 + y / CELL_Y_M);
+            share = share < 0.0 ? 0.0 : (share > 1.0 ? 1.0 : share);
+        }
+        f1 = share * fz;
+        raw->plate[2][k] += p[0] * f1;
+        raw->plate[3][k] -= p[0] * f1 * CELL_Y_M;
+        raw->plate[4][k] += p[0] * f1 * CELL_X_M;
     }
 }
 
@@ -137,14 +178,9 @@ static void gain_fz_chain(synth_raw *raw, const double *p)
  * channel scaled by 1 + e Fz_load / 2 kN */
 static void gain_load_chain(synth_raw *raw, const double *p)
 {
-    double zero = 0.0;
-    long nz = raw->zero_n > 0 ? raw->zero_n : 1;
+    double zero = channel_zero(raw, 2);
     long k;
     int c;
-    for (k = 0; k < nz && k < raw->n; ++k) {
-        zero += raw->plate[2][k];
-    }
-    zero /= (double)nz;
     for (k = 0; k < raw->n; ++k) {
         double g = 1.0 + p[0] * (raw->plate[2][k] - zero) / GAIN_LOAD_REF_N;
         for (c = 0; c < SYNTH_N_PLATE; ++c) {
@@ -153,11 +189,11 @@ static void gain_load_chain(synth_raw *raw, const double *p)
     }
 }
 
-const alt_form alt_gain_fz = {
-    "plate_gain", "fz_channel",
-    "the vertical channel's calibration off (its whole output, noise and bias too); the other channels right",
-    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "gain_error", 0.15, 0.3, 0, 1 } },
-    NULL, NULL, NULL, gain_fz_chain, NULL
+const alt_form alt_gain_cell = {
+    "plate_gain", "one_load_cell",
+    "one of the plate's four vertical load cells misreads: an error in Fz and both moments by a share that moves with the centre of pressure",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "cell_gain_error", 0.4, 0.8, 0, 1 } },
+    NULL, NULL, NULL, one_cell_chain, NULL
 };
 
 const alt_form alt_gain_load = {

@@ -228,6 +228,12 @@ double diag_set_gap(const diag_gap *g, int n);
 /* The whole workflow. Returns 0, or -1 when nothing could be compared. */
 int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res);
 
+/* diag_run's first step: every trial's floor and weights, the base model's
+ * gap per trial (before[n_trials]) and for the set, the set's floor (both
+ * in %); -1 when out of memory. */
+int diag_base_gap(diag_trial *trials, int n_trials, int threads, diag_gap *before, double *gap_pct,
+                  double *floor_pct);
+
 /* --- rivals.c --- */
 /* The evidence outside the plate channels, against the base model. */
 void diag_measure_evidence(const diag_trial *trials, int n, diag_evidence *ev);

@@ -246,9 +246,8 @@ static int prune(diag_result *res, effect_use *model, int *n_model, diag_trial *
     return 0;
 }
 
-/* the base's gaps and the floor */
-static int run_start(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res, effect_use *model,
-                     int *n_model)
+int diag_base_gap(diag_trial *trials, int n_trials, int threads, diag_gap *before, double *gap_pct,
+                  double *floor_pct)
 {
     double floor_sq = 0.0;
     sim_record *rec = malloc(sizeof *rec);
@@ -256,17 +255,28 @@ static int run_start(const diag_options *o, diag_trial *trials, int n_trials, di
     if (rec == NULL) {
         return -1;
     }
-    diag_floors(trials, n_trials, o->threads);
+    diag_floors(trials, n_trials, threads);
     for (i = 0; i < n_trials; ++i) {
         floor_sq += trials[i].floor * trials[i].floor;
     }
-    res->floor = sqrt(floor_sq / n_trials);
-    diag_set_weights(trials, n_trials, res->floor);
+    *floor_pct = sqrt(floor_sq / n_trials);
+    diag_set_weights(trials, n_trials, *floor_pct);
     for (i = 0; i < n_trials; ++i) {
-        diag_eval_uses(&trials[i], NULL, 0, &res->before[i], rec);
+        diag_eval_uses(&trials[i], NULL, 0, &before[i], rec);
     }
     free(rec);
-    res->gap_before = diag_set_gap(res->before, n_trials);
+    *gap_pct = diag_set_gap(before, n_trials);
+    return 0;
+}
+
+/* the base's gaps and the floor */
+static int run_start(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res, effect_use *model,
+                     int *n_model)
+{
+    int i;
+    if (diag_base_gap(trials, n_trials, o->threads, res->before, &res->gap_before, &res->floor) != 0) {
+        return -1;
+    }
     res->within_noise = res->gap_before < o->materiality * res->floor;
     diag_measure_evidence(trials, n_trials, &res->ev);
     *n_model = 0;

@@ -37,13 +37,14 @@ typedef struct st_tally {
     int input_total, input_ok, input_any;      /* every input row */
     int input_key_total, input_key_ok;        /* touchdown velocity and plate gain (the criterion) */
     int errors;
+    int sized, size_below, size_above;        /* independent forms: selftest_size.c */
     long sims;
     double case_seconds;
 } st_tally;
 
 static int is_key_input(const st_row *r)
 {
-    return strcmp(r->expect, "td_velocity:vertical") == 0 || strcmp(r->expect, "plate_gain") == 0;
+    return strcmp(r->expect, "td_velocity:vertical") == 0 || strncmp(r->expect, "plate_gain", 10) == 0;
 }
 
 static int named_some_input(const st_case *c)
@@ -70,6 +71,11 @@ static void tally_case(const st_row *r, const st_case *c, st_tally *t)
     if (c->verdict == V_CORRECT && c->n_named > 0 && c->gap_before > 0.0) {
         t->gap_n++;
         t->gap_ok += (100.0 * c->gap_after / c->gap_before) <= 50.0;
+    }
+    if (r->form != NULL) {
+        t->sized++;
+        t->size_below += c->size_clipped < 0;
+        t->size_above += c->size_clipped > 0;
     }
     if (st_row_is_single(r)) {
         t->single_total++;
@@ -149,6 +155,12 @@ static void print_cases(FILE *out, const st_row *rows, const st_case *cases, int
         }
         if (rw->kind == ROW_THESIS_ANKLE) {
             fprintf(out, "T0 %.0f (base %.0f)", THESIS_T0_TRUE, THESIS_T0_BASE);
+        }
+        if (rw->form != NULL) {
+            /* selftest_size.c: the gap / floor aimed at and reached */
+            fprintf(out, " (gap/floor %.1f for %.1f%s)", c->size_ratio, c->size_target,
+                    c->size_clipped < 0 ? ", below it at the strongest size scanned"
+                                        : (c->size_clipped > 0 ? ", above it at the weakest" : ""));
         }
         fprintf(out, " | ");
         for (k = 0; k < c->n_named; ++k) {
@@ -255,6 +267,12 @@ static void print_acceptance(FILE *out, const diag_selftest_options *o, const st
     if (!o->independent) {
         fprintf(out, "- the thesis's cases (ankle strength found and sized; heel pad negligible): %d of %d\n",
                 t->thesis_ok, t->thesis_total);
+    }
+    if (o->independent) {
+        fprintf(out, "- sizes: every form's size solved per case for a base gap of 2-8 x the case's floor "
+                     "(selftest_size.c): %d cases; %d stayed below their target at the strongest size scanned, "
+                     "%d were above it at the weakest (both counted like the others)\n",
+                t->sized, t->size_below, t->size_above);
     }
     fprintf(out, "- errors: %d\n", t->errors);
     fprintf(out, "- %s\n", pass ? "PASS" : "FAIL");

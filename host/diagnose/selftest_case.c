@@ -24,17 +24,6 @@ static const char *const skills[4] = { "back-somersault", "front-somersault", "h
 /* drops at the vertical drop velocities of trials 1031, 1541, 2151 (Table 3.1) */
 static const double drop_v_mps[3] = { 4.30, 5.25, 6.50 };
 
-/* everything one case holds */
-typedef struct st_work {
-    char dir[600];
-    char logs[ST_TRIALS][700];
-    trial_data data[ST_TRIALS];
-    diag_trial trials[ST_TRIALS];
-    diag_result res;
-    alt_trial alt;
-    model_spec truth, base;
-} st_work;
-
 /* the case's truth and base for trial j */
 static void case_specs(const st_row *r, const st_case *c, int j, model_spec *truth, model_spec *base)
 {
@@ -86,7 +75,7 @@ static int make_dir(const st_job *job, int index, st_work *w, st_case *c)
 
 /* trial j's log: the library's form (the truth's effect uses) or a form
  * of the independent generator (the truth without uses, altered) */
-static int write_trial(const st_job *job, st_work *w, st_case *c, int j)
+int st_write_trial(const st_job *job, st_work *w, st_case *c, int j)
 {
     const st_row *r = &job->rows[c->row];
     const char *base_name = r->drop ? ST_DROP_BASE : skills[(c->index + j) % 4];
@@ -133,7 +122,7 @@ static int write_trial(const st_job *job, st_work *w, st_case *c, int j)
     return 0;
 }
 
-static int read_trials(st_work *w, st_case *c)
+int st_read_trials(st_work *w, st_case *c)
 {
     int j;
     for (j = 0; j < ST_TRIALS; ++j) {
@@ -298,10 +287,13 @@ void st_run_case(void *vjob, int task)
     if (w == NULL) {
         snprintf(c->error, sizeof c->error, "out of memory");
     } else if (make_dir(job, index, w, c) == 0) {
-        for (j = 0; j < ST_TRIALS && c->error[0] == '\0'; ++j) {
-            write_trial(job, w, c, j);
+        if (r->form != NULL) {
+            st_size_case(job, w, c); /* the size for the case's target gap / floor */
         }
-        if (c->error[0] == '\0' && read_trials(w, c) == 0) {
+        for (j = 0; j < ST_TRIALS && c->error[0] == '\0'; ++j) {
+            st_write_trial(job, w, c, j);
+        }
+        if (c->error[0] == '\0' && st_read_trials(w, c) == 0) {
             o.threads = 1; /* cases run in parallel instead */
             o.progress = NULL;
             if (diag_run(&o, w->trials, ST_TRIALS, &w->res) != 0) {

@@ -9,6 +9,7 @@
 #include <pthread.h>
 
 #include "alt.h"
+#include "model_spec.h"
 #include "selftest.h"
 
 enum {
@@ -60,6 +61,11 @@ typedef struct st_case {
                              they predict the same plate forces (a delay in the mat, a clock offset) */
     double tell_apart_pct;
     double gap_before, gap_after, floor;
+    /* the independent matrix's size (selftest_size.c): the base gap / floor
+     * aimed at, the one reached, and -1 / +1 when even the strongest
+     * scanned size stays below it / the weakest is above it (0: solved) */
+    double size_target, size_ratio;
+    int size_clipped;
     double seconds;
     long sims;
     char error[256];
@@ -87,7 +93,28 @@ int st_row_expects_nothing(const st_row *r);
 int st_row_is_single(const st_row *r);
 int st_row_is_input(const st_row *r);
 
+/* everything one case holds */
+typedef struct st_work {
+    char dir[600];
+    char logs[ST_TRIALS][700];
+    trial_data data[ST_TRIALS];
+    diag_trial trials[ST_TRIALS];
+    diag_result res;
+    alt_trial alt;
+    model_spec truth, base;
+} st_work;
+
 /* selftest_case.c: diag_parallel task: synthesise, read back, diagnose, classify */
 void st_run_case(void *vjob, int index);
+/* trial j's log and sidecar with the case's hidden parameters (c->p) */
+int st_write_trial(const st_job *job, st_work *w, st_case *c, int j);
+/* the case's logs read back and set up against its base */
+int st_read_trials(st_work *w, st_case *c);
+
+/* selftest_size.c: an independent form's size for the case: c->p moved
+ * along the form's range until the base model's gap to the case's own
+ * trials is the drawn multiple of their floor (the gap and floor the
+ * diagnosis computes) */
+void st_size_case(const st_job *job, st_work *w, st_case *c);
 
 #endif

@@ -26,6 +26,7 @@ int diag_setup_trial(diag_trial *dt, const trial_data *t, const model_spec *spec
         snprintf(err, err_size, "the base model has errors (reported above)");
         return -1;
     }
+    tm.mp_on_plate_y_m = t->mp_on_plate_y_m;
     if (t->kind == EFFECT_LANDING) {
         double duration = tm.gm.td.duration_s;
         tm.gm.td = t->td; /* the touchdown as this trial's kinematics measured it */

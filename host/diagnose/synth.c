@@ -455,6 +455,7 @@ static int job_plate_series(synth_job *j, char *err, size_t err_size)
             return -1;
         }
         split_uses(j, &run);
+        run.mp_on_plate_y_m = j->sens->mp_on_plate_y_m;
         if (trial_model_run(&run, j->rec) != 0) {
             snprintf(err, err_size, "the model run failed (non-finite output): nothing written");
             return -1;

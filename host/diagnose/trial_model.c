@@ -82,6 +82,7 @@ int trial_model_run(const trial_model *tm, sim_record *rec)
             drop_record_q(&s, duration_s, rec);
         }
     }
+    rec->mp_on_plate_y_m = tm->mp_on_plate_y_m;
     /* what the plate reports: post-processing effects, lowest order first */
     for (order = 0; order <= 100; order += 10) {
         for (i = 0; i < tm->n_uses; ++i) {

@@ -19,6 +19,8 @@ typedef struct trial_model {
     effect_use use[TM_MAX_USES];  /* applied in order: description changes, then post in post_order */
     int use_double;               /* 1: the double build (fits); 0: fixed point (the product) */
     double duration_s;            /* simulated time after touchdown */
+    double mp_on_plate_y_m;       /* the plate y of the MP (the trial's sidecar): copied into the
+                                     record for the plate's own effects (sim_record) */
 } trial_model;
 
 /* The base a "not applicable" check or a description sees. */

@@ -33,6 +33,10 @@ typedef struct sim_record {
                                     touchdown), x along the facing direction: the vertical
                                     force's first moment about the MP's touchdown point (N·m);
                                     0 for drops */
+    double mp_on_plate_y_m;      /* the plate y of the moment's origin (the trial sidecar's
+                                    mp_on_plate_y_m), set by whoever reads the record through a
+                                    plate (host/diagnose/trial_model.c); what an effect on one raw
+                                    plate channel needs to carry it into mfz_nm; 0 when unknown */
     /* for the report only */
     double mat_def_m[SIMREC_MAX];/* deepest mat point under the foot / impactor (m) */
     uint32_t model_flags;        /* GM_F_* of the run */

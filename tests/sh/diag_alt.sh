@@ -70,9 +70,9 @@ if [ "$n" -eq 4 ]; then pass "--progress: one line a case (4)"; else fail "--pro
 # the cases are seeded by row and index, so the order only decides what a stopped run leaves;
 # on one thread it is every row's case 0, then every row's case 1
 order=$(sed -n 's/^case [0-9]*\/4: drop:plate_gain@\([a-z_]*\) #\([0-9]\):.*/\1\2/p' "$D/pg.err" | tr '\n' ' ')
-if [ "$order" = "fz_channel0 load_dependent0 fz_channel1 load_dependent1 " ]; then
+if [ "$order" = "one_load_cell0 load_dependent0 one_load_cell1 load_dependent1 " ]; then
     pass "  ... every row's first case first"; else fail "  ... every row's first case first" "got '$order'"; fi
-for row in drop:plate_gain@fz_channel drop:plate_gain@load_dependent; do
+for row in drop:plate_gain@one_load_cell drop:plate_gain@load_dependent; do
     ok_p=$(grep -c "^case [0-9]*/4: $row #[0-9]*: correct;" "$D/pg.err")
     ok_t=$(sed -n "s/^$row,2,\([0-9]*\),.*/\1/p" "$D/pg.md")
     if [ "$ok_p" = "$ok_t" ]; then pass "  ... $row: the lines' verdicts are the table's ($ok_t correct)"; else
@@ -91,11 +91,27 @@ if [ "$(head -n 1 "$D/ind.md")" = "hidden_effect,trials,named_correctly,named_ot
     pass "independent self-test: the header (today's and 'undecided')"; else fail "independent self-test header" "got: $(head -n 1 "$D/ind.md")"; fi
 # one case a row, but two for the landings' effect-free row (selftest_rows.c: 2 x the cases a row)
 for row in plate_lowpass@butter4_causal,1 shock_delay@dispersive,1 mat_mass@foam_split,1 strength:ankle@angle_curve,1 \
-    td_velocity:vertical@camera_scale,1 plate_gain@fz_channel,1 none,2 none:kinematic_error,1 \
+    td_velocity:vertical@camera_scale,1 plate_gain@one_load_cell,1 none,2 none:kinematic_error,1 \
     drop:mat_layer@kelvin_voigt,1 drop:none,1; do
     if grep -q "^$row," "$D/ind.md"; then pass "  ... row ${row%,*} (${row##*,} case(s))"; else fail "  ... row $row"; fi
 done
 expect_grep "  ... the confusion matrix" "$D/ind.md" '^\| hidden \\ named \|'
+# every form's size solved per case (selftest_size.c): the target drawn in [2, 8]; a solved case
+# reaches it, and its trials are the ones the sizing measured: the case's own base gap / floor is
+# the ratio the sizing reached (both printed, the ratio to 0.1)
+sz=$(awk -F'|' '$4 ~ /gap\/floor/ {
+        s = $4; sub(/.*gap\/floor /, "", s); split(s, a, " "); got = a[1] + 0; want = a[3] + 0;
+        n++; clipped = ($4 ~ /below it|above it/);
+        split($7, g, "->"); gb = g[1] + 0; fl = $8 + 0;
+        if (want < 2.0 - 1e-9 || want > 8.0 + 0.05) bad++;
+        if (!clipped && got < want - 0.05) bad++;
+        # both printed to 0.01: the quotient to 0.005 / fl + 0.005 / gb of itself
+        tol = 0.051 + (fl > 0 && gb > 0 ? (gb / fl) * (0.0051 / fl + 0.0051 / gb) : 0);
+        if (fl > 0 && (gb / fl < got - tol || gb / fl > got + tol)) bad++;
+    } END { printf "%d %d", n, bad }' "$D/ind.md")
+if [ "${sz%% *}" -ge 40 ] && [ "${sz##* }" -eq 0 ]; then
+    pass "  ... sizes solved per case: the targets in [2, 8], reached, and the cases' own gap / floor ($sz)"; else
+    fail "  ... sizes solved per case" "cases and inconsistent ones: '$sz'"; fi
 grep -E '^(- |Run time)' "$D/ind.md" | sed 's/^/    /'
 # The issue's criteria are printed and decide the exit status; host/diagnose/README.md reports
 # which are not met and why. Guarded here: the verdict and the exit status agree, no case

@@ -11,7 +11,17 @@
 static void gain_post(sim_record *r, int variant, const double *p)
 {
     int i;
-    (void)variant;
+    if (variant == 1) {
+        /* the vertical channel alone reads g x its load. The moment channel
+         * is right, so the moment about the MP the trial derives from them
+         * (-Mx - Fz y_MP, trial_data.c) moves by -(g - 1) Fz y_MP */
+        double y = r->mp_on_plate_y_m;
+        for (i = 0; i < r->n; ++i) {
+            r->mfz_nm[i] -= (p[0] - 1.0) * r->fz_n[i] * y;
+            r->fz_n[i] *= p[0];
+        }
+        return;
+    }
     /* the plate reads g x the load: every channel (the moment is Fz x CoP) */
     for (i = 0; i < r->n; ++i) {
         r->fz_n[i] *= p[0];
@@ -23,8 +33,8 @@ static void gain_post(sim_record *r, int variant, const double *p)
 static void gain_describe(char *buf, size_t n, const effect_base *b, int variant, const double *p)
 {
     (void)b;
-    (void)variant;
-    snprintf(buf, n, "the plate reads x%.3f of the load: its calibration looks %.1f %% %s", p[0],
+    snprintf(buf, n, "the plate reads x%.3f of the %s: %s calibration looks %.1f %% %s", p[0],
+             variant == 1 ? "vertical load" : "load", variant == 1 ? "the vertical channel's" : "its",
              100.0 * (p[0] >= 1.0 ? p[0] - 1.0 : 1.0 - p[0]), p[0] >= 1.0 ? "high" : "low");
 }
 
@@ -32,14 +42,16 @@ const effect_def input_plate_gain = {
     "plate_gain",
     "force-plate calibration misstated (input)",
     "The plate's calibration (its sensitivity, N per volt) is off: every force and moment it reports is "
-    "scaled by one factor.",
-    "every channel too high or low by one factor, in every phase, with no shift",
+    "scaled by one factor (all), or the vertical channel's alone (vertical: one load cell channel's "
+    "calibration, which also moves the moment about the MP by the MP's distance from the plate's axis).",
+    "every channel too high or low by one factor, in every phase, with no shift; or the vertical force "
+    "alone, with a moment about the MP that follows the vertical force",
     "section 3.3 (force plate, its calibration), section 4.2.23 (plate data)",
     EFFECT_LANDING | EFFECT_DROP | EFFECT_INPUT,
     1,
     { { "gain_factor", "plate reading / load", 0.7, 1.4, 1.12, 1.3, 1.0, 1.0, 0 } },
-    0, { NULL },
-    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 0
+    2, { "all", "vertical" },
+    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 1
 };
 
 static void offset_post(sim_record *r, int variant, const double *p)
