@@ -519,6 +519,10 @@ static void report_added(FILE *out, const diag_round *rd, const diag_result *res
                 w->heldout_gain, w->heldout_in_gain);
     }
     fprintf(out, ".\n\n");
+    if (strstr(rd->reason, "; its form (") != NULL) {
+        /* rivals.c: other forms of the same effect within the margin */
+        fprintf(out, "- Its form: %s; the model takes the best fit.\n\n", strstr(rd->reason, "; its form (") + 2);
+    }
 }
 
 static void report_round(FILE *out, const diag_options *o, int r, const diag_round *rd, const diag_result *res,

@@ -733,6 +733,29 @@ static void undecided(diag_round *rd, diag_candidate **c, int a, const int *rv, 
     tell_apart(rd, c[a], c[rv[0]], trials, n_trials, floor_set);
 }
 
+/* Rivals that are other forms of a's own effect (variants that exclude
+ * each other: a filter zero phase or causal, a gain on every channel or on
+ * one) leave the effect decided, only its form open: they are taken out
+ * of rv and named in forms ("" when none). */
+static int drop_own_forms(diag_candidate **c, int a, int *rv, int n_rv, char *forms, size_t n)
+{
+    int kept = 0;
+    int i;
+    forms[0] = '\0';
+    for (i = 0; i < n_rv; ++i) {
+        const diag_candidate *b = c[rv[i]];
+        if (!b->is_pair && !c[a]->is_pair && b->def == c[a]->def && b->def->variants_exclusive) {
+            size_t used = strlen(forms);
+            snprintf(forms + used, n - used, " or %s", b->id);
+            snprintf(c[rv[i]]->verdict, sizeof c[rv[i]]->verdict,
+                     "another form of the same effect, within the margin of %s", c[a]->id);
+        } else {
+            rv[kept++] = rv[i];
+        }
+    }
+    return kept;
+}
+
 int decide_round(diag_round *rd, diag_trial *trials, int n_trials, const diag_options *o, double floor_set,
                  const diag_evidence *ev, long *calls)
 {
@@ -741,13 +764,20 @@ int decide_round(diag_round *rd, diag_trial *trials, int n_trials, const diag_op
     int a;
     for (a = 0; a < n && a < 2; ++a) {
         int rv[3];
+        char forms[200];
         int n_rv = rivals_of(c, n, a, o->rival_margin, trials, n_trials, rv, 3);
+        n_rv = drop_own_forms(c, a, rv, n_rv, forms, sizeof forms);
         if (n_rv > 0) {
             undecided(rd, c, a, rv, n_rv, trials, n_trials, floor_set);
             return 0;
         }
         if (passes_heldout(c[a], rd, trials, n_trials, o, calls)) {
             accept_candidate(c[a], rd);
+            if (forms[0] != '\0') {
+                size_t used = strlen(rd->reason);
+                snprintf(rd->reason + used, sizeof rd->reason - used,
+                         "; its form (%s%s) these trials cannot tell apart", c[a]->id, forms);
+            }
             return 1;
         }
         if (rd->reason[0] == '\0') {

@@ -15,16 +15,18 @@
  * over the row's cases), and the form's parameters move together along
  * their range, p = lo (hi / lo)^u, until the gap is R x the floor.
  *
- * The search starts from the range's ends (u = 0 and 1), steps away from
- * them one range width (on the log scale) at a time — towards the weak
- * side while even the weaker end is above R (at most four steps: a drop
- * on the thesis's single spring is ten times more sensitive than a
+ * The search starts from the range's ends (u = 0 and 1) and steps away
+ * from them one range width (on the log scale) at a time: towards the
+ * weak side while even the weaker end is above R (at most four steps: a
+ * drop on the thesis's single spring is ten times more sensitive than a
  * landing), towards the strong side while the stronger is below it (at
- * most two) — and bisects four times between the last two sizes that
- * bracket R. A form that stays below R at the strongest size tried is
- * hidden there (size_clipped = -1); one above R at the weakest, there
- * (+1). The matrix counts both like every other case and says how many
- * there were.
+ * most two), each step only while it moves the gap the way it should
+ * (parameters that pull opposite ways, a surface mass and the stiffness
+ * under it, are not scaled past the range); then four bisections between
+ * the last two sizes that bracket R. A form that stays below R at the
+ * strongest size tried is hidden there (size_clipped = -1); one above R
+ * at the weakest, there (+1). The matrix counts both like every other
+ * case and says how many there were.
  */
 #include "selftest_int.h"
 
@@ -107,22 +109,31 @@ static int bracket(const st_job *job, st_work *w, st_case *c, const double *sign
     size_point strong = weak_is_low ? b : a;
     double to_weak = weak_is_low ? -1.0 : 1.0;
     int k;
+    /* a step is taken only while it moves the gap the way it should (a
+     * form whose parameters pull opposite ways, a surface mass and the
+     * stiffness under it, is not weakened by scaling both) */
     for (k = 0; k < SIZE_WEAK_STEPS && !below(weak.ratio, target); ++k) {
+        size_point next = { weak.u + to_weak, ratio_at(job, w, c, sign, weak.u + to_weak) };
+        if (!(next.ratio < weak.ratio)) {
+            break;
+        }
         strong = weak;
-        weak.u += to_weak;
-        weak.ratio = ratio_at(job, w, c, sign, weak.u);
+        weak = next;
     }
     if (!below(weak.ratio, target)) {
         *hi = weak;
         return 1;
     }
     for (k = 0; k < SIZE_STRONG_STEPS && below(strong.ratio, target); ++k) {
+        size_point next = { strong.u - to_weak, ratio_at(job, w, c, sign, strong.u - to_weak) };
+        if (!(next.ratio > strong.ratio)) {
+            break;
+        }
         weak = strong;
-        strong.u -= to_weak;
-        strong.ratio = ratio_at(job, w, c, sign, strong.u);
+        strong = next;
     }
     if (below(strong.ratio, target)) {
-        *hi = !(strong.ratio < weak.ratio) ? strong : weak; /* NaN never wins */
+        *hi = strong;
         return -1;
     }
     *lo = weak;
