@@ -245,6 +245,8 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
                 in.a_zero = m->mus_a_zero[i];
                 in.at_zero = m->drv.at_zero[i];
                 in.branch = m->drv.cc_branch[i];
+                in.fast = m->drv.cc_fast[i];
+                in.bound = &m->drv.cc_bound[i];
                 w->sec_deg[i] = in.sec_angle_deg;
                 w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i], &torque, &residual);
                 sec_rate = r_add(st, in.sec_rate_joint_dps, w_cc);

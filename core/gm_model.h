@@ -176,6 +176,10 @@ typedef struct gm_derived {
     real_t inv_layer_mass[GM_NC][MAT_MAX_MASSES]; /* 1 / mat_col[c].layer_mass_kg[i] (0 if unused) */
     real_t bottom_k[GM_NC];            /* bottom_n_per_m x the point's vert_share */
     real_t residual_tol_nm[GM_NM];     /* 0.001 T0: a CC solve's residual beyond it is flagged */
+    gm_cc_point cc_bound[GM_NM];       /* bounds of |ω|, |a T|, |d(aT)/da|, |dω/da| at every point of
+                                          the CC solve (muscle_cc_box_derive) */
+    int32_t cc_fast[GM_NM];            /* 1: the solve's range proof holds (it runs unchecked inside
+                                          its box, muscle.c); 0: always checked */
 } gm_derived;
 
 typedef struct gm_model {

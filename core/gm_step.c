@@ -41,6 +41,25 @@ static void gm_derive_consts(gm_model *m)
         muscle_cc_point(st, &mp->fn, -1, m->mus_a_zero[j], &k->at_zero[j][1]);
         k->inv_moment_arm[j] = r_div(st, R_ONE, mp->moment_arm_m);
         k->residual_tol_nm[j] = r_mul_unit(st, mp->fn.t0_nm, RC(0.001));
+        {
+            /* the CC solve's range proof (muscle.c): its constants only */
+            muscle_cc_in in;
+            in.activation = R_ZERO;
+            in.cc_angle_deg = R_ZERO;
+            in.sec_angle_deg = R_ZERO;
+            in.sec_rate_joint_dps = R_ZERO;
+            in.sec_k_nm_per_deg = mp->sec_nm_per_deg;
+            in.sec_r_nms_per_deg = mp->sec_nms_per_deg;
+            in.floor = m->angle_factor_floor;
+            in.a_lo = m->mus_a_lo[j];
+            in.a_hi = m->mus_a_hi[j];
+            in.a_zero = m->mus_a_zero[j];
+            in.at_zero = k->at_zero[j];
+            in.branch = k->cc_branch[j];
+            in.fast = 0;
+            in.bound = &k->cc_bound[j]; /* (not read while fast = 0) */
+            k->cc_fast[j] = muscle_cc_box_derive(&mp->fn, &in, &k->cc_bound[j]);
+        }
     }
     for (j = 0; j < GM_NW; ++j) {
         const gm_wobble_params *wp = &m->wob[j];
@@ -185,6 +204,8 @@ static void init_muscle(const gm_model *m, gm_data *d, int32_t i, real_t angle, 
         in.a_zero = m->mus_a_zero[i];
         in.at_zero = m->drv.at_zero[i];
         in.branch = m->drv.cc_branch[i];
+        in.fast = 0;
+        in.bound = &m->drv.cc_bound[i]; /* (not read while fast = 0) */
         muscle_cc_start(st, &mp->fn, &in, &d->mus[i]);
     }
     tv = muscle_velocity_torque(st, &mp->fn, w_conc, &slope);

@@ -70,18 +70,18 @@ real_t muscle_omega_of_a(num_status *st, const gm_ninep *fn, real_t a, real_t *d
 
 /* the torque-angle factor, inline in the CC solve (a call per muscle and
  * stage cost more than its arithmetic, issue 14) */
-MUSCLE_INLINE real_t angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
+MUSCLE_INLINE real_t angle_factor_k(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor, int chk)
 {
-    real_t d = r_sub(st, angle_deg, fn->opt_deg);
+    real_t d = R_SUB_K(chk, st, angle_deg, fn->opt_deg);
     int longer = fn->long_above ? (d > R_ZERO) : (d < R_ZERO);
     real_t r = longer ? fn->r_long_per_deg2 : fn->r_per_deg2;
-    real_t f = r_sub(st, R_ONE, r_mul(st, r, r_mul(st, d, d)));
+    real_t f = R_SUB_K(chk, st, R_ONE, R_MUL_K(chk, st, r, R_MUL_K(chk, st, d, d)));
     return r_max(f, floor);
 }
 
 real_t muscle_angle_factor(num_status *st, const gm_ninep *fn, real_t angle_deg, real_t floor)
 {
-    return angle_factor(st, fn, angle_deg, floor);
+    return angle_factor_k(st, fn, angle_deg, floor, 1);
 }
 
 MUSCLE_INLINE real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg, real_t mid)
@@ -98,7 +98,7 @@ MUSCLE_INLINE real_t newton_or_mid(num_status *st, real_t a, real_t g, real_t dg
  * is Newton's where it stays inside, else the bracket's midpoint. Q32.32
  * throughout; the one division is newton_or_mid's (never by zero, flags as
  * r_div). */
-MUSCLE_INLINE real_t bracketed_step(num_status *st, real_t a, real_t g, real_t dg, real_t *lo, real_t *hi)
+MUSCLE_INLINE real_t bracketed_step_k(num_status *st, real_t a, real_t g, real_t dg, real_t *lo, real_t *hi, int chk)
 {
     real_t mid;
     real_t next;
@@ -110,9 +110,14 @@ MUSCLE_INLINE real_t bracketed_step(num_status *st, real_t a, real_t g, real_t d
         *lo = a; /* exact root: stay */
         *hi = a;
     }
-    mid = r_mul_unit(st, r_add(st, *lo, *hi), RC(0.5));
-    next = newton_or_mid(st, a, g, dg, mid);
+    mid = r_mul_unit(st, R_ADD_K(chk, st, *lo, *hi), RC(0.5));
+    next = newton_or_mid(st, a, g, dg, mid); /* checked in both forms: g / dg is not bounded */
     return ((next >= *lo) && (next <= *hi)) ? next : mid;
+}
+
+MUSCLE_INLINE real_t bracketed_step(num_status *st, real_t a, real_t g, real_t dg, real_t *lo, real_t *hi)
+{
+    return bracketed_step_k(st, a, g, dg, lo, hi, 1);
 }
 
 /* a(ω) as the root of g(a) = u (1-a)(a-amin) - m (a - amid), u = ω - ω1:
@@ -176,26 +181,33 @@ void muscle_cc_branch_of(num_status *st, const gm_ninep *fn, int32_t sigma, gm_c
     br->msig_dps = conc ? fn->m_dps : r_neg(st, fn->m_dps);
 }
 
-MUSCLE_INLINE void cc_point(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, int32_t sigma, real_t a,
-                            gm_cc_point *out)
+/* The a-only point of a CC solve, written once: chk = 1 every operation
+ * checked (muscle_cc_point, and the solve outside its box), chk = 0 the
+ * unchecked forms, allowed only where muscle_cc_box_derive has proved, for
+ * this muscle's constants, that a in the branch's bracket keeps every
+ * intermediate below 2^28 in magnitude (its bounds are listed there, line
+ * for line with this body): then no checked operation could fire and both
+ * forms give the same bits. The division stays checked in both. */
+MUSCLE_INLINE void cc_point_k(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, int32_t sigma, real_t a,
+                              gm_cc_point *out, int chk)
 {
-    real_t p = r_mul(st, r_sub(st, R_ONE, a), r_sub(st, a, fn->amin));
-    real_t n = r_sub(st, a, fn->amid);
-    real_t dd = r_dot2(st, br->k1_dps, p, br->msig_dps, n);
-    real_t x = r_div(st, R_ONE, r_mul(st, p, dd));
-    real_t inv_p = r_mul(st, dd, x);
-    real_t inv_den = r_mul(st, p, r_mul(st, p, x));
-    real_t t = r_mul(st, n, inv_p);
-    real_t ratio = r_mul(st, br->num_nm_dps, inv_den);
-    real_t tq = r_add(st, br->base_nm, ratio);
+    real_t p = R_MUL_K(chk, st, R_SUB_K(chk, st, R_ONE, a), R_SUB_K(chk, st, a, fn->amin));
+    real_t n = R_SUB_K(chk, st, a, fn->amid);
+    real_t dd = R_DOT2_K(chk, st, br->k1_dps, p, br->msig_dps, n);
+    real_t x = r_div(st, R_ONE, R_MUL_K(chk, st, p, dd));
+    real_t inv_p = R_MUL_K(chk, st, dd, x);
+    real_t inv_den = R_MUL_K(chk, st, p, R_MUL_K(chk, st, p, x));
+    real_t t = R_MUL_K(chk, st, n, inv_p);
+    real_t ratio = R_MUL_K(chk, st, br->num_nm_dps, inv_den);
+    real_t tq = R_ADD_K(chk, st, br->base_nm, ratio);
     /* dω/da = m (1 - t p') / p, p' = 1 + amin - 2a; dT/dω = -σ num/(k0 + σ ω)^2 */
-    real_t dp = r_sub(st, r_add(st, R_ONE, fn->amin), r_add(st, a, a));
-    real_t dw = r_mul(st, r_mul(st, fn->m_dps, r_sub(st, R_ONE, r_mul(st, t, dp))), inv_p);
-    real_t d = r_mul(st, ratio, inv_den);
-    real_t slope = (sigma > 0) ? r_neg(st, d) : d;
-    out->w_dps = r_add(st, fn->w1_dps, r_mul(st, fn->m_dps, t));
-    out->at_nm = r_mul(st, a, tq);
-    out->dat_nm = r_add(st, tq, r_mul(st, a, r_mul(st, slope, dw)));
+    real_t dp = R_SUB_K(chk, st, R_ADD_K(chk, st, R_ONE, fn->amin), R_ADD_K(chk, st, a, a));
+    real_t dw = R_MUL_K(chk, st, R_MUL_K(chk, st, fn->m_dps, R_SUB_K(chk, st, R_ONE, R_MUL_K(chk, st, t, dp))), inv_p);
+    real_t d = R_MUL_K(chk, st, ratio, inv_den);
+    real_t slope = (sigma > 0) ? R_NEG_K(chk, st, d) : d;
+    out->w_dps = R_ADD_K(chk, st, fn->w1_dps, R_MUL_K(chk, st, fn->m_dps, t));
+    out->at_nm = R_MUL_K(chk, st, a, tq);
+    out->dat_nm = R_ADD_K(chk, st, tq, R_MUL_K(chk, st, a, R_MUL_K(chk, st, slope, dw)));
     out->dw_dps = dw;
 }
 
@@ -203,23 +215,27 @@ void muscle_cc_point(num_status *st, const gm_ninep *fn, int32_t sigma, real_t a
 {
     gm_cc_branch br;
     muscle_cc_branch_of(st, fn, sigma, &br);
-    cc_point(st, fn, &br, sigma, a, out);
+    cc_point_k(st, fn, &br, sigma, a, out, 1);
 }
 
 /* the SEC torque K θsec + R (ρ + ω) = sec0 + R ω, if taut (> 0), else 0 */
-static real_t sec_torque(num_status *st, const muscle_cc_in *in, real_t sec0, real_t w, int *taut)
+MUSCLE_INLINE real_t sec_torque_k(num_status *st, const muscle_cc_in *in, real_t sec0, real_t w, int *taut, int chk)
 {
-    real_t sec = r_add(st, sec0, r_mul(st, in->sec_r_nms_per_deg, w));
+    real_t sec = R_ADD_K(chk, st, sec0, R_MUL_K(chk, st, in->sec_r_nms_per_deg, w));
     *taut = (sec > R_ZERO);
     return *taut ? sec : R_ZERO;
 }
 
-real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
-                       real_t *t_sec, real_t *residual_nm)
+/* The solve, written once (chk as cc_point_k): with chk = 0 only inside
+ * the box muscle_cc_solve tests, where muscle_cc_box_derive's bounds hold
+ * (listed there line for line with this body). */
+MUSCLE_INLINE real_t cc_solve_k(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
+                                real_t *t_sec, real_t *residual_nm, int chk)
 {
-    real_t af = r_mul(st, in->activation, angle_factor(st, fn, in->cc_angle_deg, in->floor));
+    real_t af = R_MUL_K(chk, st, in->activation, angle_factor_k(st, fn, in->cc_angle_deg, in->floor, chk));
     /* the SEC torque less its damping by the CC: K θsec + R ρ */
-    real_t sec0 = r_dot2(st, in->sec_k_nm_per_deg, in->sec_angle_deg, in->sec_r_nms_per_deg, in->sec_rate_joint_dps);
+    real_t sec0 =
+        R_DOT2_K(chk, st, in->sec_k_nm_per_deg, in->sec_angle_deg, in->sec_r_nms_per_deg, in->sec_rate_joint_dps);
     int32_t sigma;
     real_t lo;
     real_t hi;
@@ -227,6 +243,7 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
     real_t g;
     real_t dg;
     real_t ts;
+    real_t res;
     int taut;
     gm_cc_point p0;
     gm_cc_point p1;
@@ -235,7 +252,7 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
          * its kink (the eccentric slope is 4.3 times the concentric one);
          * G there, A f a_zero T0 - max(0, sec0), decides, and Newton then
          * works on one smooth branch. */
-        real_t g0 = r_sub(st, r_mul(st, af, in->at_zero[0].at_nm), r_max(sec0, R_ZERO));
+        real_t g0 = R_SUB_K(chk, st, R_MUL_K(chk, st, af, in->at_zero[0].at_nm), r_max(sec0, R_ZERO));
         int concentric = (g0 > R_ZERO);
         sigma = concentric ? 1 : -1;
         lo = concentric ? in->a_zero : in->a_lo;
@@ -249,24 +266,255 @@ real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *i
      * the Newton step. */
     a = r_clamp(ms->a_prev, lo, hi);
     p0 = (ms->branch == sigma) ? ms->at : in->at_zero[(sigma > 0) ? 0 : 1];
-    ts = sec_torque(st, in, sec0, p0.w_dps, &taut);
-    g = r_sub(st, r_mul(st, af, p0.at_nm), ts);
-    dg = r_sub(st, r_mul(st, af, p0.dat_nm), taut ? r_mul(st, in->sec_r_nms_per_deg, p0.dw_dps) : R_ZERO);
-    a = bracketed_step(st, a, g, dg, &lo, &hi); /* G decreases with a */
+    ts = sec_torque_k(st, in, sec0, p0.w_dps, &taut, chk);
+    g = R_SUB_K(chk, st, R_MUL_K(chk, st, af, p0.at_nm), ts);
+    dg = R_SUB_K(chk, st, R_MUL_K(chk, st, af, p0.dat_nm),
+                 taut ? R_MUL_K(chk, st, in->sec_r_nms_per_deg, p0.dw_dps) : R_ZERO);
+    a = bracketed_step_k(st, a, g, dg, &lo, &hi, chk); /* G decreases with a */
     /* the answer: its point (kept for the next solve), SEC torque, residual */
-    cc_point(st, fn, &in->branch[(sigma > 0) ? 0 : 1], sigma, a, &p1);
-    ts = sec_torque(st, in, sec0, p1.w_dps, &taut);
+    cc_point_k(st, fn, &in->branch[(sigma > 0) ? 0 : 1], sigma, a, &p1, chk);
+    ts = sec_torque_k(st, in, sec0, p1.w_dps, &taut, chk);
     ms->a_prev = a;
     ms->at = p1;
     ms->branch = sigma;
     *t_sec = ts;
-    *residual_nm = r_abs(st, r_sub(st, r_mul(st, af, p1.at_nm), ts));
+    res = R_SUB_K(chk, st, R_MUL_K(chk, st, af, p1.at_nm), ts);
+    *residual_nm = (res < R_ZERO) ? R_NEG_K(chk, st, res) : res;
     return p1.w_dps;
+}
+
+/* The box of the solve's inputs (muscle.h: MUSCLE_BOX_*, and the warm
+ * start's point within the muscle's derived bounds) */
+static int cc_in_box(const muscle_cc_in *in, const gm_muscle_state *ms)
+{
+    const gm_cc_point *b = in->bound;
+    return r_within(in->activation, MUSCLE_BOX_ACT) && r_within(in->cc_angle_deg, MUSCLE_BOX_ANGLE_DEG) &&
+           r_within(in->sec_angle_deg, MUSCLE_BOX_ANGLE_DEG) && r_within(in->sec_rate_joint_dps, MUSCLE_BOX_RATE_DPS) &&
+           r_within(ms->at.w_dps, b->w_dps) && r_within(ms->at.at_nm, b->at_nm) &&
+           r_within(ms->at.dat_nm, b->dat_nm) && r_within(ms->at.dw_dps, b->dw_dps);
+}
+
+real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
+                       real_t *t_sec, real_t *residual_nm)
+{
+    if (in->fast && cc_in_box(in, ms)) {
+        return cc_solve_k(st, fn, in, ms, t_sec, residual_nm, 0);
+    }
+    return cc_solve_k(st, fn, in, ms, t_sec, residual_nm, 1);
+}
+
+real_t muscle_cc_solve_checked(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
+                               real_t *t_sec, real_t *residual_nm)
+{
+    return cc_solve_k(st, fn, in, ms, t_sec, residual_nm, 1);
 }
 
 void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms)
 {
     ms->branch = (ms->a_prev >= in->a_zero) ? 1 : -1;
     ms->a_prev = r_clamp(ms->a_prev, in->a_lo, in->a_hi);
-    cc_point(st, fn, &in->branch[(ms->branch > 0) ? 0 : 1], ms->branch, ms->a_prev, &ms->at);
+    cc_point_k(st, fn, &in->branch[(ms->branch > 0) ? 0 : 1], ms->branch, ms->a_prev, &ms->at, 1);
+}
+
+/* ---- the range proof of the solve's unchecked form --------------------- *
+ *
+ * Upper bounds of |.| for every intermediate of cc_point_k and cc_solve_k,
+ * line for line, from the muscle's constants and the box of the solve's
+ * inputs; the solve runs unchecked only if every bound, and every constant
+ * the bodies add, is at most MUSCLE_BOUND_LIMIT = 2^28. That is 4 times
+ * below what the unchecked forms need (r_mul_b: a product below 2^30 - 1;
+ * r_add_b, r_sub_b: operands below 2^30), which covers the rounding of the
+ * bounds themselves. The bodies' values differ from the exact ones by
+ * their rounding: every value the bounds rest on from below is at least
+ * 2^-16 (p, D) and 2^-20 (p D); x = 1/(p dd) is at least 2^-26 (|p dd| <=
+ * 2^28 / 4); so each of p, dd, p dd, x, dd x, p x is within 2^-7 of the
+ * exact value relatively, and a chain of four such within 2^-5: the
+ * reciprocals' bounds carry a slack of 1/8 (`slack`), which covers it. The bounds are computed here
+ * with checked arithmetic; any flag also refuses the proof.
+ *
+ * The point on branch σ for a in its bracket [lo, hi] (cc_solve_k's a is
+ * clamped into it, bracketed_step_k keeps it there, its midpoint too):
+ *   A = max(|lo|, |hi|) >= |a|; |1 - a| <= E1, |a - amin| <= E2 (linear in
+ *   a: largest at an end); |p| <= P = E1 E2; |n| = |a - amid| <= N;
+ *   p = (1 - a)(a - amin) is concave, D = k1 p + σ m n too when k1 >= 0, so
+ *   on [lo, hi] p >= Pm = min(p(lo), p(hi)) and D >= Dm = min(D(lo), D(hi))
+ *   (required: k1 >= 0, Pm >= 2^-16, Dm >= 2^-16, Pm Dm >= 2^-20);
+ *   |dd| <= Dx = |k1| P + |σ m| N; |p dd| <= P Dx;
+ *   |x| = 1/(p dd) <= X = (9/8) / (Pm Dm) (9/8: the rounding slack);
+ *   |inv_p| = |dd x| (= 1/p but for rounding) <= IP = (9/8) / Pm;
+ *   |p x| (= 1/dd) <= PX = (9/8) / Dm; |inv_den| <= ID = P PX;
+ *   |t| <= T = N IP; |ratio| <= R = |num| ID; |tq| <= TQ = |base| + R;
+ *   |dp| <= DP = max(|1 + amin - 2 lo|, |1 + amin - 2 hi|) (linear in a; its
+ *   operands 1 + amin, 2a below 1 + |amin|, 2A); |t dp| <= T DP; |1 - t dp| <= S = 1 + T DP;
+ *   |m S| <= |m| S; |dw| <= DW = |m| S IP; |d| = |slope| <= SL = R ID;
+ *   |m t| <= |m| T; |ω| <= W = |ω1| + |m| T; |a tq| <= AT = A TQ;
+ *   |slope dw| <= SL DW; |a slope dw| <= A SL DW; |d(aT)/da| <= DAT = TQ + A SL DW.
+ * The solve, with the box |activation| <= MUSCLE_BOX_ACT, |θcc|, |θsec| <=
+ * MUSCLE_BOX_ANGLE_DEG, |ρ| <= MUSCLE_BOX_RATE_DPS, and the warm start's
+ * point within the bounds of either branch (W, AT, DAT, DW: maxima over
+ * the branches; at_zero is such a point):
+ *   |θcc - opt| <= DG = box + |opt|; |d d| <= DG^2; |r d d| <= RR DG^2
+ *   (RR = max(|r|, |r_long|)); |f| <= 1 + RR DG^2; with r, r_long >= 0
+ *   (required) max(f, floor) lies in [floor, max(1, floor)], so its
+ *   magnitude is at most F = max(1, |floor|); |af| <= AF = box F;
+ *   |K θsec| <= |K| box, |R ρ| <= |R| box, |sec0| <= S0 = their sum;
+ *   |af at| <= AF AT, |g0| <= AF AT + S0; |R ω| <= |R| W, |ts| <= TS = S0 + |R| W;
+ *   |g| <= AF AT + TS; |af dat| <= AF DAT, |R dω| <= |R| DW, |dg| <= their sum;
+ *   |lo + hi| <= 2 max A; the residual as g. */
+#define MUSCLE_BOUND_LIMIT RC(268435456.0)
+#define MUSCLE_BOUND_FLOOR RC(0.0000152587890625)
+#define MUSCLE_BOUND_FLOOR2 RC(0.00000095367431640625)
+/* the bracket of each branch is bounded in this many pieces (a bound of a
+ * product of two factors over the whole bracket pairs the largest slope
+ * with the largest dω/da, which lie at opposite ends) */
+#define MUSCLE_BOUND_PIECES 128
+
+/* b (1 + 1/8): the rounding slack of a reciprocal's bound */
+static real_t slack(num_status *st, real_t b)
+{
+    return r_add(st, b, r_mul_unit(st, b, RC(0.125)));
+}
+
+/* the running maximum of the bounds */
+static real_t keep(real_t *worst, real_t b)
+{
+    *worst = r_max(*worst, b);
+    return b;
+}
+
+static real_t abs_at_ends(num_status *st, real_t lo, real_t hi, real_t c)
+{
+    return r_max(r_abs(st, r_sub(st, lo, c)), r_abs(st, r_sub(st, hi, c)));
+}
+
+/* bounds of branch br on [lo, hi] into *b (and *a_max); 0 if a precondition fails */
+static int cc_point_bounds(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, real_t lo, real_t hi,
+                           gm_cc_point *b, real_t *a_max, real_t *worst)
+{
+    real_t A = keep(worst, r_max(r_abs(st, lo), r_abs(st, hi)));
+    real_t e1 = keep(worst, abs_at_ends(st, lo, hi, R_ONE));
+    real_t e2 = keep(worst, abs_at_ends(st, lo, hi, fn->amin));
+    real_t P = keep(worst, r_mul(st, e1, e2));
+    real_t N = keep(worst, abs_at_ends(st, lo, hi, fn->amid));
+    real_t p_lo = r_mul(st, r_sub(st, R_ONE, lo), r_sub(st, lo, fn->amin));
+    real_t p_hi = r_mul(st, r_sub(st, R_ONE, hi), r_sub(st, hi, fn->amin));
+    real_t pm = r_min(p_lo, p_hi);
+    real_t d_lo = r_dot2(st, br->k1_dps, p_lo, br->msig_dps, r_sub(st, lo, fn->amid));
+    real_t d_hi = r_dot2(st, br->k1_dps, p_hi, br->msig_dps, r_sub(st, hi, fn->amid));
+    real_t dm = r_min(d_lo, d_hi);
+    real_t m = r_abs(st, fn->m_dps);
+    real_t dx;
+    real_t IP;
+    real_t ID;
+    real_t T;
+    real_t R;
+    real_t TQ;
+    real_t DP;
+    real_t S;
+    real_t DW;
+    real_t SL;
+    int ok = (br->k1_dps >= R_ZERO) && (pm >= MUSCLE_BOUND_FLOOR) && (dm >= MUSCLE_BOUND_FLOOR) && (lo <= hi) &&
+             (r_mul(st, pm, dm) >= MUSCLE_BOUND_FLOOR2);
+    if (!ok) {
+        pm = R_ONE; /* (harmless values: the proof is refused anyway) */
+        dm = R_ONE;
+    }
+    keep(worst, r_abs(st, fn->amin));
+    keep(worst, r_abs(st, fn->amid));
+    keep(worst, r_abs(st, fn->w1_dps));
+    keep(worst, m);
+    keep(worst, r_abs(st, br->k1_dps));
+    keep(worst, r_abs(st, br->msig_dps));
+    keep(worst, r_abs(st, br->num_nm_dps));
+    keep(worst, r_abs(st, br->base_nm));
+    keep(worst, r_mul(st, r_abs(st, br->k1_dps), P));
+    keep(worst, r_mul(st, r_abs(st, br->msig_dps), N));
+    dx = keep(worst, r_add(st, r_mul(st, r_abs(st, br->k1_dps), P), r_mul(st, r_abs(st, br->msig_dps), N)));
+    keep(worst, r_mul(st, P, dx));
+    keep(worst, slack(st, r_div(st, R_ONE, r_mul(st, pm, dm)))); /* x */
+    /* dd x = 1/p and p x = 1/dd but for the rounding (relative 2^-5 at
+     * most, see above) */
+    IP = keep(worst, slack(st, r_div(st, R_ONE, pm)));
+    ID = keep(worst, r_mul(st, P, keep(worst, slack(st, r_div(st, R_ONE, dm)))));
+    T = keep(worst, r_mul(st, N, IP));
+    R = keep(worst, r_mul(st, r_abs(st, br->num_nm_dps), ID));
+    TQ = keep(worst, r_add(st, r_abs(st, br->base_nm), R));
+    /* dp = (1 + amin) - 2a, linear in a: largest at an end */
+    keep(worst, r_add(st, R_ONE, r_abs(st, fn->amin)));
+    keep(worst, r_mul_i(st, A, 2));
+    DP = keep(worst, r_max(r_abs(st, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, lo, 2))),
+                           r_abs(st, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, hi, 2)))));
+    S = keep(worst, r_add(st, R_ONE, keep(worst, r_mul(st, T, DP))));
+    DW = keep(worst, r_mul(st, keep(worst, r_mul(st, m, S)), IP));
+    SL = keep(worst, r_mul(st, R, ID));
+    b->w_dps = keep(worst, r_add(st, r_abs(st, fn->w1_dps), keep(worst, r_mul(st, m, T))));
+    b->at_nm = keep(worst, r_mul(st, A, TQ));
+    b->dat_nm = keep(worst, r_add(st, TQ, keep(worst, r_mul(st, A, keep(worst, r_mul(st, SL, DW))))));
+    b->dw_dps = DW;
+    *a_max = A;
+    return ok;
+}
+
+int32_t muscle_cc_box_derive(const gm_ninep *fn, const muscle_cc_in *in, gm_cc_point *bound)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    real_t worst = R_ZERO;
+    gm_cc_point bc;
+    real_t ac;
+    real_t ae;
+    real_t dg;
+    real_t rr;
+    real_t f;
+    real_t af;
+    real_t s0;
+    real_t ts;
+    int ok = 1;
+    int32_t br;
+    int32_t k;
+    bound->w_dps = R_ZERO;
+    bound->at_nm = R_ZERO;
+    bound->dat_nm = R_ZERO;
+    bound->dw_dps = R_ZERO;
+    ac = R_ZERO;
+    for (br = 0; br < 2; ++br) {
+        /* the branch's bracket in MUSCLE_BOUND_PIECES pieces (each bounded
+         * as above; their union is the bracket: piece k is [lo + k s,
+         * lo + (k + 1) s], the last one ends at hi, s <= (hi - lo) / pieces) */
+        real_t lo = (br == 0) ? in->a_zero : in->a_lo;
+        real_t hi = (br == 0) ? in->a_hi : in->a_zero;
+        real_t step = r_div(st, r_sub(st, hi, lo), r_from_int(MUSCLE_BOUND_PIECES));
+        for (k = 0; k < MUSCLE_BOUND_PIECES; ++k) {
+            real_t l = r_add(st, lo, r_mul_i(st, step, k));
+            real_t h = (k == MUSCLE_BOUND_PIECES - 1) ? hi : r_add(st, lo, r_mul_i(st, step, k + 1));
+            ok = cc_point_bounds(st, fn, &in->branch[br], l, h, &bc, &ae, &worst) && ok;
+            bound->w_dps = r_max(bound->w_dps, bc.w_dps);
+            bound->at_nm = r_max(bound->at_nm, bc.at_nm);
+            bound->dat_nm = r_max(bound->dat_nm, bc.dat_nm);
+            bound->dw_dps = r_max(bound->dw_dps, bc.dw_dps);
+            ac = r_max(ac, ae);
+        }
+    }
+    keep(&worst, r_mul_i(st, ac, 2)); /* lo + hi */
+    /* the angle factor and af */
+    keep(&worst, r_abs(st, fn->opt_deg));
+    keep(&worst, r_abs(st, in->floor));
+    dg = keep(&worst, r_add(st, MUSCLE_BOX_ANGLE_DEG, r_abs(st, fn->opt_deg)));
+    rr = r_max(r_abs(st, fn->r_per_deg2), r_abs(st, fn->r_long_per_deg2));
+    keep(&worst, r_add(st, R_ONE, keep(&worst, r_mul(st, rr, keep(&worst, r_mul(st, dg, dg))))));
+    /* with r, r_long >= 0, 1 - r d^2 <= 1, so max(1 - r d^2, floor) lies in [floor, max(1, floor)] */
+    ok = ok && (fn->r_per_deg2 >= R_ZERO) && (fn->r_long_per_deg2 >= R_ZERO);
+    f = r_max(R_ONE, r_abs(st, in->floor));
+    af = keep(&worst, r_mul(st, MUSCLE_BOX_ACT, f));
+    /* sec0, g0, ts, g, dg, the residual */
+    keep(&worst, r_abs(st, in->sec_k_nm_per_deg));
+    keep(&worst, r_abs(st, in->sec_r_nms_per_deg));
+    s0 = keep(&worst, r_add(st, keep(&worst, r_mul(st, r_abs(st, in->sec_k_nm_per_deg), MUSCLE_BOX_ANGLE_DEG)),
+                            keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), MUSCLE_BOX_RATE_DPS))));
+    keep(&worst, r_add(st, keep(&worst, r_mul(st, af, bound->at_nm)), s0));
+    ts = keep(&worst, r_add(st, s0, keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), bound->w_dps))));
+    keep(&worst, r_add(st, r_mul(st, af, bound->at_nm), ts));
+    keep(&worst, r_add(st, keep(&worst, r_mul(st, af, bound->dat_nm)),
+                       keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), bound->dw_dps))));
+    return (ok && (scratch.flags == 0u) && (worst <= MUSCLE_BOUND_LIMIT)) ? 1 : 0;
 }

@@ -31,6 +31,18 @@
 #define muscle_cc_point LM_NS(muscle_cc_point)
 #define muscle_cc_branch_of LM_NS(muscle_cc_branch_of)
 #define muscle_cc_start LM_NS(muscle_cc_start)
+#define muscle_cc_solve_checked LM_NS(muscle_cc_solve_checked)
+#define muscle_cc_box_derive LM_NS(muscle_cc_box_derive)
+
+/* The box of the CC solve's inputs inside which it runs unchecked, if
+ * muscle_cc_box_derive proved that for the muscle (muscle.c): activation,
+ * CC and SEC angle (°), the joint's SEC stretch rate (°/s). Far beyond any
+ * landing's values (activation <= 2 from the loader's levels, angles within
+ * a turn or two, rates below 10^4 °/s), so the solve's cost does not
+ * depend on the state. */
+#define MUSCLE_BOX_ACT RC(4.0)
+#define MUSCLE_BOX_ANGLE_DEG RC(4096.0)
+#define MUSCLE_BOX_RATE_DPS RC(65536.0)
 
 /* Activation at time t: start + (end - start) q(t / duration),
  * q(x) = x^3 (6x^2 - 15x + 10), x clamped to [0, 1]. */
@@ -116,10 +128,26 @@ typedef struct muscle_cc_in {
     const gm_cc_point *at_zero;  /* the point at a_zero on the concentric [0] and eccentric [1]
                                     branch (gm_derived.at_zero of this muscle) */
     const gm_cc_branch *branch;  /* the two branches (gm_derived.cc_branch; muscle_cc_branch_of) */
+    int32_t fast;                /* muscle_cc_box_derive's answer (gm_derived.cc_fast): 1 = the solve
+                                    may run unchecked inside the box */
+    const gm_cc_point *bound;    /* its bounds of a point (gm_derived.cc_bound), the warm start's
+                                    box (read only if fast) */
 } muscle_cc_in;
 
 real_t muscle_cc_solve(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
                        real_t *t_sec, real_t *residual_nm);
+
+/* The same solve with every operation checked (the reference of the
+ * guarded form, tests/test_muscle.c). */
+real_t muscle_cc_solve_checked(num_status *st, const gm_ninep *fn, const muscle_cc_in *in, gm_muscle_state *ms,
+                               real_t *t_sec, real_t *residual_nm);
+
+/* The range proof of the solve's unchecked form for one muscle (model
+ * set-up): from the constants of *in (sec_k, sec_r, floor, a_lo, a_hi,
+ * a_zero, branch; the per-step inputs are not read) and the box above,
+ * bounds of every intermediate (muscle.c lists them); returns 1 if all are
+ * at most 2^28, and the bounds of a point in *bound. */
+int32_t muscle_cc_box_derive(const gm_ninep *fn, const muscle_cc_in *in, gm_cc_point *bound);
 
 /* The a-only quantities of a CC solve at a on branch sigma (+1 concentric,
  * -1 eccentric): ω(a), a T(ω(a)), their derivatives. One division. */

@@ -97,6 +97,9 @@ static inline real_t r_mul_unit(num_status *st, real_t a, real_t u) { (void)st; 
  * build, below): no check */
 static inline real_t r_add_b(num_status *st, real_t a, real_t b) { (void)st; return a + b; }
 static inline real_t r_sub_b(num_status *st, real_t a, real_t b) { (void)st; return a - b; }
+/* a b, -a where the caller has shown |a b| < 2^30 (|a| < 2^30): no check */
+static inline real_t r_mul_b(num_status *st, real_t a, real_t b) { (void)st; return a * b; }
+static inline real_t r_neg_b(num_status *st, real_t a) { (void)st; return -a; }
 static inline real_t r_div(num_status *st, real_t a, real_t b)
 {
     if (b == 0.0) {
@@ -163,6 +166,22 @@ static inline real_t r_sub_b(num_status *st, real_t a, real_t b)
     (void)st;
     return (fx_t)((uint64_t)a - (uint64_t)b);
 }
+/* a b where the caller has shown |a b| < 2^30 - 1 (say where, with the
+ * bound, at the use): fx_mul's fast path without its test, which could not
+ * fire (its h, the rounded-down integer part, lies in [-2^30, 2^30)), so
+ * the value is fx_mul's bit for bit and no flag is lost; -a for |a| < 2^30
+ * (never INT64_MIN) */
+static inline real_t r_mul_b(num_status *st, real_t a, real_t b)
+{
+    uint64_t h;
+    (void)st;
+    return fx_mul_fast_q(a, b, &h);
+}
+static inline real_t r_neg_b(num_status *st, real_t a)
+{
+    (void)st;
+    return (fx_t)(0u - (uint64_t)a);
+}
 static inline real_t r_div(num_status *st, real_t a, real_t b) { return fx_div(st, a, b); }
 static inline real_t r_sqrt(num_status *st, real_t a) { return fx_sqrt(st, a); }
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c) { fx_sincos(st, a, s, c); }
@@ -197,6 +216,25 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
 #else
 #define LM_UNROLL
 #endif
+
+/* Guarded bodies (issue 14, third pass; core/README.md "Cost of a step"):
+ * a function whose every intermediate is bounded once its inputs lie in a
+ * stated box is written ONCE as a static inline body taking a
+ * compile-time-constant `chk`; the caller tests the inputs against the box
+ * and runs the body with chk = 0 (unchecked: the _b forms above) inside
+ * it, with chk = 1 (every operation checked, the r_* forms) outside. Inside
+ * the box no checked operation could saturate or be flagged (the proof of
+ * every intermediate's bound is written at the body), so both forms give
+ * the same bits, flags and events there, in either number type; the tests
+ * plant inputs at and beyond the box's edges and compare with chk = 1. */
+#define R_ADD_K(chk, st, a, b) ((chk) ? r_add((st), (a), (b)) : r_add_b((st), (a), (b)))
+#define R_SUB_K(chk, st, a, b) ((chk) ? r_sub((st), (a), (b)) : r_sub_b((st), (a), (b)))
+#define R_MUL_K(chk, st, a, b) ((chk) ? r_mul((st), (a), (b)) : r_mul_b((st), (a), (b)))
+#define R_NEG_K(chk, st, a) ((chk) ? r_neg((st), (a)) : r_neg_b((st), (a)))
+#define R_DOT2_K(chk, st, a, b, c, d) \
+    ((chk) ? r_dot2((st), (a), (b), (c), (d)) : r_add_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
+/* |v| <= bound (bound >= 0): the box test of a guarded body's input */
+static inline int r_within(real_t v, real_t bound) { return (v <= bound) && (v >= -bound); }
 
 /* Shared helpers, written once for both number types. */
 static inline real_t r_min(real_t a, real_t b) { return (a < b) ? a : b; }

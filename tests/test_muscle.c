@@ -222,6 +222,8 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
         in0.a_zero = a_zero;
         in0.at_zero = at_zero;
         in0.branch = branch;
+        in0.fast = 0;
+        in0.bound = at_zero; /* (not read while fast = 0) */
         muscle_cc_start(&st, f, &in0, &ms);
     }
     *residual_max = 0.0;
@@ -243,6 +245,8 @@ static double drive(const gm_ninep *f, double act, double k, double r, double jo
         in.a_zero = a_zero;
         in.at_zero = at_zero;
         in.branch = branch;
+        in.fast = 0;
+        in.bound = at_zero; /* (not read while fast = 0) */
         w = r_to_double(muscle_cc_solve(&st, f, &in, &ms, &ts, &res));
         tsec = r_to_double(ts);
         if (t > 0.05 && r_to_double(res) > *residual_max) {
@@ -312,6 +316,174 @@ static void test_cc_solve(void)
     (void)f_ang;
 }
 
+/* ---- the CC solve's guarded form (issue 14, third pass) ---------------- */
+
+/* a muscle's CC solve inputs as gm_derive_consts makes them */
+typedef struct cc_setup {
+    gm_ninep f;
+    gm_cc_point at_zero[2];
+    gm_cc_branch branch[2];
+    gm_cc_point bound;
+    muscle_cc_in in;
+} cc_setup;
+
+static void cc_setup_make(cc_setup *c, const gm_ninep *f, double speed, double k, double r, double floor)
+{
+    num_status st = { 0u, 0u };
+    memset(c, 0, sizeof *c);
+    c->f = *f;
+    muscle_a_bounds(&st, &c->f, r_from_double(speed), &c->in.a_lo, &c->in.a_hi, &c->in.a_zero);
+    muscle_cc_branch_of(&st, &c->f, 1, &c->branch[0]);
+    muscle_cc_branch_of(&st, &c->f, -1, &c->branch[1]);
+    muscle_cc_point(&st, &c->f, 1, c->in.a_zero, &c->at_zero[0]);
+    muscle_cc_point(&st, &c->f, -1, c->in.a_zero, &c->at_zero[1]);
+    c->in.sec_k_nm_per_deg = r_from_double(k);
+    c->in.sec_r_nms_per_deg = r_from_double(r);
+    c->in.floor = r_from_double(floor);
+    c->in.at_zero = c->at_zero;
+    c->in.branch = c->branch;
+    c->in.bound = &c->bound;
+    c->in.fast = muscle_cc_box_derive(&c->f, &c->in, &c->bound);
+}
+
+/* a value for one box coordinate: mostly inside (the edges included),
+ * sometimes just beyond the edge or far beyond */
+static real_t box_draw(real_t box, int *outside)
+{
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    real_t v;
+    if (u < 0.25) {
+        v = (sgn > 0) ? box : -box; /* the edge */
+    } else if (u < 0.80) {
+        v = r_from_double(sgn * check_rand_uniform(0.0, r_to_double(box)));
+    } else if (u < 0.90) {
+        v = (sgn > 0) ? box + 1 : -box - 1; /* one raw step beyond (fixed: 2^-32) */
+        *outside = 1;
+    } else {
+        v = r_from_double(sgn * r_to_double(box) * check_rand_uniform(1.0, 1e5));
+        *outside = 1;
+    }
+#if defined(LM_REAL_DOUBLE)
+    if (v == box + 1 || v == -box - 1) {
+        v = (sgn > 0) ? box * (1.0 + 1e-15) : -box * (1.0 + 1e-15);
+    }
+#endif
+    return v;
+}
+
+static int same_point(const gm_cc_point *a, const gm_cc_point *b)
+{
+    return a->w_dps == b->w_dps && a->at_nm == b->at_nm && a->dat_nm == b->dat_nm && a->dw_dps == b->dw_dps;
+}
+
+/* muscle_cc_solve (guarded) against muscle_cc_solve_checked on inputs at,
+ * inside and beyond the box; returns the number that differ in any value,
+ * flag or event count, and counts the draws inside / the flagged ones */
+static long cc_box_trials(const cc_setup *c, long n, long *inside, long *flagged_out)
+{
+    long i;
+    long bad = 0;
+    for (i = 0; i < n; ++i) {
+        num_status s1 = { 0u, 0u };
+        num_status s2 = { 0u, 0u };
+        muscle_cc_in in = c->in;
+        gm_muscle_state m1;
+        gm_muscle_state m2;
+        real_t w1, w2, t1, t2, r1, r2;
+        int outside = 0;
+        memset(&m1, 0, sizeof m1);
+        in.activation = box_draw(MUSCLE_BOX_ACT, &outside);
+        in.cc_angle_deg = box_draw(MUSCLE_BOX_ANGLE_DEG, &outside);
+        in.sec_angle_deg = box_draw(MUSCLE_BOX_ANGLE_DEG, &outside);
+        in.sec_rate_joint_dps = box_draw(MUSCLE_BOX_RATE_DPS, &outside);
+        m1.branch = (check_rand64() & 1u) ? 1 : -1;
+        m1.a_prev = r_from_double(check_rand_uniform(r_to_double(c->in.a_lo) - 0.05, r_to_double(c->in.a_hi) + 0.05));
+        if (i & 1) {
+            /* a warm start the solve itself left: a point of its branch */
+            num_status s0 = { 0u, 0u };
+            real_t a = r_clamp(m1.a_prev, (m1.branch > 0) ? c->in.a_zero : c->in.a_lo,
+                               (m1.branch > 0) ? c->in.a_hi : c->in.a_zero);
+            muscle_cc_point(&s0, &c->f, m1.branch, a, &m1.at);
+        } else {
+            m1.at.w_dps = box_draw(c->bound.w_dps, &outside);
+            m1.at.at_nm = box_draw(c->bound.at_nm, &outside);
+            m1.at.dat_nm = box_draw(c->bound.dat_nm, &outside);
+            m1.at.dw_dps = box_draw(c->bound.dw_dps, &outside);
+        }
+        m2 = m1;
+        w1 = muscle_cc_solve(&s1, &c->f, &in, &m1, &t1, &r1);
+        w2 = muscle_cc_solve_checked(&s2, &c->f, &in, &m2, &t2, &r2);
+        bad += (w1 != w2) || (t1 != t2) || (r1 != r2) || (m1.a_prev != m2.a_prev) || (m1.branch != m2.branch) ||
+               !same_point(&m1.at, &m2.at) || (s1.flags != s2.flags) || (s1.events != s2.events);
+        *inside += !outside;
+        *flagged_out += outside && (s2.flags != 0u);
+    }
+    return bad;
+}
+
+/* every point the solve can compute lies within the derived bounds: the
+ * ends of each branch's bracket, a grid and random a in it */
+static long cc_bound_trials(const cc_setup *c, long n)
+{
+    long i;
+    long bad = 0;
+    for (i = 0; i < n; ++i) {
+        int br = (int)(i & 1);
+        real_t lo = br ? c->in.a_lo : c->in.a_zero;
+        real_t hi = br ? c->in.a_zero : c->in.a_hi;
+        real_t a;
+        num_status st = { 0u, 0u };
+        gm_cc_point p;
+        if (i < 4) {
+            a = (i < 2) ? lo : hi;
+        } else if (i < 2004) {
+            a = lo + (hi - lo) / 1000 * (real_t)((i - 4) / 2);
+        } else {
+            a = r_from_double(check_rand_uniform(r_to_double(lo), r_to_double(hi)));
+            a = r_clamp(a, lo, hi);
+        }
+        muscle_cc_point(&st, &c->f, br ? -1 : 1, a, &p);
+        bad += !r_within(p.w_dps, c->bound.w_dps) || !r_within(p.at_nm, c->bound.at_nm) ||
+               !r_within(p.dat_nm, c->bound.dat_nm) || !r_within(p.dw_dps, c->bound.dw_dps) || (st.flags != 0u);
+    }
+    return bad;
+}
+
+static void test_cc_box(void)
+{
+    gm_ninep f = knee_ext();
+    cc_setup c;
+    long inside = 0;
+    long flagged = 0;
+    long bad;
+    TEST_CASE("CC solve range proof: holds for the knee extensor (model 3 SEC), refused where it cannot hold");
+    cc_setup_make(&c, &f, 3000.0, 20.2, 0.0202, 0.1);
+    printf("  bounds: |w| %.4g, |aT| %.4g, |d(aT)/da| %.4g, |dw/da| %.4g\n", r_to_double(c.bound.w_dps),
+           r_to_double(c.bound.at_nm), r_to_double(c.bound.dat_nm), r_to_double(c.bound.dw_dps));
+    CHECK(c.in.fast == 1);
+    {
+        cc_setup c2;
+        cc_setup_make(&c2, &f, 3000.0, 1e6, 0.0202, 0.1); /* K x 4096 deg > 2^28 */
+        CHECK(c2.in.fast == 0);
+        cc_setup_make(&c2, &f, 3000.0, 20.2, 1e4, 0.1); /* R x 65536 deg/s > 2^28 */
+        CHECK(c2.in.fast == 0);
+        f.r_per_deg2 = r_from_double(-0.001); /* the angle factor is no longer at most 1 */
+        cc_setup_make(&c2, &f, 3000.0, 20.2, 0.0202, 0.1);
+        CHECK(c2.in.fast == 0);
+        f = knee_ext();
+    }
+    TEST_CASE("CC solve: every point in the brackets lies within the derived bounds (ends, grid, random)");
+    bad = cc_bound_trials(&c, 100000);
+    CHECK_MSG(bad == 0, "%ld of 100000 outside", bad);
+    TEST_CASE("CC solve guarded == all checked (value, state, flags, events), inputs at, inside, beyond the box");
+    bad = cc_box_trials(&c, 200000, &inside, &flagged);
+    printf("  %ld of 200000 draws inside the box; %ld beyond it set a flag\n", inside, flagged);
+    CHECK_MSG(bad == 0, "%ld of 200000 differ", bad);
+    CHECK(inside > 20000);
+    CHECK(flagged > 1000);
+}
+
 int main(void)
 {
     test_ramp();
@@ -320,5 +492,6 @@ int main(void)
     test_diff_activation();
     test_angle_factor();
     test_cc_solve();
+    test_cc_box();
     return test_summary("test_muscle");
 }

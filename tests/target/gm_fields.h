@@ -206,6 +206,11 @@ static const lm_field gm_model_fields[] = {
     GMF_RR(drv.inv_layer_mass[0][2], GM_NC, real_t[MAT_MAX_MASSES]),
     GMF_RA(drv.bottom_k),
     GMF_RA(drv.residual_tol_nm),
+    GMF_RR(drv.cc_bound[0].w_dps, GM_NM, gm_cc_point),
+    GMF_RR(drv.cc_bound[0].at_nm, GM_NM, gm_cc_point),
+    GMF_RR(drv.cc_bound[0].dat_nm, GM_NM, gm_cc_point),
+    GMF_RR(drv.cc_bound[0].dw_dps, GM_NM, gm_cc_point),
+    GMF_IA(drv.cc_fast),
 };
 
 #define GDF_U(m) LM_FIELD(gm_data, m, LM_F_U32)
