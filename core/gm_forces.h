@@ -13,10 +13,29 @@
 #define gm_force_limits LM_NS(gm_force_limits)
 #define gm_force_muscles LM_NS(gm_force_muscles)
 #define gm_force_contact LM_NS(gm_force_contact)
+#define gm_wobble_box_derive LM_NS(gm_wobble_box_derive)
+#define gm_force_wobble_checked LM_NS(gm_force_wobble_checked)
+
+/* The boxes of the wobbling masses' guarded bodies (gm_forces.c), per
+ * coordinate: positions (m), velocities (m/s), rates (rad/s) of the mass
+ * and its bone; each attachment's stretch (m) and its rate (m/s). Far
+ * beyond a landing's values (stretches of millimetres to centimetres), so
+ * the cost does not depend on the state. */
+#define GM_WOB_BOX_POS_M RC(1024.0)
+#define GM_WOB_BOX_VEL_MPS RC(256.0)
+#define GM_WOB_BOX_RATE RC(1024.0)
+#define GM_WOB_BOX_D_M RC(0.125)
+#define GM_WOB_BOX_DV_MPS RC(32.0)
 
 void gm_force_gravity(const gm_model *m, gm_data *d);
 /* wobbling masses: springs on bones; fills work->wob_acc/wob_alpha */
 void gm_force_wobble(const gm_model *m, gm_data *d);
+/* the same with every operation checked (the guarded form's reference,
+ * tests/test_guarded.c) */
+void gm_force_wobble_checked(const gm_model *m, gm_data *d);
+/* model set-up: 1 if the range proof of wobbling mass i's unchecked
+ * forms holds for its constants (gm_forces.c), for m->drv.wob_fast */
+int32_t gm_wobble_box_derive(const gm_model *m, int32_t i);
 /* passive range-of-motion stops at the five joints */
 void gm_force_limits(const gm_model *m, gm_data *d);
 /* the MP joint's torsional spring-damper */

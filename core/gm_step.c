@@ -72,6 +72,9 @@ static void gm_derive_consts(gm_model *m)
         k->inv_wob_mass[j] = r_div(st, R_ONE, wp->mass_kg);
         k->inv_wob_inertia[j] = r_div(st, R_ONE, wp->inertia_kgm2);
     }
+    for (j = 0; j < GM_NW; ++j) {
+        k->wob_fast[j] = gm_wobble_box_derive(m, j); /* (after the wobbling masses' constants above) */
+    }
     for (j = 0; j < GM_NC; ++j) {
         int32_t i;
         for (i = 0; i < MAT_MAX_MASSES; ++i) {

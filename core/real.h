@@ -233,6 +233,8 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
 #define R_NEG_K(chk, st, a) ((chk) ? r_neg((st), (a)) : r_neg_b((st), (a)))
 #define R_DOT2_K(chk, st, a, b, c, d) \
     ((chk) ? r_dot2((st), (a), (b), (c), (d)) : r_add_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
+#define R_CRS2_K(chk, st, a, b, c, d) \
+    ((chk) ? r_crs2((st), (a), (b), (c), (d)) : r_sub_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
 /* |v| <= bound (bound >= 0): the box test of a guarded body's input */
 static inline int r_within(real_t v, real_t bound) { return (v <= bound) && (v >= -bound); }
 

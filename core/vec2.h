@@ -66,4 +66,42 @@ static inline gm_vec v_madd_unit(num_status *st, gm_vec a, gm_vec e, real_t k)
     return v_add(st, a, v2(r_mul_unit(st, k, e.x), r_mul_unit(st, k, e.y)));
 }
 
+/* The same operations in the chk form of a guarded body (real.h: R_*_K):
+ * checked as above for chk = 1, unchecked for chk = 0 (only where the
+ * body's range proof holds). */
+static inline gm_vec v_add_k(num_status *st, gm_vec a, gm_vec b, int chk)
+{
+    return v2(R_ADD_K(chk, st, a.x, b.x), R_ADD_K(chk, st, a.y, b.y));
+}
+static inline gm_vec v_sub_k(num_status *st, gm_vec a, gm_vec b, int chk)
+{
+    return v2(R_SUB_K(chk, st, a.x, b.x), R_SUB_K(chk, st, a.y, b.y));
+}
+static inline gm_vec v_scale_k(num_status *st, gm_vec a, real_t k, int chk)
+{
+    return v2(R_MUL_K(chk, st, a.x, k), R_MUL_K(chk, st, a.y, k));
+}
+static inline gm_vec v_neg_k(num_status *st, gm_vec a, int chk) { return v2(R_NEG_K(chk, st, a.x), R_NEG_K(chk, st, a.y)); }
+static inline real_t v_cross_k(num_status *st, gm_vec a, gm_vec b, int chk)
+{
+    return R_CRS2_K(chk, st, a.x, b.y, a.y, b.x);
+}
+static inline real_t v_dot_k(num_status *st, gm_vec a, gm_vec b, int chk)
+{
+    return R_DOT2_K(chk, st, a.x, b.x, a.y, b.y);
+}
+static inline gm_vec v_rot_k(num_status *st, real_t c, real_t s, const gm_point *p, int chk)
+{
+    return v2(R_SUB_K(chk, st, r_mul_unit(st, p->u_m, c), r_mul_unit(st, p->v_m, s)),
+              R_ADD_K(chk, st, r_mul_unit(st, p->u_m, s), r_mul_unit(st, p->v_m, c)));
+}
+static inline gm_vec v_madd_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k, int chk)
+{
+    return v2(R_SUB_K(chk, st, a.x, R_MUL_K(chk, st, w.y, k)), R_ADD_K(chk, st, a.y, R_MUL_K(chk, st, w.x, k)));
+}
+static inline gm_vec v_msub_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k, int chk)
+{
+    return v2(R_ADD_K(chk, st, a.x, R_MUL_K(chk, st, w.y, k)), R_SUB_K(chk, st, a.y, R_MUL_K(chk, st, w.x, k)));
+}
+
 #endif

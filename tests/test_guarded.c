@@ -1,0 +1,142 @@
+/*
+ * test_guarded.c — the guarded bodies of the step (issue 14, third pass;
+ * core/README.md "Cost of a step"): each runs unchecked inside a box of its
+ * inputs where a range proof holds, checked outside it. Here the guarded
+ * force functions are compared, on states planted at, inside and beyond
+ * their boxes, with the same functions run with every operation checked:
+ * the whole gm_data (values, status flags, event count) must be equal.
+ * Fixed-point build (the product).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "core/gm.h"
+#include "core/gm_forces.h"
+#include "core/vec2.h"
+#include "host/model/gm_build.h"
+#include "host/model/gm_load.h"
+#include "host/model/touchdown.h"
+#include "check.h"
+
+static gm_model model;
+
+/* the gymnast model 3 of a trial after n steps of its landing */
+static void landing_state(const char *trial, int steps, gm_data *d)
+{
+    gm_spec spec;
+    gm_trial_refs refs;
+    int i;
+    CHECK(gm_load(NULL, trial, 3, &spec, &refs) == 0);
+    gm_touchdown_d(&spec);
+    gm_build_q(&spec, &model);
+    gm_init(&model, d);
+    for (i = 0; i < steps; ++i) {
+        gm_step(&model, d);
+    }
+}
+
+/* a perturbation: mostly small, sometimes at or beyond an edge */
+static double draw(double small, double edge, int *far)
+{
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < 0.6) {
+        return sgn * check_rand_uniform(0.0, small);
+    }
+    if (u < 0.8) {
+        return sgn * edge * check_rand_uniform(0.9, 1.1);
+    }
+    if (u < 0.9) {
+        return sgn * edge;
+    }
+    *far = 1;
+    return sgn * edge * check_rand_uniform(1.0, 1e4);
+}
+
+/* wobbling mass i's end-0 stretch in the state d (the checked geometry, as
+ * gm_forces.c computes it) */
+static gm_vec stretch0(const gm_data *d, int32_t i, gm_vec *p_b, gm_vec *arm_w)
+{
+    num_status st = { 0u, 0u };
+    const gm_wobble_params *wp = &model.wob[i];
+    int32_t b = wp->bone;
+    real_t c;
+    real_t s;
+    r_sincos(&st, d->wob_pos[i][2], &s, &c);
+    *arm_w = v_rot(&st, c, s, &model.drv.wob_off[i][0]);
+    *p_b = v_add(&st, d->work.origin[b], v_rot(&st, d->work.cs[b], d->work.sn[b], &wp->end[0]));
+    return v_sub(&st, v_add(&st, v2(d->wob_pos[i][0], d->wob_pos[i][1]), *arm_w), *p_b);
+}
+
+static void test_wobble(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long edge = 0;
+    int32_t i;
+    TEST_CASE("wobbling masses: the range proof holds for the gymnast's three (model 3)");
+    landing_state("back-somersault", 40, &base);
+    for (i = 0; i < GM_NW; ++i) {
+        CHECK(model.drv.wob_fast[i] == 1);
+    }
+    TEST_CASE("wobbling masses guarded == all checked (all of gm_data, flags, events), at/in/beyond the boxes");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t b;
+        gm_vec p_b;
+        gm_vec arm_w;
+        gm_vec delta;
+        i = (int32_t)(check_rand64() % GM_NW);
+        b = model.wob[i].bone;
+        d1 = base;
+        d1.stage = (int32_t)(check_rand64() % 4u);
+        /* the stretch of end 0 planted: pos = p_b - arm_w + target */
+        delta = stretch0(&d1, i, &p_b, &arm_w);
+        (void)delta;
+        {
+            double tx = draw(0.02, 0.125, &far);
+            double ty = draw(0.02, 0.125, &far);
+            d1.wob_pos[i][0] = p_b.x - arm_w.x + r_from_double(tx);
+            d1.wob_pos[i][1] = p_b.y - arm_w.y + r_from_double(ty);
+            edge += (fabs(tx) == 0.125) || (fabs(ty) == 0.125);
+        }
+        d1.wob_vel[i][0] = d1.work.origin_vel[b].x + r_from_double(draw(2.0, 32.0, &far));
+        d1.wob_vel[i][1] = d1.work.origin_vel[b].y + r_from_double(draw(2.0, 32.0, &far));
+        d1.wob_vel[i][2] = d1.qd[2 + b] + r_from_double(draw(5.0, 1024.0, &far));
+        if ((n % 7) == 0) {
+            /* the geometry box's edges: the bone (and the mass with it) far away */
+            real_t sx = r_from_double(draw(1.0, 1024.0, &far));
+            d1.work.origin[b].x += sx;
+            d1.wob_pos[i][0] += sx;
+        }
+        if ((n % 11) == 0) {
+            d1.work.origin_vel[b].y = r_from_double(draw(1.0, 256.0, &far));
+            d1.qd[2 + b] = r_from_double(draw(1.0, 1024.0, &far));
+        }
+        d2 = d1;
+        gm_force_wobble(&model, &d1);
+        gm_force_wobble_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.flags != base.num.flags) || (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+    }
+    printf("  100000 states: %ld with a planted stretch at the edge, %ld flagged by the checked form, %ld "
+           "near the landing's own values\n",
+           edge, flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK(edge > 1000);
+}
+
+int main(void)
+{
+    test_wobble();
+    return test_summary("test_guarded");
+}
