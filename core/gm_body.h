@@ -31,10 +31,29 @@
 #define gm_com_accelerations LM_NS(gm_com_accelerations)
 #define gm_joint_angle_deg LM_NS(gm_joint_angle_deg)
 #define gm_joint_rate_dps LM_NS(gm_joint_rate_dps)
+#define gm_kinematics_checked LM_NS(gm_kinematics_checked)
+#define gm_mass_matrix_checked LM_NS(gm_mass_matrix_checked)
+#define gm_body_box_derive LM_NS(gm_body_box_derive)
+
+/* The box of the state inside which gm_kinematics and gm_mass_matrix run
+ * unchecked (gm_body.c), per coordinate: base position (m) and velocity
+ * (m/s), body angles (rad) and rates (rad/s). Far beyond a landing's values
+ * (rates below 50 rad/s), so the cost does not depend on the state. */
+#define GM_BODY_BOX_POS_M RC(1024.0)
+#define GM_BODY_BOX_VEL_MPS RC(256.0)
+#define GM_BODY_BOX_ANGLE RC(1024.0)
+#define GM_BODY_BOX_RATE RC(512.0)
 
 /* Fill work->cs/sn/origin/origin_vel/to_distal/to_com/first_moment and
  * the joint angles and rates (work->joint_deg/joint_dps) from d->q, d->qd. */
 void gm_kinematics(const gm_model *m, gm_data *d);
+
+/* The same with every operation checked (the guarded forms' references,
+ * tests/test_guarded.c), and the range proof (model set-up: 1 if it holds,
+ * for m->drv.body_fast). */
+void gm_kinematics_checked(const gm_model *m, gm_data *d);
+void gm_mass_matrix_checked(const gm_model *m, gm_data *d);
+int32_t gm_body_box_derive(const gm_model *m);
 
 /* World position, velocity and the body-frame-to-world vector (origin ->
  * point) of a point fixed in body k. Needs gm_kinematics first. */
@@ -71,15 +90,24 @@ static inline void gm_apply_joint_torque(num_status *st, gm_data *d, const gm_jo
 void gm_com_accelerations(const gm_model *m, gm_data *d);
 
 /* Joint angle (deg) and rate (deg/s) in the thesis's conventions. */
+/* (chk as a guarded body's, real.h: 1 checked, 0 only inside gm_body.c's box) */
+static inline real_t gm_joint_angle_deg_k(num_status *st, const gm_data *d, const gm_joint_params *j, int chk)
+{
+    real_t rel = R_MUL_K(chk, st, R_SUB_K(chk, st, d->q[2 + j->child], d->q[2 + j->parent]), GM_BODY_RAD_TO_DEG);
+    return (j->sign < 0) ? R_SUB_K(chk, st, j->offset_deg, rel) : R_ADD_K(chk, st, j->offset_deg, rel);
+}
+static inline real_t gm_joint_rate_dps_k(num_status *st, const gm_data *d, const gm_joint_params *j, int chk)
+{
+    real_t rel = R_MUL_K(chk, st, R_SUB_K(chk, st, d->qd[2 + j->child], d->qd[2 + j->parent]), GM_BODY_RAD_TO_DEG);
+    return (j->sign < 0) ? R_NEG_K(chk, st, rel) : rel;
+}
 static inline real_t gm_joint_angle_deg(num_status *st, const gm_data *d, const gm_joint_params *j)
 {
-    real_t rel = r_mul(st, r_sub(st, d->q[2 + j->child], d->q[2 + j->parent]), GM_BODY_RAD_TO_DEG);
-    return (j->sign < 0) ? r_sub(st, j->offset_deg, rel) : r_add(st, j->offset_deg, rel);
+    return gm_joint_angle_deg_k(st, d, j, 1);
 }
 static inline real_t gm_joint_rate_dps(num_status *st, const gm_data *d, const gm_joint_params *j)
 {
-    real_t rel = r_mul(st, r_sub(st, d->qd[2 + j->child], d->qd[2 + j->parent]), GM_BODY_RAD_TO_DEG);
-    return (j->sign < 0) ? r_neg(st, rel) : rel;
+    return gm_joint_rate_dps_k(st, d, j, 1);
 }
 
 #endif

@@ -181,6 +181,7 @@ typedef struct gm_derived {
     int32_t cc_fast[GM_NM];            /* 1: the solve's range proof holds (it runs unchecked inside
                                           its box, muscle.c); 0: always checked */
     int32_t wob_fast[GM_NW];           /* 1: wobbling mass i's range proof holds (gm_forces.c) */
+    int32_t body_fast;                 /* 1: kinematics' and mass matrix's range proof holds (gm_body.c) */
 } gm_derived;
 
 typedef struct gm_model {

@@ -75,6 +75,7 @@ static void gm_derive_consts(gm_model *m)
     for (j = 0; j < GM_NW; ++j) {
         k->wob_fast[j] = gm_wobble_box_derive(m, j); /* (after the wobbling masses' constants above) */
     }
+    k->body_fast = gm_body_box_derive(m); /* (after first_moment_body, mass_diag above) */
     for (j = 0; j < GM_NC; ++j) {
         int32_t i;
         for (i = 0; i < MAT_MAX_MASSES; ++i) {

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "core/gm.h"
+#include "core/gm_body.h"
 #include "core/gm_forces.h"
 #include "core/vec2.h"
 #include "host/model/gm_build.h"
@@ -77,6 +78,7 @@ static void test_wobble(void)
     long quiet = 0;
     long flagged = 0;
     long edge = 0;
+    long near_flagged = 0;
     int32_t i;
     TEST_CASE("wobbling masses: the range proof holds for the gymnast's three (model 3)");
     landing_state("back-somersault", 40, &base);
@@ -125,6 +127,7 @@ static void test_wobble(void)
         bad += memcmp(&d1, &d2, sizeof d1) != 0;
         flagged += (d2.num.flags != base.num.flags) || (d2.num.events != base.num.events);
         quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
     }
     printf("  100000 states: %ld with a planted stretch at the edge, %ld flagged by the checked form, %ld "
            "near the landing's own values\n",
@@ -133,10 +136,79 @@ static void test_wobble(void)
     CHECK(flagged > 1000);
     CHECK(quiet > 20000);
     CHECK(edge > 1000);
+    /* the bounds' margin: nothing at or near the box edges saturates */
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
+/* one state coordinate: mostly the landing's own, sometimes at, near or far
+ * beyond the box edge */
+static real_t coord(real_t own, double box, int *far)
+{
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < 0.5) {
+        return own;
+    }
+    if (u < 0.7) {
+        return r_from_double(sgn * check_rand_uniform(0.0, box));
+    }
+    if (u < 0.85) {
+        return r_from_double(sgn * box); /* the edge */
+    }
+    if (u < 0.93) {
+        return r_from_double(sgn * box) + ((sgn > 0) ? 1 : -1); /* one raw step beyond */
+    }
+    *far = 1;
+    return r_from_double(sgn * box * check_rand_uniform(1.0, 1e4));
+}
+
+static void test_body(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    TEST_CASE("kinematics and mass matrix: the range proof holds for the gymnast (model 3)");
+    landing_state("tsukahara", 60, &base);
+    CHECK(model.drv.body_fast == 1);
+    TEST_CASE("kinematics, mass matrix guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t k;
+        d1 = base;
+        d1.q[0] = coord(d1.q[0], 1024.0, &far);
+        d1.q[1] = coord(d1.q[1], 1024.0, &far);
+        d1.qd[0] = coord(d1.qd[0], 256.0, &far);
+        d1.qd[1] = coord(d1.qd[1], 256.0, &far);
+        for (k = 0; k < GM_NB; ++k) {
+            d1.q[2 + k] = coord(d1.q[2 + k], 1024.0, &far);
+            d1.qd[2 + k] = coord(d1.qd[2 + k], 512.0, &far);
+        }
+        d2 = d1;
+        gm_kinematics(&model, &d1);
+        gm_kinematics_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        gm_mass_matrix(&model, &d1);
+        gm_mass_matrix_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  100000 states: %ld flagged by the checked forms, %ld within 1 raw step of the box\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 200000 calls differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
 }
 
 int main(void)
 {
     test_wobble();
+    test_body();
     return test_summary("test_guarded");
 }

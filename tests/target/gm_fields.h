@@ -212,6 +212,7 @@ static const lm_field gm_model_fields[] = {
     GMF_RR(drv.cc_bound[0].dw_dps, GM_NM, gm_cc_point),
     GMF_IA(drv.cc_fast),
     GMF_IA(drv.wob_fast),
+    GMF_I(drv.body_fast),
 };
 
 #define GDF_U(m) LM_FIELD(gm_data, m, LM_F_U32)
