@@ -15,6 +15,8 @@
 #define gm_force_contact LM_NS(gm_force_contact)
 #define gm_wobble_box_derive LM_NS(gm_wobble_box_derive)
 #define gm_force_wobble_checked LM_NS(gm_force_wobble_checked)
+#define gm_force_contact_checked LM_NS(gm_force_contact_checked)
+#define gm_contact_box_derive LM_NS(gm_contact_box_derive)
 
 /* The boxes of the wobbling masses' guarded bodies (gm_forces.c), per
  * coordinate: positions (m), velocities (m/s), rates (rad/s) of the mass
@@ -26,6 +28,17 @@
 #define GM_WOB_BOX_RATE RC(1024.0)
 #define GM_WOB_BOX_D_M RC(0.125)
 #define GM_WOB_BOX_DV_MPS RC(32.0)
+/* The contact's force box (gm_forces.c), per coordinate: the point's
+ * height (m) and velocity (m/s), its column's layer displacements (m) and
+ * velocities (m/s), its horizontal stretch from the anchor (m); the
+ * geometry box is the gymnast's (gm_body.h). A landing's values: heights
+ * within ±0.2 m of the surface, speeds below 8 m/s, layers within the mat's
+ * 0.2 m, stretches of centimetres. */
+#define GM_CONTACT_BOX_Y_M RC(1.0)
+#define GM_CONTACT_BOX_V_MPS RC(16.0)
+#define GM_CONTACT_BOX_U_M RC(0.5)
+#define GM_CONTACT_BOX_UV_MPS RC(32.0)
+#define GM_CONTACT_BOX_X_M RC(1.0)
 
 void gm_force_gravity(const gm_model *m, gm_data *d);
 /* wobbling masses: springs on bones; fills work->wob_acc/wob_alpha */
@@ -33,6 +46,10 @@ void gm_force_wobble(const gm_model *m, gm_data *d);
 /* the same with every operation checked (the guarded form's reference,
  * tests/test_guarded.c) */
 void gm_force_wobble_checked(const gm_model *m, gm_data *d);
+void gm_force_contact_checked(const gm_model *m, gm_data *d);
+/* model set-up: 1 if the range proof of contact point c's unchecked forms
+ * holds for the model's constants (gm_forces.c), for m->drv.contact_fast */
+int32_t gm_contact_box_derive(const gm_model *m, int32_t c);
 /* model set-up: 1 if the range proof of wobbling mass i's unchecked
  * forms holds for its constants (gm_forces.c), for m->drv.wob_fast */
 int32_t gm_wobble_box_derive(const gm_model *m, int32_t i);

@@ -72,10 +72,6 @@ static void gm_derive_consts(gm_model *m)
         k->inv_wob_mass[j] = r_div(st, R_ONE, wp->mass_kg);
         k->inv_wob_inertia[j] = r_div(st, R_ONE, wp->inertia_kgm2);
     }
-    for (j = 0; j < GM_NW; ++j) {
-        k->wob_fast[j] = gm_wobble_box_derive(m, j); /* (after the wobbling masses' constants above) */
-    }
-    k->body_fast = gm_body_box_derive(m); /* (after first_moment_body, mass_diag above) */
     for (j = 0; j < GM_NC; ++j) {
         int32_t i;
         for (i = 0; i < MAT_MAX_MASSES; ++i) {
@@ -83,6 +79,15 @@ static void gm_derive_consts(gm_model *m)
                 (i < m->mat_col[j].n_springs - 1) ? r_div(st, R_ONE, m->mat_col[j].layer_mass_kg[i]) : R_ZERO;
         }
         k->bottom_k[j] = r_mul(st, m->bottom_n_per_m, m->contact[j].vert_share);
+    }
+    /* the guarded bodies' range proofs (gm_forces.c, gm_body.c), from the
+     * constants above */
+    for (j = 0; j < GM_NW; ++j) {
+        k->wob_fast[j] = gm_wobble_box_derive(m, j);
+    }
+    k->body_fast = gm_body_box_derive(m);
+    for (j = 0; j < GM_NC; ++j) {
+        k->contact_fast[j] = gm_contact_box_derive(m, j);
     }
 }
 

@@ -77,24 +77,7 @@ void mat_vert_rest_state(num_status *st, const mat_vert *m, real_t gravity_mps2,
 
 real_t mat_horiz_force(num_status *st, const mat_horiz *h, real_t x_m, real_t v_mps)
 {
-    real_t ax = r_abs(st, x_m);
-    real_t damping = r_mul(st, h->damping_ns_per_m2, r_mul(st, v_mps, ax));
-    real_t elastic;
-    if (h->law == MAT_HLAW_POLY) {
-        /* k1 x|x| + k2 x^3 + k3 x^3|x| = x|x| (k1 + k2|x| + k3 x^2), in Horner
-         * form with the large coefficients multiplied first: the terms stay
-         * far above the Q32.32 resolution (x^4 itself would be ~1e-7). */
-        real_t p = r_add(st, r_mul(st, r_add(st, r_mul(st, h->k3, ax), h->k2), ax), h->k1);
-        elastic = r_mul(st, r_mul(st, p, x_m), ax);
-    } else if (h->law == MAT_HLAW_LINEAR) {
-        elastic = r_mul(st, h->k1, x_m);
-    } else if (h->law == MAT_HLAW_LINEAR_CUBIC) {
-        /* k1 x + k2 x^3, the large k2 multiplied first (k2 x ~ 1e6 at most) */
-        elastic = r_dot2(st, h->k1, x_m, r_mul(st, r_mul(st, h->k2, x_m), x_m), x_m);
-    } else {
-        return R_ZERO;
-    }
-    return r_neg(st, r_add(st, elastic, damping));
+    return mat_horiz_force_k(st, h, x_m, v_mps, 1); /* (mat.h) */
 }
 
 real_t mat_horiz_energy(num_status *st, const mat_horiz *h, real_t x_m)

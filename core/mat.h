@@ -83,16 +83,46 @@ typedef struct mat_horiz {
 /* Force of one compression-only spring-damper at compression z (m, > 0
  * compressed) and compression rate zdot (m/s). Always >= 0. */
 /* (inline: called per layer and stage from gm_forces.c, issue 14) */
-static inline real_t mat_spring_force(num_status *st, const mat_spring *s, real_t z_m, real_t zdot_mps)
+/* (chk as a guarded body's, real.h: 1 checked; 0 only inside the contact's
+ * box, gm_forces.c) */
+static inline real_t mat_spring_force_k(num_status *st, const mat_spring *s, real_t z_m, real_t zdot_mps, int chk)
 {
     /* Both laws are evaluated every call (cheap) and the one in use is
      * selected, so the cost does not depend on the data. */
-    real_t elastic = r_mul(st, s->stiffness_n_per_m, z_m);
-    real_t rate = (s->law == MAT_LAW_KELVIN_VOIGT) ? zdot_mps : r_mul(st, z_m, zdot_mps);
-    real_t f = r_add(st, elastic, r_mul(st, s->damping, rate));
+    real_t elastic = R_MUL_K(chk, st, s->stiffness_n_per_m, z_m);
+    real_t rate = (s->law == MAT_LAW_KELVIN_VOIGT) ? zdot_mps : R_MUL_K(chk, st, z_m, zdot_mps);
+    real_t f = R_ADD_K(chk, st, elastic, R_MUL_K(chk, st, s->damping, rate));
     /* compression only: no force out of contact, never a pull */
     real_t in_contact = (z_m > R_ZERO) ? f : R_ZERO;
     return r_max(in_contact, R_ZERO);
+}
+
+static inline real_t mat_spring_force(num_status *st, const mat_spring *s, real_t z_m, real_t zdot_mps)
+{
+    return mat_spring_force_k(st, s, z_m, zdot_mps, 1);
+}
+
+/* mat_horiz_force (below) in the chk form */
+static inline real_t mat_horiz_force_k(num_status *st, const mat_horiz *h, real_t x_m, real_t v_mps, int chk)
+{
+    real_t ax = (x_m < R_ZERO) ? R_NEG_K(chk, st, x_m) : x_m;
+    real_t damping = R_MUL_K(chk, st, h->damping_ns_per_m2, R_MUL_K(chk, st, v_mps, ax));
+    real_t elastic;
+    if (h->law == MAT_HLAW_POLY) {
+        /* k1 x|x| + k2 x^3 + k3 x^3|x| = x|x| (k1 + k2|x| + k3 x^2), in Horner
+         * form with the large coefficients multiplied first: the terms stay
+         * far above the Q32.32 resolution (x^4 itself would be ~1e-7). */
+        real_t p = R_ADD_K(chk, st, R_MUL_K(chk, st, R_ADD_K(chk, st, R_MUL_K(chk, st, h->k3, ax), h->k2), ax), h->k1);
+        elastic = R_MUL_K(chk, st, R_MUL_K(chk, st, p, x_m), ax);
+    } else if (h->law == MAT_HLAW_LINEAR) {
+        elastic = R_MUL_K(chk, st, h->k1, x_m);
+    } else if (h->law == MAT_HLAW_LINEAR_CUBIC) {
+        /* k1 x + k2 x^3, the large k2 multiplied first (k2 x ~ 1e6 at most) */
+        elastic = R_DOT2_K(chk, st, h->k1, x_m, R_MUL_K(chk, st, R_MUL_K(chk, st, h->k2, x_m), x_m), x_m);
+    } else {
+        return R_ZERO;
+    }
+    return R_NEG_K(chk, st, R_ADD_K(chk, st, elastic, damping));
 }
 
 /* Forces (N, >= 0) in every spring of the chain, given the displacement and

@@ -52,7 +52,7 @@ static double draw(double small, double edge, int *far)
         return sgn * edge;
     }
     *far = 1;
-    return sgn * edge * check_rand_uniform(1.0, 1e4);
+    return sgn * edge * check_rand_uniform(1.0, 1e6);
 }
 
 /* wobbling mass i's end-0 stretch in the state d (the checked geometry, as
@@ -206,9 +206,81 @@ static void test_body(void)
     CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
 }
 
+static void test_contact(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    long touching = 0;
+    int32_t c;
+    TEST_CASE("contact: the range proof holds for the gymnast's three contact points (model 3)");
+    landing_state("handspring", 40, &base);
+    for (c = 0; c < GM_NC; ++c) {
+        CHECK(model.drv.contact_fast[c] == 1);
+    }
+    TEST_CASE("contact guarded == all checked (all of gm_data, flags, events), at/in/beyond the boxes");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        num_status s0 = { 0u, 0u };
+        int far = 0;
+        int32_t b;
+        int32_t i;
+        gm_vec arm;
+        c = (int32_t)(check_rand64() % GM_NC);
+        b = model.contact[c].body;
+        d1 = base;
+        d1.stage = (int32_t)(check_rand64() % 4u);
+        d1.in_contact[c] = (int32_t)(check_rand64() & 1u);
+        arm = v_rot(&s0, d1.work.cs[b], d1.work.sn[b], &model.contact[c].at);
+        /* the point's height, velocity, stretch planted through its body's origin */
+        d1.work.origin[b].y = r_from_double(draw(0.05, 1.0, &far)) - arm.y;
+        d1.work.origin_vel[b].x = coord(d1.work.origin_vel[b].x, 16.0, &far);
+        d1.work.origin_vel[b].y = coord(d1.work.origin_vel[b].y, 16.0, &far);
+        d1.qd[2 + b] = coord(d1.qd[2 + b], 512.0, &far);
+        if ((n % 5) == 0) {
+            d1.work.origin[b].x = coord(d1.work.origin[b].x, 1024.0, &far);
+        }
+        /* every point of the body (heel and MP share the foot) keeps its
+         * stretch from the anchor in or near the box */
+        for (i = 0; i < GM_NC; ++i) {
+            if (model.contact[i].body == b) {
+                gm_vec arm_i = v_rot(&s0, d1.work.cs[b], d1.work.sn[b], &model.contact[i].at);
+                d1.anchor_x_m[i] = d1.work.origin[b].x + arm_i.x - r_from_double(draw(0.02, 1.0, &far));
+            }
+        }
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            d1.mat[c].disp_m[i] = coord(d1.mat[c].disp_m[i], 0.5, &far);
+            d1.mat[c].vel_mps[i] = coord(d1.mat[c].vel_mps[i], 32.0, &far);
+        }
+        d2 = d1;
+        gm_force_contact(&model, &d1);
+        gm_force_contact_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        touching += d2.in_contact[c];
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        /* (the stage-0 slip ratio's division stays checked in both forms and
+         * may overflow on these planted states: a point not in contact whose
+         * column is compressed; not a bound of the proof) */
+        near_flagged += !far && (((d2.num.flags ^ base.num.flags) & (FX_F_ADD_OVF | FX_F_MUL_OVF)) != 0u);
+    }
+    printf("  100000 states: %ld touching, %ld flagged by the checked form, %ld within 1 raw step of the boxes\n",
+           touching, flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK(touching > 20000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges saturated an add or multiply", near_flagged);
+}
+
 int main(void)
 {
     test_wobble();
     test_body();
+    test_contact();
     return test_summary("test_guarded");
 }
