@@ -17,6 +17,8 @@
 #define gm_force_wobble_checked LM_NS(gm_force_wobble_checked)
 #define gm_force_contact_checked LM_NS(gm_force_contact_checked)
 #define gm_contact_box_derive LM_NS(gm_contact_box_derive)
+#define gm_force_limits_checked LM_NS(gm_force_limits_checked)
+#define gm_limits_box_derive LM_NS(gm_limits_box_derive)
 
 /* The boxes of the wobbling masses' guarded bodies (gm_forces.c), per
  * coordinate: positions (m), velocities (m/s), rates (rad/s) of the mass
@@ -39,6 +41,10 @@
 #define GM_CONTACT_BOX_U_M RC(0.5)
 #define GM_CONTACT_BOX_UV_MPS RC(32.0)
 #define GM_CONTACT_BOX_X_M RC(1.0)
+/* The joint range stops' box (gm_forces.c): a joint's angle (°) and rate
+ * (°/s); a landing's: angles within 0..360°, rates below 3000 °/s. */
+#define GM_LIMIT_BOX_DEG RC(4096.0)
+#define GM_LIMIT_BOX_DPS RC(16384.0)
 
 void gm_force_gravity(const gm_model *m, gm_data *d);
 /* wobbling masses: springs on bones; fills work->wob_acc/wob_alpha */
@@ -47,6 +53,10 @@ void gm_force_wobble(const gm_model *m, gm_data *d);
  * tests/test_guarded.c) */
 void gm_force_wobble_checked(const gm_model *m, gm_data *d);
 void gm_force_contact_checked(const gm_model *m, gm_data *d);
+void gm_force_limits_checked(const gm_model *m, gm_data *d);
+/* model set-up: 1 if the range proof of the joint stops' unchecked form
+ * holds (gm_forces.c), for m->drv.limits_fast */
+int32_t gm_limits_box_derive(const gm_model *m);
 /* model set-up: 1 if the range proof of contact point c's unchecked forms
  * holds for the model's constants (gm_forces.c), for m->drv.contact_fast */
 int32_t gm_contact_box_derive(const gm_model *m, int32_t c);

@@ -89,6 +89,7 @@ static void gm_derive_consts(gm_model *m)
     for (j = 0; j < GM_NC; ++j) {
         k->contact_fast[j] = gm_contact_box_derive(m, j);
     }
+    k->limits_fast = gm_limits_box_derive(m);
 }
 
 void gm_model_derive(gm_model *m)

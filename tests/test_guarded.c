@@ -277,10 +277,48 @@ static void test_contact(void)
     CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges saturated an add or multiply", near_flagged);
 }
 
+static void test_limits(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    TEST_CASE("joint stops: the range proof holds for the gymnast (model 3)");
+    landing_state("front-somersault", 60, &base);
+    CHECK(model.drv.limits_fast == 1);
+    TEST_CASE("joint stops guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t j;
+        d1 = base;
+        for (j = 0; j <= GM_NJ; ++j) {
+            d1.work.joint_deg[j] = coord(d1.work.joint_deg[j], 4096.0, &far);
+            d1.work.joint_dps[j] = coord(d1.work.joint_dps[j], 16384.0, &far);
+        }
+        d2 = d1;
+        gm_force_limits(&model, &d1);
+        gm_force_limits_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  100000 states: %ld flagged by the checked form, %ld within 1 raw step of the box\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
 int main(void)
 {
     test_wobble();
     test_body();
     test_contact();
+    test_limits();
     return test_summary("test_guarded");
 }
