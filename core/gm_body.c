@@ -220,6 +220,16 @@ int32_t gm_body_box_derive(const gm_model *m)
     body_keep(&worst, r_mul(st, r_mul(st, nb, s), bw2));
     body_keep(&worst, r_mul(st, r_mul_i(st, r_mul(st, l, s), 2), bw2));
     body_keep(&worst, r_mul(st, r_mul(st, nb, r_mul_i(st, r_mul(st, l, s), 2)), bw2));
+    /* the CoM accelerations (above gm_com_accelerations) */
+    body_keep(&worst, r_mul(st, l, GM_BODY_BOX_ALPHA));
+    body_keep(&worst, r_mul(st, c, GM_BODY_BOX_ALPHA));
+    body_keep(&worst, r_add(st, GM_BODY_BOX_ACC_MPS2, r_mul(st, r_mul(st, nb, l), GM_BODY_BOX_ALPHA)));
+    body_keep(&worst, r_mul(st, l, bw2));
+    body_keep(&worst, r_mul(st, c, bw2));
+    body_keep(&worst, r_mul(st, r_mul(st, nb, l), bw2));
+    body_keep(&worst, r_add(st, r_mul(st, r_mul(st, nb, l), bw2), r_mul(st, c, bw2)));
+    body_keep(&worst, r_add(st, r_add(st, GM_BODY_BOX_ACC_MPS2, r_mul(st, r_add(st, r_mul(st, nb, l), c), GM_BODY_BOX_ALPHA)),
+                        r_add(st, r_mul(st, r_mul(st, nb, l), bw2), r_mul(st, c, bw2))));
     return ((scratch.flags == 0u) && (worst <= RC(268435456.0))) ? 1 : 0;
 }
 
@@ -238,7 +248,16 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
 }
 
 
-void gm_com_accelerations(const gm_model *m, gm_data *d)
+/* CoM accelerations: a guarded body too (issue 14, third pass), unchecked
+ * when body_fast and the rates and accelerations lie in the box
+ * |φ̇k| <= GM_BODY_BOX_RATE (BW), |ẍ|, |ÿ| <= GM_BODY_BOX_ACC_MPS2 (BA0),
+ * |φ̈k| <= GM_BODY_BOX_ALPHA (BAA); to_distal and to_com are rotations of
+ * model constants, at most L and C whichever form computed them. Bounds:
+ * φ̇² <= BW²; origin_acc (a chain of at most NB perp products <= L BAA) <=
+ * BA0 + NB L BAA; origin_bias <= NB L BW² (its terms -φ̇² D <= L BW²);
+ * com_bias <= NB L BW² + C BW²; com_acc <= BA0 + (NB L + C) BAA + NB L BW²
+ * + C BW² (gm_body_box_derive checks them). */
+BODY_INLINE void com_accelerations_k(const gm_model *m, gm_data *d, int chk)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
@@ -246,7 +265,7 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
     real_t rate2[GM_NB]; /* φ̇k², once per body (each is its own and its children's) */
     int32_t k;
     for (k = 0; k < GM_NB; ++k) {
-        rate2[k] = r_mul(st, d->qd[2 + k], d->qd[2 + k]);
+        rate2[k] = R_MUL_K(chk, st, d->qd[2 + k], d->qd[2 + k]);
     }
     for (k = 0; k < GM_NB; ++k) {
         int32_t p = m->parent[k];
@@ -254,20 +273,43 @@ void gm_com_accelerations(const gm_model *m, gm_data *d)
             origin_acc[k] = v2(d->qdd[0], d->qdd[1]);
             w->origin_bias[k] = v2(R_ZERO, R_ZERO);
         } else {
-            origin_acc[k] = v_madd_perp(st, origin_acc[p], w->to_distal[p], d->qdd[2 + p]);
+            origin_acc[k] = v_madd_perp_k(st, origin_acc[p], w->to_distal[p], d->qdd[2 + p], chk);
             /* centripetal term of the parent's rotation: -phidot_p^2 (origin->distal) */
-            w->origin_bias[k] = v_madd(st, w->origin_bias[p], w->to_distal[p], r_neg(st, rate2[p]));
+            w->origin_bias[k] = v_add_k(st, w->origin_bias[p],
+                                        v_scale_k(st, w->to_distal[p], R_NEG_K(chk, st, rate2[p]), chk), chk);
         }
         /* the CoM accelerations are the outputs' only (forces_from_below and
          * mid_bone_moment, gm_outputs.c): the shank and the bodies above it;
          * the toes' and the foot's are not needed (set to 0) */
         if ((k != GM_TOES) && (k != GM_FOOT)) {
-            w->com_bias[k] = v_madd(st, w->origin_bias[k], w->to_com[k], r_neg(st, rate2[k]));
+            w->com_bias[k] = v_add_k(st, w->origin_bias[k],
+                                     v_scale_k(st, w->to_com[k], R_NEG_K(chk, st, rate2[k]), chk), chk);
             /* linear part in qdd plus the velocity-product part (com_bias) */
-            w->com_acc[k] = v_add(st, v_madd_perp(st, origin_acc[k], w->to_com[k], d->qdd[2 + k]), w->com_bias[k]);
+            w->com_acc[k] =
+                v_add_k(st, v_madd_perp_k(st, origin_acc[k], w->to_com[k], d->qdd[2 + k], chk), w->com_bias[k], chk);
         } else {
             w->com_bias[k] = v2(R_ZERO, R_ZERO);
             w->com_acc[k] = v2(R_ZERO, R_ZERO);
         }
     }
+}
+
+void gm_com_accelerations(const gm_model *m, gm_data *d)
+{
+    int ok = m->drv.body_fast && r_within(d->qdd[0], GM_BODY_BOX_ACC_MPS2) && r_within(d->qdd[1], GM_BODY_BOX_ACC_MPS2);
+    int32_t k;
+    LM_UNROLL
+    for (k = 0; k < GM_NB; ++k) {
+        ok = ok && r_within(d->qd[2 + k], GM_BODY_BOX_RATE) && r_within(d->qdd[2 + k], GM_BODY_BOX_ALPHA);
+    }
+    if (ok) {
+        com_accelerations_k(m, d, 0);
+    } else {
+        com_accelerations_k(m, d, 1);
+    }
+}
+
+void gm_com_accelerations_checked(const gm_model *m, gm_data *d)
+{
+    com_accelerations_k(m, d, 1);
 }

@@ -33,6 +33,7 @@
 #define gm_joint_rate_dps LM_NS(gm_joint_rate_dps)
 #define gm_kinematics_checked LM_NS(gm_kinematics_checked)
 #define gm_mass_matrix_checked LM_NS(gm_mass_matrix_checked)
+#define gm_com_accelerations_checked LM_NS(gm_com_accelerations_checked)
 #define gm_body_box_derive LM_NS(gm_body_box_derive)
 
 /* The box of the state inside which gm_kinematics and gm_mass_matrix run
@@ -43,6 +44,10 @@
 #define GM_BODY_BOX_VEL_MPS RC(256.0)
 #define GM_BODY_BOX_ANGLE RC(1024.0)
 #define GM_BODY_BOX_RATE RC(512.0)
+/* and for gm_com_accelerations: the base's acceleration (m/s²) and the
+ * bodies' angular accelerations (rad/s²) */
+#define GM_BODY_BOX_ACC_MPS2 RC(262144.0)
+#define GM_BODY_BOX_ALPHA RC(1048576.0)
 
 /* Fill work->cs/sn/origin/origin_vel/to_distal/to_com/first_moment and
  * the joint angles and rates (work->joint_deg/joint_dps) from d->q, d->qd. */
@@ -53,6 +58,7 @@ void gm_kinematics(const gm_model *m, gm_data *d);
  * for m->drv.body_fast). */
 void gm_kinematics_checked(const gm_model *m, gm_data *d);
 void gm_mass_matrix_checked(const gm_model *m, gm_data *d);
+void gm_com_accelerations_checked(const gm_model *m, gm_data *d);
 int32_t gm_body_box_derive(const gm_model *m);
 
 /* World position, velocity and the body-frame-to-world vector (origin ->

@@ -173,8 +173,8 @@ static void test_body(void)
     TEST_CASE("kinematics and mass matrix: the range proof holds for the gymnast (model 3)");
     landing_state("tsukahara", 60, &base);
     CHECK(model.drv.body_fast == 1);
-    TEST_CASE("kinematics, mass matrix guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
-    for (n = 0; n < 100000; ++n) {
+    TEST_CASE("kinematics, mass matrix, CoM accelerations guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 200000; ++n) {
         static gm_data d1;
         static gm_data d2;
         int far = 0;
@@ -184,9 +184,12 @@ static void test_body(void)
         d1.q[1] = coord(d1.q[1], 1024.0, &far);
         d1.qd[0] = coord(d1.qd[0], 256.0, &far);
         d1.qd[1] = coord(d1.qd[1], 256.0, &far);
+        d1.qdd[0] = coord(d1.qdd[0], 262144.0, &far);
+        d1.qdd[1] = coord(d1.qdd[1], 262144.0, &far);
         for (k = 0; k < GM_NB; ++k) {
             d1.q[2 + k] = coord(d1.q[2 + k], 1024.0, &far);
             d1.qd[2 + k] = coord(d1.qd[2 + k], 512.0, &far);
+            d1.qdd[2 + k] = coord(d1.qdd[2 + k], 1048576.0, &far);
         }
         d2 = d1;
         gm_kinematics(&model, &d1);
@@ -195,12 +198,15 @@ static void test_body(void)
         gm_mass_matrix(&model, &d1);
         gm_mass_matrix_checked(&model, &d2);
         bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        gm_com_accelerations(&model, &d1);
+        gm_com_accelerations_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
         flagged += (d2.num.events != base.num.events);
         quiet += !far && (d2.num.events == base.num.events);
         near_flagged += !far && (d2.num.events != base.num.events);
     }
-    printf("  100000 states: %ld flagged by the checked forms, %ld within 1 raw step of the box\n", flagged, quiet);
-    CHECK_MSG(bad == 0, "%ld of 200000 calls differ", bad);
+    printf("  200000 states: %ld flagged by the checked forms, %ld within 1 raw step of the box\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 600000 calls differ", bad);
     CHECK(flagged > 1000);
     CHECK(quiet > 20000);
     CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
