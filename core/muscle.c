@@ -325,10 +325,11 @@ void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in,
  * below what the unchecked forms need (r_mul_b: a product below 2^30 - 1;
  * r_add_b, r_sub_b: operands below 2^30), which covers the rounding of the
  * bounds themselves. The bodies' values differ from the exact ones by
- * their rounding: every value the bounds rest on from below is at least
- * 2^-16 (p, D) and 2^-20 (p D); x = 1/(p dd) is at least 2^-26 (|p dd| <=
- * 2^28 / 4); so each of p, dd, p dd, x, dd x, p x is within 2^-7 of the
- * exact value relatively, and a chain of four such within 2^-5: the
+ * their rounding (2^-33 per product, none per sum): every value the bounds
+ * rest on from below is at least 2^-16 (p, D) and 2^-20 (p D), and D at
+ * least 2^9 times dd's rounding (below); x = 1/(p dd) is at least 2^-26
+ * (|p dd| <= 2^28); so each of p, dd, p dd, x, dd x, p x is within 2^-7 of
+ * the exact value relatively, and a chain of four such within 2^-5: the
  * reciprocals' bounds carry a slack of 1/8 (`slack`), which covers it. The bounds are computed here
  * with checked arithmetic; any flag also refuses the proof.
  *
@@ -338,7 +339,9 @@ void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in,
  *   a: largest at an end); |p| <= P = E1 E2; |n| = |a - amid| <= N;
  *   p = (1 - a)(a - amin) is concave, D = k1 p + σ m n too when k1 >= 0, so
  *   on [lo, hi] p >= Pm = min(p(lo), p(hi)) and D >= Dm = min(D(lo), D(hi))
- *   (required: k1 >= 0, Pm >= 2^-16, Dm >= 2^-16, Pm Dm >= 2^-20);
+ *   (required: k1 >= 0, Pm >= 2^-16, Dm >= 2^-16, Pm Dm >= 2^-20, and
+ *   Dm >= (|k1| + |σ m| + 2) 2^-24, so that dd's rounding, at most
+ *   (|k1| + |σ m| + 2) 2^-33, is below 2^-9 of it);
  *   |dd| <= Dx = |k1| P + |σ m| N; |p dd| <= P Dx;
  *   |x| = 1/(p dd) <= X = (9/8) / (Pm Dm) (9/8: the rounding slack);
  *   |inv_p| = |dd x| (= 1/p but for rounding) <= IP = (9/8) / Pm;
@@ -364,6 +367,7 @@ void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in,
 #define MUSCLE_BOUND_LIMIT RC(268435456.0)
 #define MUSCLE_BOUND_FLOOR RC(0.0000152587890625)
 #define MUSCLE_BOUND_FLOOR2 RC(0.00000095367431640625)
+#define MUSCLE_BOUND_FLOOR3 RC(0.000000059604644775390625) /* 2^-24 */
 /* the bracket of each branch is bounded in this many pieces (a bound of a
  * product of two factors over the whole bracket pairs the largest slope
  * with the largest dω/da, which lie at opposite ends) */
@@ -413,8 +417,12 @@ static int cc_point_bounds(num_status *st, const gm_ninep *fn, const gm_cc_branc
     real_t S;
     real_t DW;
     real_t SL;
+    /* dd's own rounding, at most (|k1| + |σ m| + 2) 2^-33 (two products of
+     * a rounded p and n, and their sum), is at most 2^-9 of Dm */
+    real_t dd_err = r_mul_unit(st, r_add(st, r_add(st, r_abs(st, br->k1_dps), r_abs(st, br->msig_dps)), RC(2.0)),
+                               MUSCLE_BOUND_FLOOR3);
     int ok = (br->k1_dps >= R_ZERO) && (pm >= MUSCLE_BOUND_FLOOR) && (dm >= MUSCLE_BOUND_FLOOR) && (lo <= hi) &&
-             (r_mul(st, pm, dm) >= MUSCLE_BOUND_FLOOR2);
+             (r_mul(st, pm, dm) >= MUSCLE_BOUND_FLOOR2) && (dm >= dd_err);
     if (!ok) {
         pm = R_ONE; /* (harmless values: the proof is refused anyway) */
         dm = R_ONE;
