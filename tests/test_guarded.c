@@ -5,7 +5,8 @@
  * force functions are compared, on states planted at, inside and beyond
  * their boxes, with the same functions run with every operation checked:
  * the whole gm_data (values, status flags, event count) must be equal.
- * Fixed-point build (the product).
+ * Fixed-point build (the product); tests/test_guarded_d.c runs the same in
+ * the double build.
  */
 #include <math.h>
 #include <stdio.h>
@@ -30,7 +31,7 @@ static void landing_state(const char *trial, int steps, gm_data *d)
     int i;
     CHECK(gm_load(NULL, trial, 3, &spec, &refs) == 0);
     gm_touchdown_d(&spec);
-    gm_build_q(&spec, &model);
+    gm_build(&spec, &model);
     gm_init(&model, d);
     for (i = 0; i < steps; ++i) {
         gm_step(&model, d);
@@ -156,7 +157,12 @@ static real_t coord(real_t own, double box, int *far)
         return r_from_double(sgn * box); /* the edge */
     }
     if (u < 0.93) {
-        return r_from_double(sgn * box) + ((sgn > 0) ? 1 : -1); /* one raw step beyond */
+        /* one raw step beyond (double: one part in 10^15) */
+#if defined(LM_REAL_DOUBLE)
+        return sgn * box * (1.0 + 1e-15);
+#else
+        return r_from_double(sgn * box) + ((sgn > 0) ? 1 : -1);
+#endif
     }
     *far = 1;
     return r_from_double(sgn * box * check_rand_uniform(1.0, 1e4));
@@ -326,5 +332,9 @@ int main(void)
     test_body();
     test_contact();
     test_limits();
+#if defined(LM_REAL_DOUBLE)
+    return test_summary("test_guarded_d");
+#else
     return test_summary("test_guarded");
+#endif
 }
