@@ -176,6 +176,14 @@ typedef struct gm_derived {
     real_t inv_layer_mass[GM_NC][MAT_MAX_MASSES]; /* 1 / mat_col[c].layer_mass_kg[i] (0 if unused) */
     real_t bottom_k[GM_NC];            /* bottom_n_per_m x the point's vert_share */
     real_t residual_tol_nm[GM_NM];     /* 0.001 T0: a CC solve's residual beyond it is flagged */
+    gm_cc_point cc_bound[GM_NM];       /* bounds of |ω|, |a T|, |d(aT)/da|, |dω/da| at every point of
+                                          the CC solve (muscle_cc_box_derive) */
+    int32_t cc_fast[GM_NM];            /* 1: the solve's range proof holds (it runs unchecked inside
+                                          its box, muscle.c); 0: always checked */
+    int32_t wob_fast[GM_NW];           /* 1: wobbling mass i's range proof holds (gm_forces.c) */
+    int32_t body_fast;                 /* 1: kinematics' and mass matrix's range proof holds (gm_body.c) */
+    int32_t contact_fast[GM_NC];       /* 1: contact point c's range proof holds (gm_forces.c) */
+    int32_t limits_fast;               /* 1: the joint stops' range proof holds (gm_forces.c) */
 } gm_derived;
 
 typedef struct gm_model {

@@ -1,0 +1,340 @@
+/*
+ * test_guarded.c — the guarded bodies of the step (issue 14, third pass;
+ * core/README.md "Cost of a step"): each runs unchecked inside a box of its
+ * inputs where a range proof holds, checked outside it. Here the guarded
+ * force functions are compared, on states planted at, inside and beyond
+ * their boxes, with the same functions run with every operation checked:
+ * the whole gm_data (values, status flags, event count) must be equal.
+ * Fixed-point build (the product); tests/test_guarded_d.c runs the same in
+ * the double build.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "core/gm.h"
+#include "core/gm_body.h"
+#include "core/gm_forces.h"
+#include "core/vec2.h"
+#include "host/model/gm_build.h"
+#include "host/model/gm_load.h"
+#include "host/model/touchdown.h"
+#include "check.h"
+
+static gm_model model;
+
+/* the gymnast model 3 of a trial after n steps of its landing */
+static void landing_state(const char *trial, int steps, gm_data *d)
+{
+    gm_spec spec;
+    gm_trial_refs refs;
+    int i;
+    CHECK(gm_load(NULL, trial, 3, &spec, &refs) == 0);
+    gm_touchdown_d(&spec);
+    gm_build(&spec, &model);
+    gm_init(&model, d);
+    for (i = 0; i < steps; ++i) {
+        gm_step(&model, d);
+    }
+}
+
+/* a perturbation: mostly small, sometimes at or beyond an edge */
+static double draw(double small, double edge, int *far)
+{
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < 0.6) {
+        return sgn * check_rand_uniform(0.0, small);
+    }
+    if (u < 0.8) {
+        return sgn * edge * check_rand_uniform(0.9, 1.1);
+    }
+    if (u < 0.9) {
+        return sgn * edge;
+    }
+    *far = 1;
+    return sgn * edge * check_rand_uniform(1.0, 1e6);
+}
+
+/* wobbling mass i's end-0 stretch in the state d (the checked geometry, as
+ * gm_forces.c computes it) */
+static gm_vec stretch0(const gm_data *d, int32_t i, gm_vec *p_b, gm_vec *arm_w)
+{
+    num_status st = { 0u, 0u };
+    const gm_wobble_params *wp = &model.wob[i];
+    int32_t b = wp->bone;
+    real_t c;
+    real_t s;
+    r_sincos(&st, d->wob_pos[i][2], &s, &c);
+    *arm_w = v_rot(&st, c, s, &model.drv.wob_off[i][0]);
+    *p_b = v_add(&st, d->work.origin[b], v_rot(&st, d->work.cs[b], d->work.sn[b], &wp->end[0]));
+    return v_sub(&st, v_add(&st, v2(d->wob_pos[i][0], d->wob_pos[i][1]), *arm_w), *p_b);
+}
+
+static void test_wobble(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long edge = 0;
+    long near_flagged = 0;
+    int32_t i;
+    TEST_CASE("wobbling masses: the range proof holds for the gymnast's three (model 3)");
+    landing_state("back-somersault", 40, &base);
+    for (i = 0; i < GM_NW; ++i) {
+        CHECK(model.drv.wob_fast[i] == 1);
+    }
+    TEST_CASE("wobbling masses guarded == all checked (all of gm_data, flags, events), at/in/beyond the boxes");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t b;
+        gm_vec p_b;
+        gm_vec arm_w;
+        gm_vec delta;
+        i = (int32_t)(check_rand64() % GM_NW);
+        b = model.wob[i].bone;
+        d1 = base;
+        d1.stage = (int32_t)(check_rand64() % 4u);
+        /* the stretch of end 0 planted: pos = p_b - arm_w + target */
+        delta = stretch0(&d1, i, &p_b, &arm_w);
+        (void)delta;
+        {
+            double tx = draw(0.02, 0.125, &far);
+            double ty = draw(0.02, 0.125, &far);
+            d1.wob_pos[i][0] = p_b.x - arm_w.x + r_from_double(tx);
+            d1.wob_pos[i][1] = p_b.y - arm_w.y + r_from_double(ty);
+            edge += (fabs(tx) == 0.125) || (fabs(ty) == 0.125);
+        }
+        d1.wob_vel[i][0] = d1.work.origin_vel[b].x + r_from_double(draw(2.0, 32.0, &far));
+        d1.wob_vel[i][1] = d1.work.origin_vel[b].y + r_from_double(draw(2.0, 32.0, &far));
+        d1.wob_vel[i][2] = d1.qd[2 + b] + r_from_double(draw(5.0, 1024.0, &far));
+        if ((n % 7) == 0) {
+            /* the geometry box's edges: the bone (and the mass with it) far away */
+            real_t sx = r_from_double(draw(1.0, 1024.0, &far));
+            d1.work.origin[b].x += sx;
+            d1.wob_pos[i][0] += sx;
+        }
+        if ((n % 11) == 0) {
+            d1.work.origin_vel[b].y = r_from_double(draw(1.0, 256.0, &far));
+            d1.qd[2 + b] = r_from_double(draw(1.0, 1024.0, &far));
+        }
+        d2 = d1;
+        gm_force_wobble(&model, &d1);
+        gm_force_wobble_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.flags != base.num.flags) || (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  100000 states: %ld with a planted stretch at the edge, %ld flagged by the checked form, %ld "
+           "near the landing's own values\n",
+           edge, flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK(edge > 1000);
+    /* the bounds' margin: nothing at or near the box edges saturates */
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
+/* one state coordinate: mostly the landing's own, sometimes at, near or far
+ * beyond the box edge */
+static real_t coord(real_t own, double box, int *far)
+{
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < 0.5) {
+        return own;
+    }
+    if (u < 0.7) {
+        return r_from_double(sgn * check_rand_uniform(0.0, box));
+    }
+    if (u < 0.85) {
+        return r_from_double(sgn * box); /* the edge */
+    }
+    if (u < 0.93) {
+        /* one raw step beyond (double: one part in 10^15) */
+#if defined(LM_REAL_DOUBLE)
+        return sgn * box * (1.0 + 1e-15);
+#else
+        return r_from_double(sgn * box) + ((sgn > 0) ? 1 : -1);
+#endif
+    }
+    *far = 1;
+    return r_from_double(sgn * box * check_rand_uniform(1.0, 1e4));
+}
+
+static void test_body(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    TEST_CASE("kinematics and mass matrix: the range proof holds for the gymnast (model 3)");
+    landing_state("tsukahara", 60, &base);
+    CHECK(model.drv.body_fast == 1);
+    TEST_CASE("kinematics, mass matrix, CoM accelerations guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 200000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t k;
+        d1 = base;
+        d1.q[0] = coord(d1.q[0], 1024.0, &far);
+        d1.q[1] = coord(d1.q[1], 1024.0, &far);
+        d1.qd[0] = coord(d1.qd[0], 256.0, &far);
+        d1.qd[1] = coord(d1.qd[1], 256.0, &far);
+        d1.qdd[0] = coord(d1.qdd[0], 262144.0, &far);
+        d1.qdd[1] = coord(d1.qdd[1], 262144.0, &far);
+        for (k = 0; k < GM_NB; ++k) {
+            d1.q[2 + k] = coord(d1.q[2 + k], 1024.0, &far);
+            d1.qd[2 + k] = coord(d1.qd[2 + k], 512.0, &far);
+            d1.qdd[2 + k] = coord(d1.qdd[2 + k], 1048576.0, &far);
+        }
+        d2 = d1;
+        gm_kinematics(&model, &d1);
+        gm_kinematics_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        gm_mass_matrix(&model, &d1);
+        gm_mass_matrix_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        gm_com_accelerations(&model, &d1);
+        gm_com_accelerations_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  200000 states: %ld flagged by the checked forms, %ld within 1 raw step of the box\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 600000 calls differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
+static void test_contact(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    long touching = 0;
+    int32_t c;
+    TEST_CASE("contact: the range proof holds for the gymnast's three contact points (model 3)");
+    landing_state("handspring", 40, &base);
+    for (c = 0; c < GM_NC; ++c) {
+        CHECK(model.drv.contact_fast[c] == 1);
+    }
+    TEST_CASE("contact guarded == all checked (all of gm_data, flags, events), at/in/beyond the boxes");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        num_status s0 = { 0u, 0u };
+        int far = 0;
+        int32_t b;
+        int32_t i;
+        gm_vec arm;
+        c = (int32_t)(check_rand64() % GM_NC);
+        b = model.contact[c].body;
+        d1 = base;
+        d1.stage = (int32_t)(check_rand64() % 4u);
+        d1.in_contact[c] = (int32_t)(check_rand64() & 1u);
+        arm = v_rot(&s0, d1.work.cs[b], d1.work.sn[b], &model.contact[c].at);
+        /* the point's height, velocity, stretch planted through its body's origin */
+        d1.work.origin[b].y = r_from_double(draw(0.05, 1.0, &far)) - arm.y;
+        d1.work.origin_vel[b].x = coord(d1.work.origin_vel[b].x, 16.0, &far);
+        d1.work.origin_vel[b].y = coord(d1.work.origin_vel[b].y, 16.0, &far);
+        d1.qd[2 + b] = coord(d1.qd[2 + b], 512.0, &far);
+        if ((n % 5) == 0) {
+            d1.work.origin[b].x = coord(d1.work.origin[b].x, 1024.0, &far);
+        }
+        /* every point of the body (heel and MP share the foot) keeps its
+         * stretch from the anchor in or near the box */
+        for (i = 0; i < GM_NC; ++i) {
+            if (model.contact[i].body == b) {
+                gm_vec arm_i = v_rot(&s0, d1.work.cs[b], d1.work.sn[b], &model.contact[i].at);
+                d1.anchor_x_m[i] = d1.work.origin[b].x + arm_i.x - r_from_double(draw(0.02, 1.0, &far));
+            }
+        }
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            d1.mat[c].disp_m[i] = coord(d1.mat[c].disp_m[i], 0.5, &far);
+            d1.mat[c].vel_mps[i] = coord(d1.mat[c].vel_mps[i], 32.0, &far);
+        }
+        d2 = d1;
+        gm_force_contact(&model, &d1);
+        gm_force_contact_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        touching += d2.in_contact[c];
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        /* (the stage-0 slip ratio's division stays checked in both forms and
+         * may overflow on these planted states: a point not in contact whose
+         * column is compressed; not a bound of the proof) */
+        near_flagged += !far && (((d2.num.flags ^ base.num.flags) & (FX_F_ADD_OVF | FX_F_MUL_OVF)) != 0u);
+    }
+    printf("  100000 states: %ld touching, %ld flagged by the checked form, %ld within 1 raw step of the boxes\n",
+           touching, flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK(touching > 20000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges saturated an add or multiply", near_flagged);
+}
+
+static void test_limits(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    TEST_CASE("joint stops: the range proof holds for the gymnast (model 3)");
+    landing_state("front-somersault", 60, &base);
+    CHECK(model.drv.limits_fast == 1);
+    TEST_CASE("joint stops guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t j;
+        d1 = base;
+        for (j = 0; j <= GM_NJ; ++j) {
+            d1.work.joint_deg[j] = coord(d1.work.joint_deg[j], 4096.0, &far);
+            d1.work.joint_dps[j] = coord(d1.work.joint_dps[j], 16384.0, &far);
+        }
+        d2 = d1;
+        gm_force_limits(&model, &d1);
+        gm_force_limits_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  100000 states: %ld flagged by the checked form, %ld within 1 raw step of the box\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
+int main(void)
+{
+    test_wobble();
+    test_body();
+    test_contact();
+    test_limits();
+#if defined(LM_REAL_DOUBLE)
+    return test_summary("test_guarded_d");
+#else
+    return test_summary("test_guarded");
+#endif
+}
