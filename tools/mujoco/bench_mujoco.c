@@ -22,8 +22,8 @@
 
 #include "hal/clock.h"
 
-double core_us_per_step_q(int model, int repeats, long *steps_out);
-double core_us_per_step_d(int model, int repeats, long *steps_out);
+double core_us_per_step_q(int model, int repeats, long *steps_out, double *dt_us_out);
+double core_us_per_step_d(int model, int repeats, long *steps_out, double *dt_us_out);
 
 #define MJ_STEPS 200
 
@@ -81,6 +81,8 @@ int main(int argc, char **argv)
     mj_run euler = { -1.0, 0.0, 0.0 };
     double q3 = -1.0, d3 = -1.0, q1 = -1.0, d1 = -1.0;
     long n3 = 0, n1 = 0;
+    double dt3_us = 0.0, dt1_us = 0.0; /* the models' own steps (issue 12: model 3 at 0.25 ms) */
+    char label[64];
     if (argc < 2 || rounds < 1) {
         fprintf(stderr, "usage: bench_mujoco MODEL.xml [ROUNDS]\n");
         return 2;
@@ -112,17 +114,17 @@ int main(int argc, char **argv)
         }
         euler.mean_contacts = c;
         euler.mean_constraints = e;
-        v = core_us_per_step_q(3, 1, &n3);
+        v = core_us_per_step_q(3, 1, &n3, &dt3_us);
         if (v < 0.0) {
             fprintf(stderr, "bench_mujoco: the core's landing data did not load\n");
             return 1;
         }
         q3 = (q3 < 0.0 || v < q3) ? v : q3;
-        v = core_us_per_step_d(3, 1, &n3);
+        v = core_us_per_step_d(3, 1, &n3, &dt3_us);
         d3 = (d3 < 0.0 || v < d3) ? v : d3;
-        v = core_us_per_step_q(1, 1, &n1);
+        v = core_us_per_step_q(1, 1, &n1, &dt1_us);
         q1 = (q1 < 0.0 || v < q1) ? v : q1;
-        v = core_us_per_step_d(1, 1, &n1);
+        v = core_us_per_step_d(1, 1, &n1, &dt1_us);
         d1 = (d1 < 0.0 || v < d1) ? v : d1;
     }
     printf("# bench-mujoco: microseconds per step, best of %d interleaved rounds (CLOCK_MONOTONIC)\n", rounds);
@@ -133,11 +135,15 @@ int main(int argc, char **argv)
            500.0 / rk4.us_per_step, rk4.mean_contacts, rk4.mean_constraints);
     printf("%-36s %10.2f %10.1f   (mean %.1f contacts, %.1f constraint rows)\n", "MuJoCo Euler, 0.5 ms",
            euler.us_per_step, 500.0 / euler.us_per_step, euler.mean_contacts, euler.mean_constraints);
-    printf("%-36s %10.2f %10.1f   (%ld steps: 4 landings)\n", "core model 3 fixed (product), 0.5 ms", q3, 500.0 / q3, n3);
-    printf("%-36s %10.2f %10.1f\n", "core model 3 double (reference)", d3, 500.0 / d3);
-    printf("%-36s %10.2f %10.1f   (%ld steps: 4 landings)\n", "core model 1 fixed, 0.2 ms", q1, 200.0 / q1, n1);
-    printf("%-36s %10.2f %10.1f\n", "core model 1 double, 0.2 ms", d1, 200.0 / d1);
-    printf("MuJoCo RK4 / core model 3 fixed: %.2f x\n", rk4.us_per_step / q3);
+    snprintf(label, sizeof label, "core model 3 fixed (product), %.2g ms", 1e-3 * dt3_us);
+    printf("%-36s %10.2f %10.1f   (%ld steps: 4 landings)\n", label, q3, dt3_us / q3, n3);
+    printf("%-36s %10.2f %10.1f\n", "core model 3 double (reference)", d3, dt3_us / d3);
+    snprintf(label, sizeof label, "core model 1 fixed, %.2g ms", 1e-3 * dt1_us);
+    printf("%-36s %10.2f %10.1f   (%ld steps: 4 landings)\n", label, q1, dt1_us / q1, n1);
+    printf("%-36s %10.2f %10.1f\n", "core model 1 double", d1, dt1_us / d1);
+    /* per simulated second: the core steps twice as often as MuJoCo's 0.5 ms here */
+    printf("MuJoCo RK4 / core model 3 fixed: %.2f x per step, %.2f x per simulated second\n",
+           rk4.us_per_step / q3, (rk4.us_per_step / (1e6 * m->opt.timestep)) / (q3 / dt3_us));
     mj_deleteData(d);
     mj_deleteModel(m);
     return 0;

@@ -16,7 +16,7 @@
 #define N_TRIALS 4
 
 #define core_us_per_step LM_NS(core_us_per_step)
-double core_us_per_step(int model, int repeats, long *steps_out);
+double core_us_per_step(int model, int repeats, long *steps_out, double *dt_us_out);
 
 /* the one OS clock of the tree (hal/clock.c, tools/layers.sh) */
 static double now_s(void)
@@ -25,8 +25,9 @@ static double now_s(void)
 }
 
 /* the best (smallest) of `repeats` runs of the four landings: mean wall
- * microseconds per step, or -1 if the data does not load */
-double core_us_per_step(int model, int repeats, long *steps_out)
+ * microseconds per step, or -1 if the data does not load; the model's step
+ * in *dt_us_out (models 2 and 3: 0.25 ms since issue 12, model 1: 0.2 ms) */
+double core_us_per_step(int model, int repeats, long *steps_out, double *dt_us_out)
 {
     static const char *const trials[N_TRIALS] = GM_TRIAL_NAMES;
     static gm_model m[N_TRIALS];
@@ -45,6 +46,7 @@ double core_us_per_step(int model, int repeats, long *steps_out)
         gm_touchdown_d(&spec);
         gm_build(&spec, &m[t]);
         n[t] = (long)(spec.td.duration_s / spec.dt_s + 0.5);
+        *dt_us_out = 1e6 * spec.dt_s;
         total += n[t];
     }
     for (r = 0; r < repeats; ++r) {
