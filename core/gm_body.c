@@ -172,19 +172,14 @@ void gm_mass_matrix_checked(const gm_model *m, gm_data *d)
     mass_matrix_k(m, d, 1);
 }
 
-/* the range proof of the two bodies above (their bounds, line for line):
- * 1 if every bound is at most 2^28 */
-static real_t body_keep(real_t *worst, real_t b)
-{
-    *worst = r_max(*worst, b);
-    return b;
-}
-
+/* |u| + |v| of a point */
 static real_t uv_sum(num_status *st, const gm_point *p)
 {
     return r_add(st, r_abs(st, p->u_m), r_abs(st, p->v_m));
 }
 
+/* the range proof of the two bodies above (their bounds, line for line):
+ * 1 if every bound is at most 2^28 (r_proof_holds) */
 int32_t gm_body_box_derive(const gm_model *m)
 {
     num_status scratch = { 0u, 0u };
@@ -201,36 +196,36 @@ int32_t gm_body_box_derive(const gm_model *m)
         l = r_max(l, uv_sum(st, &m->body[k].distal));
         s = r_max(s, uv_sum(st, &m->drv.first_moment_body[k]));
         c = r_max(c, uv_sum(st, &m->body[k].com));
-        body_keep(&worst, r_abs(st, m->drv.mass_diag[k]));
+        r_proof_keep(&worst, r_abs(st, m->drv.mass_diag[k]));
     }
     for (k = 0; k <= GM_NJ; ++k) {
         off = r_max(off, r_abs(st, (k < GM_NJ) ? m->joint[k].offset_deg : m->mp_joint.offset_deg));
     }
-    body_keep(&worst, l);
-    body_keep(&worst, s);
-    body_keep(&worst, c);
-    body_keep(&worst, off);
-    body_keep(&worst, r_abs(st, m->skeleton_mass_kg));
-    body_keep(&worst, r_add(st, GM_BODY_BOX_POS_M, r_mul(st, nb, l)));
-    body_keep(&worst, r_mul(st, l, GM_BODY_BOX_RATE));
-    body_keep(&worst, r_add(st, GM_BODY_BOX_VEL_MPS, r_mul(st, r_mul(st, nb, l), GM_BODY_BOX_RATE)));
-    body_keep(&worst, r_add(st, r_mul(st, r_mul_i(st, GM_BODY_BOX_ANGLE, 2), RC(57.3)), off));
-    body_keep(&worst, r_mul(st, r_mul_i(st, GM_BODY_BOX_RATE, 2), RC(57.3)));
-    bw2 = body_keep(&worst, r_mul(st, GM_BODY_BOX_RATE, GM_BODY_BOX_RATE));
-    body_keep(&worst, r_mul(st, r_mul(st, nb, s), bw2));
-    body_keep(&worst, r_mul(st, r_mul_i(st, r_mul(st, l, s), 2), bw2));
-    body_keep(&worst, r_mul(st, r_mul(st, nb, r_mul_i(st, r_mul(st, l, s), 2)), bw2));
+    r_proof_keep(&worst, l);
+    r_proof_keep(&worst, s);
+    r_proof_keep(&worst, c);
+    r_proof_keep(&worst, off);
+    r_proof_keep(&worst, r_abs(st, m->skeleton_mass_kg));
+    r_proof_keep(&worst, r_add(st, GM_BODY_BOX_POS_M, r_mul(st, nb, l)));
+    r_proof_keep(&worst, r_mul(st, l, GM_BODY_BOX_RATE));
+    r_proof_keep(&worst, r_add(st, GM_BODY_BOX_VEL_MPS, r_mul(st, r_mul(st, nb, l), GM_BODY_BOX_RATE)));
+    r_proof_keep(&worst, r_add(st, r_mul(st, r_mul_i(st, GM_BODY_BOX_ANGLE, 2), RC(57.3)), off));
+    r_proof_keep(&worst, r_mul(st, r_mul_i(st, GM_BODY_BOX_RATE, 2), RC(57.3)));
+    bw2 = r_proof_keep(&worst, r_mul(st, GM_BODY_BOX_RATE, GM_BODY_BOX_RATE));
+    r_proof_keep(&worst, r_mul(st, r_mul(st, nb, s), bw2));
+    r_proof_keep(&worst, r_mul(st, r_mul_i(st, r_mul(st, l, s), 2), bw2));
+    r_proof_keep(&worst, r_mul(st, r_mul(st, nb, r_mul_i(st, r_mul(st, l, s), 2)), bw2));
     /* the CoM accelerations (above gm_com_accelerations) */
-    body_keep(&worst, r_mul(st, l, GM_BODY_BOX_ALPHA));
-    body_keep(&worst, r_mul(st, c, GM_BODY_BOX_ALPHA));
-    body_keep(&worst, r_add(st, GM_BODY_BOX_ACC_MPS2, r_mul(st, r_mul(st, nb, l), GM_BODY_BOX_ALPHA)));
-    body_keep(&worst, r_mul(st, l, bw2));
-    body_keep(&worst, r_mul(st, c, bw2));
-    body_keep(&worst, r_mul(st, r_mul(st, nb, l), bw2));
-    body_keep(&worst, r_add(st, r_mul(st, r_mul(st, nb, l), bw2), r_mul(st, c, bw2)));
-    body_keep(&worst, r_add(st, r_add(st, GM_BODY_BOX_ACC_MPS2, r_mul(st, r_add(st, r_mul(st, nb, l), c), GM_BODY_BOX_ALPHA)),
+    r_proof_keep(&worst, r_mul(st, l, GM_BODY_BOX_ALPHA));
+    r_proof_keep(&worst, r_mul(st, c, GM_BODY_BOX_ALPHA));
+    r_proof_keep(&worst, r_add(st, GM_BODY_BOX_ACC_MPS2, r_mul(st, r_mul(st, nb, l), GM_BODY_BOX_ALPHA)));
+    r_proof_keep(&worst, r_mul(st, l, bw2));
+    r_proof_keep(&worst, r_mul(st, c, bw2));
+    r_proof_keep(&worst, r_mul(st, r_mul(st, nb, l), bw2));
+    r_proof_keep(&worst, r_add(st, r_mul(st, r_mul(st, nb, l), bw2), r_mul(st, c, bw2)));
+    r_proof_keep(&worst, r_add(st, r_add(st, GM_BODY_BOX_ACC_MPS2, r_mul(st, r_add(st, r_mul(st, nb, l), c), GM_BODY_BOX_ALPHA)),
                         r_add(st, r_mul(st, r_mul(st, nb, l), bw2), r_mul(st, c, bw2))));
-    return ((scratch.flags == 0u) && (worst <= RC(268435456.0))) ? 1 : 0;
+    return r_proof_holds(&scratch, worst);
 }
 
 void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f)

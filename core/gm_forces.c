@@ -214,13 +214,6 @@ void gm_force_wobble_checked(const gm_model *m, gm_data *d)
     force_wobble_k(m, d, 0);
 }
 
-/* the running maximum of the bounds; returns b */
-static real_t wob_keep(real_t *worst, real_t b)
-{
-    *worst = r_max(*worst, b);
-    return b;
-}
-
 /* the range proof of the wobbling masses' unchecked forms (the bounds of
  * the comment above, line for line): 1 if every bound is at most 2^28 */
 int32_t gm_wobble_box_derive(const gm_model *m, int32_t i)
@@ -245,7 +238,7 @@ int32_t gm_wobble_box_derive(const gm_model *m, int32_t i)
         off = r_max(off, r_max(r_abs(st, wp->end[e].u_m), r_abs(st, wp->end[e].v_m)));
     }
     a = r_mul_i(st, off, 2);
-#define WB(x) wob_keep(&worst, (x))
+#define WB(x) r_proof_keep(&worst, (x))
     WB(a);
     WB(kk);
     WB(cc);
@@ -273,7 +266,7 @@ int32_t gm_wobble_box_derive(const gm_model *m, int32_t i)
     WB(r_mul(st, r_add(st, wg, r_mul_i(st, f, 2)), r_abs(st, m->drv.inv_wob_mass[i])));
     WB(r_mul(st, r_mul_i(st, r_mul(st, pb, f), 4), r_abs(st, m->drv.inv_wob_inertia[i])));
 #undef WB
-    return ((scratch.flags == 0u) && (worst <= RC(268435456.0))) ? 1 : 0;
+    return r_proof_holds(&scratch, worst);
 }
 
 /* ---- joint range stops: a guarded body (issue 14, third pass) ---------- *
@@ -366,7 +359,7 @@ int32_t gm_limits_box_derive(const gm_model *m)
     worst = r_max(worst, r_mul(st, k, pen));
     worst = r_max(worst, r_add(st, r_mul(st, k, pen), r_mul(st, c, GM_LIMIT_BOX_DPS)));
     worst = r_max(worst, r_mul(st, r_mul(st, c, GM_LIMIT_BOX_DPS), GM_LIMIT_BOX_DPS));
-    return ((scratch.flags == 0u) && (worst <= RC(268435456.0))) ? 1 : 0;
+    return r_proof_holds(&scratch, worst);
 }
 
 void gm_force_mp(const gm_model *m, gm_data *d)
@@ -798,12 +791,6 @@ void gm_force_contact_checked(const gm_model *m, gm_data *d)
     force_contact_k(m, d, 0);
 }
 
-static real_t c_keep(real_t *worst, real_t b)
-{
-    *worst = r_max(*worst, b);
-    return b;
-}
-
 /* the range proof of contact point c's unchecked forms (the bounds of the
  * comment above, line for line): 1 if every bound is at most 2^28 */
 int32_t gm_contact_box_derive(const gm_model *m, int32_t c)
@@ -848,73 +835,73 @@ int32_t gm_contact_box_derive(const gm_model *m, int32_t c)
     for (i = 0; i < MAT_MAX_MASSES; ++i) {
         im = r_max(im, r_abs(st, m->drv.inv_layer_mass[c][i]));
     }
-    c_keep(&worst, a);
-    c_keep(&worst, kk);
-    c_keep(&worst, rr);
-    c_keep(&worst, im);
-    c_keep(&worst, h1);
-    c_keep(&worst, h2);
-    c_keep(&worst, h3);
-    c_keep(&worst, hd);
-    c_keep(&worst, mu);
-    c_keep(&worst, sh);
-    c_keep(&worst, r_abs(st, m->drv.bottom_k[c]));
-    c_keep(&worst, r_abs(st, m->bottom_onset_m));
-    c_keep(&worst, r_abs(st, m->gravity_mps2));
+    r_proof_keep(&worst, a);
+    r_proof_keep(&worst, kk);
+    r_proof_keep(&worst, rr);
+    r_proof_keep(&worst, im);
+    r_proof_keep(&worst, h1);
+    r_proof_keep(&worst, h2);
+    r_proof_keep(&worst, h3);
+    r_proof_keep(&worst, hd);
+    r_proof_keep(&worst, mu);
+    r_proof_keep(&worst, sh);
+    r_proof_keep(&worst, r_abs(st, m->drv.bottom_k[c]));
+    r_proof_keep(&worst, r_abs(st, m->bottom_onset_m));
+    r_proof_keep(&worst, r_abs(st, m->gravity_mps2));
     /* geometry */
-    c_keep(&worst, r_add(st, GM_BODY_BOX_POS_M, a));
-    c_keep(&worst, r_mul(st, a, GM_BODY_BOX_RATE));
-    c_keep(&worst, r_add(st, GM_BODY_BOX_VEL_MPS, r_mul(st, a, GM_BODY_BOX_RATE)));
-    c_keep(&worst, r_add(st, r_mul_i(st, GM_BODY_BOX_POS_M, 2), a));
+    r_proof_keep(&worst, r_add(st, GM_BODY_BOX_POS_M, a));
+    r_proof_keep(&worst, r_mul(st, a, GM_BODY_BOX_RATE));
+    r_proof_keep(&worst, r_add(st, GM_BODY_BOX_VEL_MPS, r_mul(st, a, GM_BODY_BOX_RATE)));
+    r_proof_keep(&worst, r_add(st, r_mul_i(st, GM_BODY_BOX_POS_M, 2), a));
     /* vertical */
-    z = c_keep(&worst, r_add(st, GM_CONTACT_BOX_Y_M, GM_CONTACT_BOX_U_M));
-    zd = c_keep(&worst, r_add(st, GM_CONTACT_BOX_V_MPS, GM_CONTACT_BOX_UV_MPS));
-    c_keep(&worst, r_mul(st, kk, z));
-    c_keep(&worst, r_mul(st, z, zd));
-    c_keep(&worst, r_mul(st, rr, r_add(st, r_mul(st, z, zd), zd)));
-    fs = c_keep(&worst, r_add(st, r_mul(st, kk, z), r_mul(st, rr, r_add(st, r_mul(st, z, zd), zd))));
-    c_keep(&worst, r_add(st, GM_CONTACT_BOX_Y_M, r_abs(st, m->bottom_onset_m)));
-    fb = c_keep(&worst, r_mul(st, r_abs(st, m->drv.bottom_k[c]), r_add(st, GM_CONTACT_BOX_Y_M, r_abs(st, m->bottom_onset_m))));
-    fv = c_keep(&worst, r_add(st, fs, fb));
+    z = r_proof_keep(&worst, r_add(st, GM_CONTACT_BOX_Y_M, GM_CONTACT_BOX_U_M));
+    zd = r_proof_keep(&worst, r_add(st, GM_CONTACT_BOX_V_MPS, GM_CONTACT_BOX_UV_MPS));
+    r_proof_keep(&worst, r_mul(st, kk, z));
+    r_proof_keep(&worst, r_mul(st, z, zd));
+    r_proof_keep(&worst, r_mul(st, rr, r_add(st, r_mul(st, z, zd), zd)));
+    fs = r_proof_keep(&worst, r_add(st, r_mul(st, kk, z), r_mul(st, rr, r_add(st, r_mul(st, z, zd), zd))));
+    r_proof_keep(&worst, r_add(st, GM_CONTACT_BOX_Y_M, r_abs(st, m->bottom_onset_m)));
+    fb = r_proof_keep(&worst, r_mul(st, r_abs(st, m->drv.bottom_k[c]), r_add(st, GM_CONTACT_BOX_Y_M, r_abs(st, m->bottom_onset_m))));
+    fv = r_proof_keep(&worst, r_add(st, fs, fb));
     /* horizontal */
-    c_keep(&worst, r_mul(st, GM_CONTACT_BOX_V_MPS, bx));
-    c_keep(&worst, r_mul(st, hd, r_mul(st, GM_CONTACT_BOX_V_MPS, bx)));
-    c_keep(&worst, r_mul(st, h3, bx));
-    c_keep(&worst, r_add(st, r_mul(st, h3, bx), h2));
-    c_keep(&worst, r_mul(st, r_add(st, r_mul(st, h3, bx), h2), bx));
-    p = c_keep(&worst, r_add(st, r_mul(st, r_add(st, r_mul(st, h3, bx), h2), bx), h1));
-    c_keep(&worst, r_mul(st, p, bx));
-    el = c_keep(&worst, r_mul(st, r_mul(st, p, bx), bx));
-    el = r_max(el, c_keep(&worst, r_mul(st, h1, bx)));
-    c_keep(&worst, r_mul(st, h2, bx));
-    c_keep(&worst, r_mul(st, r_mul(st, h2, bx), bx));
-    el = r_max(el, c_keep(&worst, r_add(st, r_mul(st, h1, bx), r_mul(st, r_mul(st, r_mul(st, h2, bx), bx), bx))));
-    fh = c_keep(&worst, r_mul(st, sh, c_keep(&worst, r_add(st, el, r_mul(st, hd, r_mul(st, GM_CONTACT_BOX_V_MPS, bx))))));
-    fhl = c_keep(&worst, r_max(fh, c_keep(&worst, r_mul(st, mu, fv))));
-    c_keep(&worst, r_add(st, r_add(st, GM_BODY_BOX_POS_M, a), bx));
+    r_proof_keep(&worst, r_mul(st, GM_CONTACT_BOX_V_MPS, bx));
+    r_proof_keep(&worst, r_mul(st, hd, r_mul(st, GM_CONTACT_BOX_V_MPS, bx)));
+    r_proof_keep(&worst, r_mul(st, h3, bx));
+    r_proof_keep(&worst, r_add(st, r_mul(st, h3, bx), h2));
+    r_proof_keep(&worst, r_mul(st, r_add(st, r_mul(st, h3, bx), h2), bx));
+    p = r_proof_keep(&worst, r_add(st, r_mul(st, r_add(st, r_mul(st, h3, bx), h2), bx), h1));
+    r_proof_keep(&worst, r_mul(st, p, bx));
+    el = r_proof_keep(&worst, r_mul(st, r_mul(st, p, bx), bx));
+    el = r_max(el, r_proof_keep(&worst, r_mul(st, h1, bx)));
+    r_proof_keep(&worst, r_mul(st, h2, bx));
+    r_proof_keep(&worst, r_mul(st, r_mul(st, h2, bx), bx));
+    el = r_max(el, r_proof_keep(&worst, r_add(st, r_mul(st, h1, bx), r_mul(st, r_mul(st, r_mul(st, h2, bx), bx), bx))));
+    fh = r_proof_keep(&worst, r_mul(st, sh, r_proof_keep(&worst, r_add(st, el, r_mul(st, hd, r_mul(st, GM_CONTACT_BOX_V_MPS, bx))))));
+    fhl = r_proof_keep(&worst, r_max(fh, r_proof_keep(&worst, r_mul(st, mu, fv))));
+    r_proof_keep(&worst, r_add(st, r_add(st, GM_BODY_BOX_POS_M, a), bx));
     /* power */
-    c_keep(&worst, r_mul_i(st, fhl, 2));
-    c_keep(&worst, r_mul(st, r_mul_i(st, fhl, 2), GM_CONTACT_BOX_V_MPS));
-    c_keep(&worst, r_add(st, fv, fb));
-    c_keep(&worst, r_add(st, r_add(st, fv, fb), r_mul(st, kk, z)));
-    c_keep(&worst, r_mul(st, r_add(st, r_add(st, fv, fb), r_mul(st, kk, z)), zd));
-    c_keep(&worst, r_add(st, r_mul(st, r_mul_i(st, fhl, 2), GM_CONTACT_BOX_V_MPS),
+    r_proof_keep(&worst, r_mul_i(st, fhl, 2));
+    r_proof_keep(&worst, r_mul(st, r_mul_i(st, fhl, 2), GM_CONTACT_BOX_V_MPS));
+    r_proof_keep(&worst, r_add(st, fv, fb));
+    r_proof_keep(&worst, r_add(st, r_add(st, fv, fb), r_mul(st, kk, z)));
+    r_proof_keep(&worst, r_mul(st, r_add(st, r_add(st, fv, fb), r_mul(st, kk, z)), zd));
+    r_proof_keep(&worst, r_add(st, r_mul(st, r_mul_i(st, fhl, 2), GM_CONTACT_BOX_V_MPS),
                          r_mul(st, r_add(st, r_add(st, fv, fb), r_mul(st, kk, z)), zd)));
     /* column springs and layers */
-    c_keep(&worst, r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2));
-    c_keep(&worst, r_mul_i(st, GM_CONTACT_BOX_U_M, 2));
-    c_keep(&worst, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2)));
-    c_keep(&worst, r_mul(st, r_mul_i(st, GM_CONTACT_BOX_U_M, 2), r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2)));
-    fc = c_keep(&worst, r_add(st, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2)),
+    r_proof_keep(&worst, r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2));
+    r_proof_keep(&worst, r_mul_i(st, GM_CONTACT_BOX_U_M, 2));
+    r_proof_keep(&worst, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2)));
+    r_proof_keep(&worst, r_mul(st, r_mul_i(st, GM_CONTACT_BOX_U_M, 2), r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2)));
+    fc = r_proof_keep(&worst, r_add(st, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2)),
                               r_mul(st, rr, r_add(st, r_mul(st, r_mul_i(st, GM_CONTACT_BOX_U_M, 2),
                                                                 r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2)),
                                                   r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2)))));
-    c_keep(&worst, r_add(st, fc, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2))));
-    c_keep(&worst, r_mul(st, r_add(st, fc, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2))),
+    r_proof_keep(&worst, r_add(st, fc, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2))));
+    r_proof_keep(&worst, r_mul(st, r_add(st, fc, r_mul(st, kk, r_mul_i(st, GM_CONTACT_BOX_U_M, 2))),
                          r_mul_i(st, GM_CONTACT_BOX_UV_MPS, 2)));
-    fl = c_keep(&worst, r_max(fc, r_add(st, fv, fb)));
-    c_keep(&worst, r_mul_i(st, fl, 2));
-    c_keep(&worst, r_mul(st, r_mul_i(st, fl, 2), im));
-    c_keep(&worst, r_add(st, r_mul(st, r_mul_i(st, fl, 2), im), r_abs(st, m->gravity_mps2)));
-    return (ok && (scratch.flags == 0u) && (worst <= RC(268435456.0))) ? 1 : 0;
+    fl = r_proof_keep(&worst, r_max(fc, r_add(st, fv, fb)));
+    r_proof_keep(&worst, r_mul_i(st, fl, 2));
+    r_proof_keep(&worst, r_mul(st, r_mul_i(st, fl, 2), im));
+    r_proof_keep(&worst, r_add(st, r_mul(st, r_mul_i(st, fl, 2), im), r_abs(st, m->gravity_mps2)));
+    return (ok && r_proof_holds(&scratch, worst)) ? 1 : 0;
 }

@@ -364,7 +364,7 @@ void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in,
  *   |af at| <= AF AT, |g0| <= AF AT + S0; |R ω| <= |R| W, |ts| <= TS = S0 + |R| W;
  *   |g| <= AF AT + TS; |af dat| <= AF DAT, |R dω| <= |R| DW, |dg| <= their sum;
  *   |lo + hi| <= 2 max A; the residual as g. */
-#define MUSCLE_BOUND_LIMIT RC(268435456.0)
+#define MUSCLE_BOUND_LIMIT R_PROOF_LIMIT
 #define MUSCLE_BOUND_FLOOR RC(0.0000152587890625)
 #define MUSCLE_BOUND_FLOOR2 RC(0.00000095367431640625)
 #define MUSCLE_BOUND_FLOOR3 RC(0.000000059604644775390625) /* 2^-24 */
@@ -379,13 +379,6 @@ static real_t slack(num_status *st, real_t b)
     return r_add(st, b, r_mul_unit(st, b, RC(0.125)));
 }
 
-/* the running maximum of the bounds */
-static real_t keep(real_t *worst, real_t b)
-{
-    *worst = r_max(*worst, b);
-    return b;
-}
-
 static real_t abs_at_ends(num_status *st, real_t lo, real_t hi, real_t c)
 {
     return r_max(r_abs(st, r_sub(st, lo, c)), r_abs(st, r_sub(st, hi, c)));
@@ -395,11 +388,11 @@ static real_t abs_at_ends(num_status *st, real_t lo, real_t hi, real_t c)
 static int cc_point_bounds(num_status *st, const gm_ninep *fn, const gm_cc_branch *br, real_t lo, real_t hi,
                            gm_cc_point *b, real_t *a_max, real_t *worst)
 {
-    real_t A = keep(worst, r_max(r_abs(st, lo), r_abs(st, hi)));
-    real_t e1 = keep(worst, abs_at_ends(st, lo, hi, R_ONE));
-    real_t e2 = keep(worst, abs_at_ends(st, lo, hi, fn->amin));
-    real_t P = keep(worst, r_mul(st, e1, e2));
-    real_t N = keep(worst, abs_at_ends(st, lo, hi, fn->amid));
+    real_t A = r_proof_keep(worst, r_max(r_abs(st, lo), r_abs(st, hi)));
+    real_t e1 = r_proof_keep(worst, abs_at_ends(st, lo, hi, R_ONE));
+    real_t e2 = r_proof_keep(worst, abs_at_ends(st, lo, hi, fn->amin));
+    real_t P = r_proof_keep(worst, r_mul(st, e1, e2));
+    real_t N = r_proof_keep(worst, abs_at_ends(st, lo, hi, fn->amid));
     real_t p_lo = r_mul(st, r_sub(st, R_ONE, lo), r_sub(st, lo, fn->amin));
     real_t p_hi = r_mul(st, r_sub(st, R_ONE, hi), r_sub(st, hi, fn->amin));
     real_t pm = r_min(p_lo, p_hi);
@@ -427,37 +420,37 @@ static int cc_point_bounds(num_status *st, const gm_ninep *fn, const gm_cc_branc
         pm = R_ONE; /* (harmless values: the proof is refused anyway) */
         dm = R_ONE;
     }
-    keep(worst, r_abs(st, fn->amin));
-    keep(worst, r_abs(st, fn->amid));
-    keep(worst, r_abs(st, fn->w1_dps));
-    keep(worst, m);
-    keep(worst, r_abs(st, br->k1_dps));
-    keep(worst, r_abs(st, br->msig_dps));
-    keep(worst, r_abs(st, br->num_nm_dps));
-    keep(worst, r_abs(st, br->base_nm));
-    keep(worst, r_mul(st, r_abs(st, br->k1_dps), P));
-    keep(worst, r_mul(st, r_abs(st, br->msig_dps), N));
-    dx = keep(worst, r_add(st, r_mul(st, r_abs(st, br->k1_dps), P), r_mul(st, r_abs(st, br->msig_dps), N)));
-    keep(worst, r_mul(st, P, dx));
-    keep(worst, slack(st, r_div(st, R_ONE, r_mul(st, pm, dm)))); /* x */
+    r_proof_keep(worst, r_abs(st, fn->amin));
+    r_proof_keep(worst, r_abs(st, fn->amid));
+    r_proof_keep(worst, r_abs(st, fn->w1_dps));
+    r_proof_keep(worst, m);
+    r_proof_keep(worst, r_abs(st, br->k1_dps));
+    r_proof_keep(worst, r_abs(st, br->msig_dps));
+    r_proof_keep(worst, r_abs(st, br->num_nm_dps));
+    r_proof_keep(worst, r_abs(st, br->base_nm));
+    r_proof_keep(worst, r_mul(st, r_abs(st, br->k1_dps), P));
+    r_proof_keep(worst, r_mul(st, r_abs(st, br->msig_dps), N));
+    dx = r_proof_keep(worst, r_add(st, r_mul(st, r_abs(st, br->k1_dps), P), r_mul(st, r_abs(st, br->msig_dps), N)));
+    r_proof_keep(worst, r_mul(st, P, dx));
+    r_proof_keep(worst, slack(st, r_div(st, R_ONE, r_mul(st, pm, dm)))); /* x */
     /* dd x = 1/p and p x = 1/dd but for the rounding (relative 2^-5 at
      * most, see above) */
-    IP = keep(worst, slack(st, r_div(st, R_ONE, pm)));
-    ID = keep(worst, r_mul(st, P, keep(worst, slack(st, r_div(st, R_ONE, dm)))));
-    T = keep(worst, r_mul(st, N, IP));
-    R = keep(worst, r_mul(st, r_abs(st, br->num_nm_dps), ID));
-    TQ = keep(worst, r_add(st, r_abs(st, br->base_nm), R));
+    IP = r_proof_keep(worst, slack(st, r_div(st, R_ONE, pm)));
+    ID = r_proof_keep(worst, r_mul(st, P, r_proof_keep(worst, slack(st, r_div(st, R_ONE, dm)))));
+    T = r_proof_keep(worst, r_mul(st, N, IP));
+    R = r_proof_keep(worst, r_mul(st, r_abs(st, br->num_nm_dps), ID));
+    TQ = r_proof_keep(worst, r_add(st, r_abs(st, br->base_nm), R));
     /* dp = (1 + amin) - 2a, linear in a: largest at an end */
-    keep(worst, r_add(st, R_ONE, r_abs(st, fn->amin)));
-    keep(worst, r_mul_i(st, A, 2));
-    DP = keep(worst, r_max(r_abs(st, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, lo, 2))),
+    r_proof_keep(worst, r_add(st, R_ONE, r_abs(st, fn->amin)));
+    r_proof_keep(worst, r_mul_i(st, A, 2));
+    DP = r_proof_keep(worst, r_max(r_abs(st, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, lo, 2))),
                            r_abs(st, r_sub(st, r_add(st, R_ONE, fn->amin), r_mul_i(st, hi, 2)))));
-    S = keep(worst, r_add(st, R_ONE, keep(worst, r_mul(st, T, DP))));
-    DW = keep(worst, r_mul(st, keep(worst, r_mul(st, m, S)), IP));
-    SL = keep(worst, r_mul(st, R, ID));
-    b->w_dps = keep(worst, r_add(st, r_abs(st, fn->w1_dps), keep(worst, r_mul(st, m, T))));
-    b->at_nm = keep(worst, r_mul(st, A, TQ));
-    b->dat_nm = keep(worst, r_add(st, TQ, keep(worst, r_mul(st, A, keep(worst, r_mul(st, SL, DW))))));
+    S = r_proof_keep(worst, r_add(st, R_ONE, r_proof_keep(worst, r_mul(st, T, DP))));
+    DW = r_proof_keep(worst, r_mul(st, r_proof_keep(worst, r_mul(st, m, S)), IP));
+    SL = r_proof_keep(worst, r_mul(st, R, ID));
+    b->w_dps = r_proof_keep(worst, r_add(st, r_abs(st, fn->w1_dps), r_proof_keep(worst, r_mul(st, m, T))));
+    b->at_nm = r_proof_keep(worst, r_mul(st, A, TQ));
+    b->dat_nm = r_proof_keep(worst, r_add(st, TQ, r_proof_keep(worst, r_mul(st, A, r_proof_keep(worst, r_mul(st, SL, DW))))));
     b->dw_dps = DW;
     *a_max = A;
     return ok;
@@ -503,26 +496,26 @@ int32_t muscle_cc_box_derive(const gm_ninep *fn, const muscle_cc_in *in, gm_cc_p
             ac = r_max(ac, ae);
         }
     }
-    keep(&worst, r_mul_i(st, ac, 2)); /* lo + hi */
+    r_proof_keep(&worst, r_mul_i(st, ac, 2)); /* lo + hi */
     /* the angle factor and af */
-    keep(&worst, r_abs(st, fn->opt_deg));
-    keep(&worst, r_abs(st, in->floor));
-    dg = keep(&worst, r_add(st, MUSCLE_BOX_ANGLE_DEG, r_abs(st, fn->opt_deg)));
+    r_proof_keep(&worst, r_abs(st, fn->opt_deg));
+    r_proof_keep(&worst, r_abs(st, in->floor));
+    dg = r_proof_keep(&worst, r_add(st, MUSCLE_BOX_ANGLE_DEG, r_abs(st, fn->opt_deg)));
     rr = r_max(r_abs(st, fn->r_per_deg2), r_abs(st, fn->r_long_per_deg2));
-    keep(&worst, r_add(st, R_ONE, keep(&worst, r_mul(st, rr, keep(&worst, r_mul(st, dg, dg))))));
+    r_proof_keep(&worst, r_add(st, R_ONE, r_proof_keep(&worst, r_mul(st, rr, r_proof_keep(&worst, r_mul(st, dg, dg))))));
     /* with r, r_long >= 0, 1 - r d^2 <= 1, so max(1 - r d^2, floor) lies in [floor, max(1, floor)] */
     ok = ok && (fn->r_per_deg2 >= R_ZERO) && (fn->r_long_per_deg2 >= R_ZERO);
     f = r_max(R_ONE, r_abs(st, in->floor));
-    af = keep(&worst, r_mul(st, MUSCLE_BOX_ACT, f));
+    af = r_proof_keep(&worst, r_mul(st, MUSCLE_BOX_ACT, f));
     /* sec0, g0, ts, g, dg, the residual */
-    keep(&worst, r_abs(st, in->sec_k_nm_per_deg));
-    keep(&worst, r_abs(st, in->sec_r_nms_per_deg));
-    s0 = keep(&worst, r_add(st, keep(&worst, r_mul(st, r_abs(st, in->sec_k_nm_per_deg), MUSCLE_BOX_ANGLE_DEG)),
-                            keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), MUSCLE_BOX_RATE_DPS))));
-    keep(&worst, r_add(st, keep(&worst, r_mul(st, af, bound->at_nm)), s0));
-    ts = keep(&worst, r_add(st, s0, keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), bound->w_dps))));
-    keep(&worst, r_add(st, r_mul(st, af, bound->at_nm), ts));
-    keep(&worst, r_add(st, keep(&worst, r_mul(st, af, bound->dat_nm)),
-                       keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), bound->dw_dps))));
-    return (ok && (scratch.flags == 0u) && (worst <= MUSCLE_BOUND_LIMIT)) ? 1 : 0;
+    r_proof_keep(&worst, r_abs(st, in->sec_k_nm_per_deg));
+    r_proof_keep(&worst, r_abs(st, in->sec_r_nms_per_deg));
+    s0 = r_proof_keep(&worst, r_add(st, r_proof_keep(&worst, r_mul(st, r_abs(st, in->sec_k_nm_per_deg), MUSCLE_BOX_ANGLE_DEG)),
+                            r_proof_keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), MUSCLE_BOX_RATE_DPS))));
+    r_proof_keep(&worst, r_add(st, r_proof_keep(&worst, r_mul(st, af, bound->at_nm)), s0));
+    ts = r_proof_keep(&worst, r_add(st, s0, r_proof_keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), bound->w_dps))));
+    r_proof_keep(&worst, r_add(st, r_mul(st, af, bound->at_nm), ts));
+    r_proof_keep(&worst, r_add(st, r_proof_keep(&worst, r_mul(st, af, bound->dat_nm)),
+                       r_proof_keep(&worst, r_mul(st, r_abs(st, in->sec_r_nms_per_deg), bound->dw_dps))));
+    return (ok && r_proof_holds(&scratch, worst)) ? 1 : 0;
 }

@@ -237,6 +237,21 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
     ((chk) ? r_crs2((st), (a), (b), (c), (d)) : r_sub_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
 /* |v| <= bound (bound >= 0): the box test of a guarded body's input */
 static inline int r_within(real_t v, real_t bound) { return (v <= bound) && (v >= -bound); }
+/* The range proofs (the *_box_derive functions): every bound of a body is
+ * at most R_PROOF_LIMIT = 2^28, a quarter of what the unchecked forms
+ * need, which covers their rounding. r_proof_keep keeps the running
+ * maximum and returns b; r_proof_holds: no bound overflowed while it was
+ * computed (checked arithmetic into st) and the largest is within it. */
+#define R_PROOF_LIMIT RC(268435456.0)
+static inline real_t r_proof_keep(real_t *worst, real_t b)
+{
+    *worst = (b > *worst) ? b : *worst;
+    return b;
+}
+static inline int32_t r_proof_holds(const num_status *st, real_t worst)
+{
+    return ((st->flags == 0u) && (worst <= R_PROOF_LIMIT)) ? 1 : 0;
+}
 
 /* Shared helpers, written once for both number types. */
 static inline real_t r_min(real_t a, real_t b) { return (a < b) ? a : b; }
