@@ -83,6 +83,8 @@ const alt_form *alt_find(const char *id);
  * `index` of `n` gets the index-th stratum of each range, so a row's cases
  * run from the bottom of the range to its top. */
 void alt_draw(const alt_form *f, unsigned long long seed, int index, int n, double *p);
+/* the generator's own uniform stream (SplitMix64): the next value in (0, 1) */
+double alt_unit_draw(unsigned long long *x);
 
 /* one trial made with a form, ready for synth_write_alt */
 typedef struct alt_trial {

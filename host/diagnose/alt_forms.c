@@ -71,7 +71,7 @@ const alt_form *alt_find(const char *id)
 }
 
 /* SplitMix64: the generator's own stream (not the library's draw) */
-static double unit_draw(unsigned long long *x)
+double alt_unit_draw(unsigned long long *x)
 {
     unsigned long long z = (*x += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -92,9 +92,9 @@ void alt_draw(const alt_form *f, unsigned long long seed, int index, int n, doub
         /* the index-th of n strata, a random point inside it; a second
          * parameter runs through its strata in another order */
         int stratum = (k == 0) ? index % n : (index * 7 + 3) % n;
-        double u = ((double)stratum + unit_draw(&x)) / (double)n;
+        double u = ((double)stratum + alt_unit_draw(&x)) / (double)n;
         double v = (q->log_scale && q->lo > 0.0) ? q->lo * pow(q->hi / q->lo, u) : q->lo + (q->hi - q->lo) * u;
-        if (q->either_sign && unit_draw(&x) < 0.5) {
+        if (q->either_sign && alt_unit_draw(&x) < 0.5) {
             v = -v;
         }
         p[k] = v;

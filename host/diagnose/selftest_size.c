@@ -43,13 +43,11 @@
 /* the row's stratified target: the index-th of n strata of [2, 8] (log) */
 static double draw_target(const st_case *c, int n_cases)
 {
-    unsigned long long z = c->seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
-    double unit;
+    /* the generator's stream, seeded so that its first value is the
+     * SplitMix64 of seed x golden + 0x632BE59BD9B4E019 */
+    unsigned long long x = c->seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull - 0x9E3779B97F4A7C15ull;
+    double unit = alt_unit_draw(&x);
     int n = n_cases > 0 ? n_cases : 1;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    unit = ((double)(z >> 11) + 0.5) / 9007199254740992.0;
     return SIZE_RATIO_LO * pow(SIZE_RATIO_HI / SIZE_RATIO_LO, ((double)(c->index % n) + unit) / (double)n);
 }
 
