@@ -12,6 +12,7 @@
 
 #include "host/diagnose/alt.h"
 #include "host/diagnose/model_spec.h"
+#include "host/diagnose/selftest_int.h"
 #include "check.h"
 
 #define N 4000
@@ -251,11 +252,52 @@ static void test_coverage(void)
     }
 }
 
+static int verdict_of(const st_row *r, int n, const char *const *named)
+{
+    static st_case c;
+    int i;
+    memset(&c, 0, sizeof c);
+    c.n_named = n;
+    for (i = 0; i < n; ++i) {
+        snprintf(c.named[i], sizeof c.named[i], "%s", named[i]);
+    }
+    st_classify(r, &c);
+    return c.verdict;
+}
+
+static void test_verdicts(void)
+{
+    static st_row damping;
+    static st_row knee;
+    static const char *const two_places[2] = { "joint_damping:knee", "joint_damping:hip" };
+    static const char *const place_and_other[2] = { "joint_damping:knee", "td_angle:hip" };
+    static const char *const one_place[1] = { "joint_damping:knee" };
+    static const char *const two_strengths[2] = { "strength:knee", "strength:hip" };
+    TEST_CASE("verdicts: an effect named at two places is one naming; another effect beside it is not");
+    damping.kind = ROW_ALT;
+    damping.form = alt_find("joint_damping@knee_hip_only");
+    snprintf(damping.expect, sizeof damping.expect, "joint_damping");
+    CHECK(damping.form != NULL);
+    CHECK(verdict_of(&damping, 1, one_place) == V_CORRECT);
+    CHECK(verdict_of(&damping, 2, two_places) == V_CORRECT);
+    CHECK(verdict_of(&damping, 2, place_and_other) == V_OTHER);
+    CHECK(verdict_of(&damping, 0, NULL) == V_NOTHING);
+    /* a row that hides one place: the other place is a wrong naming */
+    knee.kind = ROW_ALT;
+    knee.form = alt_find("strength:knee@biarticular");
+    snprintf(knee.expect, sizeof knee.expect, "strength:knee");
+    CHECK(knee.form != NULL);
+    CHECK(verdict_of(&knee, 1, two_strengths) == V_CORRECT);
+    CHECK(verdict_of(&knee, 2, two_strengths) == V_OTHER);
+    CHECK(verdict_of(&knee, 1, two_strengths + 1) == V_OTHER);
+}
+
 int main(void)
 {
     test_filters();
     test_draws();
     test_forms();
     test_coverage();
+    test_verdicts();
     return test_summary("test_diag_alt");
 }

@@ -248,6 +248,27 @@ static void test_landing_physics(void)
     trial_model_gm_spec(&damped, &s);
     CHECK_NEAR(s.extra.joint_damping_nms_per_rad[0], 20.0, 0.0);
     CHECK(s.extra.joint_damping_nms_per_rad[3] == 0.0); /* not the shoulder */
+    {
+        /* the places: variant 2 (knee) damps the knee alone; all, ankle,
+         * knee and hip added together give two at the knee */
+        trial_model one = base;
+        gm_spec t;
+        int v;
+        TEST_CASE("joint damping at one joint: the knee alone, and places add up");
+        trial_model_add(&one, effect_find("joint_damping"), 2, &p);
+        trial_model_gm_spec(&one, &t);
+        CHECK(t.extra.joint_damping_nms_per_rad[0] == 0.0 && t.extra.joint_damping_nms_per_rad[2] == 0.0);
+        CHECK_NEAR(t.extra.joint_damping_nms_per_rad[1], 20.0, 0.0);
+        one = base;
+        for (v = 0; v < 4; ++v) {
+            trial_model_add(&one, effect_find("joint_damping"), v, &p);
+        }
+        trial_model_gm_spec(&one, &t);
+        for (v = 0; v < 3; ++v) {
+            CHECK_NEAR(t.extra.joint_damping_nms_per_rad[v], 40.0, 0.0);
+        }
+        CHECK(t.extra.joint_damping_nms_per_rad[3] == 0.0);
+    }
     trial_model_run(&base, &rec_a);
     trial_model_run(&damped, &rec_b);
     for (k = 0; k < rec_a.n && k * rec_a.dt_s <= 0.03; ++k) {

@@ -215,7 +215,30 @@ static int is_expected(const st_row *r, const char *id)
     return 0;
 }
 
-static void classify(const st_row *r, st_case *c)
+/* How many namings the row's answer counts: one per effect for a form
+ * row that hides an effect without a place (joint damping hidden at the
+ * knee and the hip is named by damping at the knee and damping at the
+ * hip: one effect, two places); one per name otherwise. */
+static int namings(const st_row *r, const st_case *c)
+{
+    int i;
+    int k;
+    int n = 0;
+    if (r->form == NULL || strchr(r->expect, ':') != NULL) {
+        return c->n_named;
+    }
+    for (i = 0; i < c->n_named; ++i) {
+        size_t len = strcspn(c->named[i], ":");
+        int seen = 0;
+        for (k = 0; k < i && !seen; ++k) {
+            seen = strcspn(c->named[k], ":") == len && strncmp(c->named[k], c->named[i], len) == 0;
+        }
+        n += !seen;
+    }
+    return n;
+}
+
+void st_classify(const st_row *r, st_case *c)
 {
     int i;
     int all_expected = 1;
@@ -238,7 +261,7 @@ static void classify(const st_row *r, st_case *c)
             c->equivalent |= is_expected(r, c->undecided[i]) &&
                              c->tell_apart_pct < EQUIVALENT_SHARE_OF_FLOOR * c->floor;
         }
-    } else if (!all_expected || c->n_named != want) {
+    } else if (!all_expected || namings(r, c) != want) {
         c->verdict = V_OTHER; /* a wrong one, or only one of a pair */
     } else if (r->kind == ROW_THESIS_ANKLE) {
         /* found AND sized: the factor that takes 138 to 255 N m, within 10 % */
@@ -310,7 +333,7 @@ void st_run_case(void *vjob, int task)
         }
     }
     c->seconds = clock_mono_s() - t0_s;
-    classify(r, c);
+    st_classify(r, c);
     free(w);
     if (job->o->progress) {
         print_progress(job, r, c);

@@ -92,6 +92,10 @@ int st_row_expects_nothing(const st_row *r);
 /* a row that hides a single effect (own form or independent, not an input) */
 int st_row_is_single(const st_row *r);
 int st_row_is_input(const st_row *r);
+/* selftest_case.c: the case's verdict (V_*) from what it named and left
+ * undecided: correct, other (a wrong effect, or only one of a pair),
+ * nothing, undecided */
+void st_classify(const st_row *r, st_case *c);
 
 /* everything one case holds */
 typedef struct st_work {
