@@ -55,7 +55,7 @@ static int draw_effect(model_spec *s, const char *id, unsigned long long seed, i
     int variant;
     effect_use *u;
     if (!effect_parse_id(id, &def, &variant)) {
-        snprintf(err, n, "unknown effect '%s'", id);
+        effect_id_problem(err, n, id);
         return 0;
     }
     if (s->n_uses >= TM_MAX_USES) {

@@ -117,6 +117,8 @@ extern const int knob_count;
 const effect_def *effect_find(const char *name);
 /* "strength:ankle" / "wobble" -> def and variant; 0 if unknown */
 int effect_parse_id(const char *id, const effect_def **def, int *variant);
+/* why effect_parse_id refused id ("unknown effect ...", "needs a variant: write one of ...") */
+void effect_id_problem(char *buf, size_t n, const char *id);
 /* "strength:ankle" / "wobble" */
 void effect_id(char *buf, size_t n, const effect_def *def, int variant);
 /* the use's description: describe() or "name: p1 = v1, ..." */

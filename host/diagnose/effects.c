@@ -80,6 +80,33 @@ const effect_def *effect_find(const char *name)
     return NULL;
 }
 
+/* why effect_parse_id refused id, for the user: an unknown name, or a
+ * name whose variant is missing or unknown (with the variants listed) */
+void effect_id_problem(char *buf, size_t n, const char *id)
+{
+    const effect_def *def;
+    const char *colon = strchr(id, ':');
+    char name[64];
+    size_t len = colon ? (size_t)(colon - id) : strlen(id);
+    size_t used;
+    int v;
+    snprintf(name, sizeof name, "%.*s", (int)(len < sizeof name ? len : sizeof name - 1), id);
+    def = effect_find(name);
+    if (def == NULL) {
+        snprintf(buf, n, "unknown effect '%s' (see 'landing diagnose --list')", id);
+        return;
+    }
+    if (def->n_variants == 0) {
+        snprintf(buf, n, "effect '%s' has no variants: write '%s'", id, def->name);
+        return;
+    }
+    snprintf(buf, n, "effect '%s' %s: write one of", id, colon == NULL ? "needs a variant" : "has no such variant");
+    for (v = 0; v < def->n_variants; ++v) {
+        used = strlen(buf);
+        snprintf(buf + used, n - used, "%s %s:%s", v == 0 ? "" : ",", def->name, def->variant[v]);
+    }
+}
+
 int effect_parse_id(const char *id, const effect_def **def, int *variant)
 {
     char name[64];

@@ -135,7 +135,9 @@ static int read_use(ini_doc *d, const char *sec, model_spec *s)
     }
     if (!effect_parse_id(id, &def, &variant)) {
         const ini_entry *e = ini_find(d, sec, "id");
-        ini_error(d, e ? e->line : 0, "unknown effect '%s' (see 'landing diagnose --list')", id);
+        char why[300];
+        effect_id_problem(why, sizeof why, id);
+        ini_error(d, e ? e->line : 0, "%s", why);
         return 0;
     }
     if (s->n_uses >= TM_MAX_USES) {
@@ -365,7 +367,7 @@ int model_spec_add_arg(model_spec *s, const char *arg, char *err, size_t err_siz
     memcpy(id, arg, len);
     id[len] = '\0';
     if (!effect_parse_id(id, &def, &variant)) {
-        snprintf(err, err_size, "unknown effect '%s' (see 'landing diagnose --list')", id);
+        effect_id_problem(err, err_size, id);
         return 0;
     }
     if (s->n_uses >= TM_MAX_USES) {

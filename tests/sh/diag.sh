@@ -12,6 +12,8 @@ D=$T_TMP
 # --- synth ---------------------------------------------------------------------
 expect_status "synth with an unknown effect is a usage error" 2 "$LANDING" synth --out "$D/x.log" --effect no_such
 expect_grep "  ... and says which" "$T_TMP/err" "unknown effect 'no_such'"
+expect_status "synth with an effect that needs its place is a usage error" 2 "$LANDING" synth --out "$D/x.log" --effect joint_damping=5
+expect_grep "  ... and lists the places" "$T_TMP/err" "effect 'joint_damping' needs a variant: write one of joint_damping:all, joint_damping:ankle, joint_damping:knee, joint_damping:hip"
 expect_status "synth with a parameter out of bounds is a usage error" 2 "$LANDING" synth --out "$D/x.log" --effect shock_delay=99
 expect_status "synth without --out is a usage error" 2 "$LANDING" synth
 expect_status "synth writes a trial with a hidden ankle strength deficit" 0 \
@@ -78,7 +80,7 @@ mkdir -p "$BUILD/test-logs" && cp "$D/selftest.md" "$BUILD/test-logs/diag-matrix
 if [ "$(head -n 1 "$D/selftest.md")" = "hidden_effect,trials,named_correctly,named_other,nothing_named,median_gap_left_pct,undecided" ]; then
     pass "self-test header is exact"; else fail "self-test header" "got: $(head -n 1 "$D/selftest.md")"; fi
 for row in none mat_mass mat_layer shock_delay horiz_nonlin wobble tendon strength:ankle strength:knee heel_pad \
-    joint_damping bone emd plate_lowpass:zero_phase plate_lowpass:causal 'strength:ankle+shock_delay' drop:mat_mass \
+    joint_damping:all joint_damping:knee bone emd plate_lowpass:zero_phase plate_lowpass:causal 'strength:ankle+shock_delay' drop:mat_mass \
     td_velocity:vertical plate_gain:all clock_offset plate_gain:vertical; do
     if grep -q "^$row,[0-9]" "$D/selftest.md"; then pass "self-test has row $row"; else fail "self-test has row $row"; fi
 done
