@@ -20,6 +20,9 @@
 #define gm_model_derive LM_NS(gm_model_derive)
 #define gm_init LM_NS(gm_init)
 #define gm_step LM_NS(gm_step)
+#define gm_step_checked LM_NS(gm_step_checked)
+#define gm_rk4_stage LM_NS(gm_rk4_stage)
+#define gm_rk4_box LM_NS(gm_rk4_box)
 #define gm_outputs_state LM_NS(gm_outputs_state)
 #define gm_outputs_stage LM_NS(gm_outputs_stage)
 #define gm_outputs_finish LM_NS(gm_outputs_finish)
@@ -27,6 +30,17 @@
 void gm_model_derive(gm_model *m);
 void gm_init(const gm_model *m, gm_data *d);
 void gm_step(const gm_model *m, gm_data *d);
+/* the same with the Runge-Kutta update's every operation checked (the
+ * guarded form's reference, tests/test_guarded.c; gm_step.c) */
+void gm_step_checked(const gm_model *m, gm_data *d);
+/* gm_step's Runge-Kutta update of one stage (s = 0..3, h = dt/2, dt/2, dt,
+ * -; s = 4 the step's end, h = dt/6) over the first n of GM_NX state
+ * elements, guarded while *fast (start it at gm_rk4_box(x0, n), or 0 for the
+ * all-checked form); exposed for tests/test_guarded.c */
+#define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * GM_NC * MAT_MAX_MASSES + GM_NM)
+void gm_rk4_stage(num_status *st, int32_t *fast, int32_t s, int32_t n, real_t h, const real_t x0[GM_NX],
+                  const real_t k[GM_NX], real_t acc[GM_NX], real_t xs[GM_NX]);
+int32_t gm_rk4_box(const real_t x[GM_NX], int32_t n);
 /* called by gm_step (gm_outputs.c): the state outputs at stage 0, then at
  * every stage, after its accelerations, the stage's forces with its
  * Runge–Kutta weight (1, 2, 2, 1), then the means */

@@ -184,6 +184,7 @@ typedef struct gm_derived {
     int32_t body_fast;                 /* 1: kinematics' and mass matrix's range proof holds (gm_body.c) */
     int32_t contact_fast[GM_NC];       /* 1: contact point c's range proof holds (gm_forces.c) */
     int32_t limits_fast;               /* 1: the joint stops' range proof holds (gm_forces.c) */
+    int32_t rk4_fast;                  /* 1: the Runge-Kutta update's range proof holds (gm_step.c) */
 } gm_derived;
 
 typedef struct gm_model {

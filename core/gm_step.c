@@ -10,6 +10,29 @@
 #include "muscle.h"
 #include "vec2.h"
 
+/* the Runge-Kutta update's range proof (its comment at rk4_stage_k, below):
+ * its bounds for h = 1, the largest step gm_step integrates with */
+static int32_t rk4_box_derive(const gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    real_t worst = R_ZERO;
+    real_t b = RC(33554432.0); /* B = 2^25, the box of x0 and of every k */
+    real_t kh = r_proof_keep(&worst, r_mul_unit(st, b, R_ONE));          /* |k h| */
+    real_t k2 = r_proof_keep(&worst, r_add(st, b, b));                  /* k + k */
+    real_t xs = r_proof_keep(&worst, r_add(st, b, kh));                 /* x0 + k h */
+    real_t a1 = r_proof_keep(&worst, r_add(st, b, k2));                 /* acc after stage 1 */
+    real_t a2 = r_proof_keep(&worst, r_add(st, a1, k2));                /* stage 2 */
+    real_t a3 = r_proof_keep(&worst, r_add(st, a2, b));                 /* stage 3 */
+    real_t xe = r_proof_keep(&worst, r_add(st, b, r_mul_unit(st, a3, R_ONE))); /* x0 + acc dt/6 */
+    (void)m;
+    (void)xs;
+    (void)xe;
+    /* every operand of an unchecked sum below 2^30 (r_add_b): the largest
+     * operand is a3 (the end's acc dt/6), and every bound is below 2^28 */
+    return r_proof_holds(st, worst) && (a3 < RC(1073741824.0));
+}
+
 /* m->drv: the constants of the step (gm_model.h, gm_derived) */
 static void gm_derive_consts(gm_model *m)
 {
@@ -90,6 +113,7 @@ static void gm_derive_consts(gm_model *m)
         k->contact_fast[j] = gm_contact_box_derive(m, j);
     }
     k->limits_fast = gm_limits_box_derive(m);
+    k->rk4_fast = rk4_box_derive(m);
 }
 
 void gm_model_derive(gm_model *m)
@@ -284,8 +308,8 @@ void gm_init(const gm_model *m, gm_data *d)
  *   q, qd, wobbling masses (x, y, angle, then their rates), the mat
  *   layers in use (displacement, velocity; n_springs - 1 per column, the
  *   unused slots of MAT_MAX_MASSES are not integrated: they stay at rest),
- *   contractile-component angles. state_get returns its length. */
-#define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * GM_NC * MAT_MAX_MASSES + GM_NM)
+ *   contractile-component angles. state_get returns its length (GM_NX,
+ *   gm.h, is the most). */
 
 /* mat layers integrated per column */
 static int32_t layers_used(const gm_model *m)
@@ -422,7 +446,115 @@ static void evaluate(const gm_model *m, gm_data *d)
     }
 }
 
-void gm_step(const gm_model *m, gm_data *d)
+/* The Runge-Kutta update as a guarded body (issue 14, fourth pass; real.h
+ * "Guarded bodies"). Box: every element of x0 (the state at the step's
+ * start) and of every stage's rate k_s so far is at most B = 2^25 in
+ * magnitude (r_vbox_2p25, one test per vector), and 0 < h <= 1 (gm_step
+ * clamps dt into (0, 1]; dt/2 and dt/6 are unit multiples of it). The
+ * bounds, line by line, in fixed point (raw) and double alike:
+ *   k h (r_mul_unit, |h| <= 1): |k h| <= |k| <= B (the exact product is
+ *     at most |k|, which is representable, and rounding is monotone);
+ *   stage 0: acc = k0: B;            xs = x0 + k0 h: 2B;
+ *   stage 1: k1 + k1: 2B; acc + 2 k1: 3B; xs = x0 + k1 h: 2B;
+ *   stage 2: k2 + k2: 2B; acc + 2 k2: 5B; xs: 2B;
+ *   stage 3: acc + k3: 6B;
+ *   end:     acc dt/6: 6B;            x0 + acc dt/6: 7B < 2^28.
+ * Every operand of an unchecked sum is below 6B < 2^30 (r_add_b's
+ * contract) and every result at most 7B, below R_PROOF_LIMIT = 2^28 and
+ * far inside the Q32.32 range (in double the rounding of a sum below 2^28
+ * cannot reach 2^31): no checked
+ * operation could saturate or be flagged, so both forms give the same
+ * bits, flags and events. acc's bounds need every earlier stage inside the
+ * box: once x0 or a stage's k is outside it, that stage and the rest of
+ * the step run checked, from the state the checked form has there (the
+ * same bits). The stage times t0 + h stay checked. rk4_box_derive
+ * evaluates the bounds (rk4_fast); the box is far beyond any landing's
+ * state (its largest elements, rates and mat-layer accelerations, are
+ * below 10^5 against B = 3.4e7). */
+static inline void rk4_stage_k(int chk, num_status *st, int32_t s, int32_t nx, real_t h, const real_t x0[GM_NX],
+                               const real_t k[GM_NX], real_t acc[GM_NX], real_t xs[GM_NX])
+{
+    int32_t i;
+    /* weights 1, 2, 2, 1 (2 k as k + k); the next stage point is
+     * x0 + dt/2 k (stages 1, 2), x0 + dt k (3). dt/2 and dt are at most
+     * 1 (s), so k h cannot leave the range (r_mul_unit) */
+    if (s == 0) {
+        for (i = 0; i < nx; ++i) {
+            acc[i] = k[i];
+            xs[i] = R_ADD_K(chk, st, x0[i], r_mul_unit(st, k[i], h));
+        }
+    } else if (s < 3) {
+        for (i = 0; i < nx; ++i) {
+            acc[i] = R_ADD_K(chk, st, acc[i], R_ADD_K(chk, st, k[i], k[i]));
+            xs[i] = R_ADD_K(chk, st, x0[i], r_mul_unit(st, k[i], h));
+        }
+    } else {
+        for (i = 0; i < nx; ++i) {
+            acc[i] = R_ADD_K(chk, st, acc[i], k[i]);
+        }
+    }
+}
+
+static inline void rk4_end_k(int chk, num_status *st, int32_t nx, real_t dt6, const real_t x0[GM_NX],
+                             const real_t acc[GM_NX], real_t xs[GM_NX])
+{
+    int32_t i;
+    for (i = 0; i < nx; ++i) {
+        xs[i] = R_ADD_K(chk, st, x0[i], r_mul_unit(st, acc[i], dt6));
+    }
+}
+
+/* 1 if every x[i], i < n, is within the update's box (|x| <= 2^25) */
+static int rk4_in_box(const real_t x[GM_NX], int32_t n)
+{
+    r_vbox b = R_VBOX_EMPTY;
+    int32_t i;
+    for (i = 0; i < n; ++i) {
+        b = r_vbox_take(b, x[i]);
+    }
+    return r_vbox_2p25(b);
+}
+
+/* one stage's update (s = 0..3; s = 4: the step's end, h = dt/6) with its
+ * guard: *fast (1 while x0 and every k so far are in the box, 0 once one
+ * is not, or for the all-checked form) goes to 0 when this stage's k
+ * leaves the box (not read at the end) */
+static inline void rk4_stage_guarded(num_status *st, int32_t *fast, int32_t s, int32_t nx, real_t h,
+                                     const real_t x0[GM_NX], const real_t k[GM_NX], real_t acc[GM_NX],
+                                     real_t xs[GM_NX])
+{
+    if (s == 4) {
+        if (*fast) {
+            rk4_end_k(0, st, nx, h, x0, acc, xs);
+        } else {
+            rk4_end_k(1, st, nx, h, x0, acc, xs);
+        }
+        return;
+    }
+    *fast = *fast && rk4_in_box(k, nx);
+    if (*fast) {
+        rk4_stage_k(0, st, s, nx, h, x0, k, acc, xs);
+    } else {
+        rk4_stage_k(1, st, s, nx, h, x0, k, acc, xs);
+    }
+}
+
+void gm_rk4_stage(num_status *st, int32_t *fast, int32_t s, int32_t nx, real_t h, const real_t x0[GM_NX],
+                  const real_t k[GM_NX], real_t acc[GM_NX], real_t xs[GM_NX])
+{
+    nx = (nx < 0) ? 0 : ((nx < GM_NX) ? nx : GM_NX);
+    rk4_stage_guarded(st, fast, s, nx, h, x0, k, acc, xs);
+}
+
+int32_t gm_rk4_box(const real_t x[GM_NX], int32_t nx)
+{
+    nx = (nx < 0) ? 0 : ((nx < GM_NX) ? nx : GM_NX);
+    return rk4_in_box(x, nx);
+}
+
+/* guard: 1 runs the update unchecked inside its box (gm_step), 0 always
+ * checked (gm_step_checked) */
+static void step_guarded(const gm_model *m, gm_data *d, int32_t guard)
 {
     /* Classical fourth-order Runge–Kutta at the fixed step. (Semi-implicit
      * Euler was tried first: it is first order in the absolute-angle
@@ -452,10 +584,12 @@ void gm_step(const gm_model *m, gm_data *d)
     }
     half = r_mul_unit(st, dt, RC(0.5));
     real_t t0 = d->time_s;
-    int32_t i;
     int32_t s;
     int32_t nx;
+    int32_t fast;
     nx = state_get(m, d, x0);
+    nx = (nx < GM_NX) ? nx : GM_NX;
+    fast = guard && rk4_in_box(x0, nx);
     for (s = 0; s < 4; ++s) {
         d->stage = s;
         evaluate(m, d);
@@ -465,25 +599,7 @@ void gm_step(const gm_model *m, gm_data *d)
         }
         gm_outputs_stage(m, d, ((s == 1) || (s == 2)) ? 2 : 1);
         state_rate(m, d, k);
-        /* weights 1, 2, 2, 1 (2 k as k + k); the next stage point is
-         * x0 + dt/2 k (stages 1, 2), x0 + dt k (3). dt/2 and dt are at most
-         * 1 (s), so k h cannot leave the range (r_mul_unit) */
-        if (s == 0) {
-            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
-                acc[i] = k[i];
-                xs[i] = r_add(st, x0[i], r_mul_unit(st, k[i], half));
-            }
-        } else if (s < 3) {
-            real_t h = (s == 2) ? dt : half;
-            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
-                acc[i] = r_add(st, acc[i], r_add(st, k[i], k[i]));
-                xs[i] = r_add(st, x0[i], r_mul_unit(st, k[i], h));
-            }
-        } else {
-            for (i = 0; (i < nx) && (i < GM_NX); ++i) {
-                acc[i] = r_add(st, acc[i], k[i]);
-            }
-        }
+        rk4_stage_guarded(st, &fast, s, nx, (s == 2) ? dt : half, x0, k, acc, xs);
         if (s < 3) {
             state_set(m, d, xs);
             d->time_s = r_add(st, t0, (s == 2) ? dt : half);
@@ -491,13 +607,21 @@ void gm_step(const gm_model *m, gm_data *d)
     }
     {
         real_t dt6 = r_mul_unit(st, dt, RC(1.0 / 6.0));
-        for (i = 0; (i < nx) && (i < GM_NX); ++i) {
-            xs[i] = r_add(st, x0[i], r_mul_unit(st, acc[i], dt6));
-        }
+        rk4_stage_guarded(st, &fast, 4, nx, dt6, x0, k, acc, xs);
     }
     state_set(m, d, xs);
     gm_outputs_finish(m, d);
     d->stage = 0;
     d->time_s = r_add(st, t0, dt);
     d->step++;
+}
+
+void gm_step(const gm_model *m, gm_data *d)
+{
+    step_guarded(m, d, m->drv.rk4_fast);
+}
+
+void gm_step_checked(const gm_model *m, gm_data *d)
+{
+    step_guarded(m, d, 0);
 }

@@ -253,6 +253,31 @@ static inline int32_t r_proof_holds(const num_status *st, real_t worst)
     return ((st->flags == 0u) && (worst <= R_PROOF_LIMIT)) ? 1 : 0;
 }
 
+/* A vector's box in one test (issue 14, fourth pass; the Runge-Kutta
+ * update, gm_step.c): r_vbox_take folds each element v into a summary m
+ * (from R_VBOX_EMPTY), r_vbox_2p25(m) says every v taken has |v| <= 2^25.
+ * Fixed: m is the OR of the raw (uint64) v + 2^57, which lies in [0, 2^58)
+ * exactly when v is in [-2^57, 2^57) raw, i.e. [-2^25, 2^25) (for
+ * v >= 2^57 the offset sum has one of bits 58..62 set, for v < -2^57 bit
+ * 63: the addition wraps only for v < -2^57); the OR of values has bits
+ * 58..63 clear iff each has, so one shift and compare tests them all, and
+ * the loop is two operations per element with no branch. Double: m is the
+ * sum of |v|; each rounded partial sum of non-negative terms is at least
+ * each of its terms (rounding is monotone and the larger term is
+ * representable), NaN and infinities stay in it and fail the compare, so
+ * m <= 2^25 implies |v| <= 2^25 for every v taken. */
+#if defined(LM_REAL_DOUBLE)
+typedef double r_vbox;
+#define R_VBOX_EMPTY 0.0
+static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m + ((v < 0.0) ? -v : v); }
+static inline int r_vbox_2p25(r_vbox m) { return m <= 33554432.0; }
+#else
+typedef uint64_t r_vbox;
+#define R_VBOX_EMPTY ((r_vbox)0)
+static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m | ((uint64_t)v + ((uint64_t)1 << 57)); }
+static inline int r_vbox_2p25(r_vbox m) { return (m >> 58) == 0u; }
+#endif
+
 /* Shared helpers, written once for both number types. */
 static inline real_t r_min(real_t a, real_t b) { return (a < b) ? a : b; }
 static inline real_t r_max(real_t a, real_t b) { return (a > b) ? a : b; }

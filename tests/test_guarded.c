@@ -4,7 +4,9 @@
  * inputs where a range proof holds, checked outside it. Here the guarded
  * force functions are compared, on states planted at, inside and beyond
  * their boxes, with the same functions run with every operation checked:
- * the whole gm_data (values, status flags, event count) must be equal.
+ * the whole gm_data (values, status flags, event count) must be equal; the
+ * Runge-Kutta update likewise (gm_step against gm_step_checked, issue 14's
+ * fourth pass).
  * Fixed-point build (the product); tests/test_guarded_d.c runs the same in
  * the double build.
  */
@@ -326,12 +328,239 @@ static void test_limits(void)
     CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
 }
 
+/* one coordinate of the integrated state for the Runge-Kutta update's box
+ * (|x| <= 2^25): the landing's own, inside, at the edge, one raw step
+ * beyond, or 1 to 64 times beyond (far) */
+static real_t rk4_coord(real_t own, int *far)
+{
+    const double box = 33554432.0;
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < 0.5) {
+        return own;
+    }
+    if (u < 0.65) {
+        return r_from_double(sgn * check_rand_uniform(0.0, box));
+    }
+    if (u < 0.75) {
+        return r_from_double(sgn * box);
+    }
+    if (u < 0.83) {
+#if defined(LM_REAL_DOUBLE)
+        return sgn * box * (1.0 + 1e-15);
+#else
+        return r_from_double(sgn * box) + ((sgn > 0) ? 1 : -1);
+#endif
+    }
+    *far = 1;
+    return r_from_double(sgn * box * pow(2.0, check_rand_uniform(0.0, 6.0)));
+}
+
+static void test_rk4(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long inbox = 0;
+    long flagged = 0;
+    long far_n = 0;
+    TEST_CASE("Runge-Kutta update: the range proof holds (model 3)");
+    landing_state("handspring", 80, &base);
+    CHECK(model.drv.rk4_fast == 1);
+    TEST_CASE("Runge-Kutta update guarded == all checked (gm_step vs gm_step_checked: all of gm_data), at/in/beyond the box");
+    for (n = 0; n < 20000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t i;
+        int32_t k;
+        d1 = base;
+        /* a few coordinates of each kind planted (most stay the landing's) */
+        for (i = 0; i < GM_NQ; ++i) {
+            if ((check_rand64() % 4u) == 0u) {
+                d1.q[i] = rk4_coord(d1.q[i], &far);
+            }
+            if ((check_rand64() % 4u) == 0u) {
+                d1.qd[i] = rk4_coord(d1.qd[i], &far);
+            }
+        }
+        for (i = 0; i < GM_NW; ++i) {
+            for (k = 0; k < 3; ++k) {
+                if ((check_rand64() % 6u) == 0u) {
+                    d1.wob_pos[i][k] = rk4_coord(d1.wob_pos[i][k], &far);
+                }
+                if ((check_rand64() % 6u) == 0u) {
+                    d1.wob_vel[i][k] = rk4_coord(d1.wob_vel[i][k], &far);
+                }
+            }
+        }
+        for (i = 0; i < GM_NC; ++i) {
+            for (k = 0; k < MAT_MAX_MASSES; ++k) {
+                if ((check_rand64() % 8u) == 0u) {
+                    d1.mat[i].disp_m[k] = rk4_coord(d1.mat[i].disp_m[k], &far);
+                }
+                if ((check_rand64() % 8u) == 0u) {
+                    d1.mat[i].vel_mps[k] = rk4_coord(d1.mat[i].vel_mps[k], &far);
+                }
+            }
+        }
+        for (i = 0; i < GM_NM; ++i) {
+            if ((check_rand64() % 4u) == 0u) {
+                d1.mus[i].cc_deg = rk4_coord(d1.mus[i].cc_deg, &far);
+            }
+        }
+        d2 = d1;
+        gm_step(&model, &d1);
+        gm_step_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.flags != base.num.flags) || (d2.num.events != base.num.events);
+        inbox += !far;
+        far_n += far;
+    }
+    printf("  20000 steps: %ld with every planted coordinate within 1 raw step of the box, %ld beyond it, %ld "
+           "flagged by the checked form\n",
+           inbox, far_n, flagged);
+    CHECK_MSG(bad == 0, "%ld of 20000 differ", bad);
+    CHECK(inbox > 1000);
+    CHECK(far_n > 1000);
+    CHECK(flagged > 1000);
+    {
+        /* the landing itself: guarded and checked steps agree step by step */
+        static gm_data d1;
+        static gm_data d2;
+        long same = 0;
+        d1 = base;
+        d2 = base;
+        for (n = 0; n < 100; ++n) {
+            gm_step(&model, &d1);
+            gm_step_checked(&model, &d2);
+            same += memcmp(&d1, &d2, sizeof d1) == 0;
+        }
+        CHECK(same == 100);
+    }
+}
+
+/* the update alone: x0 and the four k planted element by element at, inside
+ * and beyond its box, the guarded stages against the all-checked ones */
+static real_t rk4_elem(real_t own, double p_own, double scale)
+{
+    const double box = 33554432.0;
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < p_own) {
+        return own;
+    }
+    u = check_rand_uniform(0.0, 1.0);
+    if (u < 0.1) {
+        return r_from_double(sgn * box); /* the edge */
+    }
+    if (u < 0.2) {
+#if defined(LM_REAL_DOUBLE)
+        return sgn * box * (1.0 + 1e-15); /* one step beyond */
+#else
+        return r_from_double(sgn * box) + ((sgn > 0) ? 1 : -1);
+#endif
+    }
+    if (u < 0.3) {
+        return r_from_double(sgn * box * check_rand_uniform(0.99, 1.0));
+    }
+    return r_from_double(sgn * scale * check_rand_uniform(0.0, 1.0));
+}
+
+static void test_rk4_update(void)
+{
+    static gm_data base;
+    static const double p_own[4] = { 1.0, 0.95, 0.5, 0.0 };
+    long n;
+    long bad = 0;
+    long quiet_fast = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    long beyond = 0;
+    TEST_CASE("Runge-Kutta update alone, guarded == all checked (values, flags, events), x0 and k at/in/beyond the box");
+    landing_state("back-somersault", 120, &base);
+    for (n = 0; n < 200000; ++n) {
+        real_t x0[GM_NX];
+        real_t k[4][GM_NX];
+        real_t acc1[GM_NX];
+        real_t acc2[GM_NX];
+        real_t xs1[GM_NX];
+        real_t xs2[GM_NX];
+        num_status st1 = base.num;
+        num_status st2 = base.num;
+        int32_t f1;
+        int32_t f2 = 0;
+        int32_t s;
+        int32_t i;
+        int far = 0;
+        /* per draw: how many elements keep the landing's values, and the
+         * scale of the others (a quarter of the box to 32 times it) */
+        double po = p_own[check_rand64() % 4u];
+        double scale = 33554432.0 * pow(2.0, check_rand_uniform(-2.0, 5.0));
+        real_t dt = model.dt_s;
+        real_t half = r_mul_unit(&st1, dt, RC(0.5));
+        real_t dt6 = r_mul_unit(&st1, dt, RC(1.0 / 6.0));
+        if ((n % 5) == 0) {
+            /* the largest steps the update takes (dt = 1 s) */
+            dt = R_ONE;
+            half = RC(0.5);
+            dt6 = r_mul_unit(&st1, dt, RC(1.0 / 6.0));
+        }
+        st1 = base.num;
+        for (i = 0; i < GM_NX; ++i) {
+            x0[i] = rk4_elem(base.q[i % GM_NQ], po, scale);
+            far |= !r_within(x0[i], RC(33554432.0));
+            for (s = 0; s < 4; ++s) {
+                k[s][i] = rk4_elem(base.qd[i % GM_NQ], po, scale);
+                far |= !r_within(k[s][i], RC(33554432.0));
+            }
+        }
+        if ((n % 3) == 0) {
+            /* one slot planted in x0 and every k with one sign: the largest
+             * sums the box allows (the others the landing's) */
+            int32_t j = (int32_t)(check_rand64() % GM_NX);
+            double sg = (check_rand64() & 1u) ? 1.0 : -1.0;
+            x0[j] = r_from_double(sg * scale * check_rand_uniform(0.5, 1.0));
+            far = !r_within(x0[j], RC(33554432.0));
+            for (i = 0; i < GM_NX; ++i) {
+                x0[i] = (i == j) ? x0[j] : base.q[i % GM_NQ];
+                for (s = 0; s < 4; ++s) {
+                    k[s][i] = (i == j) ? r_from_double(sg * scale * check_rand_uniform(0.5, 1.0)) : base.qd[i % GM_NQ];
+                    far |= !r_within(k[s][i], RC(33554432.0));
+                }
+            }
+        }
+        f1 = gm_rk4_box(x0, GM_NX);
+        for (s = 0; s < 5; ++s) {
+            real_t h = (s == 2) ? dt : ((s == 4) ? dt6 : half);
+            gm_rk4_stage(&st1, &f1, s, GM_NX, h, x0, k[(s < 4) ? s : 3], acc1, xs1);
+            gm_rk4_stage(&st2, &f2, s, GM_NX, h, x0, k[(s < 4) ? s : 3], acc2, xs2);
+            bad += (memcmp(acc1, acc2, sizeof acc1) != 0) || ((s != 3) && (memcmp(xs1, xs2, sizeof xs1) != 0)) ||
+                   (st1.flags != st2.flags) || (st1.events != st2.events);
+        }
+        flagged += (st2.events != base.num.events);
+        quiet_fast += f1 && !far;
+        beyond += far;
+        near_flagged += !far && (st2.events != base.num.events);
+    }
+    printf("  200000 updates: %ld flagged by the checked form, %ld with an element beyond the box, %ld run "
+           "unchecked (x0 and every k within it)\n",
+           flagged, beyond, quiet_fast);
+    CHECK_MSG(bad == 0, "%ld stages of 200000 updates differ", bad);
+    CHECK(flagged > 10000);
+    CHECK(quiet_fast > 10000);
+    /* the bounds' margin: nothing at or inside the box edges saturates */
+    CHECK_MSG(near_flagged == 0, "%ld updates within the box flagged", near_flagged);
+}
+
 int main(void)
 {
     test_wobble();
     test_body();
     test_contact();
     test_limits();
+    test_rk4();
+    test_rk4_update();
 #if defined(LM_REAL_DOUBLE)
     return test_summary("test_guarded_d");
 #else
