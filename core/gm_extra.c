@@ -22,7 +22,7 @@ void gm_force_joint_damping(const gm_model *m, gm_data *d)
         real_t rate = gm_joint_rate_dps(st, d, &m->joint[j]);
         real_t t = r_neg(st, r_mul(st, m->extra.joint_damping_nms_per_deg[j], rate));
         gm_apply_joint_torque(st, d, &m->joint[j], t);
-        /* its power t ω (N·m × °/s × π/180 = W), gm_forces.c */
+        /* its power t ω (N·m × °/s × π/180 = W), gm_muscles.c */
         d->work.power_passive_w = r_add(st, d->work.power_passive_w, r_mul(st, r_mul_unit(st, t, RC(0.017453292519943295)), rate));
     }
 }

@@ -1,6 +1,18 @@
 /*
  * gm_forces.h — the force stages of one step (gm_step.c calls them in
- * order after gm_kinematics; each adds to work->force).
+ * order after gm_kinematics; each adds to work->force), one file each:
+ * gm_gravity.c, gm_wobble.c (wobbling masses), gm_joints.c (joint range
+ * stops, MP spring), gm_muscles.c, gm_contact.c (foot–mat contact, mat
+ * layers).
+ *
+ * Each adds its generalised forces to work->force (skeleton) and computes
+ * the accelerations of the bodies it alone moves (wobbling masses, mat
+ * layers). Each also books the power of what it does that is not elastic
+ * or gravitational: work->power_passive_w (dampers, friction, clamps),
+ * work->power_active_w (muscles), so that the energy balance of gm_model.h
+ * can be checked: the power of an elastic force is minus the rate of the
+ * energy gm_outputs.c counts for it, and the rest is booked here. The
+ * forces themselves are computed exactly as without the bookkeeping.
  */
 #ifndef LM_GM_FORCES_H
 #define LM_GM_FORCES_H
@@ -20,7 +32,7 @@
 #define gm_force_limits_checked LM_NS(gm_force_limits_checked)
 #define gm_limits_box_derive LM_NS(gm_limits_box_derive)
 
-/* The boxes of the wobbling masses' guarded bodies (gm_forces.c), per
+/* The boxes of the wobbling masses' guarded bodies (gm_wobble.c), per
  * coordinate: positions (m), velocities (m/s), rates (rad/s) of the mass
  * and its bone; each attachment's stretch (m) and its rate (m/s). Far
  * beyond a landing's values (stretches of millimetres to centimetres), so
@@ -30,7 +42,7 @@
 #define GM_WOB_BOX_RATE RC(1024.0)
 #define GM_WOB_BOX_D_M RC(0.125)
 #define GM_WOB_BOX_DV_MPS RC(32.0)
-/* The contact's force box (gm_forces.c), per coordinate: the point's
+/* The contact's force box (gm_contact.c), per coordinate: the point's
  * height (m) and velocity (m/s), its column's layer displacements (m) and
  * velocities (m/s), its horizontal stretch from the anchor (m); the
  * geometry box is the gymnast's (gm_body.h). A landing's values: heights
@@ -41,7 +53,7 @@
 #define GM_CONTACT_BOX_U_M RC(0.5)
 #define GM_CONTACT_BOX_UV_MPS RC(32.0)
 #define GM_CONTACT_BOX_X_M RC(1.0)
-/* The joint range stops' box (gm_forces.c): a joint's angle (°) and rate
+/* The joint range stops' box (gm_joints.c): a joint's angle (°) and rate
  * (°/s); a landing's: angles within 0..360°, rates below 3000 °/s. */
 #define GM_LIMIT_BOX_DEG RC(4096.0)
 #define GM_LIMIT_BOX_DPS RC(16384.0)
@@ -55,13 +67,13 @@ void gm_force_wobble_checked(const gm_model *m, gm_data *d);
 void gm_force_contact_checked(const gm_model *m, gm_data *d);
 void gm_force_limits_checked(const gm_model *m, gm_data *d);
 /* model set-up: 1 if the range proof of the joint stops' unchecked form
- * holds (gm_forces.c), for m->drv.limits_fast */
+ * holds (gm_joints.c), for m->drv.limits_fast */
 int32_t gm_limits_box_derive(const gm_model *m);
 /* model set-up: 1 if the range proof of contact point c's unchecked forms
- * holds for the model's constants (gm_forces.c), for m->drv.contact_fast */
+ * holds for the model's constants (gm_contact.c), for m->drv.contact_fast */
 int32_t gm_contact_box_derive(const gm_model *m, int32_t c);
 /* model set-up: 1 if the range proof of wobbling mass i's unchecked
- * forms holds for its constants (gm_forces.c), for m->drv.wob_fast */
+ * forms holds for its constants (gm_wobble.c), for m->drv.wob_fast */
 int32_t gm_wobble_box_derive(const gm_model *m, int32_t i);
 /* passive range-of-motion stops at the five joints */
 void gm_force_limits(const gm_model *m, gm_data *d);

@@ -180,10 +180,10 @@ typedef struct gm_derived {
                                           the CC solve (muscle_cc_box_derive) */
     int32_t cc_fast[GM_NM];            /* 1: the solve's range proof holds (it runs unchecked inside
                                           its box, muscle.c); 0: always checked */
-    int32_t wob_fast[GM_NW];           /* 1: wobbling mass i's range proof holds (gm_forces.c) */
+    int32_t wob_fast[GM_NW];           /* 1: wobbling mass i's range proof holds (gm_wobble.c) */
     int32_t body_fast;                 /* 1: kinematics' and mass matrix's range proof holds (gm_body.c) */
-    int32_t contact_fast[GM_NC];       /* 1: contact point c's range proof holds (gm_forces.c) */
-    int32_t limits_fast;               /* 1: the joint stops' range proof holds (gm_forces.c) */
+    int32_t contact_fast[GM_NC];       /* 1: contact point c's range proof holds (gm_contact.c) */
+    int32_t limits_fast;               /* 1: the joint stops' range proof holds (gm_joints.c) */
     int32_t rk4_fast;                  /* 1: the Runge-Kutta update's range proof holds (gm_step.c) */
 } gm_derived;
 

@@ -103,8 +103,8 @@ static void gm_derive_consts(gm_model *m)
         }
         k->bottom_k[j] = r_mul(st, m->bottom_n_per_m, m->contact[j].vert_share);
     }
-    /* the guarded bodies' range proofs (gm_forces.c, gm_body.c), from the
-     * constants above */
+    /* the guarded bodies' range proofs (gm_wobble.c, gm_contact.c,
+     * gm_joints.c, gm_body.c), from the constants above */
     for (j = 0; j < GM_NW; ++j) {
         k->wob_fast[j] = gm_wobble_box_derive(m, j);
     }

@@ -82,9 +82,9 @@ typedef struct mat_horiz {
 
 /* Force of one compression-only spring-damper at compression z (m, > 0
  * compressed) and compression rate zdot (m/s). Always >= 0. */
-/* (inline: called per layer and stage from gm_forces.c, issue 14) */
+/* (inline: called per layer and stage from gm_contact.c, issue 14) */
 /* (chk as a guarded body's, real.h: 1 checked; 0 only inside the contact's
- * box, gm_forces.c) */
+ * box, gm_contact.c) */
 static inline real_t mat_spring_force_k(num_status *st, const mat_spring *s, real_t z_m, real_t zdot_mps, int chk)
 {
     /* Both laws are evaluated every call (cheap) and the one in use is

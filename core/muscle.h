@@ -46,7 +46,7 @@
 
 /* Activation at time t: start + (end - start) q(t / duration),
  * q(x) = x^3 (6x^2 - 15x + 10), x clamped to [0, 1]. */
-/* (inline: called per muscle and stage from gm_forces.c, issue 14) */
+/* (inline: called per muscle and stage from gm_muscles.c, issue 14) */
 static inline real_t muscle_ramp_level(num_status *st, const gm_ramp *r, real_t t_s)
 {
     /* delay_s (0 unless an electromechanical delay is modelled) shifts the

@@ -104,4 +104,7 @@ static inline gm_vec v_msub_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k,
     return v2(R_ADD_K(chk, st, a.x, R_MUL_K(chk, st, w.y, k)), R_SUB_K(chk, st, a.y, R_MUL_K(chk, st, w.x, k)));
 }
 
+/* |v.x|, |v.y| <= bound: a guarded body's box test on a vector (real.h r_within) */
+static inline int v_within(gm_vec v, real_t bound) { return r_within(v.x, bound) && r_within(v.y, bound); }
+
 #endif

@@ -2,7 +2,7 @@
  * test_gm_wobble_body.inc — the wobbling-mass element against hand values,
  * compiled once per number type by test_gm_wobble_q.c / _d.c.
  *
- * The law (core/gm_forces.c, §4.2.9): at each end e of a wobbling mass,
+ * The law (core/gm_wobble.c, §4.2.9): at each end e of a wobbling mass,
  * F_e = −k |Δ_e|² Δ_e − c Δ̇_e on the wobbling mass (and −F_e on the bone at
  * its attachment), Δ_e = wobbling-mass end − bone attachment point. A pure
  * translation of the mass by Δ displaces both ends by Δ.

@@ -59,7 +59,7 @@ static double draw(double small, double edge, int *far)
 }
 
 /* wobbling mass i's end-0 stretch in the state d (the checked geometry, as
- * gm_forces.c computes it) */
+ * gm_wobble.c computes it) */
 static gm_vec stretch0(const gm_data *d, int32_t i, gm_vec *p_b, gm_vec *arm_w)
 {
     num_status st = { 0u, 0u };
