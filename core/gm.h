@@ -25,6 +25,8 @@
 #define gm_rk4_box LM_NS(gm_rk4_box)
 #define gm_outputs_state LM_NS(gm_outputs_state)
 #define gm_outputs_stage LM_NS(gm_outputs_stage)
+#define gm_outputs_stage_checked LM_NS(gm_outputs_stage_checked)
+#define gm_outputs_box_derive LM_NS(gm_outputs_box_derive)
 #define gm_outputs_finish LM_NS(gm_outputs_finish)
 
 void gm_model_derive(gm_model *m);
@@ -46,6 +48,11 @@ int32_t gm_rk4_box(const real_t x[GM_NX], int32_t n);
  * Runge–Kutta weight (1, 2, 2, 1), then the means */
 void gm_outputs_state(const gm_model *m, gm_data *d);
 void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight);
+/* the same with its guarded body's every operation checked (the guarded
+ * form's reference, tests/test_guarded.c); model set-up: 1 if that body's
+ * range proof holds (gm_outputs.c), for m->drv.outputs_fast */
+void gm_outputs_stage_checked(const gm_model *m, gm_data *d, int32_t weight);
+int32_t gm_outputs_box_derive(const gm_model *m);
 void gm_outputs_finish(const gm_model *m, gm_data *d);
 
 #endif

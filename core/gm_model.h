@@ -185,6 +185,7 @@ typedef struct gm_derived {
     int32_t contact_fast[GM_NC];       /* 1: contact point c's range proof holds (gm_contact.c) */
     int32_t limits_fast;               /* 1: the joint stops' range proof holds (gm_joints.c) */
     int32_t rk4_fast;                  /* 1: the Runge-Kutta update's range proof holds (gm_step.c) */
+    int32_t outputs_fast;              /* 1: the stage forces' range proof holds (gm_outputs.c) */
 } gm_derived;
 
 typedef struct gm_model {

@@ -15,36 +15,77 @@
 #define RAD_TO_DEG RC(57.29577951308232)
 #define DEG_TO_RAD RC(0.017453292519943295)
 
-/* m (a - g) of a body: the net non-gravity force that accelerates it */
-static gm_vec inertial_force(num_status *st, real_t mass, gm_vec acc, real_t g)
-{
-    return v_scale(st, v2(acc.x, r_add(st, acc.y, g)), mass);
-}
+#if defined(__GNUC__)
+#define OUT_INLINE static inline __attribute__((always_inline))
+#else
+#define OUT_INLINE static inline
+#endif
 
 static real_t magnitude(num_status *st, gm_vec v)
 {
     return r_sqrt(st, v_dot(st, v, v));
 }
 
+/* ---- the stage's joint forces and mid-bone moments: a guarded body ----- *
+ *
+ * (issue 14, fourth pass; real.h "Guarded bodies") forces_from_below_k and
+ * the two mid_bone_moment_k run unchecked when their inputs lie in the box
+ * below and gm_outputs_box_derive proved the bounds for the model's
+ * constants (m->drv.outputs_fast); otherwise checked. The sums into the
+ * outputs (acc, acc_vec) and the lumped muscles' compression stay checked.
+ *
+ * Box (stage_forces_in_box, one r_vbox test per group): A = 2^17 for the
+ * CoM accelerations of trunk, arm, thigh and shank and the wobbling
+ * masses' (m/s^2), the shank's and thigh's angular accelerations
+ * (rad/s^2), the wobbling springs' end-0 forces on shank and thigh (N)
+ * and the ankle's and knee's joint torques (N m); LB = 2^2 for the shank's
+ * and thigh's to_distal (m); the two rates |φ̇| <= BW = GM_BODY_BOX_RATE.
+ * (A landing's: accelerations below 10^3, angular ones below 10^4,
+ * forces and torques below 10^4: far inside; in double the group's sum of
+ * |.| is what is tested.) With g = |gravity|, MF the sum of the seven
+ * masses forces_from_below reads, mb the bone's mass, I its inertia, hf
+ * |half_bone_inertia_frac|:
+ *   inertial_force: a.y + g <= A + g; times m <= m (A + g);
+ *   f_hip, f_knee, f_ankle (each partial sum) <= MF (A + g) =: F;
+ *   mid_bone_moment: mb/2, -D/2, -D/4 unit multiplies (<= mb, LB/2,
+ *   LB/4); rate^2 <= BW^2; perp(D/4) alpha <= LB/4 A; D/4 rate^2 <=
+ *   LB/4 BW^2; their difference <= LB/4 (A + BW^2); acc <= A + LB/4 (A +
+ *   BW^2) =: AC; end_force = F + A (the spring's end force subtracted)
+ *   =: EF; cross(D/2, end_force): products <= LB/2 EF, result <= LB EF;
+ *   mb/2 g <= mb g (and its negation); cross(D/4, (0, -mb g/2)) <= LB/4
+ *   mb g; plus the joint torque <= LB/4 mb g + A; ext <= LB EF + LB/4 mb
+ *   g + A =: EX; I hf alpha <= I hf A; acc mb/2 <= AC mb; cross(D/4, .)
+ *   <= LB/2 AC mb; inertia_term <= I hf A + LB/2 AC mb =: IT; the moment
+ *   <= IT + EX. */
+#define GM_OUT_BOX_E 17 /* A = 2^17 */
+#define GM_OUT_BOX_L_E 2 /* LB = 2^2 */
+
+/* m (a - g) of a body: the net non-gravity force that accelerates it */
+OUT_INLINE gm_vec inertial_force_k(num_status *st, real_t mass, gm_vec acc, real_t g, int chk)
+{
+    return v_scale_k(st, v2(acc.x, R_ADD_K(chk, st, acc.y, g)), mass, chk);
+}
+
 /* Net force the segment below a joint exerts on everything above it: the
  * sum of m (a - g) over the bodies and wobbling masses above; for the hip,
  * knee and ankle at once (each adds the segment below the last: the
  * chain above the shank is trunk, arm, thigh). |f| ≤ 1e5 N. */
-static void forces_from_below(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_vec *f_knee, gm_vec *f_ankle)
+OUT_INLINE void forces_from_below_k(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_vec *f_knee, gm_vec *f_ankle,
+                                    int chk)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     int32_t on = m->on.wobble;
     real_t g = m->gravity_mps2;
-    gm_vec f = v_add(st, inertial_force(st, m->body[GM_TRUNK].mass_kg, w->com_acc[GM_TRUNK], g),
-                     inertial_force(st, m->body[GM_ARM].mass_kg, w->com_acc[GM_ARM], g));
-    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_TRUNK].mass_kg, w->wob_acc[GM_W_TRUNK], g)) : f;
+    gm_vec f = v_add_k(st, inertial_force_k(st, m->body[GM_TRUNK].mass_kg, w->com_acc[GM_TRUNK], g, chk),
+                       inertial_force_k(st, m->body[GM_ARM].mass_kg, w->com_acc[GM_ARM], g, chk), chk);
+    f = on ? v_add_k(st, f, inertial_force_k(st, m->wob[GM_W_TRUNK].mass_kg, w->wob_acc[GM_W_TRUNK], g, chk), chk) : f;
     *f_hip = f;
-    f = v_add(st, f, inertial_force(st, m->body[GM_THIGH].mass_kg, w->com_acc[GM_THIGH], g));
-    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_THIGH].mass_kg, w->wob_acc[GM_W_THIGH], g)) : f;
+    f = v_add_k(st, f, inertial_force_k(st, m->body[GM_THIGH].mass_kg, w->com_acc[GM_THIGH], g, chk), chk);
+    f = on ? v_add_k(st, f, inertial_force_k(st, m->wob[GM_W_THIGH].mass_kg, w->wob_acc[GM_W_THIGH], g, chk), chk) : f;
     *f_knee = f;
-    f = v_add(st, f, inertial_force(st, m->body[GM_SHANK].mass_kg, w->com_acc[GM_SHANK], g));
-    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_SHANK].mass_kg, w->wob_acc[GM_W_SHANK], g)) : f;
+    f = v_add_k(st, f, inertial_force_k(st, m->body[GM_SHANK].mass_kg, w->com_acc[GM_SHANK], g, chk), chk);
+    f = on ? v_add_k(st, f, inertial_force_k(st, m->wob[GM_W_SHANK].mass_kg, w->wob_acc[GM_W_SHANK], g, chk), chk) : f;
     *f_ankle = f;
 }
 
@@ -54,13 +95,13 @@ static void forces_from_below(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_v
  * (joint_force), the wobbling mass's spring at that end, gravity, and the
  * torque of the muscles across that joint, which — as a torque generator
  * acting on the body next to the joint — acts on this half. */
-static real_t mid_bone_moment(const gm_model *m, gm_data *d, int32_t bone, int32_t wobble, gm_vec joint_force,
-                              real_t joint_torque_on_bone)
+OUT_INLINE real_t mid_bone_moment_k(const gm_model *m, gm_data *d, int32_t bone, int32_t wobble, gm_vec joint_force,
+                                    real_t joint_torque_on_bone, int chk)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     real_t half_mass = r_mul_unit(st, m->body[bone].mass_kg, RC(0.5));
-    real_t half_inertia = r_mul(st, m->body[bone].inertia_kgm2, m->half_bone_inertia_frac);
+    real_t half_inertia = R_MUL_K(chk, st, m->body[bone].inertia_kgm2, m->half_bone_inertia_frac);
     gm_vec to_end = v_scale_unit(st, w->to_distal[bone], RC(-0.5));    /* mid -> joint */
     gm_vec to_half_com = v_scale_unit(st, w->to_distal[bone], RC(-0.25)); /* mid -> half's CoM */
     real_t rate = d->qd[2 + bone];
@@ -68,19 +109,113 @@ static real_t mid_bone_moment(const gm_model *m, gm_data *d, int32_t bone, int32
     /* acceleration of the half's CoM: the bone's CoM (its middle) moved by
      * -D/4 on the rigid body */
     gm_vec quarter = v_scale_unit(st, w->to_distal[bone], RC(-0.25));
-    gm_vec acc = v_add(st, w->com_acc[bone],
-                       v_sub(st, v_scale(st, v_perp(st, quarter), alpha), v_scale(st, quarter, r_mul(st, rate, rate))));
+    gm_vec acc = v_add_k(st, w->com_acc[bone],
+                         v_sub_k(st, v_scale_k(st, v2(R_NEG_K(chk, st, quarter.y), quarter.x), alpha, chk),
+                                 v_scale_k(st, quarter, R_MUL_K(chk, st, rate, rate), chk), chk),
+                         chk);
     gm_vec end_force = joint_force;
     real_t ext;
     real_t inertia_term;
     if (m->on.wobble) {
-        end_force = v_sub(st, end_force, w->wob_force[wobble][0]);
+        end_force = v_sub_k(st, end_force, w->wob_force[wobble][0], chk);
     }
-    ext = r_add(st, v_cross(st, to_end, end_force),
-                r_add(st, v_cross(st, to_half_com, v2(R_ZERO, r_neg(st, r_mul(st, half_mass, m->gravity_mps2)))),
-                      joint_torque_on_bone));
-    inertia_term = r_add(st, r_mul(st, half_inertia, alpha), v_cross(st, to_half_com, v_scale(st, acc, half_mass)));
-    return r_sub(st, inertia_term, ext);
+    ext = R_ADD_K(chk, st, v_cross_k(st, to_end, end_force, chk),
+                  R_ADD_K(chk, st,
+                          v_cross_k(st, to_half_com,
+                                    v2(R_ZERO, R_NEG_K(chk, st, R_MUL_K(chk, st, half_mass, m->gravity_mps2))), chk),
+                          joint_torque_on_bone));
+    inertia_term = R_ADD_K(chk, st, R_MUL_K(chk, st, half_inertia, alpha),
+                           v_cross_k(st, to_half_com, v_scale_k(st, acc, half_mass, chk), chk));
+    return R_SUB_K(chk, st, inertia_term, ext);
+}
+
+/* the guarded body's box (above): 1 if its inputs lie in it */
+static int stage_forces_in_box(const gm_model *m, const gm_data *d)
+{
+    const gm_work *w = &d->work;
+    r_vbox a = R_VBOX_EMPTY;
+    r_vbox l = R_VBOX_EMPTY;
+    int32_t i;
+    static const int32_t bodies[4] = { GM_TRUNK, GM_ARM, GM_THIGH, GM_SHANK };
+    for (i = 0; i < 4; ++i) {
+        a = r_vbox_take_e(a, w->com_acc[bodies[i]].x, GM_OUT_BOX_E);
+        a = r_vbox_take_e(a, w->com_acc[bodies[i]].y, GM_OUT_BOX_E);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        a = r_vbox_take_e(a, w->wob_acc[i].x, GM_OUT_BOX_E);
+        a = r_vbox_take_e(a, w->wob_acc[i].y, GM_OUT_BOX_E);
+    }
+    a = r_vbox_take_e(a, d->qdd[2 + GM_SHANK], GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, d->qdd[2 + GM_THIGH], GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_SHANK][0].x, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_SHANK][0].y, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_THIGH][0].x, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_THIGH][0].y, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->joint_torque[GM_J_ANKLE], GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->joint_torque[GM_J_KNEE], GM_OUT_BOX_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_SHANK].x, GM_OUT_BOX_L_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_SHANK].y, GM_OUT_BOX_L_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_THIGH].x, GM_OUT_BOX_L_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_THIGH].y, GM_OUT_BOX_L_E);
+    return m->drv.outputs_fast && r_vbox_within_e(a, GM_OUT_BOX_E) && r_vbox_within_e(l, GM_OUT_BOX_L_E) &&
+           r_within(d->qd[2 + GM_SHANK], GM_BODY_BOX_RATE) && r_within(d->qd[2 + GM_THIGH], GM_BODY_BOX_RATE);
+}
+
+/* the range proof of the stage forces' unchecked form (the bounds above):
+ * 1 if it holds for the model's constants */
+int32_t gm_outputs_box_derive(const gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    real_t worst = R_ZERO;
+    real_t a = RC(131072.0);
+    real_t lb = RC(4.0);
+    real_t bw = GM_BODY_BOX_RATE;
+    real_t g = r_abs(st, m->gravity_mps2);
+    real_t mf = R_ZERO;
+    real_t ag;
+    real_t f;
+    real_t bw2;
+    int32_t k;
+    static const int32_t bodies[4] = { GM_TRUNK, GM_ARM, GM_THIGH, GM_SHANK };
+    for (k = 0; k < 4; ++k) {
+        mf = r_add(st, mf, r_abs(st, m->body[bodies[k]].mass_kg));
+    }
+    for (k = 0; k < GM_NW; ++k) {
+        mf = r_add(st, mf, r_abs(st, m->wob[k].mass_kg));
+    }
+#define OB(x) r_proof_keep(&worst, (x))
+    ag = OB(r_add(st, a, g));
+    f = OB(r_mul(st, mf, ag));
+    bw2 = OB(r_mul(st, bw, bw));
+    for (k = 0; k < 2; ++k) {
+        int32_t b = (k == 0) ? GM_SHANK : GM_THIGH;
+        real_t mb = r_abs(st, m->body[b].mass_kg);
+        real_t in = r_abs(st, m->body[b].inertia_kgm2);
+        real_t hf = r_abs(st, m->half_bone_inertia_frac);
+        real_t ac;
+        real_t ef;
+        real_t ex;
+        real_t it;
+        OB(mb);
+        OB(r_mul(st, in, hf));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.25)), a));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.25)), bw2));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_add(st, a, bw2)));
+        ac = OB(r_add(st, a, r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_add(st, a, bw2))));
+        ef = OB(r_add(st, f, a));
+        OB(r_mul(st, lb, ef));
+        OB(r_mul(st, mb, g));
+        OB(r_add(st, r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_mul(st, mb, g)), a));
+        ex = OB(r_add(st, r_add(st, r_mul(st, lb, ef), r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_mul(st, mb, g))), a));
+        OB(r_mul(st, r_mul(st, in, hf), a));
+        OB(r_mul(st, ac, mb));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.5)), r_mul(st, ac, mb)));
+        it = OB(r_add(st, r_mul(st, r_mul(st, in, hf), a), r_mul(st, r_mul_unit(st, lb, RC(0.5)), r_mul(st, ac, mb))));
+        OB(r_add(st, it, ex));
+    }
+#undef OB
+    return r_proof_holds(&scratch, worst);
 }
 
 /* Elastic energy of the skeleton's springs: wobbling masses, MP, SECs and
@@ -351,7 +486,9 @@ static void stage_contact(const gm_model *m, gm_data *d, int32_t weight)
     acc(st, &o->torque_com_ext_nm, torque, weight);
 }
 
-void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
+/* guarded: 1 runs the stage forces unchecked inside their box
+ * (gm_outputs_stage), 0 always checked (gm_outputs_stage_checked) */
+static void outputs_stage(const gm_model *m, gm_data *d, int32_t weight, int guarded)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
@@ -373,15 +510,28 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
      * compression of the lumped muscles that cross the joint, which run
      * along the bone above it (ankle muscles along the shank, knee and hip
      * muscles along the thigh) */
-    forces_from_below(m, d, &f_hip, &f_knee, &f_ankle);
-    acc(st, &o->bone_torque_nm[0],
-        mid_bone_moment(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
-                        (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_ANKLE]) : w->joint_torque[GM_J_ANKLE]),
-        weight);
-    acc(st, &o->bone_torque_nm[1],
-        mid_bone_moment(m, d, GM_THIGH, GM_W_THIGH, f_knee,
-                        (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_KNEE]) : w->joint_torque[GM_J_KNEE]),
-        weight);
+    {
+        /* the guarded body (above): the joint forces and mid-bone moments */
+        real_t t_ankle = w->joint_torque[GM_J_ANKLE];
+        real_t t_knee = w->joint_torque[GM_J_KNEE];
+        real_t mb_shank;
+        real_t mb_thigh;
+        if (guarded && stage_forces_in_box(m, d)) {
+            forces_from_below_k(m, d, &f_hip, &f_knee, &f_ankle, 0);
+            mb_shank = mid_bone_moment_k(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
+                                         (m->joint[GM_J_ANKLE].sign < 0) ? r_neg_b(st, t_ankle) : t_ankle, 0);
+            mb_thigh = mid_bone_moment_k(m, d, GM_THIGH, GM_W_THIGH, f_knee,
+                                         (m->joint[GM_J_KNEE].sign < 0) ? r_neg_b(st, t_knee) : t_knee, 0);
+        } else {
+            forces_from_below_k(m, d, &f_hip, &f_knee, &f_ankle, 1);
+            mb_shank = mid_bone_moment_k(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
+                                         (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, t_ankle) : t_ankle, 1);
+            mb_thigh = mid_bone_moment_k(m, d, GM_THIGH, GM_W_THIGH, f_knee,
+                                         (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, t_knee) : t_knee, 1);
+        }
+        acc(st, &o->bone_torque_nm[0], mb_shank, weight);
+        acc(st, &o->bone_torque_nm[1], mb_thigh, weight);
+    }
     if (m->actuator_model == GM_ACT_LUMPED) {
         /* along the bone: its unit axis (cos, sin: |.| <= 1, unit multiplies, vec2.h) */
         gm_vec e_shank = v2(w->cs[GM_SHANK], w->sn[GM_SHANK]);
@@ -393,6 +543,16 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
     w->jrf_sum[0] = acc_vec(st, w->jrf_sum[0], f_ankle, weight);
     w->jrf_sum[1] = acc_vec(st, w->jrf_sum[1], f_knee, weight);
     w->jrf_sum[2] = acc_vec(st, w->jrf_sum[2], f_hip, weight);
+}
+
+void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
+{
+    outputs_stage(m, d, weight, 1);
+}
+
+void gm_outputs_stage_checked(const gm_model *m, gm_data *d, int32_t weight)
+{
+    outputs_stage(m, d, weight, 0);
 }
 
 void gm_outputs_finish(const gm_model *m, gm_data *d)

@@ -271,11 +271,17 @@ typedef double r_vbox;
 #define R_VBOX_EMPTY 0.0
 static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m + ((v < 0.0) ? -v : v); }
 static inline int r_vbox_2p25(r_vbox m) { return m <= 33554432.0; }
+/* the same for a box of 2^e (0 <= e <= 28, a constant) */
+static inline r_vbox r_vbox_take_e(r_vbox m, real_t v, int e) { (void)e; return m + ((v < 0.0) ? -v : v); }
+static inline int r_vbox_within_e(r_vbox m, int e) { return m <= (double)((uint32_t)1 << e); }
 #else
 typedef uint64_t r_vbox;
 #define R_VBOX_EMPTY ((r_vbox)0)
 static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m | ((uint64_t)v + ((uint64_t)1 << 57)); }
 static inline int r_vbox_2p25(r_vbox m) { return (m >> 58) == 0u; }
+/* the same for a box of 2^e (0 <= e <= 28, a constant): v in [-2^e, 2^e) */
+static inline r_vbox r_vbox_take_e(r_vbox m, real_t v, int e) { return m | ((uint64_t)v + ((uint64_t)1 << (32 + e))); }
+static inline int r_vbox_within_e(r_vbox m, int e) { return (m >> (33 + e)) == 0u; }
 #endif
 
 /* Shared helpers, written once for both number types. */

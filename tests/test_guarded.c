@@ -553,6 +553,89 @@ static void test_rk4_update(void)
     CHECK_MSG(near_flagged == 0, "%ld updates within the box flagged", near_flagged);
 }
 
+/* the stage outputs' guarded body (gm_outputs.c): its inputs planted at,
+ * inside and beyond the box (A = 2^17, to_distal 2^2, rates 512) */
+static real_t out_coord(real_t own, double box, int *far)
+{
+    double u = check_rand_uniform(0.0, 1.0);
+    double sgn = (check_rand64() & 1u) ? 1.0 : -1.0;
+    if (u < 0.7) {
+        return own;
+    }
+    if (u < 0.82) {
+        return r_from_double(sgn * check_rand_uniform(0.0, box));
+    }
+    if (u < 0.92) {
+        return r_from_double(sgn * box * check_rand_uniform(0.999, 1.0)); /* at the edge */
+    }
+    if (u < 0.97) {
+        return r_from_double(-box); /* the edge (fixed: -2^e is inside, +2^e one step beyond) */
+    }
+    *far = 1;
+    return r_from_double(sgn * box * pow(2.0, check_rand_uniform(0.0, 12.0)));
+}
+
+static void test_outputs_stage(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    TEST_CASE("stage outputs (joint forces, mid-bone moments): the range proof holds (model 3)");
+    landing_state("front-somersault", 100, &base);
+    CHECK(model.drv.outputs_fast == 1);
+    TEST_CASE("stage outputs guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 200000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        const double a = 131072.0;
+        int far = 0;
+        int32_t i;
+        int32_t weight = (int32_t)(check_rand64() % 2u) + 1;
+        gm_work *w;
+        d1 = base;
+        w = &d1.work;
+        for (i = 0; i < GM_NB; ++i) {
+            w->com_acc[i].x = out_coord(w->com_acc[i].x, a, &far);
+            w->com_acc[i].y = out_coord(w->com_acc[i].y, a, &far);
+        }
+        for (i = 0; i < GM_NW; ++i) {
+            w->wob_acc[i].x = out_coord(w->wob_acc[i].x, a, &far);
+            w->wob_acc[i].y = out_coord(w->wob_acc[i].y, a, &far);
+            w->wob_force[i][0].x = out_coord(w->wob_force[i][0].x, a, &far);
+            w->wob_force[i][0].y = out_coord(w->wob_force[i][0].y, a, &far);
+        }
+        for (i = 0; i < GM_NJ; ++i) {
+            w->joint_torque[i] = out_coord(w->joint_torque[i], a, &far);
+        }
+        d1.qdd[2 + GM_SHANK] = out_coord(d1.qdd[2 + GM_SHANK], a, &far);
+        d1.qdd[2 + GM_THIGH] = out_coord(d1.qdd[2 + GM_THIGH], a, &far);
+        d1.qd[2 + GM_SHANK] = out_coord(d1.qd[2 + GM_SHANK], 512.0, &far);
+        d1.qd[2 + GM_THIGH] = out_coord(d1.qd[2 + GM_THIGH], 512.0, &far);
+        if ((n % 3) == 0) {
+            w->to_distal[GM_SHANK].x = out_coord(w->to_distal[GM_SHANK].x, 4.0, &far);
+            w->to_distal[GM_SHANK].y = out_coord(w->to_distal[GM_SHANK].y, 4.0, &far);
+            w->to_distal[GM_THIGH].x = out_coord(w->to_distal[GM_THIGH].x, 4.0, &far);
+            w->to_distal[GM_THIGH].y = out_coord(w->to_distal[GM_THIGH].y, 4.0, &far);
+        }
+        d2 = d1;
+        gm_outputs_stage(&model, &d1, weight);
+        gm_outputs_stage_checked(&model, &d2, weight);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.flags != base.num.flags) || (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  200000 stages: %ld flagged by the checked form, %ld at or inside the box edges\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 200000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 20000);
+    /* the bounds' margin: nothing at or near the box edges saturates */
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
 int main(void)
 {
     test_wobble();
@@ -561,6 +644,7 @@ int main(void)
     test_limits();
     test_rk4();
     test_rk4_update();
+    test_outputs_stage();
 #if defined(LM_REAL_DOUBLE)
     return test_summary("test_guarded_d");
 #else
