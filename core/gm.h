@@ -24,6 +24,8 @@
 #define gm_rk4_stage LM_NS(gm_rk4_stage)
 #define gm_rk4_box LM_NS(gm_rk4_box)
 #define gm_outputs_state LM_NS(gm_outputs_state)
+#define gm_outputs_state_checked LM_NS(gm_outputs_state_checked)
+#define gm_momenta_box_derive LM_NS(gm_momenta_box_derive)
 #define gm_outputs_stage LM_NS(gm_outputs_stage)
 #define gm_outputs_stage_checked LM_NS(gm_outputs_stage_checked)
 #define gm_outputs_box_derive LM_NS(gm_outputs_box_derive)
@@ -52,6 +54,10 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight);
  * form's reference, tests/test_guarded.c); model set-up: 1 if that body's
  * range proof holds (gm_outputs.c), for m->drv.outputs_fast */
 void gm_outputs_stage_checked(const gm_model *m, gm_data *d, int32_t weight);
+/* gm_outputs_state with its guarded body (the momenta and energies)
+ * checked, and that body's range proof (m->drv.momenta_fast) */
+void gm_outputs_state_checked(const gm_model *m, gm_data *d);
+int32_t gm_momenta_box_derive(const gm_model *m);
 int32_t gm_outputs_box_derive(const gm_model *m);
 void gm_outputs_finish(const gm_model *m, gm_data *d);
 

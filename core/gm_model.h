@@ -186,6 +186,7 @@ typedef struct gm_derived {
     int32_t limits_fast;               /* 1: the joint stops' range proof holds (gm_joints.c) */
     int32_t rk4_fast;                  /* 1: the Runge-Kutta update's range proof holds (gm_step.c) */
     int32_t outputs_fast;              /* 1: the stage forces' range proof holds (gm_outputs.c) */
+    int32_t momenta_fast;              /* 1: the momenta and energies' range proof holds (gm_outputs.c) */
 } gm_derived;
 
 typedef struct gm_model {

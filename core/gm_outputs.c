@@ -34,17 +34,17 @@ static real_t magnitude(num_status *st, gm_vec v)
  * constants (m->drv.outputs_fast); otherwise checked. The sums into the
  * outputs (acc, acc_vec) and the lumped muscles' compression stay checked.
  *
- * Box (stage_forces_in_box, one r_vbox test per group): A = 2^17 for the
+ * Box (stage_forces_in_box, one r_vbox_e test per group, every element
+ * within): A = 2^17 for the
  * CoM accelerations of trunk, arm, thigh and shank and the wobbling
  * masses' (m/s^2), the shank's and thigh's angular accelerations
  * (rad/s^2), the wobbling springs' end-0 forces on shank and thigh (N)
  * and the ankle's and knee's joint torques (N m); LB = 2^2 for the shank's
  * and thigh's to_distal (m); the two rates |φ̇| <= BW = GM_BODY_BOX_RATE.
  * (A landing's: accelerations below 10^3, angular ones below 10^4,
- * forces and torques below 10^4: far inside; in double the group's sum of
- * |.| is what is tested.) With g = |gravity|, MF the sum of the seven
- * masses forces_from_below reads, mb the bone's mass, I its inertia, hf
- * |half_bone_inertia_frac|:
+ * forces and torques below 10^4: far inside.) With g = |gravity|, MF
+ * the sum of the seven masses forces_from_below reads, mb the bone's
+ * mass, I its inertia, hf |half_bone_inertia_frac|:
  *   inertial_force: a.y + g <= A + g; times m <= m (A + g);
  *   f_hip, f_knee, f_ankle (each partial sum) <= MF (A + g) =: F;
  *   mid_bone_moment: mb/2, -D/2, -D/4 unit multiplies (<= mb, LB/2,
@@ -133,8 +133,8 @@ OUT_INLINE real_t mid_bone_moment_k(const gm_model *m, gm_data *d, int32_t bone,
 static int stage_forces_in_box(const gm_model *m, const gm_data *d)
 {
     const gm_work *w = &d->work;
-    r_vbox a = R_VBOX_EMPTY;
-    r_vbox l = R_VBOX_EMPTY;
+    r_vbox_e a = R_VBOX_E_EMPTY;
+    r_vbox_e l = R_VBOX_E_EMPTY;
     int32_t i;
     static const int32_t bodies[4] = { GM_TRUNK, GM_ARM, GM_THIGH, GM_SHANK };
     for (i = 0; i < 4; ++i) {
@@ -285,30 +285,6 @@ static real_t elastic_mat(const gm_model *m, gm_data *d)
     return e;
 }
 
-/* Position, velocity, mass and spin I ω of the skeleton's bodies and the
- * wobbling masses (the mat layers are not part of the gymnast). */
-static void mass_points(const gm_model *m, gm_data *d, gm_vec pos[GM_NB + GM_NW], gm_vec vel[GM_NB + GM_NW],
-                        real_t mass[GM_NB + GM_NW], real_t spin[GM_NB + GM_NW])
-{
-    num_status *st = &d->num;
-    gm_work *w = &d->work;
-    int32_t i;
-    for (i = 0; i < GM_NB; ++i) {
-        real_t rate = d->qd[2 + i];
-        pos[i] = v_add(st, w->origin[i], w->to_com[i]);
-        vel[i] = v_madd_perp(st, w->origin_vel[i], w->to_com[i], rate);
-        mass[i] = m->body[i].mass_kg;
-        spin[i] = r_mul(st, m->body[i].inertia_kgm2, rate);
-    }
-    for (i = 0; i < GM_NW; ++i) {
-        int32_t on = m->on.wobble;
-        pos[GM_NB + i] = on ? v2(d->wob_pos[i][0], d->wob_pos[i][1]) : v2(R_ZERO, R_ZERO);
-        vel[GM_NB + i] = on ? v2(d->wob_vel[i][0], d->wob_vel[i][1]) : v2(R_ZERO, R_ZERO);
-        mass[GM_NB + i] = on ? m->wob[i].mass_kg : R_ZERO;
-        spin[GM_NB + i] = on ? r_mul(st, m->wob[i].inertia_kgm2, d->wob_vel[i][2]) : R_ZERO;
-    }
-}
-
 /* The mat's deformation under the sole and the wobbling masses'
  * displacements, at t. */
 static void state_deformations(const gm_model *m, gm_data *d)
@@ -339,11 +315,71 @@ static void state_deformations(const gm_model *m, gm_data *d)
     }
 }
 
-/* CoM, its velocity, the angular momentum about it, and the energies, at t. */
-static void state_momenta_energies(const gm_model *m, gm_data *d)
+/* ---- momenta and energies at t: a guarded body (issue 14, fourth pass) - *
+ *
+ * momenta_k (the CoM, its velocity, the angular momentum about it, the
+ * kinetic and potential energies) runs unchecked when its inputs lie in
+ * the box below and gm_momenta_box_derive proved the bounds for the
+ * model's constants (m->drv.momenta_fast); otherwise checked. The elastic
+ * energies and the travel-sign product stay checked.
+ *
+ * Box (momenta_in_box, one r_vbox_e test per group, every element
+ * within): P = 2^6 for the bodies' origins, the wobbling masses'
+ * positions and the mat layers' displacements (m); C = 2^1 for the
+ * bodies' to_com (m); V = 2^6 for the origins' velocities, the wobbling
+ * masses' and the mat layers' (three groups, m/s); W = 2^7 for the rates
+ * of the bodies and the wobbling masses (rad/s). (A landing's: within a
+ * few metres, below 10 m/s and 30 rad/s.) With M, I the largest mass and
+ * inertia of the nine mass points, MT the sum of their masses, NP = 9,
+ * LM the largest layer mass, NL = GM_NC MAT_MAX_MASSES, g = |gravity|,
+ * IM = |1 / total mass|:
+ *   pos = origin + to_com <= P + C =: PC; to_com rate <= C W, vel <= V +
+ *   C W =: VC; spin I ω <= I W;
+ *   m pos <= M PC, mp_sum (each partial sum) <= MT PC; m vel <= M VC,
+ *   mv_sum <= MT VC; vel.vel: products <= VC^2, sum <= 2 VC^2; m of it
+ *   <= 2 M VC^2; spin ω <= I W^2; their sum <= 2 M VC^2 + I W^2 =: KE1
+ *   (halved: a unit multiply); ke <= NP KE1 + NL LM V^2; m g <= M g,
+ *   times pos.y <= M g PC, pe <= NP M g PC + NL LM g P; layer v^2 <= V^2,
+ *   lm v^2 <= LM V^2, lm g <= LM g, lm g disp <= LM g P;
+ *   com <= MT PC IM =: CM, com_vel <= MT VC IM =: CV; pos - com <= PC +
+ *   CM, vel - com_vel <= VC + CV; the cross's products <= (PC + CM)(VC +
+ *   CV), it <= 2 (PC + CM)(VC + CV) =: X; m X <= M X; spin + m X <= I W +
+ *   M X; h <= NP (I W + M X). */
+#define GM_MOM_P_E 6
+#define GM_MOM_C_E 1
+#define GM_MOM_V_E 6
+#define GM_MOM_W_E 7
+
+/* Position, velocity, mass and spin I ω of the skeleton's bodies and the
+ * wobbling masses (the mat layers are not part of the gymnast). */
+OUT_INLINE void mass_points_k(const gm_model *m, gm_data *d, gm_vec pos[GM_NB + GM_NW], gm_vec vel[GM_NB + GM_NW],
+                              real_t mass[GM_NB + GM_NW], real_t spin[GM_NB + GM_NW], int chk)
 {
     num_status *st = &d->num;
-    gm_outputs *o = &d->out;
+    gm_work *w = &d->work;
+    int32_t i;
+    for (i = 0; i < GM_NB; ++i) {
+        real_t rate = d->qd[2 + i];
+        pos[i] = v_add_k(st, w->origin[i], w->to_com[i], chk);
+        vel[i] = v_madd_perp_k(st, w->origin_vel[i], w->to_com[i], rate, chk);
+        mass[i] = m->body[i].mass_kg;
+        spin[i] = R_MUL_K(chk, st, m->body[i].inertia_kgm2, rate);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        int32_t on = m->on.wobble;
+        pos[GM_NB + i] = on ? v2(d->wob_pos[i][0], d->wob_pos[i][1]) : v2(R_ZERO, R_ZERO);
+        vel[GM_NB + i] = on ? v2(d->wob_vel[i][0], d->wob_vel[i][1]) : v2(R_ZERO, R_ZERO);
+        mass[GM_NB + i] = on ? m->wob[i].mass_kg : R_ZERO;
+        spin[GM_NB + i] = on ? R_MUL_K(chk, st, m->wob[i].inertia_kgm2, d->wob_vel[i][2]) : R_ZERO;
+    }
+}
+
+/* CoM, its velocity, the angular momentum about it, the kinetic and
+ * potential energies, at t */
+OUT_INLINE void momenta_k(const gm_model *m, gm_data *d, real_t *ke_out, real_t *pe_out, real_t *h_out, gm_vec *com_out,
+                          gm_vec *com_vel_out, int chk)
+{
+    num_status *st = &d->num;
     int32_t i;
     int32_t k;
     real_t ke = R_ZERO;
@@ -358,26 +394,176 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
     gm_vec vel[GM_NB + GM_NW];
     real_t mass[GM_NB + GM_NW];
     real_t spin[GM_NB + GM_NW]; /* I ω of each body */
-    mass_points(m, d, pos, vel, mass, spin);
+    mass_points_k(m, d, pos, vel, mass, spin, chk);
     for (i = 0; i < GM_NB + GM_NW; ++i) {
         real_t om = (i < GM_NB) ? d->qd[2 + i] : d->wob_vel[i - GM_NB][2];
-        mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
-        mv_sum = v_add(st, mv_sum, v_scale(st, vel[i], mass[i]));
-        ke = r_add(st, ke, r_mul_unit(st, r_dot2(st, mass[i], v_dot(st, vel[i], vel[i]), spin[i], om), RC(0.5)));
-        pe = r_add(st, pe, r_mul(st, r_mul(st, mass[i], m->gravity_mps2), pos[i].y));
+        mp_sum = v_add_k(st, mp_sum, v_scale_k(st, pos[i], mass[i], chk), chk);
+        mv_sum = v_add_k(st, mv_sum, v_scale_k(st, vel[i], mass[i], chk), chk);
+        ke = R_ADD_K(chk, st, ke,
+                     r_mul_unit(st, R_DOT2_K(chk, st, mass[i], v_dot_k(st, vel[i], vel[i], chk), spin[i], om), RC(0.5)));
+        pe = R_ADD_K(chk, st, pe, R_MUL_K(chk, st, R_MUL_K(chk, st, mass[i], m->gravity_mps2), pos[i].y));
     }
     for (k = 0; k < GM_NC; ++k) {
         for (i = 0; i < m->mat.n_springs - 1; ++i) {
             real_t v = d->mat[k].vel_mps[i];
             real_t lm = m->mat_col[k].layer_mass_kg[i];
-            ke = r_add(st, ke, r_mul_unit(st, r_mul(st, lm, r_mul(st, v, v)), RC(0.5)));
-            pe = r_sub(st, pe, r_mul(st, r_mul(st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
+            ke = R_ADD_K(chk, st, ke, r_mul_unit(st, R_MUL_K(chk, st, lm, R_MUL_K(chk, st, v, v)), RC(0.5)));
+            pe = R_SUB_K(chk, st, pe, R_MUL_K(chk, st, R_MUL_K(chk, st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
         }
     }
-    com = v_scale(st, mp_sum, inv_mass);
-    com_vel = v_scale(st, mv_sum, inv_mass);
+    com = v_scale_k(st, mp_sum, inv_mass, chk);
+    com_vel = v_scale_k(st, mv_sum, inv_mass, chk);
     for (i = 0; i < GM_NB + GM_NW; ++i) {
-        h = r_add(st, h, r_add(st, spin[i], r_mul(st, mass[i], v_cross(st, v_sub(st, pos[i], com), v_sub(st, vel[i], com_vel)))));
+        h = R_ADD_K(chk, st, h,
+                    R_ADD_K(chk, st, spin[i],
+                            R_MUL_K(chk, st, mass[i],
+                                    v_cross_k(st, v_sub_k(st, pos[i], com, chk), v_sub_k(st, vel[i], com_vel, chk), chk))));
+    }
+    *ke_out = ke;
+    *pe_out = pe;
+    *h_out = h;
+    *com_out = com;
+    *com_vel_out = com_vel;
+}
+
+/* the guarded body's box (above): 1 if its inputs lie in it */
+static int momenta_in_box(const gm_model *m, const gm_data *d)
+{
+    const gm_work *w = &d->work;
+    r_vbox_e p = R_VBOX_E_EMPTY;
+    r_vbox_e c = R_VBOX_E_EMPTY;
+    r_vbox_e v1 = R_VBOX_E_EMPTY;
+    r_vbox_e v2b = R_VBOX_E_EMPTY;
+    r_vbox_e v3 = R_VBOX_E_EMPTY;
+    r_vbox_e r = R_VBOX_E_EMPTY;
+    int32_t i;
+    int32_t k;
+    int32_t nl = m->mat.n_springs - 1;
+    if (!m->drv.momenta_fast || (nl > MAT_MAX_MASSES)) {
+        return 0;
+    }
+    for (i = 0; i < GM_NB; ++i) {
+        p = r_vbox_take_e(p, w->origin[i].x, GM_MOM_P_E);
+        p = r_vbox_take_e(p, w->origin[i].y, GM_MOM_P_E);
+        c = r_vbox_take_e(c, w->to_com[i].x, GM_MOM_C_E);
+        c = r_vbox_take_e(c, w->to_com[i].y, GM_MOM_C_E);
+        v1 = r_vbox_take_e(v1, w->origin_vel[i].x, GM_MOM_V_E);
+        v1 = r_vbox_take_e(v1, w->origin_vel[i].y, GM_MOM_V_E);
+        r = r_vbox_take_e(r, d->qd[2 + i], GM_MOM_W_E);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        p = r_vbox_take_e(p, d->wob_pos[i][0], GM_MOM_P_E);
+        p = r_vbox_take_e(p, d->wob_pos[i][1], GM_MOM_P_E);
+        v2b = r_vbox_take_e(v2b, d->wob_vel[i][0], GM_MOM_V_E);
+        v2b = r_vbox_take_e(v2b, d->wob_vel[i][1], GM_MOM_V_E);
+        r = r_vbox_take_e(r, d->wob_vel[i][2], GM_MOM_W_E);
+    }
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < nl; ++i) {
+            p = r_vbox_take_e(p, d->mat[k].disp_m[i], GM_MOM_P_E);
+            v3 = r_vbox_take_e(v3, d->mat[k].vel_mps[i], GM_MOM_V_E);
+        }
+    }
+    return r_vbox_within_e(p, GM_MOM_P_E) && r_vbox_within_e(c, GM_MOM_C_E) && r_vbox_within_e(v1, GM_MOM_V_E) &&
+           r_vbox_within_e(v2b, GM_MOM_V_E) && r_vbox_within_e(v3, GM_MOM_V_E) && r_vbox_within_e(r, GM_MOM_W_E);
+}
+
+/* the range proof of momenta_k's unchecked form (the bounds above): 1 if
+ * it holds for the model's constants */
+int32_t gm_momenta_box_derive(const gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    real_t worst = R_ZERO;
+    real_t bp = RC(64.0);
+    real_t bc = RC(2.0);
+    real_t bv = RC(64.0);
+    real_t bw = RC(128.0);
+    real_t g = r_abs(st, m->gravity_mps2);
+    real_t im = r_abs(st, m->drv.inv_total_mass);
+    real_t mx = R_ZERO;
+    real_t ix = R_ZERO;
+    real_t mt = R_ZERO;
+    real_t lmx = R_ZERO;
+    real_t np = r_from_int(GM_NB + GM_NW);
+    real_t nl = r_from_int(GM_NC * MAT_MAX_MASSES);
+    real_t pc;
+    real_t vc;
+    real_t ke1;
+    real_t cm;
+    real_t cv;
+    real_t x;
+    int32_t i;
+    int32_t k;
+    for (i = 0; i < GM_NB; ++i) {
+        mx = r_max(mx, r_abs(st, m->body[i].mass_kg));
+        ix = r_max(ix, r_abs(st, m->body[i].inertia_kgm2));
+        mt = r_add(st, mt, r_abs(st, m->body[i].mass_kg));
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        mx = r_max(mx, r_abs(st, m->wob[i].mass_kg));
+        ix = r_max(ix, r_abs(st, m->wob[i].inertia_kgm2));
+        mt = r_add(st, mt, r_abs(st, m->wob[i].mass_kg));
+    }
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            lmx = r_max(lmx, r_abs(st, m->mat_col[k].layer_mass_kg[i]));
+        }
+    }
+#define MB(e) r_proof_keep(&worst, (e))
+    MB(mx);
+    MB(ix);
+    MB(mt);
+    MB(lmx);
+    MB(g);
+    pc = MB(r_add(st, bp, bc));
+    MB(r_mul(st, bc, bw));
+    vc = MB(r_add(st, bv, r_mul(st, bc, bw)));
+    MB(r_mul(st, ix, bw));
+    MB(r_mul(st, mx, pc));
+    MB(r_mul(st, mt, pc));
+    MB(r_mul(st, mx, vc));
+    MB(r_mul(st, mt, vc));
+    MB(r_mul_i(st, r_mul(st, vc, vc), 2));
+    MB(r_mul(st, mx, r_mul_i(st, r_mul(st, vc, vc), 2)));
+    MB(r_mul(st, ix, r_mul(st, bw, bw)));
+    ke1 = MB(r_add(st, r_mul(st, mx, r_mul_i(st, r_mul(st, vc, vc), 2)), r_mul(st, ix, r_mul(st, bw, bw))));
+    MB(r_mul(st, bv, bv));
+    MB(r_mul(st, lmx, r_mul(st, bv, bv)));
+    MB(r_add(st, r_mul(st, np, ke1), r_mul(st, nl, r_mul(st, lmx, r_mul(st, bv, bv)))));
+    MB(r_mul(st, mx, g));
+    MB(r_mul(st, r_mul(st, mx, g), pc));
+    MB(r_mul(st, lmx, g));
+    MB(r_mul(st, r_mul(st, lmx, g), bp));
+    MB(r_add(st, r_mul(st, np, r_mul(st, r_mul(st, mx, g), pc)), r_mul(st, nl, r_mul(st, r_mul(st, lmx, g), bp))));
+    cm = MB(r_mul(st, r_mul(st, mt, pc), im));
+    cv = MB(r_mul(st, r_mul(st, mt, vc), im));
+    MB(r_add(st, pc, cm));
+    MB(r_add(st, vc, cv));
+    MB(r_mul(st, r_add(st, pc, cm), r_add(st, vc, cv)));
+    x = MB(r_mul_i(st, r_mul(st, r_add(st, pc, cm), r_add(st, vc, cv)), 2));
+    MB(r_mul(st, mx, x));
+    MB(r_add(st, r_mul(st, ix, bw), r_mul(st, mx, x)));
+    MB(r_mul(st, np, r_add(st, r_mul(st, ix, bw), r_mul(st, mx, x))));
+#undef MB
+    return r_proof_holds(&scratch, worst);
+}
+
+/* CoM, its velocity, the angular momentum about it, and the energies, at t
+ * (guarded: 1 the body above runs unchecked inside its box) */
+static void state_momenta_energies(const gm_model *m, gm_data *d, int guarded)
+{
+    num_status *st = &d->num;
+    gm_outputs *o = &d->out;
+    real_t ke;
+    real_t pe;
+    real_t h;
+    gm_vec com;
+    gm_vec com_vel;
+    if (guarded && momenta_in_box(m, d)) {
+        momenta_k(m, d, &ke, &pe, &h, &com, &com_vel, 0);
+    } else {
+        momenta_k(m, d, &ke, &pe, &h, &com, &com_vel, 1);
     }
     o->angular_momentum_kgm2ps = h;
     o->com_m[0] = com.x;
@@ -389,7 +575,9 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
     o->energy_elastic_j = r_add(st, elastic_body(m, d), elastic_mat(m, d));
 }
 
-void gm_outputs_state(const gm_model *m, gm_data *d)
+/* guarded: 1 (gm_outputs_state) or 0 (every operation checked,
+ * gm_outputs_state_checked) */
+static void outputs_state(const gm_model *m, gm_data *d, int guarded)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
@@ -402,7 +590,7 @@ void gm_outputs_state(const gm_model *m, gm_data *d)
     o->mp_deg = gm_joint_angle_deg(st, d, &m->mp_joint);
     o->trunk_deg = r_sub(st, RC(90.0), r_mul(st, d->q[2 + GM_TRUNK], RAD_TO_DEG));
     state_deformations(m, d);
-    state_momenta_energies(m, d);
+    state_momenta_energies(m, d, guarded);
     o->energy_reanchor_j = w->reanchor_j;
     /* the [mean] and [any] outputs accumulate from here */
     o->grf_vert_n = R_ZERO;
@@ -424,6 +612,16 @@ void gm_outputs_state(const gm_model *m, gm_data *d)
     }
     w->contact_any = 0;
     w->bottomed_any = 0;
+}
+
+void gm_outputs_state(const gm_model *m, gm_data *d)
+{
+    outputs_state(m, d, 1);
+}
+
+void gm_outputs_state_checked(const gm_model *m, gm_data *d)
+{
+    outputs_state(m, d, 0);
 }
 
 /* sum += weight × v (weight 1 or 2: exact in Q32.32). A sum reaches 6×

@@ -115,6 +115,7 @@ static void gm_derive_consts(gm_model *m)
     k->limits_fast = gm_limits_box_derive(m);
     k->rk4_fast = rk4_box_derive(m);
     k->outputs_fast = gm_outputs_box_derive(m);
+    k->momenta_fast = gm_momenta_box_derive(m);
 }
 
 void gm_model_derive(gm_model *m)

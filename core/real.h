@@ -271,17 +271,36 @@ typedef double r_vbox;
 #define R_VBOX_EMPTY 0.0
 static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m + ((v < 0.0) ? -v : v); }
 static inline int r_vbox_2p25(r_vbox m) { return m <= 33554432.0; }
-/* the same for a box of 2^e (0 <= e <= 28, a constant) */
-static inline r_vbox r_vbox_take_e(r_vbox m, real_t v, int e) { (void)e; return m + ((v < 0.0) ? -v : v); }
-static inline int r_vbox_within_e(r_vbox m, int e) { return m <= (double)((uint32_t)1 << e); }
+/* A box of 2^e (0 <= e <= 28, a constant) tested element by element:
+ * r_vbox_e is the largest bit pattern of |v| taken (sign cleared; for
+ * non-negative doubles the patterns order as the values, and NaN and the
+ * infinities lie above every finite one), so |v| <= 2^e for every v taken
+ * iff it is at most 2^e's pattern, (1023 + e) 2^52. */
+typedef uint64_t r_vbox_e;
+#define R_VBOX_E_EMPTY ((r_vbox_e)0)
+static inline r_vbox_e r_vbox_take_e(r_vbox_e m, real_t v, int e)
+{
+    union {
+        double d;
+        uint64_t u;
+    } x;
+    (void)e;
+    x.d = v;
+    x.u &= ~((uint64_t)1 << 63);
+    return (x.u > m) ? x.u : m;
+}
+static inline int r_vbox_within_e(r_vbox_e m, int e) { return m <= ((uint64_t)(1023 + e) << 52); }
 #else
 typedef uint64_t r_vbox;
 #define R_VBOX_EMPTY ((r_vbox)0)
 static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m | ((uint64_t)v + ((uint64_t)1 << 57)); }
 static inline int r_vbox_2p25(r_vbox m) { return (m >> 58) == 0u; }
-/* the same for a box of 2^e (0 <= e <= 28, a constant): v in [-2^e, 2^e) */
-static inline r_vbox r_vbox_take_e(r_vbox m, real_t v, int e) { return m | ((uint64_t)v + ((uint64_t)1 << (32 + e))); }
-static inline int r_vbox_within_e(r_vbox m, int e) { return (m >> (33 + e)) == 0u; }
+/* the same for a box of 2^e (0 <= e <= 28, a constant): v in [-2^e, 2^e)
+ * (the double build tests it element by element too, r_vbox_e above) */
+typedef uint64_t r_vbox_e;
+#define R_VBOX_E_EMPTY ((r_vbox_e)0)
+static inline r_vbox_e r_vbox_take_e(r_vbox_e m, real_t v, int e) { return m | ((uint64_t)v + ((uint64_t)1 << (32 + e))); }
+static inline int r_vbox_within_e(r_vbox_e m, int e) { return (m >> (33 + e)) == 0u; }
 #endif
 
 /* Shared helpers, written once for both number types. */

@@ -636,6 +636,68 @@ static void test_outputs_stage(void)
     CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
 }
 
+/* the state outputs' guarded body (gm_outputs.c momenta_k): its inputs
+ * planted at, inside and beyond the boxes (P 64, C 2, V 64, W 128) */
+static void test_outputs_state(void)
+{
+    static gm_data base;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    TEST_CASE("momenta and energies at t: the range proof holds (model 3)");
+    landing_state("tsukahara", 90, &base);
+    CHECK(model.drv.momenta_fast == 1);
+    TEST_CASE("momenta and energies guarded == all checked (all of gm_data, flags, events), at/in/beyond the boxes");
+    for (n = 0; n < 200000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t i;
+        int32_t k;
+        gm_work *w;
+        d1 = base;
+        w = &d1.work;
+        for (i = 0; i < GM_NB; ++i) {
+            w->origin[i].x = out_coord(w->origin[i].x, 64.0, &far);
+            w->origin[i].y = out_coord(w->origin[i].y, 64.0, &far);
+            if ((n % 3) == 0) {
+                w->to_com[i].x = out_coord(w->to_com[i].x, 2.0, &far);
+                w->to_com[i].y = out_coord(w->to_com[i].y, 2.0, &far);
+            }
+            w->origin_vel[i].x = out_coord(w->origin_vel[i].x, 64.0, &far);
+            w->origin_vel[i].y = out_coord(w->origin_vel[i].y, 64.0, &far);
+            d1.qd[2 + i] = out_coord(d1.qd[2 + i], 128.0, &far);
+        }
+        for (i = 0; i < GM_NW; ++i) {
+            d1.wob_pos[i][0] = out_coord(d1.wob_pos[i][0], 64.0, &far);
+            d1.wob_pos[i][1] = out_coord(d1.wob_pos[i][1], 64.0, &far);
+            d1.wob_vel[i][0] = out_coord(d1.wob_vel[i][0], 64.0, &far);
+            d1.wob_vel[i][1] = out_coord(d1.wob_vel[i][1], 64.0, &far);
+            d1.wob_vel[i][2] = out_coord(d1.wob_vel[i][2], 128.0, &far);
+        }
+        for (k = 0; k < GM_NC; ++k) {
+            for (i = 0; i < model.mat.n_springs - 1; ++i) {
+                d1.mat[k].disp_m[i] = out_coord(d1.mat[k].disp_m[i], 64.0, &far);
+                d1.mat[k].vel_mps[i] = out_coord(d1.mat[k].vel_mps[i], 64.0, &far);
+            }
+        }
+        d2 = d1;
+        gm_outputs_state(&model, &d1);
+        gm_outputs_state_checked(&model, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.flags != base.num.flags) || (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  200000 states: %ld flagged by the checked form, %ld at or inside the box edges\n", flagged, quiet);
+    CHECK_MSG(bad == 0, "%ld of 200000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 5000);
+    CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
+}
+
 int main(void)
 {
     test_wobble();
@@ -645,6 +707,7 @@ int main(void)
     test_rk4();
     test_rk4_update();
     test_outputs_stage();
+    test_outputs_state();
 #if defined(LM_REAL_DOUBLE)
     return test_summary("test_guarded_d");
 #else

@@ -217,6 +217,7 @@ static const lm_field gm_model_fields[] = {
     GMF_I(drv.limits_fast),
     GMF_I(drv.rk4_fast),
     GMF_I(drv.outputs_fast),
+    GMF_I(drv.momenta_fast),
 };
 
 #define GDF_U(m) LM_FIELD(gm_data, m, LM_F_U32)
