@@ -40,7 +40,8 @@ void gm_step_checked(const gm_model *m, gm_data *d);
 /* gm_step's Runge-Kutta update of one stage (s = 0..3, h = dt/2, dt/2, dt,
  * -; s = 4 the step's end, h = dt/6) over the first n of GM_NX state
  * elements, guarded while *fast (start it at gm_rk4_box(x0, n), or 0 for the
- * all-checked form); exposed for tests/test_guarded.c */
+ * all-checked form; an h outside (0, 1] runs it checked); exposed for
+ * tests/test_guarded.c */
 #define GM_NX (2 * GM_NQ + 6 * GM_NW + 2 * GM_NC * MAT_MAX_MASSES + GM_NM)
 void gm_rk4_stage(num_status *st, int32_t *fast, int32_t s, int32_t n, real_t h, const real_t x0[GM_NX],
                   const real_t k[GM_NX], real_t acc[GM_NX], real_t xs[GM_NX]);

@@ -545,6 +545,9 @@ void gm_rk4_stage(num_status *st, int32_t *fast, int32_t s, int32_t nx, real_t h
                   const real_t k[GM_NX], real_t acc[GM_NX], real_t xs[GM_NX])
 {
     nx = (nx < 0) ? 0 : ((nx < GM_NX) ? nx : GM_NX);
+    if (!((h > R_ZERO) && (h <= R_ONE))) {
+        *fast = 0; /* the proof needs 0 < h <= 1 (gm_step clamps dt to it) */
+    }
     rk4_stage_guarded(st, fast, s, nx, h, x0, k, acc, xs);
 }
 
