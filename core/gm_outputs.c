@@ -15,36 +15,77 @@
 #define RAD_TO_DEG RC(57.29577951308232)
 #define DEG_TO_RAD RC(0.017453292519943295)
 
-/* m (a - g) of a body: the net non-gravity force that accelerates it */
-static gm_vec inertial_force(num_status *st, real_t mass, gm_vec acc, real_t g)
-{
-    return v_scale(st, v2(acc.x, r_add(st, acc.y, g)), mass);
-}
+#if defined(__GNUC__)
+#define OUT_INLINE static inline __attribute__((always_inline))
+#else
+#define OUT_INLINE static inline
+#endif
 
 static real_t magnitude(num_status *st, gm_vec v)
 {
     return r_sqrt(st, v_dot(st, v, v));
 }
 
+/* ---- the stage's joint forces and mid-bone moments: a guarded body ----- *
+ *
+ * (issue 14, fourth pass; real.h "Guarded bodies") forces_from_below_k and
+ * the two mid_bone_moment_k run unchecked when their inputs lie in the box
+ * below and gm_outputs_box_derive proved the bounds for the model's
+ * constants (m->drv.outputs_fast); otherwise checked. The sums into the
+ * outputs (acc, acc_vec) and the lumped muscles' compression stay checked.
+ *
+ * Box (stage_forces_in_box, one r_vbox_e test per group, every element
+ * within): A = 2^17 for the
+ * CoM accelerations of trunk, arm, thigh and shank and the wobbling
+ * masses' (m/s^2), the shank's and thigh's angular accelerations
+ * (rad/s^2), the wobbling springs' end-0 forces on shank and thigh (N)
+ * and the ankle's and knee's joint torques (N m); LB = 2^2 for the shank's
+ * and thigh's to_distal (m); the two rates |φ̇| <= BW = GM_BODY_BOX_RATE.
+ * (A landing's: accelerations below 10^3, angular ones below 10^4,
+ * forces and torques below 10^4: far inside.) With g = |gravity|, MF
+ * the sum of the seven masses forces_from_below reads, mb the bone's
+ * mass, I its inertia, hf |half_bone_inertia_frac|:
+ *   inertial_force: a.y + g <= A + g; times m <= m (A + g);
+ *   f_hip, f_knee, f_ankle (each partial sum) <= MF (A + g) =: F;
+ *   mid_bone_moment: mb/2, -D/2, -D/4 unit multiplies (<= mb, LB/2,
+ *   LB/4); rate^2 <= BW^2; perp(D/4) alpha <= LB/4 A; D/4 rate^2 <=
+ *   LB/4 BW^2; their difference <= LB/4 (A + BW^2); acc <= A + LB/4 (A +
+ *   BW^2) =: AC; end_force = F + A (the spring's end force subtracted)
+ *   =: EF; cross(D/2, end_force): products <= LB/2 EF, result <= LB EF;
+ *   mb/2 g <= mb g (and its negation); cross(D/4, (0, -mb g/2)) <= LB/4
+ *   mb g; plus the joint torque <= LB/4 mb g + A; ext <= LB EF + LB/4 mb
+ *   g + A =: EX; I hf alpha <= I hf A; acc mb/2 <= AC mb; cross(D/4, .)
+ *   <= LB/2 AC mb; inertia_term <= I hf A + LB/2 AC mb =: IT; the moment
+ *   <= IT + EX. */
+#define GM_OUT_BOX_E 17 /* A = 2^17 */
+#define GM_OUT_BOX_L_E 2 /* LB = 2^2 */
+
+/* m (a - g) of a body: the net non-gravity force that accelerates it */
+OUT_INLINE gm_vec inertial_force_k(num_status *st, real_t mass, gm_vec acc, real_t g, int chk)
+{
+    return v_scale_k(st, v2(acc.x, R_ADD_K(chk, st, acc.y, g)), mass, chk);
+}
+
 /* Net force the segment below a joint exerts on everything above it: the
  * sum of m (a - g) over the bodies and wobbling masses above; for the hip,
  * knee and ankle at once (each adds the segment below the last: the
  * chain above the shank is trunk, arm, thigh). |f| ≤ 1e5 N. */
-static void forces_from_below(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_vec *f_knee, gm_vec *f_ankle)
+OUT_INLINE void forces_from_below_k(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_vec *f_knee, gm_vec *f_ankle,
+                                    int chk)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     int32_t on = m->on.wobble;
     real_t g = m->gravity_mps2;
-    gm_vec f = v_add(st, inertial_force(st, m->body[GM_TRUNK].mass_kg, w->com_acc[GM_TRUNK], g),
-                     inertial_force(st, m->body[GM_ARM].mass_kg, w->com_acc[GM_ARM], g));
-    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_TRUNK].mass_kg, w->wob_acc[GM_W_TRUNK], g)) : f;
+    gm_vec f = v_add_k(st, inertial_force_k(st, m->body[GM_TRUNK].mass_kg, w->com_acc[GM_TRUNK], g, chk),
+                       inertial_force_k(st, m->body[GM_ARM].mass_kg, w->com_acc[GM_ARM], g, chk), chk);
+    f = on ? v_add_k(st, f, inertial_force_k(st, m->wob[GM_W_TRUNK].mass_kg, w->wob_acc[GM_W_TRUNK], g, chk), chk) : f;
     *f_hip = f;
-    f = v_add(st, f, inertial_force(st, m->body[GM_THIGH].mass_kg, w->com_acc[GM_THIGH], g));
-    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_THIGH].mass_kg, w->wob_acc[GM_W_THIGH], g)) : f;
+    f = v_add_k(st, f, inertial_force_k(st, m->body[GM_THIGH].mass_kg, w->com_acc[GM_THIGH], g, chk), chk);
+    f = on ? v_add_k(st, f, inertial_force_k(st, m->wob[GM_W_THIGH].mass_kg, w->wob_acc[GM_W_THIGH], g, chk), chk) : f;
     *f_knee = f;
-    f = v_add(st, f, inertial_force(st, m->body[GM_SHANK].mass_kg, w->com_acc[GM_SHANK], g));
-    f = on ? v_add(st, f, inertial_force(st, m->wob[GM_W_SHANK].mass_kg, w->wob_acc[GM_W_SHANK], g)) : f;
+    f = v_add_k(st, f, inertial_force_k(st, m->body[GM_SHANK].mass_kg, w->com_acc[GM_SHANK], g, chk), chk);
+    f = on ? v_add_k(st, f, inertial_force_k(st, m->wob[GM_W_SHANK].mass_kg, w->wob_acc[GM_W_SHANK], g, chk), chk) : f;
     *f_ankle = f;
 }
 
@@ -54,13 +95,13 @@ static void forces_from_below(const gm_model *m, gm_data *d, gm_vec *f_hip, gm_v
  * (joint_force), the wobbling mass's spring at that end, gravity, and the
  * torque of the muscles across that joint, which — as a torque generator
  * acting on the body next to the joint — acts on this half. */
-static real_t mid_bone_moment(const gm_model *m, gm_data *d, int32_t bone, int32_t wobble, gm_vec joint_force,
-                              real_t joint_torque_on_bone)
+OUT_INLINE real_t mid_bone_moment_k(const gm_model *m, gm_data *d, int32_t bone, int32_t wobble, gm_vec joint_force,
+                                    real_t joint_torque_on_bone, int chk)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
     real_t half_mass = r_mul_unit(st, m->body[bone].mass_kg, RC(0.5));
-    real_t half_inertia = r_mul(st, m->body[bone].inertia_kgm2, m->half_bone_inertia_frac);
+    real_t half_inertia = R_MUL_K(chk, st, m->body[bone].inertia_kgm2, m->half_bone_inertia_frac);
     gm_vec to_end = v_scale_unit(st, w->to_distal[bone], RC(-0.5));    /* mid -> joint */
     gm_vec to_half_com = v_scale_unit(st, w->to_distal[bone], RC(-0.25)); /* mid -> half's CoM */
     real_t rate = d->qd[2 + bone];
@@ -68,19 +109,113 @@ static real_t mid_bone_moment(const gm_model *m, gm_data *d, int32_t bone, int32
     /* acceleration of the half's CoM: the bone's CoM (its middle) moved by
      * -D/4 on the rigid body */
     gm_vec quarter = v_scale_unit(st, w->to_distal[bone], RC(-0.25));
-    gm_vec acc = v_add(st, w->com_acc[bone],
-                       v_sub(st, v_scale(st, v_perp(st, quarter), alpha), v_scale(st, quarter, r_mul(st, rate, rate))));
+    gm_vec acc = v_add_k(st, w->com_acc[bone],
+                         v_sub_k(st, v_scale_k(st, v2(R_NEG_K(chk, st, quarter.y), quarter.x), alpha, chk),
+                                 v_scale_k(st, quarter, R_MUL_K(chk, st, rate, rate), chk), chk),
+                         chk);
     gm_vec end_force = joint_force;
     real_t ext;
     real_t inertia_term;
     if (m->on.wobble) {
-        end_force = v_sub(st, end_force, w->wob_force[wobble][0]);
+        end_force = v_sub_k(st, end_force, w->wob_force[wobble][0], chk);
     }
-    ext = r_add(st, v_cross(st, to_end, end_force),
-                r_add(st, v_cross(st, to_half_com, v2(R_ZERO, r_neg(st, r_mul(st, half_mass, m->gravity_mps2)))),
-                      joint_torque_on_bone));
-    inertia_term = r_add(st, r_mul(st, half_inertia, alpha), v_cross(st, to_half_com, v_scale(st, acc, half_mass)));
-    return r_sub(st, inertia_term, ext);
+    ext = R_ADD_K(chk, st, v_cross_k(st, to_end, end_force, chk),
+                  R_ADD_K(chk, st,
+                          v_cross_k(st, to_half_com,
+                                    v2(R_ZERO, R_NEG_K(chk, st, R_MUL_K(chk, st, half_mass, m->gravity_mps2))), chk),
+                          joint_torque_on_bone));
+    inertia_term = R_ADD_K(chk, st, R_MUL_K(chk, st, half_inertia, alpha),
+                           v_cross_k(st, to_half_com, v_scale_k(st, acc, half_mass, chk), chk));
+    return R_SUB_K(chk, st, inertia_term, ext);
+}
+
+/* the guarded body's box (above): 1 if its inputs lie in it */
+static int stage_forces_in_box(const gm_model *m, const gm_data *d)
+{
+    const gm_work *w = &d->work;
+    r_vbox_e a = R_VBOX_E_EMPTY;
+    r_vbox_e l = R_VBOX_E_EMPTY;
+    int32_t i;
+    static const int32_t bodies[4] = { GM_TRUNK, GM_ARM, GM_THIGH, GM_SHANK };
+    for (i = 0; i < 4; ++i) {
+        a = r_vbox_take_e(a, w->com_acc[bodies[i]].x, GM_OUT_BOX_E);
+        a = r_vbox_take_e(a, w->com_acc[bodies[i]].y, GM_OUT_BOX_E);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        a = r_vbox_take_e(a, w->wob_acc[i].x, GM_OUT_BOX_E);
+        a = r_vbox_take_e(a, w->wob_acc[i].y, GM_OUT_BOX_E);
+    }
+    a = r_vbox_take_e(a, d->qdd[2 + GM_SHANK], GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, d->qdd[2 + GM_THIGH], GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_SHANK][0].x, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_SHANK][0].y, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_THIGH][0].x, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->wob_force[GM_W_THIGH][0].y, GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->joint_torque[GM_J_ANKLE], GM_OUT_BOX_E);
+    a = r_vbox_take_e(a, w->joint_torque[GM_J_KNEE], GM_OUT_BOX_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_SHANK].x, GM_OUT_BOX_L_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_SHANK].y, GM_OUT_BOX_L_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_THIGH].x, GM_OUT_BOX_L_E);
+    l = r_vbox_take_e(l, w->to_distal[GM_THIGH].y, GM_OUT_BOX_L_E);
+    return m->drv.outputs_fast && r_vbox_within_e(a, GM_OUT_BOX_E) && r_vbox_within_e(l, GM_OUT_BOX_L_E) &&
+           r_within(d->qd[2 + GM_SHANK], GM_BODY_BOX_RATE) && r_within(d->qd[2 + GM_THIGH], GM_BODY_BOX_RATE);
+}
+
+/* the range proof of the stage forces' unchecked form (the bounds above):
+ * 1 if it holds for the model's constants */
+int32_t gm_outputs_box_derive(const gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    real_t worst = R_ZERO;
+    real_t a = RC(131072.0);
+    real_t lb = RC(4.0);
+    real_t bw = GM_BODY_BOX_RATE;
+    real_t g = r_abs(st, m->gravity_mps2);
+    real_t mf = R_ZERO;
+    real_t ag;
+    real_t f;
+    real_t bw2;
+    int32_t k;
+    static const int32_t bodies[4] = { GM_TRUNK, GM_ARM, GM_THIGH, GM_SHANK };
+    for (k = 0; k < 4; ++k) {
+        mf = r_add(st, mf, r_abs(st, m->body[bodies[k]].mass_kg));
+    }
+    for (k = 0; k < GM_NW; ++k) {
+        mf = r_add(st, mf, r_abs(st, m->wob[k].mass_kg));
+    }
+#define OB(x) r_proof_keep(&worst, (x))
+    ag = OB(r_add(st, a, g));
+    f = OB(r_mul(st, mf, ag));
+    bw2 = OB(r_mul(st, bw, bw));
+    for (k = 0; k < 2; ++k) {
+        int32_t b = (k == 0) ? GM_SHANK : GM_THIGH;
+        real_t mb = r_abs(st, m->body[b].mass_kg);
+        real_t in = r_abs(st, m->body[b].inertia_kgm2);
+        real_t hf = r_abs(st, m->half_bone_inertia_frac);
+        real_t ac;
+        real_t ef;
+        real_t ex;
+        real_t it;
+        OB(mb);
+        OB(r_mul(st, in, hf));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.25)), a));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.25)), bw2));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_add(st, a, bw2)));
+        ac = OB(r_add(st, a, r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_add(st, a, bw2))));
+        ef = OB(r_add(st, f, a));
+        OB(r_mul(st, lb, ef));
+        OB(r_mul(st, mb, g));
+        OB(r_add(st, r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_mul(st, mb, g)), a));
+        ex = OB(r_add(st, r_add(st, r_mul(st, lb, ef), r_mul(st, r_mul_unit(st, lb, RC(0.25)), r_mul(st, mb, g))), a));
+        OB(r_mul(st, r_mul(st, in, hf), a));
+        OB(r_mul(st, ac, mb));
+        OB(r_mul(st, r_mul_unit(st, lb, RC(0.5)), r_mul(st, ac, mb)));
+        it = OB(r_add(st, r_mul(st, r_mul(st, in, hf), a), r_mul(st, r_mul_unit(st, lb, RC(0.5)), r_mul(st, ac, mb))));
+        OB(r_add(st, it, ex));
+    }
+#undef OB
+    return r_proof_holds(&scratch, worst);
 }
 
 /* Elastic energy of the skeleton's springs: wobbling masses, MP, SECs and
@@ -150,30 +285,6 @@ static real_t elastic_mat(const gm_model *m, gm_data *d)
     return e;
 }
 
-/* Position, velocity, mass and spin I ω of the skeleton's bodies and the
- * wobbling masses (the mat layers are not part of the gymnast). */
-static void mass_points(const gm_model *m, gm_data *d, gm_vec pos[GM_NB + GM_NW], gm_vec vel[GM_NB + GM_NW],
-                        real_t mass[GM_NB + GM_NW], real_t spin[GM_NB + GM_NW])
-{
-    num_status *st = &d->num;
-    gm_work *w = &d->work;
-    int32_t i;
-    for (i = 0; i < GM_NB; ++i) {
-        real_t rate = d->qd[2 + i];
-        pos[i] = v_add(st, w->origin[i], w->to_com[i]);
-        vel[i] = v_madd_perp(st, w->origin_vel[i], w->to_com[i], rate);
-        mass[i] = m->body[i].mass_kg;
-        spin[i] = r_mul(st, m->body[i].inertia_kgm2, rate);
-    }
-    for (i = 0; i < GM_NW; ++i) {
-        int32_t on = m->on.wobble;
-        pos[GM_NB + i] = on ? v2(d->wob_pos[i][0], d->wob_pos[i][1]) : v2(R_ZERO, R_ZERO);
-        vel[GM_NB + i] = on ? v2(d->wob_vel[i][0], d->wob_vel[i][1]) : v2(R_ZERO, R_ZERO);
-        mass[GM_NB + i] = on ? m->wob[i].mass_kg : R_ZERO;
-        spin[GM_NB + i] = on ? r_mul(st, m->wob[i].inertia_kgm2, d->wob_vel[i][2]) : R_ZERO;
-    }
-}
-
 /* The mat's deformation under the sole and the wobbling masses'
  * displacements, at t. */
 static void state_deformations(const gm_model *m, gm_data *d)
@@ -204,11 +315,71 @@ static void state_deformations(const gm_model *m, gm_data *d)
     }
 }
 
-/* CoM, its velocity, the angular momentum about it, and the energies, at t. */
-static void state_momenta_energies(const gm_model *m, gm_data *d)
+/* ---- momenta and energies at t: a guarded body (issue 14, fourth pass) - *
+ *
+ * momenta_k (the CoM, its velocity, the angular momentum about it, the
+ * kinetic and potential energies) runs unchecked when its inputs lie in
+ * the box below and gm_momenta_box_derive proved the bounds for the
+ * model's constants (m->drv.momenta_fast); otherwise checked. The elastic
+ * energies and the travel-sign product stay checked.
+ *
+ * Box (momenta_in_box, one r_vbox_e test per group, every element
+ * within): P = 2^6 for the bodies' origins, the wobbling masses'
+ * positions and the mat layers' displacements (m); C = 2^1 for the
+ * bodies' to_com (m); V = 2^6 for the origins' velocities, the wobbling
+ * masses' and the mat layers' (three groups, m/s); W = 2^7 for the rates
+ * of the bodies and the wobbling masses (rad/s). (A landing's: within a
+ * few metres, below 10 m/s and 30 rad/s.) With M, I the largest mass and
+ * inertia of the nine mass points, MT the sum of their masses, NP = 9,
+ * LM the largest layer mass, NL = GM_NC MAT_MAX_MASSES, g = |gravity|,
+ * IM = |1 / total mass|:
+ *   pos = origin + to_com <= P + C =: PC; to_com rate <= C W, vel <= V +
+ *   C W =: VC; spin I ω <= I W;
+ *   m pos <= M PC, mp_sum (each partial sum) <= MT PC; m vel <= M VC,
+ *   mv_sum <= MT VC; vel.vel: products <= VC^2, sum <= 2 VC^2; m of it
+ *   <= 2 M VC^2; spin ω <= I W^2; their sum <= 2 M VC^2 + I W^2 =: KE1
+ *   (halved: a unit multiply); ke <= NP KE1 + NL LM V^2; m g <= M g,
+ *   times pos.y <= M g PC, pe <= NP M g PC + NL LM g P; layer v^2 <= V^2,
+ *   lm v^2 <= LM V^2, lm g <= LM g, lm g disp <= LM g P;
+ *   com <= MT PC IM =: CM, com_vel <= MT VC IM =: CV; pos - com <= PC +
+ *   CM, vel - com_vel <= VC + CV; the cross's products <= (PC + CM)(VC +
+ *   CV), it <= 2 (PC + CM)(VC + CV) =: X; m X <= M X; spin + m X <= I W +
+ *   M X; h <= NP (I W + M X). */
+#define GM_MOM_P_E 6
+#define GM_MOM_C_E 1
+#define GM_MOM_V_E 6
+#define GM_MOM_W_E 7
+
+/* Position, velocity, mass and spin I ω of the skeleton's bodies and the
+ * wobbling masses (the mat layers are not part of the gymnast). */
+OUT_INLINE void mass_points_k(const gm_model *m, gm_data *d, gm_vec pos[GM_NB + GM_NW], gm_vec vel[GM_NB + GM_NW],
+                              real_t mass[GM_NB + GM_NW], real_t spin[GM_NB + GM_NW], int chk)
 {
     num_status *st = &d->num;
-    gm_outputs *o = &d->out;
+    gm_work *w = &d->work;
+    int32_t i;
+    for (i = 0; i < GM_NB; ++i) {
+        real_t rate = d->qd[2 + i];
+        pos[i] = v_add_k(st, w->origin[i], w->to_com[i], chk);
+        vel[i] = v_madd_perp_k(st, w->origin_vel[i], w->to_com[i], rate, chk);
+        mass[i] = m->body[i].mass_kg;
+        spin[i] = R_MUL_K(chk, st, m->body[i].inertia_kgm2, rate);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        int32_t on = m->on.wobble;
+        pos[GM_NB + i] = on ? v2(d->wob_pos[i][0], d->wob_pos[i][1]) : v2(R_ZERO, R_ZERO);
+        vel[GM_NB + i] = on ? v2(d->wob_vel[i][0], d->wob_vel[i][1]) : v2(R_ZERO, R_ZERO);
+        mass[GM_NB + i] = on ? m->wob[i].mass_kg : R_ZERO;
+        spin[GM_NB + i] = on ? R_MUL_K(chk, st, m->wob[i].inertia_kgm2, d->wob_vel[i][2]) : R_ZERO;
+    }
+}
+
+/* CoM, its velocity, the angular momentum about it, the kinetic and
+ * potential energies, at t */
+OUT_INLINE void momenta_k(const gm_model *m, gm_data *d, real_t *ke_out, real_t *pe_out, real_t *h_out, gm_vec *com_out,
+                          gm_vec *com_vel_out, int chk)
+{
+    num_status *st = &d->num;
     int32_t i;
     int32_t k;
     real_t ke = R_ZERO;
@@ -223,26 +394,176 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
     gm_vec vel[GM_NB + GM_NW];
     real_t mass[GM_NB + GM_NW];
     real_t spin[GM_NB + GM_NW]; /* I ω of each body */
-    mass_points(m, d, pos, vel, mass, spin);
+    mass_points_k(m, d, pos, vel, mass, spin, chk);
     for (i = 0; i < GM_NB + GM_NW; ++i) {
         real_t om = (i < GM_NB) ? d->qd[2 + i] : d->wob_vel[i - GM_NB][2];
-        mp_sum = v_add(st, mp_sum, v_scale(st, pos[i], mass[i]));
-        mv_sum = v_add(st, mv_sum, v_scale(st, vel[i], mass[i]));
-        ke = r_add(st, ke, r_mul_unit(st, r_dot2(st, mass[i], v_dot(st, vel[i], vel[i]), spin[i], om), RC(0.5)));
-        pe = r_add(st, pe, r_mul(st, r_mul(st, mass[i], m->gravity_mps2), pos[i].y));
+        mp_sum = v_add_k(st, mp_sum, v_scale_k(st, pos[i], mass[i], chk), chk);
+        mv_sum = v_add_k(st, mv_sum, v_scale_k(st, vel[i], mass[i], chk), chk);
+        ke = R_ADD_K(chk, st, ke,
+                     r_mul_unit(st, R_DOT2_K(chk, st, mass[i], v_dot_k(st, vel[i], vel[i], chk), spin[i], om), RC(0.5)));
+        pe = R_ADD_K(chk, st, pe, R_MUL_K(chk, st, R_MUL_K(chk, st, mass[i], m->gravity_mps2), pos[i].y));
     }
     for (k = 0; k < GM_NC; ++k) {
         for (i = 0; i < m->mat.n_springs - 1; ++i) {
             real_t v = d->mat[k].vel_mps[i];
             real_t lm = m->mat_col[k].layer_mass_kg[i];
-            ke = r_add(st, ke, r_mul_unit(st, r_mul(st, lm, r_mul(st, v, v)), RC(0.5)));
-            pe = r_sub(st, pe, r_mul(st, r_mul(st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
+            ke = R_ADD_K(chk, st, ke, r_mul_unit(st, R_MUL_K(chk, st, lm, R_MUL_K(chk, st, v, v)), RC(0.5)));
+            pe = R_SUB_K(chk, st, pe, R_MUL_K(chk, st, R_MUL_K(chk, st, lm, m->gravity_mps2), d->mat[k].disp_m[i]));
         }
     }
-    com = v_scale(st, mp_sum, inv_mass);
-    com_vel = v_scale(st, mv_sum, inv_mass);
+    com = v_scale_k(st, mp_sum, inv_mass, chk);
+    com_vel = v_scale_k(st, mv_sum, inv_mass, chk);
     for (i = 0; i < GM_NB + GM_NW; ++i) {
-        h = r_add(st, h, r_add(st, spin[i], r_mul(st, mass[i], v_cross(st, v_sub(st, pos[i], com), v_sub(st, vel[i], com_vel)))));
+        h = R_ADD_K(chk, st, h,
+                    R_ADD_K(chk, st, spin[i],
+                            R_MUL_K(chk, st, mass[i],
+                                    v_cross_k(st, v_sub_k(st, pos[i], com, chk), v_sub_k(st, vel[i], com_vel, chk), chk))));
+    }
+    *ke_out = ke;
+    *pe_out = pe;
+    *h_out = h;
+    *com_out = com;
+    *com_vel_out = com_vel;
+}
+
+/* the guarded body's box (above): 1 if its inputs lie in it */
+static int momenta_in_box(const gm_model *m, const gm_data *d)
+{
+    const gm_work *w = &d->work;
+    r_vbox_e p = R_VBOX_E_EMPTY;
+    r_vbox_e c = R_VBOX_E_EMPTY;
+    r_vbox_e v1 = R_VBOX_E_EMPTY;
+    r_vbox_e v2b = R_VBOX_E_EMPTY;
+    r_vbox_e v3 = R_VBOX_E_EMPTY;
+    r_vbox_e r = R_VBOX_E_EMPTY;
+    int32_t i;
+    int32_t k;
+    int32_t nl = m->mat.n_springs - 1;
+    if (!m->drv.momenta_fast || (nl > MAT_MAX_MASSES)) {
+        return 0;
+    }
+    for (i = 0; i < GM_NB; ++i) {
+        p = r_vbox_take_e(p, w->origin[i].x, GM_MOM_P_E);
+        p = r_vbox_take_e(p, w->origin[i].y, GM_MOM_P_E);
+        c = r_vbox_take_e(c, w->to_com[i].x, GM_MOM_C_E);
+        c = r_vbox_take_e(c, w->to_com[i].y, GM_MOM_C_E);
+        v1 = r_vbox_take_e(v1, w->origin_vel[i].x, GM_MOM_V_E);
+        v1 = r_vbox_take_e(v1, w->origin_vel[i].y, GM_MOM_V_E);
+        r = r_vbox_take_e(r, d->qd[2 + i], GM_MOM_W_E);
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        p = r_vbox_take_e(p, d->wob_pos[i][0], GM_MOM_P_E);
+        p = r_vbox_take_e(p, d->wob_pos[i][1], GM_MOM_P_E);
+        v2b = r_vbox_take_e(v2b, d->wob_vel[i][0], GM_MOM_V_E);
+        v2b = r_vbox_take_e(v2b, d->wob_vel[i][1], GM_MOM_V_E);
+        r = r_vbox_take_e(r, d->wob_vel[i][2], GM_MOM_W_E);
+    }
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < nl; ++i) {
+            p = r_vbox_take_e(p, d->mat[k].disp_m[i], GM_MOM_P_E);
+            v3 = r_vbox_take_e(v3, d->mat[k].vel_mps[i], GM_MOM_V_E);
+        }
+    }
+    return r_vbox_within_e(p, GM_MOM_P_E) && r_vbox_within_e(c, GM_MOM_C_E) && r_vbox_within_e(v1, GM_MOM_V_E) &&
+           r_vbox_within_e(v2b, GM_MOM_V_E) && r_vbox_within_e(v3, GM_MOM_V_E) && r_vbox_within_e(r, GM_MOM_W_E);
+}
+
+/* the range proof of momenta_k's unchecked form (the bounds above): 1 if
+ * it holds for the model's constants */
+int32_t gm_momenta_box_derive(const gm_model *m)
+{
+    num_status scratch = { 0u, 0u };
+    num_status *st = &scratch;
+    real_t worst = R_ZERO;
+    real_t bp = RC(64.0);
+    real_t bc = RC(2.0);
+    real_t bv = RC(64.0);
+    real_t bw = RC(128.0);
+    real_t g = r_abs(st, m->gravity_mps2);
+    real_t im = r_abs(st, m->drv.inv_total_mass);
+    real_t mx = R_ZERO;
+    real_t ix = R_ZERO;
+    real_t mt = R_ZERO;
+    real_t lmx = R_ZERO;
+    real_t np = r_from_int(GM_NB + GM_NW);
+    real_t nl = r_from_int(GM_NC * MAT_MAX_MASSES);
+    real_t pc;
+    real_t vc;
+    real_t ke1;
+    real_t cm;
+    real_t cv;
+    real_t x;
+    int32_t i;
+    int32_t k;
+    for (i = 0; i < GM_NB; ++i) {
+        mx = r_max(mx, r_abs(st, m->body[i].mass_kg));
+        ix = r_max(ix, r_abs(st, m->body[i].inertia_kgm2));
+        mt = r_add(st, mt, r_abs(st, m->body[i].mass_kg));
+    }
+    for (i = 0; i < GM_NW; ++i) {
+        mx = r_max(mx, r_abs(st, m->wob[i].mass_kg));
+        ix = r_max(ix, r_abs(st, m->wob[i].inertia_kgm2));
+        mt = r_add(st, mt, r_abs(st, m->wob[i].mass_kg));
+    }
+    for (k = 0; k < GM_NC; ++k) {
+        for (i = 0; i < MAT_MAX_MASSES; ++i) {
+            lmx = r_max(lmx, r_abs(st, m->mat_col[k].layer_mass_kg[i]));
+        }
+    }
+#define MB(e) r_proof_keep(&worst, (e))
+    MB(mx);
+    MB(ix);
+    MB(mt);
+    MB(lmx);
+    MB(g);
+    pc = MB(r_add(st, bp, bc));
+    MB(r_mul(st, bc, bw));
+    vc = MB(r_add(st, bv, r_mul(st, bc, bw)));
+    MB(r_mul(st, ix, bw));
+    MB(r_mul(st, mx, pc));
+    MB(r_mul(st, mt, pc));
+    MB(r_mul(st, mx, vc));
+    MB(r_mul(st, mt, vc));
+    MB(r_mul_i(st, r_mul(st, vc, vc), 2));
+    MB(r_mul(st, mx, r_mul_i(st, r_mul(st, vc, vc), 2)));
+    MB(r_mul(st, ix, r_mul(st, bw, bw)));
+    ke1 = MB(r_add(st, r_mul(st, mx, r_mul_i(st, r_mul(st, vc, vc), 2)), r_mul(st, ix, r_mul(st, bw, bw))));
+    MB(r_mul(st, bv, bv));
+    MB(r_mul(st, lmx, r_mul(st, bv, bv)));
+    MB(r_add(st, r_mul(st, np, ke1), r_mul(st, nl, r_mul(st, lmx, r_mul(st, bv, bv)))));
+    MB(r_mul(st, mx, g));
+    MB(r_mul(st, r_mul(st, mx, g), pc));
+    MB(r_mul(st, lmx, g));
+    MB(r_mul(st, r_mul(st, lmx, g), bp));
+    MB(r_add(st, r_mul(st, np, r_mul(st, r_mul(st, mx, g), pc)), r_mul(st, nl, r_mul(st, r_mul(st, lmx, g), bp))));
+    cm = MB(r_mul(st, r_mul(st, mt, pc), im));
+    cv = MB(r_mul(st, r_mul(st, mt, vc), im));
+    MB(r_add(st, pc, cm));
+    MB(r_add(st, vc, cv));
+    MB(r_mul(st, r_add(st, pc, cm), r_add(st, vc, cv)));
+    x = MB(r_mul_i(st, r_mul(st, r_add(st, pc, cm), r_add(st, vc, cv)), 2));
+    MB(r_mul(st, mx, x));
+    MB(r_add(st, r_mul(st, ix, bw), r_mul(st, mx, x)));
+    MB(r_mul(st, np, r_add(st, r_mul(st, ix, bw), r_mul(st, mx, x))));
+#undef MB
+    return r_proof_holds(&scratch, worst);
+}
+
+/* CoM, its velocity, the angular momentum about it, and the energies, at t
+ * (guarded: 1 the body above runs unchecked inside its box) */
+static void state_momenta_energies(const gm_model *m, gm_data *d, int guarded)
+{
+    num_status *st = &d->num;
+    gm_outputs *o = &d->out;
+    real_t ke;
+    real_t pe;
+    real_t h;
+    gm_vec com;
+    gm_vec com_vel;
+    if (guarded && momenta_in_box(m, d)) {
+        momenta_k(m, d, &ke, &pe, &h, &com, &com_vel, 0);
+    } else {
+        momenta_k(m, d, &ke, &pe, &h, &com, &com_vel, 1);
     }
     o->angular_momentum_kgm2ps = h;
     o->com_m[0] = com.x;
@@ -254,7 +575,9 @@ static void state_momenta_energies(const gm_model *m, gm_data *d)
     o->energy_elastic_j = r_add(st, elastic_body(m, d), elastic_mat(m, d));
 }
 
-void gm_outputs_state(const gm_model *m, gm_data *d)
+/* guarded: 1 (gm_outputs_state) or 0 (every operation checked,
+ * gm_outputs_state_checked) */
+static void outputs_state(const gm_model *m, gm_data *d, int guarded)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
@@ -267,7 +590,7 @@ void gm_outputs_state(const gm_model *m, gm_data *d)
     o->mp_deg = gm_joint_angle_deg(st, d, &m->mp_joint);
     o->trunk_deg = r_sub(st, RC(90.0), r_mul(st, d->q[2 + GM_TRUNK], RAD_TO_DEG));
     state_deformations(m, d);
-    state_momenta_energies(m, d);
+    state_momenta_energies(m, d, guarded);
     o->energy_reanchor_j = w->reanchor_j;
     /* the [mean] and [any] outputs accumulate from here */
     o->grf_vert_n = R_ZERO;
@@ -289,6 +612,16 @@ void gm_outputs_state(const gm_model *m, gm_data *d)
     }
     w->contact_any = 0;
     w->bottomed_any = 0;
+}
+
+void gm_outputs_state(const gm_model *m, gm_data *d)
+{
+    outputs_state(m, d, 1);
+}
+
+void gm_outputs_state_checked(const gm_model *m, gm_data *d)
+{
+    outputs_state(m, d, 0);
 }
 
 /* sum += weight × v (weight 1 or 2: exact in Q32.32). A sum reaches 6×
@@ -351,7 +684,9 @@ static void stage_contact(const gm_model *m, gm_data *d, int32_t weight)
     acc(st, &o->torque_com_ext_nm, torque, weight);
 }
 
-void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
+/* guarded: 1 runs the stage forces unchecked inside their box
+ * (gm_outputs_stage), 0 always checked (gm_outputs_stage_checked) */
+static void outputs_stage(const gm_model *m, gm_data *d, int32_t weight, int guarded)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
@@ -373,15 +708,28 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
      * compression of the lumped muscles that cross the joint, which run
      * along the bone above it (ankle muscles along the shank, knee and hip
      * muscles along the thigh) */
-    forces_from_below(m, d, &f_hip, &f_knee, &f_ankle);
-    acc(st, &o->bone_torque_nm[0],
-        mid_bone_moment(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
-                        (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_ANKLE]) : w->joint_torque[GM_J_ANKLE]),
-        weight);
-    acc(st, &o->bone_torque_nm[1],
-        mid_bone_moment(m, d, GM_THIGH, GM_W_THIGH, f_knee,
-                        (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, w->joint_torque[GM_J_KNEE]) : w->joint_torque[GM_J_KNEE]),
-        weight);
+    {
+        /* the guarded body (above): the joint forces and mid-bone moments */
+        real_t t_ankle = w->joint_torque[GM_J_ANKLE];
+        real_t t_knee = w->joint_torque[GM_J_KNEE];
+        real_t mb_shank;
+        real_t mb_thigh;
+        if (guarded && stage_forces_in_box(m, d)) {
+            forces_from_below_k(m, d, &f_hip, &f_knee, &f_ankle, 0);
+            mb_shank = mid_bone_moment_k(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
+                                         (m->joint[GM_J_ANKLE].sign < 0) ? r_neg_b(st, t_ankle) : t_ankle, 0);
+            mb_thigh = mid_bone_moment_k(m, d, GM_THIGH, GM_W_THIGH, f_knee,
+                                         (m->joint[GM_J_KNEE].sign < 0) ? r_neg_b(st, t_knee) : t_knee, 0);
+        } else {
+            forces_from_below_k(m, d, &f_hip, &f_knee, &f_ankle, 1);
+            mb_shank = mid_bone_moment_k(m, d, GM_SHANK, GM_W_SHANK, f_ankle,
+                                         (m->joint[GM_J_ANKLE].sign < 0) ? r_neg(st, t_ankle) : t_ankle, 1);
+            mb_thigh = mid_bone_moment_k(m, d, GM_THIGH, GM_W_THIGH, f_knee,
+                                         (m->joint[GM_J_KNEE].sign < 0) ? r_neg(st, t_knee) : t_knee, 1);
+        }
+        acc(st, &o->bone_torque_nm[0], mb_shank, weight);
+        acc(st, &o->bone_torque_nm[1], mb_thigh, weight);
+    }
     if (m->actuator_model == GM_ACT_LUMPED) {
         /* along the bone: its unit axis (cos, sin: |.| <= 1, unit multiplies, vec2.h) */
         gm_vec e_shank = v2(w->cs[GM_SHANK], w->sn[GM_SHANK]);
@@ -393,6 +741,16 @@ void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
     w->jrf_sum[0] = acc_vec(st, w->jrf_sum[0], f_ankle, weight);
     w->jrf_sum[1] = acc_vec(st, w->jrf_sum[1], f_knee, weight);
     w->jrf_sum[2] = acc_vec(st, w->jrf_sum[2], f_hip, weight);
+}
+
+void gm_outputs_stage(const gm_model *m, gm_data *d, int32_t weight)
+{
+    outputs_stage(m, d, weight, 1);
+}
+
+void gm_outputs_stage_checked(const gm_model *m, gm_data *d, int32_t weight)
+{
+    outputs_stage(m, d, weight, 0);
 }
 
 void gm_outputs_finish(const gm_model *m, gm_data *d)
