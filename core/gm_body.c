@@ -228,6 +228,9 @@ int32_t gm_body_box_derive(const gm_model *m)
     return r_proof_holds(&scratch, worst);
 }
 
+
+#if defined(__arm__)
+/* (the host has it inline: gm_body.h) */
 void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f)
 {
     gm_work *w = &d->work;
@@ -241,7 +244,7 @@ void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t
         p = m->parent[p];
     }
 }
-
+#endif
 
 /* CoM accelerations: a guarded body too (issue 14, third pass), unchecked
  * when body_fast and the rates and accelerations lie in the box

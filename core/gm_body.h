@@ -77,8 +77,27 @@ static inline void gm_point_world(num_status *st, const gm_model *m, const gm_da
 void gm_mass_matrix(const gm_model *m, gm_data *d);
 
 /* Add the generalised forces of a world force f acting at a point of body
- * k whose origin->point world vector is arm. */
+ * k whose origin->point world vector is arm. (inline on the host: called
+ * per contact point and stage from gm_contact.c, the call cost about a
+ * quarter of its arithmetic, issue 14, fifth pass; a call on the
+ * Cortex-M as before, gm_body.c) */
+#if defined(__arm__)
 void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f);
+#else
+static inline void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f)
+{
+    gm_work *w = &d->work;
+    int32_t p = m->parent[k];
+    int32_t hops;
+    w->force[0] = r_add(st, w->force[0], f.x);
+    w->force[1] = r_add(st, w->force[1], f.y);
+    w->force[2 + k] = r_add(st, w->force[2 + k], v_cross(st, arm, f));
+    for (hops = 0; (hops < GM_NB) && (p >= 0); ++hops) {
+        w->force[2 + p] = r_add(st, w->force[2 + p], v_cross(st, w->to_distal[p], f));
+        p = m->parent[p];
+    }
+}
+#endif
 
 /* Add the generalised forces of a torque acting across a joint, positive in
  * the direction that increases the joint angle. */

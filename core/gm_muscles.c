@@ -9,9 +9,20 @@
 
 #include "gm_body.h"
 #include "muscle.h"
+#include "muscle_cc.h"
 #include "vec2.h"
 
 #define DEG_TO_RAD RC(0.017453292519943295)
+
+/* The CC solve: in place on the host (muscle_cc.h; the call and its
+ * muscle_cc_in cost ~1.8k instructions a step, issue 14, fifth pass), a
+ * call on the Cortex-M as before (the inline form was not found to help
+ * there: core/README.md, "Cost of a step", fifth pass) */
+#if defined(__arm__)
+#define GM_CC_SOLVE muscle_cc_solve
+#else
+#define GM_CC_SOLVE muscle_cc_solve_inline
+#endif
 
 /* SEC geometry of muscle i: extensors 360 = θ + θcc + θsec, flexors
  * θ = θcc + θsec (§4.1.2); returns θsec and its joint-driven rate. */
@@ -93,7 +104,7 @@ void gm_force_muscles(const gm_model *m, gm_data *d)
                 in.fast = m->drv.cc_fast[i];
                 in.bound = &m->drv.cc_bound[i];
                 w->sec_deg[i] = in.sec_angle_deg;
-                w_cc = muscle_cc_solve(st, &mp->fn, &in, &d->mus[i], &torque, &residual);
+                w_cc = GM_CC_SOLVE(st, &mp->fn, &in, &d->mus[i], &torque, &residual);
                 sec_rate = r_add(st, in.sec_rate_joint_dps, w_cc);
                 /* concentric (shortening) velocity reduces the CC angle */
                 w->cc_rate_dps[i] = r_neg(st, w_cc);

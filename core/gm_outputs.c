@@ -624,15 +624,23 @@ void gm_outputs_state_checked(const gm_model *m, gm_data *d)
     outputs_state(m, d, 0);
 }
 
+/* the stage sums: inline on the host (issue 14, fifth pass), calls on the
+ * Cortex-M as before */
+#if defined(__arm__)
+#define ACC_INLINE static
+#else
+#define ACC_INLINE OUT_INLINE
+#endif
+
 /* sum += weight × v (weight 1 or 2: exact in Q32.32). A sum reaches 6×
  * a stage value: forces ≤ 1e5 N, moments ≤ 1e5 N m, powers ≤ 1e6 W stay
  * far inside ±2^31; an overflow would saturate and set the sticky flag. */
-static void acc(num_status *st, real_t *sum, real_t v, int32_t weight)
+ACC_INLINE void acc(num_status *st, real_t *sum, real_t v, int32_t weight)
 {
     *sum = r_add(st, *sum, (weight == 2) ? r_twice(st, v) : v);
 }
 
-static gm_vec acc_vec(num_status *st, gm_vec sum, gm_vec v, int32_t weight)
+ACC_INLINE gm_vec acc_vec(num_status *st, gm_vec sum, gm_vec v, int32_t weight)
 {
     return (weight == 2) ? v_add(st, sum, v_add(st, v, v)) : v_add(st, sum, v);
 }

@@ -17,6 +17,7 @@
 #include "core/gm.h"
 #include "core/gm_body.h"
 #include "core/gm_forces.h"
+#include "core/muscle.h"
 #include "core/vec2.h"
 #include "host/model/gm_build.h"
 #include "host/model/gm_load.h"
@@ -698,6 +699,69 @@ static void test_outputs_state(void)
     CHECK_MSG(near_flagged == 0, "%ld states at or near the box edges flagged", near_flagged);
 }
 
+/* The CC solves in the step (issue 14, fifth pass): gm_force_muscles runs
+ * the solve inline (muscle_cc.h, muscle_cc_solve_inline) instead of
+ * calling muscle_cc_solve. Against the same muscles with every solve
+ * checked (a copy of the model with cc_fast cleared: cc_solve_k with
+ * chk = 1, muscle_cc_solve_checked's body), on states whose solve inputs
+ * (activation, CC and joint angles, joint rates: the SEC's angle and rate)
+ * and warm-start points are planted at, inside and beyond the solve's box
+ * (muscle.h MUSCLE_BOX_*, gm_derived.cc_bound). */
+static void test_muscles(void)
+{
+    static gm_data base;
+    static gm_model all_checked;
+    long n;
+    long bad = 0;
+    long quiet = 0;
+    long flagged = 0;
+    long near_flagged = 0;
+    int32_t i;
+    TEST_CASE("CC solves: the range proof holds for the gymnast's muscles (model 3)");
+    landing_state("handspring", 50, &base);
+    for (i = 0; i < GM_NM; ++i) {
+        CHECK(model.drv.cc_fast[i] == 1);
+    }
+    all_checked = model;
+    for (i = 0; i < GM_NM; ++i) {
+        all_checked.drv.cc_fast[i] = 0;
+    }
+    TEST_CASE("muscles with the solve inline, guarded == all checked (all of gm_data, flags, events), at/in/beyond the box");
+    for (n = 0; n < 100000; ++n) {
+        static gm_data d1;
+        static gm_data d2;
+        int far = 0;
+        int32_t j;
+        d1 = base;
+        d1.act_ext_on = 1;
+        for (i = 0; i < GM_NM; ++i) {
+            const gm_cc_point *b = &model.drv.cc_bound[i];
+            d1.act_ext[i] = coord(base.work.act[i], r_to_double(MUSCLE_BOX_ACT), &far);
+            d1.mus[i].cc_deg = coord(d1.mus[i].cc_deg, r_to_double(MUSCLE_BOX_ANGLE_DEG) * 0.5, &far);
+            d1.mus[i].at.w_dps = coord(d1.mus[i].at.w_dps, r_to_double(b->w_dps), &far);
+            d1.mus[i].at.at_nm = coord(d1.mus[i].at.at_nm, r_to_double(b->at_nm), &far);
+            d1.mus[i].at.dat_nm = coord(d1.mus[i].at.dat_nm, r_to_double(b->dat_nm), &far);
+            d1.mus[i].at.dw_dps = coord(d1.mus[i].at.dw_dps, r_to_double(b->dw_dps), &far);
+        }
+        for (j = 0; j < GM_NJ; ++j) {
+            d1.work.joint_deg[j] = coord(d1.work.joint_deg[j], r_to_double(MUSCLE_BOX_ANGLE_DEG) * 0.5, &far);
+            d1.work.joint_dps[j] = coord(d1.work.joint_dps[j], r_to_double(MUSCLE_BOX_RATE_DPS), &far);
+        }
+        d2 = d1;
+        gm_force_muscles(&model, &d1);
+        gm_force_muscles(&all_checked, &d2);
+        bad += memcmp(&d1, &d2, sizeof d1) != 0;
+        flagged += (d2.num.events != base.num.events);
+        quiet += !far && (d2.num.events == base.num.events);
+        near_flagged += !far && (d2.num.events != base.num.events);
+    }
+    printf("  100000 states: %ld flagged by the checked form, %ld not far beyond and unflagged, %ld not far beyond and flagged\n",
+           flagged, quiet, near_flagged);
+    CHECK_MSG(bad == 0, "%ld of 100000 differ", bad);
+    CHECK(flagged > 1000);
+    CHECK(quiet > 1000);
+}
+
 int main(void)
 {
     test_wobble();
@@ -708,6 +772,7 @@ int main(void)
     test_rk4_update();
     test_outputs_stage();
     test_outputs_state();
+    test_muscles();
 #if defined(LM_REAL_DOUBLE)
     return test_summary("test_guarded_d");
 #else

@@ -205,8 +205,9 @@ one_use() {
     fi
 }
 # the safeguarded Newton step of the muscle solves (bracket, midpoint,
-# Newton inside it): core/muscle.c's bracketed_step, used by both solves
-one_use "safeguarded Newton bracket" '\? next : mid' core/muscle.c core
+# Newton inside it): core/muscle_cc.h's bracketed_step_k (in core/muscle.c
+# until issue 14's fifth pass), used by both solves
+one_use "safeguarded Newton bracket" '\? next : mid' core/muscle_cc.h core
 one_place "uniform-series interpolation" '\[[a-z]+\] \+ [a-z]+ \* \([a-z]+\[[a-z]+ \+ 1\] - [a-z]+\[[a-z]+\]\)' \
     host/model/series.c host hal
 
