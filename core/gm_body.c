@@ -230,19 +230,10 @@ int32_t gm_body_box_derive(const gm_model *m)
 
 
 #if defined(__arm__)
-/* (the host has it inline: gm_body.h) */
+/* out of line on the Cortex-M (the host has it inline: gm_body.h) */
 void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f)
 {
-    gm_work *w = &d->work;
-    int32_t p = m->parent[k];
-    int32_t hops;
-    w->force[0] = r_add(st, w->force[0], f.x);
-    w->force[1] = r_add(st, w->force[1], f.y);
-    w->force[2 + k] = r_add(st, w->force[2 + k], v_cross(st, arm, f));
-    for (hops = 0; (hops < GM_NB) && (p >= 0); ++hops) {
-        w->force[2 + p] = r_add(st, w->force[2 + p], v_cross(st, w->to_distal[p], f));
-        p = m->parent[p];
-    }
+    gm_apply_point_force_in(st, m, d, k, arm, f);
 }
 #endif
 

@@ -81,10 +81,8 @@ void gm_mass_matrix(const gm_model *m, gm_data *d);
  * per contact point and stage from gm_contact.c, the call cost about a
  * quarter of its arithmetic, issue 14, fifth pass; a call on the
  * Cortex-M as before, gm_body.c) */
-#if defined(__arm__)
-void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f);
-#else
-static inline void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f)
+static inline void gm_apply_point_force_in(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm,
+                                           gm_vec f)
 {
     gm_work *w = &d->work;
     int32_t p = m->parent[k];
@@ -96,6 +94,13 @@ static inline void gm_apply_point_force(num_status *st, const gm_model *m, gm_da
         w->force[2 + p] = r_add(st, w->force[2 + p], v_cross(st, w->to_distal[p], f));
         p = m->parent[p];
     }
+}
+#if defined(__arm__)
+void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f);
+#else
+static inline void gm_apply_point_force(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm, gm_vec f)
+{
+    gm_apply_point_force_in(st, m, d, k, arm, f);
 }
 #endif
 
