@@ -81,6 +81,9 @@ void gm_mass_matrix(const gm_model *m, gm_data *d);
  * per contact point and stage from gm_contact.c, the call cost about a
  * quarter of its arithmetic, issue 14, fifth pass; a call on the
  * Cortex-M as before, gm_body.c) */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 static inline void gm_apply_point_force_in(num_status *st, const gm_model *m, gm_data *d, int32_t k, gm_vec arm,
                                            gm_vec f)
 {
