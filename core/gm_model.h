@@ -187,6 +187,7 @@ typedef struct gm_derived {
     int32_t rk4_fast;                  /* 1: the Runge-Kutta update's range proof holds (gm_step.c) */
     int32_t outputs_fast;              /* 1: the stage forces' range proof holds (gm_outputs.c) */
     int32_t momenta_fast;              /* 1: the momenta and energies' range proof holds (gm_outputs.c) */
+    int32_t solve_fast;                /* 1: the floating-base solve's range proof holds (linsolve.c) */
 } gm_derived;
 
 typedef struct gm_model {

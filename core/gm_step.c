@@ -116,6 +116,7 @@ static void gm_derive_consts(gm_model *m)
     k->rk4_fast = rk4_box_derive(m);
     k->outputs_fast = gm_outputs_box_derive(m);
     k->momenta_fast = gm_momenta_box_derive(m);
+    k->solve_fast = linsolve_box_derive(k->inv_skeleton_mass, k->schur_diag);
 }
 
 void gm_model_derive(gm_model *m)
@@ -443,7 +444,7 @@ static void evaluate(const gm_model *m, gm_data *d)
     for (i = 0; i < GM_NQ; ++i) {
         rhs[i] = r_sub(st, w->force[i], w->bias[i]);
     }
-    if (!linsolve_floating_base(st, m->drv.inv_skeleton_mass, m->drv.schur_diag, w->mass, rhs, d->qdd)) {
+    if (!linsolve_floating_base(st, m->drv.solve_fast, m->drv.inv_skeleton_mass, m->drv.schur_diag, w->mass, rhs, d->qdd)) {
         d->flags |= GM_F_SINGULAR;
     }
 }

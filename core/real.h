@@ -290,6 +290,22 @@ static inline r_vbox_e r_vbox_take_e(r_vbox_e m, real_t v, int e)
     return (x.u > m) ? x.u : m;
 }
 static inline int r_vbox_within_e(r_vbox_e m, int e) { return m <= ((uint64_t)(1023 + e) << 52); }
+/* A small group's box of 2^e (0 <= e <= 28, a constant; issue 14, sixth
+ * pass, the floating-base solve, linsolve.c) in the cheapest form of each
+ * type. Double: the sum of |v| (an abs and an add per element, as r_vbox);
+ * each rounded partial sum of non-negative terms is at least each of its
+ * terms, and NaN and the infinities stay in it and fail the compare, so a
+ * sum <= 2^e implies |v| <= 2^e for every v taken (stricter than element
+ * by element: a group whose sum passes 2^e runs checked, the same bits).
+ * Fixed: r_vbox_e's OR, element by element. */
+typedef double r_gbox;
+#define R_GBOX_EMPTY 0.0
+static inline r_gbox r_gbox_take(r_gbox m, real_t v, int e)
+{
+    (void)e;
+    return m + fabs(v); /* (an AND with the sign mask, no branch) */
+}
+static inline int r_gbox_within(r_gbox m, int e) { return m <= (double)((int32_t)1 << e); }
 #else
 typedef uint64_t r_vbox;
 #define R_VBOX_EMPTY ((r_vbox)0)
@@ -301,6 +317,11 @@ typedef uint64_t r_vbox_e;
 #define R_VBOX_E_EMPTY ((r_vbox_e)0)
 static inline r_vbox_e r_vbox_take_e(r_vbox_e m, real_t v, int e) { return m | ((uint64_t)v + ((uint64_t)1 << (32 + e))); }
 static inline int r_vbox_within_e(r_vbox_e m, int e) { return (m >> (33 + e)) == 0u; }
+/* the group box (see the double build's): v in [-2^e, 2^e) for every v taken */
+typedef r_vbox_e r_gbox;
+#define R_GBOX_EMPTY R_VBOX_E_EMPTY
+static inline r_gbox r_gbox_take(r_gbox m, real_t v, int e) { return r_vbox_take_e(m, v, e); }
+static inline int r_gbox_within(r_gbox m, int e) { return r_vbox_within_e(m, e); }
 #endif
 
 /* Shared helpers, written once for both number types. */

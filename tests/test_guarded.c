@@ -17,6 +17,7 @@
 #include "core/gm.h"
 #include "core/gm_body.h"
 #include "core/gm_forces.h"
+#include "core/linsolve.h"
 #include "core/muscle.h"
 #include "core/vec2.h"
 #include "host/model/gm_build.h"
@@ -762,6 +763,161 @@ static void test_muscles(void)
     CHECK(quiet > 1000);
 }
 
+/* The floating-base solve (issue 14, sixth pass; core/linsolve.c): the
+ * guarded form (its unchecked attempt, tests of the values it makes, the
+ * checked form when one leaves its box) against the checked form, on the
+ * mass matrices and right-hand sides of landing states, planted: the
+ * right-hand side scaled from 10^-3 to 10^4 times (its box is a sum of
+ * 2^20), the angle block's couplings stretched or shrunk (pivots near zero
+ * or below: negative ones are replaced), one pivot planted at 10^-10 to 1
+ * (small ones leave 1/D's box, and what is made from them the others'),
+ * the whole matrix scaled up to 10^4 times. x, the return value, the flags
+ * and the event count must be equal; the attempts that completed too. */
+/* pivot j of S = A - B Bᵀ / M (its diagonal sd) by an LDLᵀ in double, the
+ * test's own */
+static double schur_pivot(real_t a[GM_NQ][GM_NQ], const double sd[GM_NQ - 2], int j)
+{
+    double l[GM_NQ - 2][GM_NQ - 2];
+    double dd[GM_NQ - 2];
+    double inv_m = r_to_double(model.drv.inv_skeleton_mass);
+    int p;
+    int q;
+    int k;
+    for (p = 0; p < GM_NQ - 2; ++p) {
+        for (q = 0; q <= p; ++q) {
+            double bb = r_to_double(a[0][2 + p]) * r_to_double(a[0][2 + q]) + r_to_double(a[1][2 + p]) * r_to_double(a[1][2 + q]);
+            l[p][q] = (p == q) ? sd[p] : (r_to_double(a[2 + p][2 + q]) - bb * inv_m); /* (sd is S's diagonal) */
+        }
+    }
+    for (q = 0; q <= j; ++q) {
+        dd[q] = l[q][q];
+        for (k = 0; k < q; ++k) {
+            dd[q] -= l[q][k] * l[q][k] * dd[k];
+        }
+        for (p = q + 1; p < GM_NQ - 2; ++p) {
+            for (k = 0; k < q; ++k) {
+                l[p][q] -= l[p][k] * l[q][k] * dd[k];
+            }
+            l[p][q] /= dd[q];
+        }
+    }
+    return dd[j];
+}
+
+/* a Schur diagonal whose pivot j comes out about delta (from 1e-10 up):
+ * tiny pivots leave 1/D's box, and values made from them the others' */
+static void solve_plant_pivot(real_t a[GM_NQ][GM_NQ], real_t sd[GM_NQ - 2])
+{
+    double sdd[GM_NQ - 2];
+    /* the last pivot half the time: a tiny one there leaves S positive
+     * definite; one before it makes the later pivots negative */
+    int j = (check_rand64() & 1u) ? (GM_NQ - 3) : (int)(check_rand64() % (GM_NQ - 2));
+    double delta = pow(10.0, check_rand_uniform(-10.0, 0.0));
+    int i;
+    for (i = 0; i < GM_NQ - 2; ++i) {
+        sdd[i] = r_to_double(model.drv.schur_diag[i]);
+    }
+    sdd[j] += delta - schur_pivot(a, sdd, j);
+    sd[j] = r_from_double(sdd[j]);
+}
+
+static void solve_plant(const gm_data *src, real_t a[GM_NQ][GM_NQ], real_t b[GM_NQ])
+{
+    num_status st = { 0u, 0u };
+    double sb = pow(10.0, check_rand_uniform(-3.0, 4.0));
+    double sa = (check_rand_uniform(0.0, 1.0) < 0.1) ? pow(10.0, check_rand_uniform(0.0, 4.0)) : 1.0;
+    int stretch = check_rand_uniform(0.0, 1.0) < 0.3;
+    int32_t i;
+    int32_t j;
+    for (i = 0; i < GM_NQ; ++i) {
+        b[i] = r_from_double(r_to_double(r_sub(&st, src->work.force[i], src->work.bias[i])) * sb);
+        for (j = 0; j < GM_NQ; ++j) {
+            a[i][j] = src->work.mass[i][j];
+        }
+    }
+    for (i = 2; i < GM_NQ; ++i) {
+        for (j = 2; j < i; ++j) {
+            double f = stretch ? check_rand_uniform(0.7, 1.4) : 1.0;
+            a[i][j] = r_from_double(r_to_double(a[i][j]) * f);
+            a[j][i] = a[i][j];
+        }
+    }
+    for (i = 0; i < GM_NQ; ++i) {
+        for (j = 0; j < GM_NQ; ++j) {
+            if ((i >= 2) || (j >= 2)) {
+                a[i][j] = r_from_double(r_to_double(a[i][j]) * sa);
+            }
+        }
+    }
+}
+
+static void test_solve(void)
+{
+    static const char *const trials[4] = { "back-somersault", "front-somersault", "handspring", "tsukahara" };
+    static gm_data base[4][4];
+    long n;
+    long bad = 0;
+    long done = 0;
+    long left = 0;
+    long flagged = 0;
+    long singular = 0;
+    int t;
+    int k;
+    TEST_CASE("floating-base solve: the range proof holds for the gymnast (model 3)");
+    for (t = 0; t < 4; ++t) {
+        for (k = 0; k < 4; ++k) {
+            landing_state(trials[t], 1 + 45 * k, &base[t][k]);
+            CHECK(model.drv.solve_fast == 1);
+        }
+    }
+    TEST_CASE("floating-base solve: the range proof fails for a 1 kg skeleton (t b reaches 2^30)");
+    CHECK(linsolve_box_derive(RC(1.0), model.drv.schur_diag) == 0);
+    CHECK(linsolve_box_derive(model.drv.inv_skeleton_mass, model.drv.schur_diag) == 1);
+    TEST_CASE("floating-base solve guarded == all checked (x, return, flags, events), planted in/at/beyond its boxes");
+    for (n = 0; n < 200000; ++n) {
+        const gm_data *src = &base[n % 4][(n / 4) % 4];
+        real_t a[GM_NQ][GM_NQ];
+        real_t b[GM_NQ];
+        real_t x1[GM_NQ];
+        real_t x2[GM_NQ];
+        real_t x3[GM_NQ];
+        num_status s1 = { 0u, 0u };
+        num_status s2 = { 0u, 0u };
+        num_status s3 = { 0u, 0u };
+        int r1;
+        int r2;
+        int r3;
+        memset(x1, 0, sizeof x1);
+        memset(x2, 0, sizeof x2);
+        memset(x3, 0, sizeof x3);
+        real_t sd[GM_NQ - 2];
+        memcpy(sd, model.drv.schur_diag, sizeof sd);
+        solve_plant(src, a, b);
+        if (check_rand_uniform(0.0, 1.0) < 0.4) {
+            solve_plant_pivot(a, sd); /* (a diagonal lowered: the proof's bound on it still holds) */
+        }
+        r1 = linsolve_floating_base(&s1, model.drv.solve_fast, model.drv.inv_skeleton_mass, sd, a, b, x1);
+        r2 = linsolve_floating_base_checked(&s2, model.drv.inv_skeleton_mass, sd, a, b, x2);
+        r3 = linsolve_floating_base_attempt(&s3, model.drv.inv_skeleton_mass, sd, a, b, x3);
+        bad += (r1 != r2) || (memcmp(x1, x2, sizeof x1) != 0) || (s1.flags != s2.flags) || (s1.events != s2.events);
+        if (r3 >= 0) {
+            ++done;
+            bad += (r3 != r2) || (memcmp(x3, x2, sizeof x3) != 0) || (s3.flags != s2.flags) || (s3.events != s2.events);
+        } else {
+            ++left;
+        }
+        flagged += (s2.events != 0u);
+        singular += (r2 == 0);
+    }
+    printf("  200000 solves: %ld done unchecked, %ld left a box, %ld flagged by the checked form, %ld with a pivot <= 0\n",
+           done, left, flagged, singular);
+    CHECK_MSG(bad == 0, "%ld of 200000 differ", bad);
+    CHECK(done > 50000);
+    CHECK(left > 20000);
+    CHECK(flagged > 1000);
+    CHECK(singular > 1000);
+}
+
 int main(void)
 {
     test_wobble();
@@ -773,6 +929,7 @@ int main(void)
     test_outputs_stage();
     test_outputs_state();
     test_muscles();
+    test_solve();
 #if defined(LM_REAL_DOUBLE)
     return test_summary("test_guarded_d");
 #else

@@ -218,6 +218,7 @@ static const lm_field gm_model_fields[] = {
     GMF_I(drv.rk4_fast),
     GMF_I(drv.outputs_fast),
     GMF_I(drv.momenta_fast),
+    GMF_I(drv.solve_fast),
 };
 
 #define GDF_U(m) LM_FIELD(gm_data, m, LM_F_U32)
