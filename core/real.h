@@ -122,11 +122,60 @@ static inline real_t r_sqrt(num_status *st, real_t a)
     }
     return sqrt(a);
 }
+/* sin and cos by the fixed build's algorithm (fx_sincos, fx.c) in double
+ * (issue 14, sixth pass; it replaced libm's sin and cos, which cost about
+ * 170 x86 instructions a pair against about 45 here): the nearest quadrant
+ * k = round(a 2/pi) (by the 1.5 2^52 shifter: exact for |a 2/pi| < 2^51),
+ * r = a - k pi/2 with pi/2 in two parts (fdlibm's PIO2_1, 33 bits, and its
+ * tail: k PIO2_1 is exact for |k| < 2^20, i.e. |a| < 1.6e6 rad, beyond
+ * which r loses about a bit for each doubling of k; the model's angles are
+ * below 10^2), then Taylor polynomials in r^2 for |r| <= pi/4, to r^15 and
+ * r^16 (the first terms left out are below 5e-17 and 2e-18), Horner from
+ * the smallest term, and the quadrant's swap and signs. Against libm: at
+ * most a few units in the last place (tests/test_real_d.c). No FMA
+ * contraction: -std=c99 sets -ffp-contract=off. */
 static inline void r_sincos(num_status *st, real_t a, real_t *s, real_t *c)
 {
+    static const double sin_c[7] = { -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0,
+                                      -1.0 / 39916800.0, 1.0 / 6227020800.0, -1.0 / 1307674368000.0 };
+    static const double cos_c[8] = { -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0,
+                                      1.0 / 479001600.0, -1.0 / 87178291200.0, 1.0 / 20922789888000.0 };
+    const double shifter = 6755399441055744.0; /* 1.5 2^52 */
+    double kd = (a * 0.63661977236758134308 + shifter) - shifter;
+    double r = (a - kd * 1.57079632673412561417e+00) - kd * 6.07710050650619224932e-11;
+    double r2 = r * r;
+    double ps = sin_c[6];
+    double pc = cos_c[7];
+    double sn;
+    double cs;
+    int i;
     (void)st;
-    *s = sin(a);
-    *c = cos(a);
+    for (i = 5; i >= 0; --i) {
+        ps = sin_c[i] + r2 * ps;
+    }
+    for (i = 6; i >= 0; --i) {
+        pc = cos_c[i] + r2 * pc;
+    }
+    sn = r + r * (r2 * ps);
+    cs = 1.0 + r2 * pc;
+    switch ((unsigned)((int64_t)kd & 3)) {
+    case 0u:
+        *s = sn;
+        *c = cs;
+        break;
+    case 1u:
+        *s = cs;
+        *c = -sn;
+        break;
+    case 2u:
+        *s = -sn;
+        *c = -cs;
+        break;
+    default:
+        *s = -cs;
+        *c = sn;
+        break;
+    }
 }
 static inline real_t r_from_int(int32_t i) { return (real_t)i; }
 /* Host-only conversions (the double build is host-only anyway). */

@@ -100,9 +100,57 @@ static void test_fused(void)
     CHECK_MSG(bad == 0, "%d of 400000 fused results differ from their composites", bad);
 }
 
+/* r_sincos (the fixed build's algorithm in double) against libm: the
+ * error relative to the larger of |value| and 2^-20 (near a zero the
+ * reduction's own rounding of r, about 2^-53 |a|, sets the floor), at
+ * most 4 units of 2^-53 for |a| <= 100 rad, 2^-40 up to 10^5 rad;
+ * quadrant edges k pi/4 planted; s^2 + c^2 = 1 within 4 2^-53 */
+static void test_sincos(void)
+{
+    int n;
+    double worst_near = 0.0;
+    double worst_far = 0.0;
+    double worst_norm = 0.0;
+    TEST_CASE("r_sincos == libm's sin and cos within a few units in the last place");
+    for (n = 0; n < 1000000; ++n) {
+        num_status st = { 0u, 0u };
+        double a;
+        double s;
+        double c;
+        double es;
+        double ec;
+        int far = (n % 10) == 9;
+        if ((n % 4) == 1) {
+            a = (double)((int)check_rand_uniform(-128.0, 128.0)) * 0.78539816339744830962 *
+                (1.0 + check_rand_uniform(-1e-15, 1e-15));
+        } else {
+            a = check_rand_uniform(-100.0, 100.0);
+        }
+        if (far) {
+            a = check_rand_uniform(-1e5, 1e5);
+        }
+        r_sincos(&st, a, &s, &c);
+        es = fabs(s - sin(a)) / fmax(fabs(sin(a)), 9.5367431640625e-07);
+        ec = fabs(c - cos(a)) / fmax(fabs(cos(a)), 9.5367431640625e-07);
+        if (far) {
+            worst_far = fmax(worst_far, fmax(es, ec));
+        } else {
+            worst_near = fmax(worst_near, fmax(es, ec));
+        }
+        worst_norm = fmax(worst_norm, fabs(s * s + c * c - 1.0));
+        CHECK(st.flags == 0u);
+    }
+    printf("  worst relative error: %.3g (|a| <= 100), %.3g (to 1e5); |s^2 + c^2 - 1| <= %.3g\n", worst_near,
+           worst_far, worst_norm);
+    CHECK(worst_near <= 4.0 * 1.1102230246251565e-16);
+    CHECK(worst_far <= 9.094947017729282e-13);
+    CHECK(worst_norm <= 4.0 * 1.1102230246251565e-16);
+}
+
 int main(void)
 {
     test_range();
     test_fused();
+    test_sincos();
     return test_summary("test_real_d");
 }
