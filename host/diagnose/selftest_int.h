@@ -44,6 +44,8 @@ typedef struct st_row {
     const alt_form *form; /* ROW_ALT, ROW_ALT_INPUT */
     char expect[64];      /* the id that must be named (ROW_ALT*: the form's hides) */
     int n_cases;
+    int seed_index;       /* the row's place in the whole matrix: its cases' seeds, so that
+                             --only reruns exactly the cases the whole matrix ran */
 } st_row;
 
 typedef struct st_case {

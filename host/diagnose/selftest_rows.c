@@ -197,6 +197,9 @@ int st_build_rows(const diag_selftest_options *o, st_row *rows)
     } else {
         own_rows(o, rows, &n, per);
     }
+    for (i = 0; i < n; ++i) {
+        rows[i].seed_index = i;
+    }
     if (o->only != NULL) {
         int m = 0;
         for (i = 0; i < n; ++i) {
@@ -221,8 +224,10 @@ int st_build_cases(const diag_selftest_options *o, const st_row *rows, int n_row
             memset(c, 0, sizeof *c);
             c->row = r;
             c->index = i;
-            /* the independent matrix draws its own noise and sizes */
-            c->seed = 1000ull * (unsigned long long)(r + 1) + (unsigned long long)i + 1ull +
+            /* the independent matrix draws its own noise and sizes; the
+             * seed follows the row's place in the whole matrix, not in
+             * an --only selection */
+            c->seed = 1000ull * (unsigned long long)(rows[r].seed_index + 1) + (unsigned long long)i + 1ull +
                       (o->independent ? 7000000ull : 0ull);
             if (rows[r].form != NULL) {
                 alt_draw(rows[r].form, c->seed, i, rows[r].n_cases, c->p[0]);
