@@ -415,6 +415,55 @@ static void test_plate_gain_vertical(void)
     CHECK(!effect_parse_id("plate_gain", &d, &v)); /* a variant must be named */
 }
 
+/* the drop test's mat mass: the foam's mass spread evenly through the top
+ * spring (mat_mass.c), its static stiffness kept, its shares adding up */
+static void test_mat_mass_drop(void)
+{
+    model_spec ds;
+    trial_model base;
+    drop_spec d0;
+    drop_spec d;
+    const effect_def *def = effect_find("mat_mass");
+    const double m_kg = 2.0;
+    const double small_kg = 1e-4;
+    double compliance_m_per_n = 0.0;
+    double mass_kg = 0.0;
+    int i;
+    TEST_CASE("mat_mass in a drop: the foam's mass through the top spring's thickness, 4 equal parts");
+    model_spec_default_drop(&ds, "model.1");
+    CHECK(model_spec_build(&ds, &base) == 0 && def != NULL && def->apply_drop != NULL);
+    trial_model_drop_spec(&base, &d0);
+    CHECK(d0.n_springs == 1);
+    d = d0;
+    def->apply_drop(&d, 0, &m_kg);
+    CHECK(d.n_springs == DROP_MAX_SPRINGS);
+    for (i = 0; i < d.n_springs; ++i) {
+        CHECK(d.law[i] == d0.law[0]);
+        /* Hunt-Crossley: F = k z + r z zdot, each part at a quarter of z */
+        CHECK_NEAR(d.stiffness_n_per_m[i], 4.0 * d0.stiffness_n_per_m[0], 1e-9 * d0.stiffness_n_per_m[0]);
+        CHECK_NEAR(d.damping[i], 16.0 * d0.damping[0], 1e-9 * d0.damping[0]);
+        compliance_m_per_n += 1.0 / d.stiffness_n_per_m[i];
+    }
+    CHECK_NEAR(1.0 / compliance_m_per_n, d0.stiffness_n_per_m[0], 1e-9 * d0.stiffness_n_per_m[0]);
+    for (i = 0; i < d.n_springs - 1; ++i) {
+        CHECK_NEAR(d.layer_mass_kg[i], m_kg / 4.0, 1e-12);
+        mass_kg += d.layer_mass_kg[i];
+    }
+    /* an eighth rides on the impactor, an eighth rests on the plate */
+    CHECK_NEAR(d.effective_mat_mass_kg - d0.effective_mat_mass_kg, m_kg / 8.0, 1e-12);
+    CHECK_NEAR(mass_kg + 2.0 * m_kg / 8.0, m_kg, 1e-12);
+    TEST_CASE("... under a gram it is left out; a mat with no spring to spare keeps the impactor's mass");
+    d = d0;
+    def->apply_drop(&d, 0, &small_kg);
+    CHECK(d.n_springs == d0.n_springs && d.effective_mat_mass_kg == d0.effective_mat_mass_kg &&
+          d.stiffness_n_per_m[0] == d0.stiffness_n_per_m[0]);
+    d = d0;
+    d.n_springs = DROP_MAX_SPRINGS;
+    def->apply_drop(&d, 0, &m_kg);
+    CHECK(d.n_springs == DROP_MAX_SPRINGS);
+    CHECK_NEAR(d.effective_mat_mass_kg - d0.effective_mat_mass_kg, m_kg, 1e-12);
+}
+
 int main(void)
 {
     test_table();
@@ -424,6 +473,7 @@ int main(void)
     test_landing_physics();
     test_post();
     test_plate_gain_vertical();
+    test_mat_mass_drop();
     test_spec_file();
     return test_summary("test_diag_effects");
 }
