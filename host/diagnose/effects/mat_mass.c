@@ -34,7 +34,8 @@ static void apply_gm(gm_spec *s, int variant, const double *p)
 
 /* Spring i cut into q equal parts in series. Part fraction f = 1/q: the
  * same force at 1/q of the compression and its rate, so F = k z + r z zdot
- * (Hunt-Crossley) gives k q and r q^2, a Kelvin-Voigt damper r q. */
+ * (Hunt-Crossley, law 0: core/mat.h MAT_LAW_HUNT_CROSSLEY) gives k q and
+ * r q^2, a Kelvin-Voigt damper (law 1) r q. */
 static void split_spring_equal(drop_spec *s, int i, int q)
 {
     double k = s->stiffness_n_per_m[i] * (double)q;
