@@ -202,6 +202,17 @@ uint64_t fx_sqrt_floor_est(uint64_t a);
 #define FX_ASM_ARM 0
 #endif
 
+/* fx_mul's fast product always inline on the Cortex-M (issue 14, sixth
+ * pass): GCC -O2 there left it a call in some translation units, where the
+ * call and its register moves cost more than the product's own few
+ * instructions (tests/target/tools/insn_profile.sh: 11.9k a step in its
+ * out-of-line body). */
+#if FX_ASM_ARM
+#define FX_MUL_INLINE static inline __attribute__((always_inline))
+#else
+#define FX_MUL_INLINE static inline
+#endif
+
 /* The exact versions (fx.c), called only when a fast path's test fires. */
 fx_t fx_add_slow(fx_status *st, fx_t a, fx_t b);
 fx_t fx_sub_slow(fx_status *st, fx_t a, fx_t b);
@@ -384,7 +395,7 @@ static inline int fx_mul_test(uint64_t h)
 
 /* q = (a b + bias) >> 32 (bits 32..95) and h = bits 64..127, by the
  * target's fast code */
-static inline fx_t fx_mul_fast_q(fx_t a, fx_t b, uint64_t *h)
+FX_MUL_INLINE fx_t fx_mul_fast_q(fx_t a, fx_t b, uint64_t *h)
 {
 #if FX_ASM_X86
     /* p = a b in rdx:rax; the bias 2^31 - [p < 0] added in place: BT puts
