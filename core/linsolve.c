@@ -1,60 +1,7 @@
 /*
- * linsolve.c — LDLᵀ factor and solve, fixed loop bounds (n <= GM_NQ).
+ * linsolve.c — the floating-base mass matrix's LDLᵀ solve, fixed loop bounds.
  */
 #include "linsolve.h"
-
-int linsolve_ldl(num_status *st, int n, real_t a[GM_NQ][GM_NQ], const real_t b[GM_NQ], real_t x[GM_NQ])
-{
-    real_t inv_d[GM_NQ];
-    real_t y[GM_NQ];
-    int i;
-    int j;
-    int k;
-    int ok = 1;
-    /* cleared so that no path can read an unset element (the loops below
-     * only read y[k], inv_d[k] for k already written; this states it) */
-    for (i = 0; i < GM_NQ; ++i) {
-        y[i] = R_ZERO;
-        inv_d[i] = R_ZERO;
-    }
-    /* factor: a[j][j] <- D_j, a[i][j] (i > j) <- L_ij */
-    for (j = 0; j < n; ++j) {
-        real_t dj = a[j][j];
-        for (k = 0; k < j; ++k) {
-            dj = r_sub(st, dj, r_mul(st, r_mul(st, a[j][k], a[j][k]), a[k][k]));
-        }
-        if (!(dj > R_ZERO)) {
-            ok = 0;
-            dj = R_ONE; /* keep going with a harmless pivot; the caller flags it */
-        }
-        a[j][j] = dj;
-        inv_d[j] = r_div(st, R_ONE, dj);
-        for (i = j + 1; i < n; ++i) {
-            real_t v = a[i][j];
-            for (k = 0; k < j; ++k) {
-                v = r_sub(st, v, r_mul(st, r_mul(st, a[i][k], a[j][k]), a[k][k]));
-            }
-            a[i][j] = r_mul(st, v, inv_d[j]);
-        }
-    }
-    /* L y = b */
-    for (i = 0; i < n; ++i) {
-        real_t v = b[i];
-        for (k = 0; k < i; ++k) {
-            v = r_sub(st, v, r_mul(st, a[i][k], y[k]));
-        }
-        y[i] = v;
-    }
-    /* D z = y, then Lᵀ x = z */
-    for (i = n - 1; i >= 0; --i) {
-        real_t v = r_mul(st, y[i], inv_d[i]);
-        for (k = i + 1; k < n; ++k) {
-            v = r_sub(st, v, r_mul(st, a[k][i], x[k]));
-        }
-        x[i] = v;
-    }
-    return ok;
-}
 
 #define NA (GM_NQ - 2) /* the angles */
 
@@ -89,9 +36,9 @@ int linsolve_ldl(num_status *st, int n, real_t a[GM_NQ][GM_NQ], const real_t b[G
  * Boxes (E_* exponents; observed maxima over the four landings, models 1-3,
  * fixed and double, in brackets; core/README.md "Sixth pass"):
  *   inputs, tested on entry (group sums in double):
- *     the mass matrix's entries read, 35 of them (B_j and A below the
+ *     the mass matrix's entries read, 27 of them (B_j and A below the
  *     diagonal), sum <= 2^LS_E_A                                   [9.3 each]
- *     the right-hand side, 9, sum <= 2^LS_E_B                      [1.5e4 each]
+ *     the right-hand side, 8, sum <= 2^LS_E_B                      [1.5e4 each]
  *   made by the factorisation, tested as made:
  *     D_j <= 2^LS_E_D                                              [1.55]
  *     1/D_j <= 2^LS_E_DINV (a checked division)                    [3.5e3]
@@ -308,9 +255,9 @@ LS_STEP int fb_solve_k(int chk, num_status *st, real_t inv_mb, const real_t schu
     return ok;
 }
 
-/* the unchecked form alone, a function of its own: inlined beside the
- * checked one it was measured slower than the checked one (x86 double,
- * 1811 against 1558 instructions a solve; apart, 1288) */
+/* the unchecked form alone, a function of its own: inlined into one
+ * function with the checked form it measured slower than the checked form
+ * (x86 double, 1811 against 1558 instructions a solve; apart, 1288) */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif

@@ -7,19 +7,12 @@
 
 #include "gm_model.h"
 
-#define linsolve_ldl LM_NS(linsolve_ldl)
 #define linsolve_floating_base LM_NS(linsolve_floating_base)
 #define linsolve_floating_base_checked LM_NS(linsolve_floating_base_checked)
 #define linsolve_floating_base_attempt LM_NS(linsolve_floating_base_attempt)
 #define linsolve_box_derive LM_NS(linsolve_box_derive)
 
-/* Solve a x = b for the n×n SPD matrix a (n <= GM_NQ; a is overwritten
- * with its factors). Returns 1, or 0 if a pivot was not positive (the
- * matrix is singular or not SPD in this number type), in which case x is
- * left at 0 for the failed and later rows. */
-int linsolve_ldl(num_status *st, int n, real_t a[GM_NQ][GM_NQ], const real_t b[GM_NQ], real_t x[GM_NQ]);
-
-/* The same solve for the floating-base mass matrix of gm_mass_matrix():
+/* Solve a x = b for the floating-base mass matrix of gm_mass_matrix():
  * a = [[M I, B], [Bᵀ, A]] with the 2×2 base block M I (M = the skeleton
  * mass, inv_mb = 1/M) and the angle block A. The base is eliminated in
  * closed form, S = A - Bᵀ B / M (the Schur complement, SPD), whose
