@@ -48,7 +48,9 @@ void drop_step(const drop_model *m, drop_data *d)
     real_t moving_mass;
     real_t imp_acc;
     int32_t i;
-    drop_forces(m, d);
+    /* d's forces are its state's: drop_init and the end of every step leave
+     * them so (nothing else writes a drop_data), so they are not recomputed
+     * here (issue 14: the same bits, half the force evaluations) */
     mat_vert_layer_accel(st, &m->vert, d->spring_force_n, m->gravity_mps2, layer_acc);
     /* impactor (plus any effective mat mass riding with it) */
     moving_mass = r_add(st, m->impactor_mass_kg, m->effective_mat_mass_kg);

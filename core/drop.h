@@ -54,7 +54,10 @@ typedef struct drop_data {
 /* Impactor at the undeformed surface with the given downward and
  * horizontal velocity; the mat at rest under its own weight. */
 void drop_init(const drop_model *m, drop_data *d, real_t v_down_mps, real_t v_horiz_mps);
-/* Advance one dt. */
+/* Advance one dt. The step starts from the forces drop_init or the
+ * previous step left in d (its outputs are always those of its state), so
+ * a caller must not change d's state between steps: to start again from
+ * another state, call drop_init. */
 void drop_step(const drop_model *m, drop_data *d);
 
 #endif

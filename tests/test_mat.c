@@ -201,10 +201,94 @@ static void test_drop_physics(void)
     CHECK(rq.num_events > 0u);
 }
 
+static void count_trace(void *vctx, double t, double fv, double fh, double def, double hdef)
+{
+    (void)t;
+    (void)fv;
+    (void)fh;
+    (void)def;
+    (void)hdef;
+    ++*(long *)vctx;
+}
+
+/* every reported field of two runs, bit for bit, but `steps` */
+static int same_but_steps(const drop_result *a, const drop_result *b)
+{
+    drop_result x = *a;
+    drop_result y = *b;
+    x.steps = 0;
+    y.steps = 0;
+    return memcmp(&x, &y, sizeof x) == 0;
+}
+
+/* The inert tail (drop_run.c tail_is_inert) is not run without a trace; a
+ * trace runs to t_max. Over the box Chapter 3's annealing searches (k
+ * 20 000..400 000 N/m, r 0..20 000), at the five trials' speeds, plus an
+ * oblique drop that drifts back and one with a 769 N offset, in both builds. */
+static void test_inert_tail(void)
+{
+    static const double v_mps[] = { 3.2, 4.6, 5.25, 5.75, 6.5 };
+    int i;
+    int same = 0;
+    int shorter = 0;
+    int n = 0;
+    TEST_CASE("drop test: stopping once nothing can change gives the full run's results, bit for bit");
+    for (i = 0; i < 60; ++i) {
+        /* a deterministic spread over the box: Weyl sequences in k and r */
+        double k = 20000.0 + 380000.0 * fmod(0.5 + 0.6180339887 * i, 1.0);
+        double r = 20000.0 * fmod(0.25 + 0.4142135624 * i, 1.0);
+        drop_spec s = one_spring(k, r, 24.0, v_mps[i % 5]);
+        drop_result full;
+        drop_result cut;
+        long traced = 0;
+        s.t_max_s = 0.15;
+        s.plate_zeroed = 0;
+        if (i == 7) {
+            s.v_horiz_mps = -1.5; /* drifts back: vx < 0 */
+            s.horiz_law = MAT_HLAW_LINEAR;
+            s.horiz_k1 = 15417.0;
+            s.horiz_damping = 557.0;
+        }
+        if (i == 11) {
+            s.reported_offset_n = 769.0;
+        }
+        if (i % 2) {
+            drop_run_q(&s, &cut, NULL, NULL);
+            drop_run_q(&s, &full, count_trace, &traced);
+        } else {
+            drop_run_d(&s, &cut, NULL, NULL);
+            drop_run_d(&s, &full, count_trace, &traced);
+        }
+        n++;
+        same += same_but_steps(&cut, &full) && full.steps == traced;
+        shorter += cut.steps < full.steps && full.separated;
+        if (!same_but_steps(&cut, &full)) {
+            CHECK_MSG(0, "k %.0f r %.0f v %.2f: peak %.9g/%.9g t %.9g/%.9g def %.9g/%.9g", k, r, v_mps[i % 5],
+                      cut.peak_vert_n, full.peak_vert_n, cut.time_to_peak_vert_s, full.time_to_peak_vert_s,
+                      cut.max_deformation_m, full.max_deformation_m);
+        }
+    }
+    CHECK_MSG(same == n, "%d of %d runs equal", same, n);
+    /* the stop must also happen: most of these leave the mat within 0.15 s */
+    CHECK_MSG(shorter >= n / 2, "%d of %d runs cut short", shorter, n);
+    TEST_CASE("drop test: with gravity or a drift away the tail is run as before");
+    {
+        drop_spec s = one_spring(84183.6, 5700.0, 24.0, 5.25);
+        drop_result cut;
+        drop_result full;
+        long traced = 0;
+        s.v_horiz_mps = 1.0; /* drifting on: the horizontal travel keeps growing */
+        drop_run_d(&s, &cut, NULL, NULL);
+        drop_run_d(&s, &full, count_trace, &traced);
+        CHECK(cut.steps == full.steps && same_but_steps(&cut, &full));
+    }
+}
+
 int main(void)
 {
     test_laws();
     test_rest_state();
     test_drop_physics();
+    test_inert_tail();
     return test_summary("test_mat");
 }

@@ -114,6 +114,23 @@ static int track_contact(drop_result *res, drop_track *tr, const drop_spec *spec
     return 0;
 }
 
+/* 1 when nothing the run reports can change any more, so the rest of
+ * t_max need not be run: without gravity (the thesis's Chapter 3 tables)
+ * a single spring-damper mat (no layer mass that could still move) whose
+ * impactor has left it, is above the surface and moving up, meets no
+ * force again: its velocities stay as they are, so the deformation only
+ * falls, the plate reads its constant no-load value (at most the peak
+ * already kept, whose after-sample is taken), the horizontal travel does
+ * not grow (vx <= 0) and the contact time is set. Only `steps` differs
+ * from running to t_max (tests/test_mat.c checks every other field,
+ * bit for bit). With gravity, track_contact's ballistic end comes first. */
+static int tail_is_inert(const drop_result *res, const drop_track *tr, const drop_spec *spec, const drop_data *d)
+{
+    return spec->gravity_mps2 == 0.0 && spec->n_springs == 1 && res->separated && !tr->awaiting_after &&
+           !d->in_contact && r_to_double(d->imp_disp_m) < 0.0 && r_to_double(d->imp_vel_mps) < 0.0 &&
+           r_to_double(d->imp_vx_mps) <= 0.0 && r_to_double(d->plate_vert_n) <= res->peak_vert_n;
+}
+
 /* the vertical peak through the parabola of the samples either side of it */
 static void refine_peak(drop_result *res, const drop_track *tr, double dt_s)
 {
@@ -150,7 +167,7 @@ void drop_run(const drop_spec *spec, drop_result *res, drop_trace_fn trace, void
                   r_to_double(d.imp_disp_m), r_to_double(d.imp_x_m));
         }
         track_peaks(res, &tr, top_layer, &d);
-        if (track_contact(res, &tr, spec, &d)) {
+        if (track_contact(res, &tr, spec, &d) || (trace == NULL && tail_is_inert(res, &tr, spec, &d))) {
             k++;
             break;
         }

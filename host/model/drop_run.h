@@ -44,7 +44,7 @@ typedef struct drop_result {
     double rebound_height_m;     /* ballistic rebound above the undeformed surface (g > 0), else 0 */
     int separated;               /* impactor left the mat before t_max */
     double contact_time_s;
-    long steps;
+    long steps;                  /* run; a tail in which nothing reported can change is not run (drop_run.c) */
     uint32_t num_flags;          /* sticky numeric flags (FX_F_*) */
     uint32_t num_events;
 } drop_result;
