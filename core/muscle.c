@@ -205,8 +205,14 @@ void muscle_cc_start(num_status *st, const gm_ninep *fn, const muscle_cc_in *in,
 #define MUSCLE_BOUND_FLOOR3 RC(0.000000059604644775390625) /* 2^-24 */
 /* the bracket of each branch is bounded in this many pieces (a bound of a
  * product of two factors over the whole bracket pairs the largest slope
- * with the largest dω/da, which lie at opposite ends) */
-#define MUSCLE_BOUND_PIECES 128
+ * with the largest dω/da, which lie at opposite ends). 16, not the first
+ * 128 (seventh session): the proof holds for every muscle of models 1-3
+ * either way (`landing bench` counts the same instructions a step, so no
+ * solve fell back to the checked form), and a model's derive, which the
+ * diagnosis pays once per run (15.7 % of its self-test's time at 128), is
+ * 8 x cheaper. Fewer pieces only loosen the bounds: a model whose proof
+ * then fails runs the checked solve, with the same bits. */
+#define MUSCLE_BOUND_PIECES 16
 
 /* b (1 + 1/8): the rounding slack of a reciprocal's bound */
 static real_t slack(num_status *st, real_t b)
