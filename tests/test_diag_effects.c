@@ -88,6 +88,45 @@ static void test_table(void)
     }
 }
 
+/* which variants are forms of one effect (rivals.c reports them as the
+ * effect named, its form open) and which are places of it */
+static int excl(const char *a, const char *b)
+{
+    const effect_def *da = NULL;
+    const effect_def *db = NULL;
+    int va = -1;
+    int vb = -1;
+    if (!effect_parse_id(a, &da, &va) || !effect_parse_id(b, &db, &vb) || da != db) {
+        return -1;
+    }
+    return effect_variants_exclude(da, va, vb);
+}
+
+static void test_variant_forms(void)
+{
+    int i;
+    TEST_CASE("variants: forms of one effect exclude each other, places do not");
+    CHECK(excl("td_velocity:scale", "td_velocity:vertical") == 1);
+    CHECK(excl("td_velocity:horizontal", "td_velocity:scale") == 1);
+    CHECK(excl("td_velocity:vertical", "td_velocity:horizontal") == 0); /* both can be off */
+    CHECK(excl("td_velocity:scale", "td_velocity:scale") == 0);
+    CHECK(excl("plate_gain:vertical", "plate_gain:cell_front") == 1);
+    CHECK(excl("plate_lowpass:causal", "plate_lowpass:zero_phase") == 1);
+    CHECK(excl("strength:ankle", "strength:knee") == 0);
+    /* symmetric over the whole table */
+    for (i = 0; i < effect_count; ++i) {
+        const effect_def *d = effect_table[i];
+        int a;
+        int b;
+        for (a = 0; a < d->n_variants; ++a) {
+            for (b = 0; b < d->n_variants; ++b) {
+                CHECK_MSG(effect_variants_exclude(d, a, b) == effect_variants_exclude(d, b, a), "%s %d %d",
+                          d->name, a, b);
+            }
+        }
+    }
+}
+
 static void test_off_values(void)
 {
     trial_model base = base_landing("back-somersault", 3);
@@ -604,6 +643,7 @@ static void test_mat_mass_drop(void)
 int main(void)
 {
     test_table();
+    test_variant_forms();
     test_off_values();
     test_series();
     test_ramp_and_law();

@@ -98,6 +98,11 @@ typedef struct effect_def {
      * phase or causal): a model holds one of them at most; 0: they are
      * places (strength at the ankle and at the knee can both be off) */
     int variants_exclusive;
+    /* bit v: variant v excludes every other variant, though the others are
+     * places (td_velocity's scale: one factor on every velocity is a form
+     * of the same misstatement as an error of one component, while the
+     * vertical and the horizontal component can both be off) */
+    unsigned alone_variants;
 } effect_def;
 
 /* One effect in use: which, which variant, its parameter values. */
@@ -113,6 +118,9 @@ extern const int effect_count;
 extern const effect_def *const knob_table[];
 extern const int knob_count;
 
+/* 1 when a model holds at most one of variants va and vb of d (va != vb):
+ * they are alternative forms of one effect, not two places of it */
+int effect_variants_exclude(const effect_def *d, int va, int vb);
 /* by name ("strength"), or NULL */
 const effect_def *effect_find(const char *name);
 /* "strength:ankle" / "wobble" -> def and variant; 0 if unknown */

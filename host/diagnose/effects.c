@@ -64,6 +64,14 @@ const effect_def *const knob_table[] = {
 };
 const int knob_count = (int)(sizeof knob_table / sizeof knob_table[0]);
 
+int effect_variants_exclude(const effect_def *d, int va, int vb)
+{
+    if (va == vb || va < 0 || vb < 0 || va >= 32 || vb >= 32) {
+        return 0;
+    }
+    return d->variants_exclusive || ((d->alone_variants >> va) & 1u) || ((d->alone_variants >> vb) & 1u);
+}
+
 const effect_def *effect_find(const char *name)
 {
     int i;

@@ -735,8 +735,9 @@ static void undecided(diag_round *rd, diag_candidate **c, int a, const int *rv, 
 
 /* Rivals that are other forms of a's own effect (variants that exclude
  * each other: a filter zero phase or causal, a gain on every channel or on
- * one) leave the effect decided, only its form open: they are taken out
- * of rv and named in forms ("" when none). */
+ * one, the touchdown velocity as a scale or one component;
+ * effect_variants_exclude) leave the effect decided, only its form open:
+ * they are taken out of rv and named in forms ("" when none). */
 static int drop_own_forms(diag_candidate **c, int a, int *rv, int n_rv, char *forms, size_t n)
 {
     int kept = 0;
@@ -744,7 +745,8 @@ static int drop_own_forms(diag_candidate **c, int a, int *rv, int n_rv, char *fo
     forms[0] = '\0';
     for (i = 0; i < n_rv; ++i) {
         const diag_candidate *b = c[rv[i]];
-        if (!b->is_pair && !c[a]->is_pair && b->def == c[a]->def && b->def->variants_exclusive) {
+        if (!b->is_pair && !c[a]->is_pair && b->def == c[a]->def &&
+            effect_variants_exclude(b->def, b->variant, c[a]->variant)) {
             size_t used = strlen(forms);
             snprintf(forms + used, n - used, " or %s", b->id);
             snprintf(c[rv[i]]->verdict, sizeof c[rv[i]]->verdict,

@@ -59,10 +59,12 @@ static int in_model(const diag_round *rd, const diag_trial *trials, const effect
     int present = 0;
     int i;
     for (i = 0; i < rd->n_null_uses; ++i) {
-        present |= rd->null_uses[i].def == d && (rd->null_uses[i].variant == v || d->variants_exclusive);
+        present |= rd->null_uses[i].def == d &&
+                   (rd->null_uses[i].variant == v || effect_variants_exclude(d, rd->null_uses[i].variant, v));
     }
     for (i = 0; i < trials[0].base.n_uses; ++i) {
-        present |= trials[0].base.use[i].def == d && (trials[0].base.use[i].variant == v || d->variants_exclusive);
+        present |= trials[0].base.use[i].def == d &&
+                   (trials[0].base.use[i].variant == v || effect_variants_exclude(d, trials[0].base.use[i].variant, v));
     }
     return present;
 }

@@ -113,7 +113,7 @@ const effect_def input_plate_gain = {
     1,
     { { "gain_factor", "plate reading / load", 0.7, 1.4, 1.12, 1.3, 1.0, 1.0, 0 } },
     4, { "all", "vertical", "cell_front", "cell_back" },
-    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 1
+    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 1, 0u
 };
 
 static void offset_post(sim_record *r, int variant, const double *p)
@@ -156,7 +156,7 @@ const effect_def input_plate_offset = {
     { { "offset_n", "plate zero error", -200.0, 200.0, -90.0, -25.0, 0.0, 0.0, 0 },
       { "zero_load_y_m", "plate y of the load it was zeroed under", -0.3, 0.3, -0.2, 0.2, 0.0, 0.0, 0 } },
     0, { NULL },
-    NULL, NULL, NULL, offset_post, 30, offset_describe, 0.0, NULL, 0, 0
+    NULL, NULL, NULL, offset_post, 30, offset_describe, 0.0, NULL, 0, 0, 0u
 };
 
 #define CLOCK_MAX_MS 20.0
@@ -207,5 +207,5 @@ const effect_def input_clock_offset = {
     1,
     { { "plate_late_ms", "plate record later than the kinematics say", -CLOCK_MAX_MS, CLOCK_MAX_MS, 4.0, 12.0, 0.0, 0.0, 0 } },
     0, { NULL },
-    NULL, NULL, NULL, clock_post, 10, clock_describe, CLOCK_MAX_MS * 1e-3, clock_emg_lag, 0, 0
+    NULL, NULL, NULL, clock_post, 10, clock_describe, CLOCK_MAX_MS * 1e-3, clock_emg_lag, 0, 0, 0u
 };
