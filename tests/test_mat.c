@@ -284,11 +284,71 @@ static void test_inert_tail(void)
     }
 }
 
+/* stop_after_peaks: the four quantities an objective reads and the
+ * flags equal the full run's, bit for bit, over the annealing's box */
+static void test_peaks_final(void)
+{
+    static const double v_mps[] = { 3.2, 4.6, 5.25, 5.75, 6.5 };
+    int i;
+    int same = 0;
+    int shorter = 0;
+    TEST_CASE("drop test: stopping once the peaks are final keeps them, bit for bit");
+    for (i = 0; i < 60; ++i) {
+        double k = 20000.0 + 380000.0 * fmod(0.5 + 0.6180339887 * i, 1.0);
+        double r = 20000.0 * fmod(0.25 + 0.4142135624 * i, 1.0);
+        drop_spec s = one_spring(k, r, 24.0, v_mps[i % 5]);
+        drop_result full;
+        drop_result cut;
+        long traced = 0;
+        int eq;
+        if (i == 0) {
+            s.damping[0] = 0.0; /* undamped: the peak at the deepest point */
+        }
+        s.t_max_s = 0.15;
+        s.plate_zeroed = (i % 3) == 0;
+        s.reported_offset_n = (i % 4) == 1 ? 769.0 : 0.0;
+        s.law[0] = (i % 5) == 2 ? MAT_LAW_KELVIN_VOIGT : MAT_LAW_HUNT_CROSSLEY;
+        if (i % 2) {
+            drop_run_q(&s, &full, count_trace, &traced);
+            s.stop_after_peaks = 1;
+            drop_run_q(&s, &cut, NULL, NULL);
+        } else {
+            drop_run_d(&s, &full, count_trace, &traced);
+            s.stop_after_peaks = 1;
+            drop_run_d(&s, &cut, NULL, NULL);
+        }
+        eq = cut.peak_vert_n == full.peak_vert_n && cut.time_to_peak_vert_s == full.time_to_peak_vert_s &&
+             cut.deformation_at_peak_m == full.deformation_at_peak_m &&
+             cut.max_deformation_m == full.max_deformation_m && cut.num_flags == full.num_flags;
+        same += eq;
+        shorter += 2 * cut.steps < full.steps;
+        if (!eq) {
+            CHECK_MSG(0, "k %.0f r %.0f v %.2f: peak %.12g/%.12g t %.12g/%.12g def %.12g/%.12g", k, r, v_mps[i % 5],
+                      cut.peak_vert_n, full.peak_vert_n, cut.time_to_peak_vert_s, full.time_to_peak_vert_s,
+                      cut.max_deformation_m, full.max_deformation_m);
+        }
+    }
+    CHECK_MSG(same == 60, "%d of 60 equal", same);
+    CHECK_MSG(shorter >= 30, "%d of 60 runs cut to less than half", shorter);
+    TEST_CASE("drop test: with gravity the peaks-only stop does not apply");
+    {
+        drop_spec s = one_spring(84183.6, 5700.0, 24.0, 5.25);
+        drop_result a;
+        drop_result b;
+        s.gravity_mps2 = 9.81;
+        drop_run_d(&s, &a, NULL, NULL);
+        s.stop_after_peaks = 1;
+        drop_run_d(&s, &b, NULL, NULL);
+        CHECK(a.steps == b.steps);
+    }
+}
+
 int main(void)
 {
     test_laws();
     test_rest_state();
     test_drop_physics();
     test_inert_tail();
+    test_peaks_final();
     return test_summary("test_mat");
 }

@@ -131,6 +131,28 @@ static int tail_is_inert(const drop_result *res, const drop_track *tr, const dro
            r_to_double(d->imp_vx_mps) <= 0.0 && r_to_double(d->plate_vert_n) <= res->peak_vert_n;
 }
 
+/* 1 when the vertical peak (with its time, its deformation and its
+ * parabola's after-sample) and the deepest deformation are final, for a
+ * spec that asks only for those (stop_after_peaks). Without gravity, on a
+ * single spring-damper with k, r >= 0, once the impactor has touched and
+ * moves up: its acceleration -f/m is never positive (f >= 0), so the
+ * velocity stays negative and the deformation z never grows again; with
+ * z <= z_max and a rate term z zdot or zdot <= 0 the spring force is at
+ * most k z_max. The first step that reached z_max did so moving down
+ * (zdot > 0), so its force, already in the peak, was at least k z_max.
+ * Every rounding here is monotone (round to nearest; the fixed build's
+ * saturation too) and track_peaks keeps only a strictly higher value, so
+ * the claim holds for the computed numbers, bit for bit (tests/test_mat.c
+ * compares with the full run). Nothing in the tail can overflow: every
+ * value there is bounded by one already met. */
+static int peaks_are_final(const drop_track *tr, const drop_spec *spec, const drop_data *d)
+{
+    return spec->stop_after_peaks && spec->gravity_mps2 == 0.0 && spec->n_springs == 1 &&
+           spec->stiffness_n_per_m[0] >= 0.0 && spec->damping[0] >= 0.0 &&
+           spec->impactor_mass_kg + spec->effective_mat_mass_kg > 0.0 && tr->was_in_contact && !tr->awaiting_after &&
+           r_to_double(d->imp_vel_mps) < 0.0;
+}
+
 /* the vertical peak through the parabola of the samples either side of it */
 static void refine_peak(drop_result *res, const drop_track *tr, double dt_s)
 {
@@ -167,7 +189,8 @@ void drop_run(const drop_spec *spec, drop_result *res, drop_trace_fn trace, void
                   r_to_double(d.imp_disp_m), r_to_double(d.imp_x_m));
         }
         track_peaks(res, &tr, top_layer, &d);
-        if (track_contact(res, &tr, spec, &d) || (trace == NULL && tail_is_inert(res, &tr, spec, &d))) {
+        if (track_contact(res, &tr, spec, &d) ||
+            (trace == NULL && (tail_is_inert(res, &tr, spec, &d) || peaks_are_final(&tr, spec, &d)))) {
             k++;
             break;
         }

@@ -29,6 +29,11 @@ typedef struct drop_spec {
     double v_down_mps;
     double v_horiz_mps;
     double t_max_s;
+    /* 1: the caller reads only peak_vert_n, time_to_peak_vert_s,
+     * deformation_at_peak_m, max_deformation_m and the numeric flags (an
+     * objective): where drop_run.c proves they cannot change any more the
+     * run stops, and the other fields are the stopped run's */
+    int stop_after_peaks;
 } drop_spec;
 
 typedef struct drop_result {

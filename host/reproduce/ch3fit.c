@@ -64,6 +64,7 @@ static double objective(const double *x, void *vctx)
     double q[RC3_NQ];
     s.stiffness_n_per_m[0] = x[0];
     s.damping[0] = x[1];
+    s.stop_after_peaks = 1; /* the objective reads the peaks only */
     drop_run_d(&s, &r, NULL, NULL);
     if (r.num_flags != 0u) {
         return NAN;
