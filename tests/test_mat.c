@@ -221,27 +221,35 @@ static int same_but_steps(const drop_result *a, const drop_result *b)
     return memcmp(&x, &y, sizeof x) == 0;
 }
 
+/* draw i of the box Chapter 3's annealing searches (k 20 000..400 000 N/m,
+ * r 0..20 000) at one of the five trials' speeds, to t_max 0.15 s: a
+ * deterministic spread, Weyl sequences in k and r */
+static drop_spec annealing_box_draw(int i)
+{
+    static const double v_mps[] = { 3.2, 4.6, 5.25, 5.75, 6.5 };
+    double k = 20000.0 + 380000.0 * fmod(0.5 + 0.6180339887 * i, 1.0);
+    double r = 20000.0 * fmod(0.25 + 0.4142135624 * i, 1.0);
+    drop_spec s = one_spring(k, r, 24.0, v_mps[i % 5]);
+    s.t_max_s = 0.15;
+    return s;
+}
+
 /* The inert tail (drop_run.c tail_is_inert) is not run without a trace; a
  * trace runs to t_max. Over the box Chapter 3's annealing searches (k
  * 20 000..400 000 N/m, r 0..20 000), at the five trials' speeds, plus an
  * oblique drop that drifts back and one with a 769 N offset, in both builds. */
 static void test_inert_tail(void)
 {
-    static const double v_mps[] = { 3.2, 4.6, 5.25, 5.75, 6.5 };
     int i;
     int same = 0;
     int shorter = 0;
     int n = 0;
     TEST_CASE("drop test: stopping once nothing can change gives the full run's results, bit for bit");
     for (i = 0; i < 60; ++i) {
-        /* a deterministic spread over the box: Weyl sequences in k and r */
-        double k = 20000.0 + 380000.0 * fmod(0.5 + 0.6180339887 * i, 1.0);
-        double r = 20000.0 * fmod(0.25 + 0.4142135624 * i, 1.0);
-        drop_spec s = one_spring(k, r, 24.0, v_mps[i % 5]);
+        drop_spec s = annealing_box_draw(i);
         drop_result full;
         drop_result cut;
         long traced = 0;
-        s.t_max_s = 0.15;
         s.plate_zeroed = 0;
         if (i == 7) {
             s.v_horiz_mps = -1.5; /* drifts back: vx < 0 */
@@ -263,9 +271,9 @@ static void test_inert_tail(void)
         same += same_but_steps(&cut, &full) && full.steps == traced;
         shorter += cut.steps < full.steps && full.separated;
         if (!same_but_steps(&cut, &full)) {
-            CHECK_MSG(0, "k %.0f r %.0f v %.2f: peak %.9g/%.9g t %.9g/%.9g def %.9g/%.9g", k, r, v_mps[i % 5],
-                      cut.peak_vert_n, full.peak_vert_n, cut.time_to_peak_vert_s, full.time_to_peak_vert_s,
-                      cut.max_deformation_m, full.max_deformation_m);
+            CHECK_MSG(0, "k %.0f r %.0f v %.2f: peak %.9g/%.9g t %.9g/%.9g def %.9g/%.9g", s.stiffness_n_per_m[0],
+                      s.damping[0], s.v_down_mps, cut.peak_vert_n, full.peak_vert_n, cut.time_to_peak_vert_s,
+                      full.time_to_peak_vert_s, cut.max_deformation_m, full.max_deformation_m);
         }
     }
     CHECK_MSG(same == n, "%d of %d runs equal", same, n);
@@ -288,15 +296,12 @@ static void test_inert_tail(void)
  * flags equal the full run's, bit for bit, over the annealing's box */
 static void test_peaks_final(void)
 {
-    static const double v_mps[] = { 3.2, 4.6, 5.25, 5.75, 6.5 };
     int i;
     int same = 0;
     int shorter = 0;
     TEST_CASE("drop test: stopping once the peaks are final keeps them, bit for bit");
     for (i = 0; i < 60; ++i) {
-        double k = 20000.0 + 380000.0 * fmod(0.5 + 0.6180339887 * i, 1.0);
-        double r = 20000.0 * fmod(0.25 + 0.4142135624 * i, 1.0);
-        drop_spec s = one_spring(k, r, 24.0, v_mps[i % 5]);
+        drop_spec s = annealing_box_draw(i);
         drop_result full;
         drop_result cut;
         long traced = 0;
@@ -304,7 +309,6 @@ static void test_peaks_final(void)
         if (i == 0) {
             s.damping[0] = 0.0; /* undamped: the peak at the deepest point */
         }
-        s.t_max_s = 0.15;
         s.plate_zeroed = (i % 3) == 0;
         s.reported_offset_n = (i % 4) == 1 ? 769.0 : 0.0;
         s.law[0] = (i % 5) == 2 ? MAT_LAW_KELVIN_VOIGT : MAT_LAW_HUNT_CROSSLEY;
@@ -323,9 +327,9 @@ static void test_peaks_final(void)
         same += eq;
         shorter += 2 * cut.steps < full.steps;
         if (!eq) {
-            CHECK_MSG(0, "k %.0f r %.0f v %.2f: peak %.12g/%.12g t %.12g/%.12g def %.12g/%.12g", k, r, v_mps[i % 5],
-                      cut.peak_vert_n, full.peak_vert_n, cut.time_to_peak_vert_s, full.time_to_peak_vert_s,
-                      cut.max_deformation_m, full.max_deformation_m);
+            CHECK_MSG(0, "k %.0f r %.0f v %.2f: peak %.12g/%.12g t %.12g/%.12g def %.12g/%.12g",
+                      s.stiffness_n_per_m[0], s.damping[0], s.v_down_mps, cut.peak_vert_n, full.peak_vert_n,
+                      cut.time_to_peak_vert_s, full.time_to_peak_vert_s, cut.max_deformation_m, full.max_deformation_m);
         }
     }
     CHECK_MSG(same == 60, "%d of 60 equal", same);
