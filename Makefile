@@ -181,3 +181,4 @@ include host/diagnose/diagnose.mk
 include tests/target/target.mk
 include tests/fuzz/fuzz.mk
 include tools/mujoco/mujoco.mk
+include tools/programs/programs.mk

@@ -39,6 +39,10 @@ check|all)
     want clang clang
     ;;
 esac
+if [ "$mode" = programs ]; then
+    # make bench-programs only (whole-program instruction counts; a test tool)
+    want qemu-x86_64 qemu-user
+fi
 if [ "$mode" = mujoco ]; then
     # make bench-mujoco only (a test tool; nothing else uses MuJoCo)
     [ -f /usr/include/mujoco/mujoco.h ] || need="$need libmujoco-dev"
