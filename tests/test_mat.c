@@ -234,6 +234,20 @@ static drop_spec annealing_box_draw(int i)
     return s;
 }
 
+/* s run twice in one build (fixed: 1): without a trace, where drop_run may
+ * stop early, into *cut, and traced to t_max into *full (*traced counts
+ * the trace's samples) */
+static void run_cut_and_full(const drop_spec *s, int fixed, drop_result *cut, drop_result *full, long *traced)
+{
+    if (fixed) {
+        drop_run_q(s, cut, NULL, NULL);
+        drop_run_q(s, full, count_trace, traced);
+    } else {
+        drop_run_d(s, cut, NULL, NULL);
+        drop_run_d(s, full, count_trace, traced);
+    }
+}
+
 /* The inert tail (drop_run.c tail_is_inert) is not run without a trace; a
  * trace runs to t_max. Over the box Chapter 3's annealing searches (k
  * 20 000..400 000 N/m, r 0..20 000), at the five trials' speeds, plus an
@@ -260,13 +274,7 @@ static void test_inert_tail(void)
         if (i == 11) {
             s.reported_offset_n = 769.0;
         }
-        if (i % 2) {
-            drop_run_q(&s, &cut, NULL, NULL);
-            drop_run_q(&s, &full, count_trace, &traced);
-        } else {
-            drop_run_d(&s, &cut, NULL, NULL);
-            drop_run_d(&s, &full, count_trace, &traced);
-        }
+        run_cut_and_full(&s, i % 2, &cut, &full, &traced);
         n++;
         same += same_but_steps(&cut, &full) && full.steps == traced;
         shorter += cut.steps < full.steps && full.separated;
@@ -312,15 +320,8 @@ static void test_peaks_final(void)
         s.plate_zeroed = (i % 3) == 0;
         s.reported_offset_n = (i % 4) == 1 ? 769.0 : 0.0;
         s.law[0] = (i % 5) == 2 ? MAT_LAW_KELVIN_VOIGT : MAT_LAW_HUNT_CROSSLEY;
-        if (i % 2) {
-            drop_run_q(&s, &full, count_trace, &traced);
-            s.stop_after_peaks = 1;
-            drop_run_q(&s, &cut, NULL, NULL);
-        } else {
-            drop_run_d(&s, &full, count_trace, &traced);
-            s.stop_after_peaks = 1;
-            drop_run_d(&s, &cut, NULL, NULL);
-        }
+        s.stop_after_peaks = 1; /* (a traced run never stops early) */
+        run_cut_and_full(&s, i % 2, &cut, &full, &traced);
         eq = cut.peak_vert_n == full.peak_vert_n && cut.time_to_peak_vert_s == full.time_to_peak_vert_s &&
              cut.deformation_at_peak_m == full.deformation_at_peak_m &&
              cut.max_deformation_m == full.max_deformation_m && cut.num_flags == full.num_flags;
