@@ -624,13 +624,10 @@ void gm_outputs_state_checked(const gm_model *m, gm_data *d)
     outputs_state(m, d, 0);
 }
 
-/* the stage sums: inline on the host (issue 14, fifth pass), calls on the
- * Cortex-M as before */
-#if defined(__arm__)
-#define ACC_INLINE static
-#else
+/* the stage sums: inline (issue 14: on the host since the fifth pass; on
+ * the Cortex-M since the eighth session, with the target at -O3, where
+ * the calls cost 0.9k instructions a step more) */
 #define ACC_INLINE OUT_INLINE
-#endif
 
 /* sum += weight × v (weight 1 or 2: exact in Q32.32). A sum reaches 6×
  * a stage value: forces ≤ 1e5 N, moments ≤ 1e5 N m, powers ≤ 1e6 W stay

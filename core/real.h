@@ -284,8 +284,25 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
     ((chk) ? r_dot2((st), (a), (b), (c), (d)) : r_add_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
 #define R_CRS2_K(chk, st, a, b, c, d) \
     ((chk) ? r_crs2((st), (a), (b), (c), (d)) : r_sub_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
-/* |v| <= bound (bound >= 0): the box test of a guarded body's input */
-static inline int r_within(real_t v, real_t bound) { return (v <= bound) && (v >= -bound); }
+/* |v| <= bound (0 <= bound < 2^30): the box test of a guarded body's
+ * input, one compare in each type (issue 14, eighth session; it was
+ * v <= bound && v >= -bound, two compares and two branches, about 800
+ * tests a model-3 step). Double: |v| is v with the sign bit cleared, and
+ * NaN fails the compare as it failed both before. Fixed: u = v + bound
+ * (mod 2^64) is at most 2 bound exactly when -bound <= v <= bound: for v
+ * in that range 0 <= u <= 2 bound < 2^63 with no wrap; for v > bound,
+ * bound < v + bound < 2^63 + 2^62 < 2^64, no wrap, and u > 2 bound; for
+ * v < -bound, v + bound is negative and at least -2^63, so u = 2^64 +
+ * v + bound >= 2^63 > 2 bound. Same answer as the two compares for every
+ * v (tests/test_real_d.c, tests/test_fx.c). */
+#if defined(LM_REAL_DOUBLE)
+static inline int r_within(real_t v, real_t bound) { return fabs(v) <= bound; }
+#else
+static inline int r_within(real_t v, real_t bound)
+{
+    return ((uint64_t)v + (uint64_t)bound) <= ((uint64_t)bound << 1);
+}
+#endif
 /* The range proofs (the *_box_derive functions): every bound of a body is
  * at most R_PROOF_LIMIT = 2^28, a quarter of what the unchecked forms
  * need, which covers their rounding. r_proof_keep keeps the running
@@ -318,7 +335,10 @@ static inline int32_t r_proof_holds(const num_status *st, real_t worst)
 #if defined(LM_REAL_DOUBLE)
 typedef double r_vbox;
 #define R_VBOX_EMPTY 0.0
-static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m + ((v < 0.0) ? -v : v); }
+/* (fabs: an AND with the sign mask; it was (v < 0) ? -v : v, a compare
+ * and a blend, which differs from it only for v = -0, where m + -0 and
+ * m + 0 are the same for every m >= +0, and NaN stays NaN in both) */
+static inline r_vbox r_vbox_take(r_vbox m, real_t v) { return m + fabs(v); }
 static inline int r_vbox_2p25(r_vbox m) { return m <= 33554432.0; }
 /* A box of 2^e (0 <= e <= 28, a constant) tested element by element:
  * r_vbox_e is the largest bit pattern of |v| taken (sign cleared; for

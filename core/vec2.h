@@ -6,6 +6,16 @@
 
 #include "gm_model.h"
 
+/* the guarded bodies' vector helpers (the _k forms) always inline on the
+ * Cortex-M: GCC -O3 there left several as calls, each returning its gm_vec
+ * through memory (issue 14, eighth session; measured below in
+ * core/README.md, "Cost of a step") */
+#if defined(__GNUC__) && defined(__arm__)
+#define VEC_K_INLINE static inline __attribute__((always_inline))
+#else
+#define VEC_K_INLINE static inline
+#endif
+
 static inline gm_vec v2(real_t x, real_t y)
 {
     gm_vec r;
@@ -69,37 +79,37 @@ static inline gm_vec v_madd_unit(num_status *st, gm_vec a, gm_vec e, real_t k)
 /* The same operations in the chk form of a guarded body (real.h: R_*_K):
  * checked as above for chk = 1, unchecked for chk = 0 (only where the
  * body's range proof holds). */
-static inline gm_vec v_add_k(num_status *st, gm_vec a, gm_vec b, int chk)
+VEC_K_INLINE gm_vec v_add_k(num_status *st, gm_vec a, gm_vec b, int chk)
 {
     return v2(R_ADD_K(chk, st, a.x, b.x), R_ADD_K(chk, st, a.y, b.y));
 }
-static inline gm_vec v_sub_k(num_status *st, gm_vec a, gm_vec b, int chk)
+VEC_K_INLINE gm_vec v_sub_k(num_status *st, gm_vec a, gm_vec b, int chk)
 {
     return v2(R_SUB_K(chk, st, a.x, b.x), R_SUB_K(chk, st, a.y, b.y));
 }
-static inline gm_vec v_scale_k(num_status *st, gm_vec a, real_t k, int chk)
+VEC_K_INLINE gm_vec v_scale_k(num_status *st, gm_vec a, real_t k, int chk)
 {
     return v2(R_MUL_K(chk, st, a.x, k), R_MUL_K(chk, st, a.y, k));
 }
-static inline gm_vec v_neg_k(num_status *st, gm_vec a, int chk) { return v2(R_NEG_K(chk, st, a.x), R_NEG_K(chk, st, a.y)); }
-static inline real_t v_cross_k(num_status *st, gm_vec a, gm_vec b, int chk)
+VEC_K_INLINE gm_vec v_neg_k(num_status *st, gm_vec a, int chk) { return v2(R_NEG_K(chk, st, a.x), R_NEG_K(chk, st, a.y)); }
+VEC_K_INLINE real_t v_cross_k(num_status *st, gm_vec a, gm_vec b, int chk)
 {
     return R_CRS2_K(chk, st, a.x, b.y, a.y, b.x);
 }
-static inline real_t v_dot_k(num_status *st, gm_vec a, gm_vec b, int chk)
+VEC_K_INLINE real_t v_dot_k(num_status *st, gm_vec a, gm_vec b, int chk)
 {
     return R_DOT2_K(chk, st, a.x, b.x, a.y, b.y);
 }
-static inline gm_vec v_rot_k(num_status *st, real_t c, real_t s, const gm_point *p, int chk)
+VEC_K_INLINE gm_vec v_rot_k(num_status *st, real_t c, real_t s, const gm_point *p, int chk)
 {
     return v2(R_SUB_K(chk, st, r_mul_unit(st, p->u_m, c), r_mul_unit(st, p->v_m, s)),
               R_ADD_K(chk, st, r_mul_unit(st, p->u_m, s), r_mul_unit(st, p->v_m, c)));
 }
-static inline gm_vec v_madd_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k, int chk)
+VEC_K_INLINE gm_vec v_madd_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k, int chk)
 {
     return v2(R_SUB_K(chk, st, a.x, R_MUL_K(chk, st, w.y, k)), R_ADD_K(chk, st, a.y, R_MUL_K(chk, st, w.x, k)));
 }
-static inline gm_vec v_msub_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k, int chk)
+VEC_K_INLINE gm_vec v_msub_perp_k(num_status *st, gm_vec a, gm_vec w, real_t k, int chk)
 {
     return v2(R_ADD_K(chk, st, a.x, R_MUL_K(chk, st, w.y, k)), R_SUB_K(chk, st, a.y, R_MUL_K(chk, st, w.x, k)));
 }

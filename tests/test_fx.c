@@ -1,11 +1,14 @@
 /*
  * test_fx.c — Q32.32 arithmetic against exact integer references and double,
- * over grids, random inputs and the edges of the range.
+ * over grids, random inputs and the edges of the range; and the fixed
+ * build's box test r_within (core/real.h) against the two compares it
+ * replaced.
  */
 #include <stdint.h>
 #include <stdlib.h>
 
 #include "core/fx.h"
+#include "core/real.h"
 #include "check.h"
 
 __extension__ typedef __int128 i128;
@@ -590,6 +593,49 @@ static void test_conv(void)
     CHECK(FX_CONST(3e-10) == 1);
 }
 
+/* r_within (core/real.h, fixed build): one unsigned compare, against the
+ * two compares it replaced, at every bound's edges and at random values,
+ * for bounds from 0 to just below 2^62 raw (2^30: the largest it allows) */
+static int within_ref(fx_t v, fx_t bound) { return (v <= bound) && (v >= -bound); }
+
+static void test_within(void)
+{
+    static const fx_t bounds[] = { 0, 1, 2, FX_ONE, FX_CONST(0.125), FX_CONST(1024.0), FX_CONST(65536.0),
+                                   FX_CONST(1048576.0), FX_CONST(268435456.0), ((fx_t)1 << 62) - 1 };
+    static const fx_t extra[] = { 0, 1, -1, INT64_MIN, INT64_MIN + 1, INT64_MAX, INT64_MAX - 1,
+                                  (fx_t)1 << 62, -((fx_t)1 << 62), (fx_t)3 << 61 };
+    int bad = 0;
+    int i;
+    int k;
+    long n;
+    TEST_CASE("r_within (fixed): one compare == the two compares, at the edges and random");
+    for (i = 0; i < (int)(sizeof bounds / sizeof bounds[0]); ++i) {
+        fx_t b = bounds[i];
+        fx_t at[6];
+        at[0] = b;
+        at[1] = b + 1;
+        at[2] = b - 1;
+        at[3] = -b;
+        at[4] = -b - 1;
+        at[5] = -b + 1;
+        for (k = 0; k < 6; ++k) {
+            CHECK_MSG(r_within(at[k], b) == within_ref(at[k], b), "v=%lld bound=%lld", (long long)at[k], (long long)b);
+        }
+        for (k = 0; k < (int)(sizeof extra / sizeof extra[0]); ++k) {
+            CHECK_MSG(r_within(extra[k], b) == within_ref(extra[k], b), "v=%lld bound=%lld", (long long)extra[k],
+                      (long long)b);
+        }
+        for (n = 0; n < 100000; ++n) {
+            uint64_t r = check_rand64();
+            /* random values over every magnitude, either sign */
+            fx_t v = (fx_t)(r >> (check_rand64() % 64u));
+            v = (check_rand64() & 1u) ? -v : v;
+            bad += (r_within(v, b) != within_ref(v, b));
+        }
+    }
+    CHECK_MSG(bad == 0, "%d random values disagree", bad);
+}
+
 int main(void)
 {
     test_add_sub();
@@ -600,5 +646,6 @@ int main(void)
     test_sqrt();
     test_sincos();
     test_conv();
+    test_within();
     return test_summary("test_fx");
 }

@@ -3,7 +3,8 @@
  * LM_REAL_DOUBLE): the range test r_out_of_range (x86-64: one truncating
  * conversion) against the two compares of its C form, and r_dot2, r_crs2
  * against the checked composites they stand for (value bit for bit,
- * flags, events), on edges, NaN, infinities and random operands (issue 14).
+ * flags, events), on edges, NaN, infinities and random operands, and the
+ * box test r_within against the two compares it replaced (issue 14).
  */
 #define LM_REAL_DOUBLE 1
 #include "core/real.h"
@@ -147,10 +148,48 @@ static void test_sincos(void)
     CHECK(worst_norm <= 4.0 * 1.1102230246251565e-16);
 }
 
+/* r_within (double build): |v| <= bound by fabs, against the two compares
+ * it replaced, at the edges, NaN, infinities, -0 and random values */
+static void test_within(void)
+{
+    static const double bounds[] = { 0.0, 0.125, 1.0, 1024.0, 65536.0, 1048576.0, 268435456.0, 1073741823.0 };
+    int bad = 0;
+    int i;
+    int k;
+    long n;
+    TEST_CASE("r_within (double): fabs(v) <= bound == the two compares, edges, NaN, inf, random");
+    for (i = 0; i < (int)(sizeof bounds / sizeof bounds[0]); ++i) {
+        double b = bounds[i];
+        double at[12];
+        at[0] = b;
+        at[1] = -b;
+        at[2] = nextafter(b, 1e308);
+        at[3] = nextafter(b, -1e308);
+        at[4] = nextafter(-b, 1e308);
+        at[5] = nextafter(-b, -1e308);
+        at[6] = NAN;
+        at[7] = -NAN;
+        at[8] = INFINITY;
+        at[9] = -INFINITY;
+        at[10] = -0.0;
+        at[11] = 0.0;
+        for (k = 0; k < 12; ++k) {
+            double v = at[k];
+            CHECK_MSG(r_within(v, b) == ((v <= b) && (v >= -b)), "v=%.17g bound=%.17g", v, b);
+        }
+        for (n = 0; n < 100000; ++n) {
+            double v = pick() * b;
+            bad += (r_within(v, b) != ((v <= b) && (v >= -b)));
+        }
+    }
+    CHECK_MSG(bad == 0, "%d random values disagree", bad);
+}
+
 int main(void)
 {
     test_range();
     test_fused();
     test_sincos();
+    test_within();
     return test_summary("test_real_d");
 }

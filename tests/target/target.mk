@@ -39,7 +39,9 @@ TGT_CPU_m4    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 TGT_NOFP_m4   := -mgeneral-regs-only
 TGT_CPU_m3    := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 TGT_NOFP_m3   :=
-TGT_CFLAGS    := $(CSTD) $(WARN) -O2 -g -ffreestanding -ffunction-sections -fdata-sections \
+# -O3, as the host's core (issue 14, seventh pass: 3.6 % fewer Cortex-M4
+# instructions a step than -O2, for 14 KiB more code; core/README.md)
+TGT_CFLAGS    := $(CSTD) $(WARN) -O3 -g -ffreestanding -ffunction-sections -fdata-sections \
                  -DLM_FREESTANDING $(TGT_INC)
 TGT_LDFLAGS   := -nostdlib -T $(TGT_LD_SCRIPT) -Wl,--gc-sections
 TGT_CPUS      := m4 m3
