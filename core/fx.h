@@ -449,6 +449,17 @@ static inline fx_t fx_mul(fx_status *st, fx_t a, fx_t b)
 fx_t fx_mul_add2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d);
 fx_t fx_mul_sub2_slow(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d);
 
+/* On the Cortex-M3 (ARMv7-M: no UMAAL, a longer product) the pair is the
+ * composite fx_add(fx_mul, fx_mul), same result: there the fused test,
+ * with two products live at once, costs more than it saves (+186
+ * instructions a model-3 step at -O3; it did on the M4 too at -O2, where
+ * it now saves 453: issue 14, seventh pass, tests/target/tools/insn_profile.sh) */
+#if FX_ASM_ARM && !defined(__ARM_ARCH_7EM__)
+#define FX_MUL2_COMPOSITE 1
+#else
+#define FX_MUL2_COMPOSITE 0
+#endif
+
 static inline int fx_mul_test2(uint64_t h1, uint64_t h2)
 {
     return (((h1 + 0x20000000u) | (h2 + 0x20000000u)) >> 30) != 0u;
@@ -456,9 +467,7 @@ static inline int fx_mul_test2(uint64_t h1, uint64_t h2)
 
 static inline fx_t fx_mul_add2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
 {
-#if FX_ASM_ARM
-    /* on the Cortex-M the fused test costs more than it saves (register
-     * pressure: two products live at once); the composite, same result */
+#if FX_MUL2_COMPOSITE
     return fx_add(st, fx_mul(st, a, b), fx_mul(st, c, d));
 #else
     uint64_t h1;
@@ -474,7 +483,7 @@ static inline fx_t fx_mul_add2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
 
 static inline fx_t fx_mul_sub2(fx_status *st, fx_t a, fx_t b, fx_t c, fx_t d)
 {
-#if FX_ASM_ARM
+#if FX_MUL2_COMPOSITE
     return fx_sub(st, fx_mul(st, a, b), fx_mul(st, c, d));
 #else
     uint64_t h1;
