@@ -250,7 +250,11 @@ BODY_INLINE void com_accelerations_k(const gm_model *m, gm_data *d, int chk)
 {
     num_status *st = &d->num;
     gm_work *w = &d->work;
-    gm_vec origin_acc[GM_NB];
+    /* zeroed, though every entry is written before it is read (a parent
+     * precedes its children: gm_model_derive's constant table): gcc -fanalyzer cannot
+     * see that order (it flagged origin_acc[p] in the double build once
+     * r_within became fabs, issue 14's seventh pass); a dozen stores */
+    gm_vec origin_acc[GM_NB] = { { R_ZERO, R_ZERO } };
     real_t rate2[GM_NB]; /* φ̇k², once per body (each is its own and its children's) */
     int32_t k;
     for (k = 0; k < GM_NB; ++k) {
