@@ -625,8 +625,8 @@ void gm_outputs_state_checked(const gm_model *m, gm_data *d)
 }
 
 /* the stage sums: inline (issue 14: on the host since the fifth pass; on
- * the Cortex-M since the eighth session, with the target at -O3, where
- * the calls cost 0.9k instructions a step more) */
+ * the Cortex-M since the seventh pass, with the target at -O3, where the
+ * calls cost 0.9k instructions a step more) */
 #define ACC_INLINE OUT_INLINE
 
 /* sum += weight × v (weight 1 or 2: exact in Q32.32). A sum reaches 6×

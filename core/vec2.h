@@ -8,8 +8,8 @@
 
 /* the guarded bodies' vector helpers (the _k forms) always inline on the
  * Cortex-M: GCC -O3 there left several as calls, each returning its gm_vec
- * through memory (issue 14, eighth session; measured below in
- * core/README.md, "Cost of a step") */
+ * through memory (issue 14, seventh pass: 1.7 % of an M4 step; measured
+ * in core/README.md, "Cost of a step") */
 #if defined(__GNUC__) && defined(__arm__)
 #define VEC_K_INLINE static inline __attribute__((always_inline))
 #else
