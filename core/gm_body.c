@@ -253,7 +253,8 @@ BODY_INLINE void com_accelerations_k(const gm_model *m, gm_data *d, int chk)
     /* zeroed, though every entry is written before it is read (a parent
      * precedes its children: gm_model_derive's constant table): gcc -fanalyzer cannot
      * see that order (it flagged origin_acc[p] in the double build once
-     * r_within became fabs, issue 14's seventh pass); a dozen stores */
+     * r_within became fabs, issue 14's seventh pass); measured +44 x86
+     * fixed, +64 double, +364 Cortex-M4 instructions a step */
     gm_vec origin_acc[GM_NB] = { { R_ZERO, R_ZERO } };
     real_t rate2[GM_NB]; /* φ̇k², once per body (each is its own and its children's) */
     int32_t k;

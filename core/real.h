@@ -285,8 +285,8 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
 #define R_CRS2_K(chk, st, a, b, c, d) \
     ((chk) ? r_crs2((st), (a), (b), (c), (d)) : r_sub_b((st), r_mul_b((st), (a), (b)), r_mul_b((st), (c), (d))))
 /* |v| <= bound (0 <= bound < 2^30): the box test of a guarded body's
- * input, one compare in each type (issue 14, eighth session; it was
- * v <= bound && v >= -bound, two compares and two branches, about 800
+ * input, one compare in each type (issue 14, seventh pass; it was
+ * v <= bound && v >= -bound, two compares and two branches, about 1000
  * tests a model-3 step). Double: |v| is v with the sign bit cleared, and
  * NaN fails the compare as it failed both before. Fixed: u = v + bound
  * (mod 2^64) is at most 2 bound exactly when -bound <= v <= bound: for v
