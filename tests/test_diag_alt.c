@@ -239,7 +239,7 @@ static void test_coverage(void)
             effect_id(id, sizeof id, d, v);
             if ((d->kinds & EFFECT_INPUT) ? strcmp(id, "td_velocity:vertical") != 0 && strcmp(id, "td_velocity:scale") != 0 &&
                                                 strncmp(id, "plate_gain:", 11) != 0 &&
-                                                strcmp(id, "clock_offset") != 0 && strcmp(id, "plate_offset") != 0
+                                                strncmp(id, "clock_offset:", 13) != 0 && strcmp(id, "plate_offset") != 0
                                           : strcmp(id, "strength:hip") == 0) {
                 continue; /* inputs the matrix does not hide; hip strength is below the floor (README) */
             }

@@ -214,7 +214,8 @@ static int make_pairs(diag_round *rd, const diag_options *o, int k_null)
             memcpy(cd->uses, rd->null_uses, sizeof(effect_use) * (size_t)rd->n_null_uses);
             cd->uses[rd->n_null_uses] = x->uses[x->n_uses - 1];
             cd->uses[rd->n_null_uses + 1] = y->uses[y->n_uses - 1];
-            cd->k_params = k_null + x->def->n_params + y->def->n_params;
+            /* each single's own parameters (a per-trial one counts per trial) */
+            cd->k_params = x->k_params + y->k_params - k_null;
             rd->n_cand++;
         }
     }

@@ -30,7 +30,7 @@ extern const alt_form alt_lowpass_butter4, alt_lowpass_rc2, alt_lowpass_average;
 extern const alt_form alt_velocity_scale, alt_velocity_per_trial, alt_velocity_frame_rate;
 extern const alt_form alt_gain_cell, alt_gain_load, alt_gain_two_cells;
 extern const alt_form alt_offset_bad_zero, alt_offset_creep;
-extern const alt_form alt_clock_jitter, alt_clock_drift;
+extern const alt_form alt_clock_jitter, alt_clock_drift, alt_clock_rate, alt_clock_latency;
 
 const alt_form *const alt_forms[] = {
     &alt_mat_mass_lower_layer, &alt_mat_mass_foam_split, &alt_mat_mass_foam_third,
@@ -53,6 +53,9 @@ const alt_form *const alt_forms[] = {
      * scale and one-cell input candidates: each input keeps two forms that
      * differ from every candidate of its own */
     &alt_velocity_frame_rate, &alt_gain_two_cells,
+    /* added in the ninth session, when the library gained the per-trial
+     * clock offset (which the jitter and drift forms above are) */
+    &alt_clock_rate, &alt_clock_latency,
 };
 const int alt_form_count = (int)(sizeof alt_forms / sizeof alt_forms[0]);
 const int alt_form_added_from = 37;

@@ -20,11 +20,16 @@
  * load-dependent sensitivity (the candidates: one gain on every channel,
  * on the vertical channel alone, or on one cell); a load on the plate while it was zeroed or the mat
  * settling onto it (the candidate: a constant offset); a clock offset with jitter or
- * drifting from trial to trial (the candidate: one constant offset).
+ * drifting from trial to trial (the candidates: one constant offset, and
+ * since the ninth session one offset per trial, which these two are), a
+ * clock off by an offset and a rate, or samples stamped on arrival with a
+ * latency that varies from sample to sample (neither a pure shift).
  */
 #include "alt.h"
 
 #include <math.h>
+
+#include "host/model/series.h"
 
 /* ------------------------------------------------------ low-pass --- */
 
@@ -343,4 +348,99 @@ const alt_form alt_clock_drift = {
     "the clocks drifting apart over the session: trial j off by (0.5 + 0.5 j) x the offset",
     EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "offset_ms", 4.0, 12.0, 0, 1 } },
     NULL, NULL, NULL, NULL, clock_drift_misstate
+};
+
+/* The two forms above are, since the ninth session, the library's own
+ * clock_offset:per_trial candidate (a pure shift per trial): kept as its
+ * regression here. The two below are timing errors that are not a shift. */
+
+/* one plate channel on the time base t_plate = s t (the load at true time t
+ * reported at t / s), read from a copy */
+static void rescale_time(double *y, long n, double dt_s, double s)
+{
+    double src[SIMREC_MAX];
+    long k;
+    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
+        src[k] = y[k];
+    }
+    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
+        y[k] = series_at(src, (int)n, dt_s, (double)k * dt_s * s);
+    }
+}
+
+static void rate_through(sim_record *r, const double *p)
+{
+    /* the plate's converter runs rate_pct fast: what happens t after
+     * touchdown is stamped t / (1 + rate) (the EMG, on its own converter,
+     * is not stretched; the offset moves both); a fast clock reads past
+     * the record's end, where the last value holds */
+    double s = 1.0 + 1e-2 * p[1];
+    rescale_time(r->fz_n, r->n, r->dt_s, s);
+    rescale_time(r->fy_n, r->n, r->dt_s, s);
+    rescale_time(r->mfz_nm, r->n, r->dt_s, s);
+}
+
+static void rate_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
+{
+    (void)m;
+    (void)w;
+    *td_offset_s = 1e-3 * p[0];
+}
+
+const alt_form alt_clock_rate = {
+    "clock_offset", "rate",
+    "the plate's clock off by an offset and running fast or slow by a rate error (a sample rate misstated, "
+    "1024 Hz logged as 1000 Hz is 2.4 %): the record stretched about touchdown, not only shifted",
+    EFFECT_LANDING | EFFECT_DROP, 1, 2, { { "offset_ms", 2.0, 8.0, 0, 1 }, { "rate_pct", 1.0, 4.0, 0, 1 } },
+    NULL, NULL, rate_through, NULL, rate_misstate
+};
+
+/* the bus's frames stamped on arrival: each plate sample late by its own
+ * latency, uniform in [0, 2 x the mean] (SplitMix64 of the sample index:
+ * the same pattern in every trial). The EMG shares the bus: the mean moves
+ * it with the plate (the stated touchdown early by the mean, below), the
+ * sample-to-sample part is put on the plate's channels (here) */
+static double latency_unit(long k)
+{
+    unsigned long long z = (unsigned long long)k * 0x9E3779B97F4A7C15ull + 0xD6E8FEB86659FD93ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
+}
+
+static void latency_channel(double *y, long n, double dt_s, double mean_s)
+{
+    double src[SIMREC_MAX];
+    long k;
+    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
+        src[k] = y[k];
+    }
+    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
+        y[k] = series_at(src, (int)n, dt_s, (double)k * dt_s - mean_s * (2.0 * latency_unit(k) - 1.0));
+    }
+}
+
+static void latency_through(sim_record *r, const double *p)
+{
+    double mean_s = 1e-3 * p[0];
+    latency_channel(r->fz_n, r->n, r->dt_s, mean_s);
+    latency_channel(r->fy_n, r->n, r->dt_s, mean_s);
+    latency_channel(r->mfz_nm, r->n, r->dt_s, mean_s);
+}
+
+static void latency_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
+{
+    (void)m;
+    (void)w;
+    /* plate and EMG late by the mean: the kinematics' touchdown early on their clock */
+    *td_offset_s = -1e-3 * p[0];
+}
+
+const alt_form alt_clock_latency = {
+    "clock_offset", "receive_latency",
+    "the plate's samples time-stamped on arrival, each late by its own latency (uniform, up to twice the mean): "
+    "a shift by the mean with a jitter from sample to sample, where the library's forms shift whole trials",
+    EFFECT_LANDING | EFFECT_DROP, 1, 1, { { "mean_latency_ms", 2.0, 8.0, 0, 0 } },
+    NULL, NULL, latency_through, NULL, latency_misstate
 };

@@ -119,9 +119,117 @@ void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double
         }
     }
     g->combined = wsum > 0.0 ? sqrt(csum / wsum) : 0.0;
+    g->trial_value = NAN;
     if (!r->finite) {
         g->combined = NAN;
     }
+}
+
+/* ---------------------------------------- a per-trial parameter --- */
+
+/* the use of tm whose first parameter holds per trial, or -1 */
+static int per_trial_use(const trial_model *tm)
+{
+    int i;
+    for (i = 0; i < tm->n_uses; ++i) {
+        if (effect_is_per_trial(tm->use[i].def, tm->use[i].variant)) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+/* use k of tm at value v (held to its fit bounds): the plate's report of
+ * the raw run, against the trial; the gap (+inf for none) */
+static double profile_gap(const diag_trial *dt, trial_model *tm, int k, double v, const sim_record *raw,
+                          sim_record *rec, diag_gap *g)
+{
+    const effect_param *pa = &tm->use[k].def->param[0];
+    tm->use[k].p[0] = fmin(fmax(v, pa->lo), pa->hi);
+    memcpy(rec, raw, sizeof *rec);
+    trial_model_post(tm, rec);
+    diag_compare(dt, rec, g, NULL);
+    g->trial_value = tm->use[k].p[0];
+    return isfinite(g->combined) ? g->combined : INFINITY;
+}
+
+/* Run tm (use k holding its first parameter per trial) into rec: the
+ * model once, its plate report once per trial value tried. The value is
+ * this trial's best within +-halfwidth of the session's (the use's p[0]):
+ * a coarse grid at the effect's step, then golden-section search over
+ * the best grid point's two neighbouring steps, down to 1/100 of a step.
+ * rec and *g end at that value (g->trial_value). Returns as
+ * trial_model_run; -1 also when out of memory. */
+static int run_profiled(const diag_trial *dt, trial_model *tm, int k, sim_record *rec, diag_gap *g)
+{
+    static const double golden = 0.6180339887498949;
+    const effect_per_trial *pt = tm->use[k].def->per_trial;
+    const double centre = tm->use[k].p[0];
+    const int half = (int)(pt->halfwidth / pt->step + 0.5);
+    sim_record *raw = malloc(sizeof *raw);
+    double best_v = centre;
+    double best = INFINITY;
+    double a, b, x1, x2, f1, f2;
+    int rc;
+    int i;
+    if (raw == NULL) {
+        return -1;
+    }
+    rc = trial_model_simulate(tm, raw);
+    for (i = -half; i <= half; ++i) {
+        double v = centre + pt->step * (double)i;
+        double f = profile_gap(dt, tm, k, v, raw, rec, g);
+        if (f < best) {
+            best = f;
+            best_v = v;
+        }
+    }
+    a = best_v - pt->step;
+    b = best_v + pt->step;
+    x1 = b - golden * (b - a);
+    x2 = a + golden * (b - a);
+    f1 = profile_gap(dt, tm, k, x1, raw, rec, g);
+    f2 = profile_gap(dt, tm, k, x2, raw, rec, g);
+    while (b - a > 0.01 * pt->step) {
+        if (f1 <= f2) {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - golden * (b - a);
+            f1 = profile_gap(dt, tm, k, x1, raw, rec, g);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + golden * (b - a);
+            f2 = profile_gap(dt, tm, k, x2, raw, rec, g);
+        }
+    }
+    if (fmin(f1, f2) < best) {
+        best_v = f1 <= f2 ? x1 : x2;
+    }
+    profile_gap(dt, tm, k, best_v, raw, rec, g);
+    free(raw);
+    return rc;
+}
+
+/* tm run into rec and compared with the trial (a per-trial use profiled) */
+static int run_and_compare(const diag_trial *dt, trial_model *tm, sim_record *rec, diag_gap *g,
+                           double (*resid)[TRIAL_MAX_SAMPLES])
+{
+    int k = per_trial_use(tm);
+    int rc;
+    if (k < 0) {
+        rc = trial_model_run(tm, rec);
+    } else {
+        rc = run_profiled(dt, tm, k, rec, g);
+    }
+    if (k < 0 || resid != NULL) {
+        double v = g->trial_value;
+        diag_compare(dt, rec, g, resid);
+        g->trial_value = k < 0 ? NAN : v;
+    }
+    return rc;
 }
 
 int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, diag_gap *g, sim_record *rec)
@@ -134,14 +242,13 @@ int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, dia
             return -1;
         }
     }
-    rc = trial_model_run(&tm, rec);
+    rc = run_and_compare(dt, &tm, rec, g, NULL);
     diag_count_sims(1);
     if (dt->counter != NULL) {
         pthread_mutex_lock(&dt->counter->lock);
         dt->counter->runs++;
         pthread_mutex_unlock(&dt->counter->lock);
     }
-    diag_compare(dt, rec, g, NULL);
     return rc;
 }
 
@@ -349,9 +456,8 @@ double diag_neff(const diag_trial *trials, int n, const effect_use *uses, int n_
         for (j = 0; j < n_uses; ++j) {
             trial_model_add(&tm, uses[j].def, uses[j].variant, uses[j].p);
         }
-        trial_model_run(&tm, &rec);
+        run_and_compare(dt, &tm, &rec, &g, resid);
         diag_count_sims(1);
-        diag_compare(dt, &rec, &g, resid);
         for (ch = 0; ch < DIAG_N_CH; ++ch) {
             double s0 = 0.0;
             double s1 = 0.0;

@@ -52,7 +52,11 @@
 
 #define DIAG_MAX_TRIALS 8
 #define DIAG_N_CH 3
-#define DIAG_MAX_CAND 40
+/* a round's candidates: the library's 37 (effect, variant) singles, then
+ * pairs of the best singles while room is left (accept.c make_pairs). 41
+ * keeps the 4 pairs' room the 36 singles left before clock_offset:per_trial;
+ * pair_top (6) would ask for 15: docs/STATUS.md, noticed */
+#define DIAG_MAX_CAND 41
 #define DIAG_MAX_ROUNDS 4
 #define DIAG_MAX_KNOBS 4
 
@@ -118,6 +122,8 @@ typedef struct diag_gap {
     double ch[DIAG_N_CH];      /* RMS difference, % of the measured peak */
     double rms[DIAG_N_CH];     /* in N, N, N m */
     double combined;           /* sqrt(mean (weight_ch ch)^2) */
+    double trial_value;        /* a per-trial use's first parameter as profiled for this trial
+                                  (effect_per_trial); NAN when the model holds none */
 } diag_gap;
 
 typedef struct diag_candidate {
@@ -145,6 +151,7 @@ typedef struct diag_candidate {
     double sigmas;             /* an input: its fitted error / the stated uncertainty (0: none stated) */
     double phase_gap[DIAG_N_CH]; /* its vertical force's gap left per phase (impact, loading, unloading), % */
     double resid_lag_ms;       /* the time shift its residual still shows (vertical force) */
+    double trial_value_mean;   /* a per-trial use's value, mean over the trials (NAN: none) */
     double peak_err_pct;       /* its vertical peak against the measured, % (mean over trials) */
     double rival_sd;           /* a contender after the best: the standard deviation of gap^2 - best gap^2
                                   under the touchdown's uncertainty (%^2) */

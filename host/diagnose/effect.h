@@ -57,6 +57,20 @@ typedef struct effect_param {
 
 struct effect_def;
 
+/* A parameter that holds per trial: in the variants it names, the
+ * effect's first parameter is the session's value, and each trial's own
+ * value lies within +-halfwidth of it. The diagnosis does not fit one
+ * value per trial through the optimiser: it profiles each trial's own
+ * value out (host/diagnose/compare.c, diag_eval_uses), which needs the
+ * effect to act through its post hook alone (the model runs once per
+ * trial, the hook is re-run per trial value). Its cost in the BIC is one
+ * parameter per trial in place of the first. */
+typedef struct effect_per_trial {
+    unsigned variants;     /* bit v: variant v's first parameter is per trial */
+    double halfwidth;      /* each trial's value within +-this of the first parameter */
+    double step;           /* the profile's coarse grid (it then refines to 1/100 of it) */
+} effect_per_trial;
+
 /* the base a "not applicable" check sees: one of the two is non-NULL */
 typedef struct effect_base {
     const gm_spec *gm;
@@ -103,6 +117,9 @@ typedef struct effect_def {
      * of the same misstatement as an error of one component, while the
      * vertical and the horizontal component can both be off) */
     unsigned alone_variants;
+    /* NULL: every parameter is common to the trials; else which variants
+     * hold their first parameter per trial (effect_per_trial) */
+    const effect_per_trial *per_trial;
 } effect_def;
 
 /* One effect in use: which, which variant, its parameter values. */
@@ -137,6 +154,11 @@ int effect_usable(const effect_def *def, int variant, const effect_base *base, c
 /* Parameters drawn from the effect's self-test (hidden) ranges, uniform
  * (in log for log-scale parameters), reproducibly from seed. */
 void effect_draw_hidden(const effect_def *def, unsigned long long seed, double *p);
+
+/* 1 when variant of d holds its first parameter per trial */
+int effect_is_per_trial(const effect_def *d, int variant);
+/* the parameters a use of (d, variant) costs in a fit of n_trials trials */
+int effect_fit_params(const effect_def *d, int variant, int n_trials);
 
 /* --- helpers for effect files --- */
 /* Delay every plate channel of r by delay_s (linear interpolation; the

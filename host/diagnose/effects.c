@@ -72,6 +72,18 @@ int effect_variants_exclude(const effect_def *d, int va, int vb)
     return d->variants_exclusive || ((d->alone_variants >> va) & 1u) || ((d->alone_variants >> vb) & 1u);
 }
 
+int effect_is_per_trial(const effect_def *d, int variant)
+{
+    return d->per_trial != NULL && variant >= 0 && variant < 32 && ((d->per_trial->variants >> variant) & 1u);
+}
+
+int effect_fit_params(const effect_def *d, int variant, int n_trials)
+{
+    /* per trial: the first parameter is one per trial; the session's value
+     * it is profiled around is not a degree of freedom of its own */
+    return d->n_params + (effect_is_per_trial(d, variant) ? n_trials - 1 : 0);
+}
+
 const effect_def *effect_find(const char *name)
 {
     int i;

@@ -151,12 +151,12 @@ double fit_bic(double obj, int k, double neff)
     return neff * log(obj > 1e-12 ? obj : 1e-12) + (double)k * log(neff);
 }
 
-int fit_params_of(const effect_use *uses, int n)
+int fit_params_of(const effect_use *uses, int n, int n_trials)
 {
     int k = 0;
     int i;
     for (i = 0; i < n; ++i) {
-        k += uses[i].def->n_params;
+        k += effect_fit_params(uses[i].def, uses[i].variant, n_trials);
     }
     return k;
 }

@@ -568,6 +568,34 @@ static void report_evidence(FILE *out, const diag_result *res)
     fprintf(out, ".\n\n");
 }
 
+/* the extended model's per-trial value (effect_per_trial), trial by trial */
+static void report_per_trial_values(FILE *out, const diag_trial *trials, int n_trials, const diag_result *res)
+{
+    const effect_use *u = NULL;
+    char id[64];
+    int i;
+    for (i = 0; i < res->n_final_uses; ++i) {
+        if (effect_is_per_trial(res->final_uses[i].def, res->final_uses[i].variant)) {
+            u = &res->final_uses[i];
+            break;
+        }
+    }
+    if (u == NULL) {
+        return;
+    }
+    effect_id(id, sizeof id, u->def, u->variant);
+    fprintf(out, "%s holds its %s per trial (within %.1f of %.3f):\n\n| trial | %s |\n|---|---:|\n", id,
+            u->def->param[0].name, u->def->per_trial->halfwidth, u->p[0], u->def->param[0].name);
+    for (i = 0; i < n_trials; ++i) {
+        if (isfinite(res->after[i].trial_value)) {
+            fprintf(out, "| %s | %.3f |\n", trials[i].data->name, res->after[i].trial_value);
+        } else {
+            fprintf(out, "| %s | (the run failed) |\n", trials[i].data->name);
+        }
+    }
+    fprintf(out, "\n");
+}
+
 static void report_before_after(FILE *out, diag_trial *trials, int n_trials, const diag_result *res)
 {
     int i;
@@ -584,6 +612,7 @@ static void report_before_after(FILE *out, diag_trial *trials, int n_trials, con
         }
     }
     fprintf(out, "| all | combined | %.2f %% | %.2f %% | %.2f %% |\n\n", res->gap_before, res->gap_after, res->floor);
+    report_per_trial_values(out, trials, n_trials, res);
 }
 
 static void conclude_nothing(FILE *out, const diag_options *o, const diag_result *res, const effect_base *eb)

@@ -360,8 +360,16 @@ static int contradicted_by_emg(diag_candidate *cd, const diag_evidence *ev)
         return 0;
     }
     for (i = 0; i < cd->n_uses; ++i) {
-        if (cd->uses[i].def->emg_lag_ms != NULL) {
-            pred += cd->uses[i].def->emg_lag_ms(cd->uses[i].p);
+        const effect_use *u = &cd->uses[i];
+        if (u->def->emg_lag_ms != NULL) {
+            double p[EFFECT_MAX_PARAMS];
+            memcpy(p, u->p, sizeof p);
+            /* a per-trial value: the EMG's lag is pooled over the trials,
+             * so it is held against the trials' mean value (describe_fit) */
+            if (effect_is_per_trial(u->def, u->variant) && isfinite(cd->trial_value_mean)) {
+                p[0] = cd->trial_value_mean;
+            }
+            pred += u->def->emg_lag_ms(p);
         }
     }
     if (fabs(ev->emg_lag_ms - pred) > fmax(EMG_LAG_TOL_MS, EMG_EVIDENCE_SE * ev->emg_lag_se_ms)) {
@@ -425,13 +433,43 @@ static int within_uncertainty(diag_candidate *cd, const diag_trial *trials)
     return 0;
 }
 
+/* A per-trial value is profiled around the use's first parameter, which
+ * the fit leaves anywhere the trials' own values stay within reach of
+ * (shifting it and every trial's deviation the other way fits the same):
+ * centre it on the trials' mean, so that what is reported as the
+ * session's value is theirs. Only when every trial's value stays inside
+ * the new window, so that each trial profiles to the same value and the
+ * fitted gap holds. */
+static void recentre_per_trial(diag_candidate *cd, const double *tvs, int n_tv)
+{
+    effect_use *u = NULL;
+    int i;
+    for (i = 0; i < cd->n_uses; ++i) {
+        if (effect_is_per_trial(cd->uses[i].def, cd->uses[i].variant)) {
+            u = &cd->uses[i];
+            break;
+        }
+    }
+    if (u == NULL || n_tv == 0 || !isfinite(cd->trial_value_mean)) {
+        return;
+    }
+    for (i = 0; i < n_tv; ++i) {
+        if (fabs(tvs[i] - cd->trial_value_mean) > 0.99 * u->def->per_trial->halfwidth) {
+            return;
+        }
+    }
+    u->p[0] = cd->trial_value_mean;
+}
+
 /* where a fitted candidate still disagrees: the vertical force per phase,
  * the time shift its residual shows, its peak against the measured */
 static void describe_fit(diag_candidate *cd, const diag_trial *trials, int n_trials)
 {
     sim_record *rec = malloc(sizeof *rec);
     double ss[DIAG_N_PHASES] = { 0.0, 0.0, 0.0 };
-    double lag = 0.0, peak = 0.0;
+    double lag = 0.0, peak = 0.0, tv = 0.0;
+    double tvs[DIAG_MAX_TRIALS];
+    int n_tv = 0;
     int i;
     int k;
     if (rec == NULL) {
@@ -444,6 +482,10 @@ static void describe_fit(diag_candidate *cd, const diag_trial *trials, int n_tri
         double pm = 0.0, ps = 0.0;
         int ns;
         diag_eval_uses(dt, cd->uses, cd->n_uses, &g, rec);
+        if (isfinite(g.trial_value) && n_tv < DIAG_MAX_TRIALS) {
+            tv += g.trial_value;
+            tvs[n_tv++] = g.trial_value;
+        }
         ns = diag_shapes(dt, rec, sh);
         for (k = 0; k < ns; ++k) {
             if (sh[k].ch == DIAG_FZ) {
@@ -462,6 +504,8 @@ static void describe_fit(diag_candidate *cd, const diag_trial *trials, int n_tri
     }
     cd->resid_lag_ms = lag;
     cd->peak_err_pct = peak;
+    cd->trial_value_mean = n_tv > 0 ? tv / n_tv : NAN;
+    recentre_per_trial(cd, tvs, n_tv);
     free(rec);
 }
 

@@ -154,7 +154,7 @@ static void do_round(diag_round *rd, diag_trial *trials, int n_trials, const eff
     memset(rd, 0, sizeof *rd);
     rd->winner = -1;
     round_null(rd, trials, n_trials, model, n_model, o, calls);
-    k_null = fit_params_of(rd->null_uses, rd->n_null_uses);
+    k_null = fit_params_of(rd->null_uses, rd->n_null_uses, n_trials);
     bic_null = fit_bic(rd->null_gap * rd->null_gap, k_null, rd->neff);
     n_order = screen_round(rd, trials, n_trials, o, k_null, bic_null, order, calls);
     if (n_order < 0) {

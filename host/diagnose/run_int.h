@@ -39,7 +39,7 @@ double fit_gap(const fit_ctx *c);
 /* Nelder-Mead from the current values; writes the result back; the objective */
 double fit_refine(fit_ctx *c, const diag_options *o, long max_evals, long *calls);
 double fit_bic(double obj, int k, double neff);
-int fit_params_of(const effect_use *uses, int n);
+int fit_params_of(const effect_use *uses, int n, int n_trials);
 
 /* ---------------------------------------------------- screen.c --- */
 

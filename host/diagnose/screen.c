@@ -122,6 +122,10 @@ static void list_candidates(screen_work *w, diag_round *rd, diag_trial *trials, 
             effect_id(cd->id, sizeof cd->id, d, v);
             if (!effect_usable(d, v, &eb, &cd->why_not)) {
                 snprintf(cd->verdict, sizeof cd->verdict, "not applicable: %s", cd->why_not);
+            } else if (n_trials < 2 && effect_is_per_trial(d, v)) {
+                /* with one trial its own value is the session's: the other variant */
+                cd->why_not = "one trial: a value per trial is the session's value";
+                snprintf(cd->verdict, sizeof cd->verdict, "not applicable: %s", cd->why_not);
             } else {
                 add_grid(w, rd, trials, n_trials, d, v);
             }
@@ -192,7 +196,7 @@ static void keep_grid(screen_work *w, diag_candidate *cd, int i, const screen_po
     cd->gap = cd->screen_gap;
     cd->n_uses = c.n_uses;
     memcpy(cd->uses, c.uses, sizeof(effect_use) * (size_t)c.n_uses);
-    cd->k_params = k_null + cd->def->n_params;
+    cd->k_params = k_null + effect_fit_params(cd->def, cd->variant, c.n_trials);
     cd->gain = rd->null_gap - cd->gap;
     cd->dbic = fit_bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
 }
@@ -278,7 +282,7 @@ static int take_polished(screen_work *w, diag_round *rd, int k_null, double bic_
         cd->n_uses = w->pol_ctx[k].n_uses;
         memcpy(cd->uses, w->pol_ctx[k].uses, sizeof(effect_use) * (size_t)cd->n_uses);
         cd->gap = cd->screen_gap;
-        cd->k_params = k_null + cd->def->n_params;
+        cd->k_params = k_null + effect_fit_params(cd->def, cd->variant, w->pol_ctx[k].n_trials);
         cd->gain = rd->null_gap - cd->gap;
         cd->dbic = fit_bic(cd->gap * cd->gap, cd->k_params, rd->neff) - bic_null;
         if (first) {

@@ -131,7 +131,7 @@ static void own_rows(const diag_selftest_options *o, st_row *rows, int *n, int p
     static const char *const pairs[5][2] = { { "strength:ankle", "shock_delay" }, { "tendon", "horiz_nonlin" },
                                              { "mat_mass", "emd" },               { "bone", "strength:knee" },
                                              { "wobble", "plate_lowpass:zero_phase" } };
-    static const char *const inputs[] = { "td_velocity:vertical", "plate_gain:all",    "clock_offset",
+    static const char *const inputs[] = { "td_velocity:vertical", "plate_gain:all",    "clock_offset:common",
                                           "plate_gain:vertical",  "td_velocity:scale", "plate_gain:cell_front" };
     int i;
     own_single_rows(rows, n, per);

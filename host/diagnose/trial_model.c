@@ -56,10 +56,9 @@ void trial_model_drop_spec(const trial_model *tm, drop_spec *out)
     }
 }
 
-int trial_model_run(const trial_model *tm, sim_record *rec)
+int trial_model_simulate(const trial_model *tm, sim_record *rec)
 {
     double duration_s = tm->duration_s;
-    int order;
     int i;
     /* an effect that moves the record earlier needs the model past the window */
     for (i = 0; i < tm->n_uses; ++i) {
@@ -83,6 +82,13 @@ int trial_model_run(const trial_model *tm, sim_record *rec)
         }
     }
     rec->mp_on_plate_y_m = tm->mp_on_plate_y_m;
+    return rec->finite ? 0 : -1;
+}
+
+void trial_model_post(const trial_model *tm, sim_record *rec)
+{
+    int order;
+    int i;
     /* what the plate reports: post-processing effects, lowest order first */
     for (order = 0; order <= 100; order += 10) {
         for (i = 0; i < tm->n_uses; ++i) {
@@ -92,5 +98,11 @@ int trial_model_run(const trial_model *tm, sim_record *rec)
             }
         }
     }
-    return rec->finite ? 0 : -1;
+}
+
+int trial_model_run(const trial_model *tm, sim_record *rec)
+{
+    int rc = trial_model_simulate(tm, rec);
+    trial_model_post(tm, rec);
+    return rc;
 }

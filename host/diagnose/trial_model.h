@@ -36,5 +36,11 @@ void trial_model_drop_spec(const trial_model *tm, drop_spec *out);
 
 /* Run it: returns 0, or -1 if the run failed (non-finite output). */
 int trial_model_run(const trial_model *tm, sim_record *rec);
+/* The two halves of a run: the model alone (what the body and the mat do;
+ * returns as trial_model_run), then what the plate reports of it (every
+ * use's post hook, in post_order). A per-trial parameter re-runs the
+ * second half only. */
+int trial_model_simulate(const trial_model *tm, sim_record *rec);
+void trial_model_post(const trial_model *tm, sim_record *rec);
 
 #endif

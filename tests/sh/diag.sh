@@ -81,7 +81,7 @@ if [ "$(head -n 1 "$D/selftest.md")" = "hidden_effect,trials,named_correctly,nam
     pass "self-test header is exact"; else fail "self-test header" "got: $(head -n 1 "$D/selftest.md")"; fi
 for row in none mat_mass mat_layer shock_delay horiz_nonlin wobble tendon strength:ankle strength:knee heel_pad \
     joint_damping:all joint_damping:knee bone emd plate_lowpass:zero_phase plate_lowpass:causal 'strength:ankle+shock_delay' drop:mat_mass \
-    td_velocity:vertical plate_gain:all clock_offset plate_gain:vertical; do
+    td_velocity:vertical plate_gain:all clock_offset:common plate_gain:vertical; do
     if grep -q "^$row,[0-9]" "$D/selftest.md"; then pass "self-test has row $row"; else fail "self-test has row $row"; fi
 done
 expect_grep "the thesis's ankle case is found and sized" "$D/selftest.md" '^thesis:ankle_strength_138_vs_255,1,1,0,0,'

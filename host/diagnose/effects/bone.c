@@ -55,5 +55,5 @@ const effect_def effect_bone = {
     1,
     { { "leg_stiffness_kn_per_m", "leg stiffness", 8.0, 2000.0, 25.0, 120.0, 0.0, 100.0, 1 } },
     0, { NULL },
-    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

@@ -31,5 +31,5 @@ const effect_def effect_emd = {
     1,
     { { "delay_ms", "delay of force after EMG", 0.0, 80.0, 15.0, 45.0, 0.0, 20.0, 0 } },
     0, { NULL },
-    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

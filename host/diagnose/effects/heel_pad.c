@@ -59,5 +59,5 @@ const effect_def effect_heel_pad = {
     1,
     { { "stiffness_scale", "eq. 4.3 / Pain & Challis", 0.004, 3.0, 0.006, 0.018, 0.0, 0.1, 1 } },
     0, { NULL },
-    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

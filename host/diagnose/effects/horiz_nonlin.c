@@ -54,5 +54,5 @@ const effect_def effect_horiz_nonlin = {
     1,
     { { "stiffening_at_5cm", "cubic / linear stiffness at 5 cm", 0.0, 6.0, 1.0, 4.0, 0.0, 1.0, 0 } },
     0, { NULL },
-    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

@@ -37,5 +37,5 @@ const effect_def input_angle = {
     1,
     { { "delta_deg", "stated angle error", -12.0, 12.0, 3.0, 8.0, 0.0, 0.0, 0 } },
     4, { "shoulder", "hip", "knee", "ankle" },
-    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

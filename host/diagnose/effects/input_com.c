@@ -40,5 +40,5 @@ const effect_def input_com = {
     1,
     { { "delta_m", "stated CoM offset error", -0.08, 0.08, 0.015, 0.04, 0.0, 0.0, 0 } },
     0, { NULL },
-    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

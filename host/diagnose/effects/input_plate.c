@@ -1,7 +1,9 @@
 /*
  * input_plate.c — misstated inputs of the force plate: its calibration
  * (gain) and its zero (an offset left in the compared window), and the
- * clock offset between the kinematics and the plate.
+ * clock offset between the kinematics and the plate: one for the session
+ * (common) or each trial its own (per_trial: a sync pulse found with
+ * jitter, clocks that drift between trials).
  */
 #include <stdio.h>
 
@@ -113,7 +115,7 @@ const effect_def input_plate_gain = {
     1,
     { { "gain_factor", "plate reading / load", 0.7, 1.4, 1.12, 1.3, 1.0, 1.0, 0 } },
     4, { "all", "vertical", "cell_front", "cell_back" },
-    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 1, 0u
+    NULL, NULL, NULL, gain_post, 30, gain_describe, 0.0, NULL, 0, 1, 0u, NULL
 };
 
 static void offset_post(sim_record *r, int variant, const double *p)
@@ -156,10 +158,16 @@ const effect_def input_plate_offset = {
     { { "offset_n", "plate zero error", -200.0, 200.0, -90.0, -25.0, 0.0, 0.0, 0 },
       { "zero_load_y_m", "plate y of the load it was zeroed under", -0.3, 0.3, -0.2, 0.2, 0.0, 0.0, 0 } },
     0, { NULL },
-    NULL, NULL, NULL, offset_post, 30, offset_describe, 0.0, NULL, 0, 0, 0u
+    NULL, NULL, NULL, offset_post, 30, offset_describe, 0.0, NULL, 0, 0, 0u, NULL
 };
 
 #define CLOCK_MAX_MS 20.0
+
+/* per_trial: each trial's offset within 8 ms of the session's, profiled
+ * on a 1 ms grid. 8 ms: the spread of the independent generator's
+ * drifting clock at its largest offset (12 ms x (0.5 ... 1.5), +-6 ms)
+ * with a margin; a touchdown frame of 100 Hz video is +-5 ms. */
+static const effect_per_trial clock_per_trial = { 1u << 1, 8.0, 1.0 };
 
 static void clock_post(sim_record *r, int variant, const double *p)
 {
@@ -191,7 +199,13 @@ static double clock_emg_lag(const double *p)
 static void clock_describe(char *buf, size_t n, const effect_base *b, int variant, const double *p)
 {
     (void)b;
-    (void)variant;
+    if (variant == 1) {
+        snprintf(buf, n,
+                 "the plate's clock looks off the kinematics' by a different amount in each trial, within %.0f ms of "
+                 "%.1f ms %s (each trial's own offset: the per-trial table)",
+                 clock_per_trial.halfwidth, p[0] >= 0.0 ? p[0] : -p[0], p[0] >= 0.0 ? "behind" : "ahead");
+        return;
+    }
     snprintf(buf, n, "the plate's clock looks %.1f ms %s the kinematics' (the touchdown time is off by that much)",
              p[0] >= 0.0 ? p[0] : -p[0], p[0] >= 0.0 ? "behind" : "ahead of");
 }
@@ -200,12 +214,15 @@ const effect_def input_clock_offset = {
     "clock_offset",
     "clock offset between kinematics and plate (input)",
     "The touchdown instant taken from the kinematics is not the same instant on the plate's clock: the two "
-    "systems' synchronisation is off. Plate force and EMG shift together.",
-    "the whole plate record shifted against the kinematic touchdown, and the EMG shifted by the same amount",
+    "systems' synchronisation is off, by one amount for the session (common) or by each trial's own (per_trial: "
+    "a sync pulse found with jitter, clocks that drift apart between trials). Plate force and EMG shift together.",
+    "the whole plate record shifted against the kinematic touchdown, and the EMG shifted by the same amount; "
+    "per_trial: each trial shifted by its own amount",
     "section 4.2.23 (plate data taken from 6 ms before detection), section 3.5.3 (touchdown by video)",
     EFFECT_LANDING | EFFECT_DROP | EFFECT_INPUT,
     1,
     { { "plate_late_ms", "plate record later than the kinematics say", -CLOCK_MAX_MS, CLOCK_MAX_MS, 4.0, 12.0, 0.0, 0.0, 0 } },
-    0, { NULL },
-    NULL, NULL, NULL, clock_post, 10, clock_describe, CLOCK_MAX_MS * 1e-3, clock_emg_lag, 0, 0, 0u
+    2, { "common", "per_trial" },
+    NULL, NULL, NULL, clock_post, 10, clock_describe, CLOCK_MAX_MS * 1e-3, clock_emg_lag, 0, 1, 0u,
+    &clock_per_trial
 };

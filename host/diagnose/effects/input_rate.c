@@ -37,5 +37,5 @@ const effect_def input_rate = {
     1,
     { { "delta_dps", "stated angular velocity error", -300.0, 300.0, 60.0, 160.0, 0.0, 0.0, 0 } },
     4, { "shoulder", "hip", "knee", "ankle" },
-    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

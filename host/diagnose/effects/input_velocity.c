@@ -101,5 +101,5 @@ const effect_def input_velocity = {
     1,
     { { "delta_mps", "stated velocity error", -1.2, 1.2, 0.2, 0.5, 0.0, 0.0, 0 } },
     3, { "vertical", "horizontal", "scale" },
-    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 1u << 2
+    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 1u << 2, NULL
 };

@@ -46,5 +46,5 @@ const effect_def effect_joint_damping = {
     1,
     { { "damping_nms_per_rad", "damping per joint", 0.0, 60.0, 6.0, 25.0, 0.0, 5.0, 0 } },
     4, { "all", "ankle", "knee", "hip" },
-    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

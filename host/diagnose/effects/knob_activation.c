@@ -36,5 +36,5 @@ const effect_def knob_activation = {
     1,
     { { "scale", "activation / base", 0.85, 1.15, 1.0, 1.0, 1.0, 1.0, 0 } },
     0, { NULL },
-    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

@@ -43,5 +43,5 @@ const effect_def knob_mat_stiffness = {
     1,
     { { "scale", "mat stiffness / base", 0.9, 1.1, 1.0, 1.0, 1.0, 1.0, 0 } },
     0, { NULL },
-    NULL, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

@@ -63,5 +63,5 @@ const effect_def effect_mat_layer = {
     { { "surface_mass_kg", "surface layer mass", 0.3, 3.0, 0.5, 2.0, 0.0, 1.0, 1 },
       { "surface_stiffness_n_per_m", "surface layer stiffness", 5e4, 6e5, 1e5, 4e5, 0.0, 2e5, 1 } },
     0, { NULL },
-    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

@@ -111,5 +111,5 @@ const effect_def effect_mat_mass = {
     1,
     { { "added_mass_kg", "mat mass added under the contact", 0.0, 8.0, 2.0, 4.0, 0.0, 1.0, 0 } },
     0, { NULL },
-    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, apply_drop, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

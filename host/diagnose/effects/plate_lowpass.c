@@ -37,5 +37,5 @@ const effect_def effect_plate_lowpass = {
     1,
     { { "cutoff_hz", "cut-off frequency", 8.0, 400.0, 10.0, 25.0, 1e9, 50.0, 1 } },
     2, { "zero_phase", "causal" },
-    NULL, NULL, NULL, post, 20, describe, 0.0, NULL, 1, 1, 0u
+    NULL, NULL, NULL, post, 20, describe, 0.0, NULL, 1, 1, 0u, NULL
 };

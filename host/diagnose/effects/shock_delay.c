@@ -31,5 +31,5 @@ const effect_def effect_shock_delay = {
     1,
     { { "delay_ms", "delay", 0.0, 15.0, 3.5, 9.0, 0.0, 4.0, 0 } },
     0, { NULL },
-    NULL, NULL, NULL, post, 10, describe, 0.0, NULL, 0, 0, 0u
+    NULL, NULL, NULL, post, 10, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

@@ -31,5 +31,5 @@ const effect_def effect_strength = {
     1,
     { { "t0_factor", "T0 / the model's", 0.3, 3.0, 0.45, 0.7, 1.0, 1.0, 1 } },
     3, { "ankle", "knee", "hip" },
-    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    NULL, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

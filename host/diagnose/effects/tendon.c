@@ -43,5 +43,5 @@ const effect_def effect_tendon = {
     1,
     { { "stiffness_scale", "SEC stiffness / the model's", 0.1, 1.5, 0.2, 0.4, 1.0, 0.7, 1 } },
     0, { NULL },
-    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };

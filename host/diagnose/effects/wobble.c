@@ -42,5 +42,5 @@ const effect_def effect_wobble = {
     1,
     { { "stiffness_scale", "coupling stiffness / Table 4.17", 0.1, 10.0, 0.2, 0.6, 0.0, 1.0, 1 } },
     0, { NULL },
-    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u
+    not_applicable, apply_gm, NULL, NULL, 0, describe, 0.0, NULL, 0, 0, 0u, NULL
 };
