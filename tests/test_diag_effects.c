@@ -55,6 +55,13 @@ static void test_table(void)
         CHECK_MSG(d->n_params >= 1 && d->n_params <= 2, "%s: %d parameters", d->name, d->n_params);
         CHECK_MSG(d->apply_gm || d->apply_drop || d->post, "%s changes nothing", d->name);
         CHECK_MSG(!(d->kinds & EFFECT_KNOB), "%s is a knob in the effect table", d->name);
+        /* a per-trial value is profiled by re-running the post hook alone
+         * (compare.c): the model's run must not depend on it */
+        CHECK_MSG(d->per_trial == NULL || (d->apply_gm == NULL && d->apply_drop == NULL && d->post != NULL &&
+                                           d->per_trial->variants != 0u && d->per_trial->step > 0.0 &&
+                                           d->per_trial->halfwidth >= d->per_trial->step &&
+                                           d->per_trial->halfwidth <= 50.0 * d->per_trial->step),
+                  "%s: a per-trial parameter needs a post-only effect and a window of 1-50 steps", d->name);
         for (k = 0; k < d->n_params; ++k) {
             const effect_param *p = &d->param[k];
             CHECK_MSG(p->lo < p->hi, "%s.%s: lo >= hi", d->name, p->name);

@@ -133,6 +133,50 @@ static void test_round_trip(void)
     }
 }
 
+static void test_per_trial_value(void)
+{
+    char path[600];
+    char err[600];
+    model_spec s;
+    diag_gap g;
+    diag_gap g_common;
+    effect_use u;
+    const effect_def *d = NULL;
+    int v = -1;
+    TEST_CASE("a per-trial value: clock_offset:per_trial profiles a trial's own 3 ms out of a session value of 0");
+    CHECK(write_trial("late3", "back-somersault", "clock_offset:common=3", 12, 1, path, sizeof path) == 0);
+    CHECK(trial_read(path, &td[1], err, sizeof err) == 0);
+    model_spec_default_landing(&s, "back-somersault", 3);
+    s.wobble = 0;
+    CHECK(diag_setup_trial(&dtr[1], &td[1], &s, 0.0, err, sizeof err) == 0);
+    CHECK(effect_parse_id("clock_offset:per_trial", &d, &v) && effect_is_per_trial(d, v) && !effect_is_per_trial(d, 0));
+    memset(&u, 0, sizeof u);
+    u.def = d;
+    u.variant = v;
+    u.p[0] = 0.0;
+    diag_eval_uses(&dtr[1], &u, 1, &g, &rec);
+    printf("  profiled %.4f ms, gap %.4f %%\n", g.trial_value, g.combined);
+    CHECK_NEAR(g.trial_value, 3.0, 0.05);
+    /* the common form at the same value: what the profile found, no more */
+    u.variant = 0;
+    u.p[0] = g.trial_value;
+    diag_eval_uses(&dtr[1], &u, 1, &g_common, &rec);
+    CHECK(isnan(g_common.trial_value));
+    CHECK_NEAR(g_common.combined, g.combined, 1e-12);
+    /* and at the session value 0: the base, 3 ms off */
+    u.p[0] = 0.0;
+    diag_eval_uses(&dtr[1], &u, 1, &g_common, &rec);
+    CHECK_MSG(g_common.combined > 5.0 * g.combined, "unprofiled %.4f %% vs profiled %.4f %%", g_common.combined,
+              g.combined);
+    TEST_CASE("a per-trial value stays in its window: from a session value of -6 ms it reaches 2 ms, no further");
+    u.variant = v;
+    u.p[0] = -6.0;
+    diag_eval_uses(&dtr[1], &u, 1, &g, &rec);
+    CHECK_NEAR(g.trial_value, -6.0 + d->per_trial->halfwidth, 0.011);
+    TEST_CASE("a per-trial value costs one parameter per trial in a fit; the common form one");
+    CHECK(effect_fit_params(d, v, 3) == 3 && effect_fit_params(d, v, 1) == 1 && effect_fit_params(d, 0, 3) == 1);
+}
+
 static void test_shapes(void)
 {
     diag_shape sh[DIAG_N_CH * DIAG_N_PHASES];
@@ -223,6 +267,7 @@ int main(void)
         return 1;
     }
     test_round_trip();
+    test_per_trial_value();
     test_shapes();
     test_small_diagnosis();
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);

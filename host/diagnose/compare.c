@@ -155,7 +155,8 @@ static double profile_gap(const diag_trial *dt, trial_model *tm, int k, double v
 
 /* Run tm (use k holding its first parameter per trial) into rec: the
  * model once, its plate report once per trial value tried. The value is
- * this trial's best within +-halfwidth of the session's (the use's p[0]):
+ * this trial's best within +-halfwidth of the session's (the use's p[0],
+ * the halfwidth rounded to whole steps):
  * a coarse grid at the effect's step, then golden-section search over
  * the best grid point's two neighbouring steps, down to 1/100 of a step.
  * rec and *g end at that value (g->trial_value). Returns as
@@ -184,8 +185,9 @@ static int run_profiled(const diag_trial *dt, trial_model *tm, int k, sim_record
             best_v = v;
         }
     }
-    a = best_v - pt->step;
-    b = best_v + pt->step;
+    /* the neighbouring steps, inside the window */
+    a = fmax(best_v - pt->step, centre - pt->step * (double)half);
+    b = fmin(best_v + pt->step, centre + pt->step * (double)half);
     x1 = b - golden * (b - a);
     x2 = a + golden * (b - a);
     f1 = profile_gap(dt, tm, k, x1, raw, rec, g);

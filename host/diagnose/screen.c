@@ -13,8 +13,12 @@
 
 #define SCREEN_MAX_POINTS 64 /* per candidate: 7 for one parameter, 4 x 4 for two */
 /* the candidates polished: the best of the grid (the rest keep their best
- * grid point; refinement only ever takes the best few) */
-#define POLISH_TOP 12
+ * grid point; refinement only ever takes the best few). 13 since the ninth
+ * session's clock_offset:per_trial, one candidate more: the 12 the others
+ * had (without it, drop:plate_gain@one_load_cell case 0's cell_front,
+ * whose 7-point grid misses its narrow valley, fell from the polished
+ * and plate_offset was named) */
+#define POLISH_TOP 13
 
 typedef struct screen_point {
     int cand;
