@@ -90,6 +90,55 @@ static void test_filters(void)
     CHECK_NEAR(y[50], 46.0, 1e-12);
 }
 
+static sim_record clock_rec;
+
+static void test_clock_forms(void)
+{
+    const alt_form *rate = alt_find("clock_offset@rate");
+    const alt_form *lat = alt_find("clock_offset@receive_latency");
+    double p[ALT_MAX_PARAMS] = { 5.0, 2.0 };
+    double dev_sum = 0.0, dev_max = 0.0;
+    int k;
+    TEST_CASE("clock_offset@rate: the plate's record stretched about touchdown, t reported at t / 1.02");
+    CHECK(rate != NULL && rate->through_mat != NULL && rate->misstate != NULL);
+    memset(&clock_rec, 0, sizeof clock_rec);
+    clock_rec.n = 200;
+    clock_rec.dt_s = 1e-3;
+    for (k = 0; k < clock_rec.n; ++k) {
+        clock_rec.fz_n[k] = clock_rec.fy_n[k] = clock_rec.mfz_nm[k] = (double)k; /* the load = t in ms */
+    }
+    if (rate != NULL && rate->through_mat != NULL) {
+        rate->through_mat(&clock_rec, p);
+    }
+    CHECK_NEAR(clock_rec.fz_n[0], 0.0, 1e-12);
+    CHECK_NEAR(clock_rec.fz_n[100], 102.0, 1e-9);
+    CHECK_NEAR(clock_rec.mfz_nm[150], 153.0, 1e-9);
+    CHECK_NEAR(clock_rec.fz_n[199], 199.0, 1e-9); /* past the record's end: its last value */
+    TEST_CASE("clock_offset@receive_latency: every sample late by 0 to 2 x the mean; the mean moves the touchdown");
+    CHECK(lat != NULL && lat->through_mat != NULL && lat->misstate != NULL);
+    for (k = 0; k < clock_rec.n; ++k) {
+        clock_rec.fz_n[k] = clock_rec.fy_n[k] = clock_rec.mfz_nm[k] = (double)k;
+    }
+    p[0] = 3.0;
+    if (lat != NULL && lat->through_mat != NULL) {
+        lat->through_mat(&clock_rec, p);
+    }
+    /* on the ramp the value is the time it was taken at: k - (late - mean) ms */
+    for (k = 10; k < 190; ++k) {
+        double dev = clock_rec.fz_n[k] - (double)k;
+        dev_sum += dev;
+        dev_max = fmax(dev_max, fabs(dev));
+    }
+    CHECK_MSG(dev_max <= 3.0 + 1e-9 && dev_max > 2.5, "largest deviation %.3f ms", dev_max);
+    CHECK_MSG(fabs(dev_sum / 180.0) < 0.5, "mean deviation %.3f ms", dev_sum / 180.0);
+    if (lat != NULL && lat->misstate != NULL) {
+        double td_offset_s = 0.0;
+        alt_where w = { 0, 1 };
+        lat->misstate(NULL, &td_offset_s, p, &w);
+        CHECK_NEAR(td_offset_s, -0.003, 1e-15);
+    }
+}
+
 static void test_draws(void)
 {
     int i;
@@ -97,7 +146,7 @@ static void test_draws(void)
     TEST_CASE("draws: inside each form's range, case i of n in the i-th stratum, either sign where asked");
     for (i = 0; i < alt_form_count; ++i) {
         const alt_form *f = alt_forms[i];
-        int neg = 0;
+        int neg[ALT_MAX_PARAMS] = { 0 };
         int idx;
         for (idx = 0; idx < 10; ++idx) {
             double p[ALT_MAX_PARAMS];
@@ -106,7 +155,7 @@ static void test_draws(void)
                 double v = f->param[k].either_sign ? fabs(p[k]) : p[k];
                 CHECK_MSG(v >= f->param[k].lo && v <= f->param[k].hi, "%s@%s %s = %g outside", f->hides, f->name,
                           f->param[k].name, p[k]);
-                neg += p[k] < 0.0;
+                neg[k] += p[k] < 0.0;
             }
             if (!f->param[0].log_scale) {
                 double lo = f->param[0].lo + (f->param[0].hi - f->param[0].lo) * idx / 10.0;
@@ -116,7 +165,10 @@ static void test_draws(void)
                           idx);
             }
         }
-        CHECK_MSG(f->param[0].either_sign ? neg > 0 && neg < 10 : neg == 0, "%s@%s: signs", f->hides, f->name);
+        for (k = 0; k < f->n_params; ++k) {
+            CHECK_MSG(f->param[k].either_sign ? neg[k] > 0 && neg[k] < 10 : neg[k] == 0, "%s@%s %s: signs", f->hides,
+                      f->name, f->param[k].name);
+        }
     }
 }
 
@@ -296,6 +348,7 @@ static void test_verdicts(void)
 int main(void)
 {
     test_filters();
+    test_clock_forms();
     test_draws();
     test_forms();
     test_coverage();

@@ -107,6 +107,7 @@ if [ "$(head -n 1 "$D/ind.md")" = "hidden_effect,trials,named_correctly,named_ot
 # one case a row, but two for the landings' effect-free row (selftest_rows.c: 2 x the cases a row)
 for row in plate_lowpass@butter4_causal,1 shock_delay@dispersive,1 mat_mass@foam_split,1 strength:ankle@angle_curve,1 \
     td_velocity@camera_scale,1 td_velocity@frame_rate,1 plate_gain@two_cells,1 plate_gain@one_load_cell,1 none,2 none:kinematic_error,1 \
+    clock_offset@jitter,1 clock_offset@rate,1 clock_offset@receive_latency,1 drop:clock_offset@rate,1 \
     drop:mat_layer@kelvin_voigt,1 drop:none,1; do
     if grep -q "^$row," "$D/ind.md"; then pass "  ... row ${row%,*} (${row##*,} case(s))"; else fail "  ... row $row"; fi
 done

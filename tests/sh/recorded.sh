@@ -36,7 +36,7 @@ expect_grep "diagnose back-somersault: nothing missing" "$T_TMP/out" "^Nothing i
 # other clock) cannot time it to better than ~2 ms: undecided, both sized
 expect_status "diagnose back-somersault-delay7ms" 0 "$LANDING" diagnose --trial "$R/back-somersault-delay7ms.log" --threads 2
 expect_grep "diagnose delay7ms: shock delay or clock offset, undecided" "$T_TMP/out" \
-    "^\*\*Undecided: (shock_delay or clock_offset|clock_offset or shock_delay): these trials cannot tell them apart"
+    "^\*\*Undecided: (shock_delay or clock_offset:common|clock_offset:common or shock_delay): these trials cannot tell them apart"
 d_ms=$(sed -n 's/^| shock_delay | delay_ms = \([0-9.]*\) | .*/\1/p' "$T_TMP/out" | head -n 1)
 if [ -n "$d_ms" ] && awk -v d="$d_ms" 'BEGIN { exit !(d >= 6.3 && d <= 7.7) }'; then pass "diagnose delay7ms: the delay sized $d_ms ms (7 +- 10 %)"
 else fail "diagnose delay7ms: size" "got '$d_ms' ms"; fi
