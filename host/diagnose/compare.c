@@ -215,6 +215,37 @@ static int run_profiled(const diag_trial *dt, trial_model *tm, int k, sim_record
     return rc;
 }
 
+/* A per-trial value is profiled around the use's first parameter, which
+ * a fit leaves anywhere the trials' own values stay within reach of
+ * (shifting it and every trial's deviation the other way fits the same):
+ * put it on the trials' mean, so that what is reported as the session's
+ * value is theirs. Only when every trial's value stays inside the new
+ * window, so that each trial profiles to the same value and the fitted
+ * gaps hold. */
+void diag_recentre_per_trial(effect_use *uses, int n_uses, const double *values, int n)
+{
+    effect_use *u = NULL;
+    double mean = 0.0;
+    int i;
+    for (i = 0; i < n_uses && u == NULL; ++i) {
+        if (effect_is_per_trial(uses[i].def, uses[i].variant)) {
+            u = &uses[i];
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        mean += values[i] / n;
+    }
+    if (u == NULL || n == 0 || !isfinite(mean)) {
+        return;
+    }
+    for (i = 0; i < n; ++i) {
+        if (fabs(values[i] - mean) > 0.99 * u->def->per_trial->halfwidth) {
+            return;
+        }
+    }
+    u->p[0] = mean;
+}
+
 /* tm run into rec and compared with the trial (a per-trial use profiled) */
 static int run_and_compare(const diag_trial *dt, trial_model *tm, sim_record *rec, diag_gap *g,
                            double (*resid)[TRIAL_MAX_SAMPLES])

@@ -219,6 +219,9 @@ void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double
 double diag_sim_at(const diag_trial *dt, const sim_record *r, int ch, int k);
 /* Run the base with uses, compare. Returns 0, or -1 if the run failed. */
 int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, diag_gap *g, sim_record *rec);
+/* The per-trial use of uses (effect_per_trial) put on the mean of the n
+ * trials' values it profiled to, when every one stays in its window. */
+void diag_recentre_per_trial(effect_use *uses, int n_uses, const double *values, int n);
 /* The noise floor of each trial (fills floor_ch, floor, noise_pct). */
 void diag_floors(diag_trial *trials, int n, int threads);
 /* Each channel's weight in the combined gap (diag_trial.weight_ch): the

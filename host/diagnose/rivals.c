@@ -433,34 +433,6 @@ static int within_uncertainty(diag_candidate *cd, const diag_trial *trials)
     return 0;
 }
 
-/* A per-trial value is profiled around the use's first parameter, which
- * the fit leaves anywhere the trials' own values stay within reach of
- * (shifting it and every trial's deviation the other way fits the same):
- * centre it on the trials' mean, so that what is reported as the
- * session's value is theirs. Only when every trial's value stays inside
- * the new window, so that each trial profiles to the same value and the
- * fitted gap holds. */
-static void recentre_per_trial(diag_candidate *cd, const double *tvs, int n_tv)
-{
-    effect_use *u = NULL;
-    int i;
-    for (i = 0; i < cd->n_uses; ++i) {
-        if (effect_is_per_trial(cd->uses[i].def, cd->uses[i].variant)) {
-            u = &cd->uses[i];
-            break;
-        }
-    }
-    if (u == NULL || n_tv == 0 || !isfinite(cd->trial_value_mean)) {
-        return;
-    }
-    for (i = 0; i < n_tv; ++i) {
-        if (fabs(tvs[i] - cd->trial_value_mean) > 0.99 * u->def->per_trial->halfwidth) {
-            return;
-        }
-    }
-    u->p[0] = cd->trial_value_mean;
-}
-
 /* where a fitted candidate still disagrees: the vertical force per phase,
  * the time shift its residual shows, its peak against the measured */
 static void describe_fit(diag_candidate *cd, const diag_trial *trials, int n_trials)
@@ -505,7 +477,7 @@ static void describe_fit(diag_candidate *cd, const diag_trial *trials, int n_tri
     cd->resid_lag_ms = lag;
     cd->peak_err_pct = peak;
     cd->trial_value_mean = n_tv > 0 ? tv / n_tv : NAN;
-    recentre_per_trial(cd, tvs, n_tv);
+    diag_recentre_per_trial(cd->uses, cd->n_uses, tvs, n_tv);
     free(rec);
 }
 

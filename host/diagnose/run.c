@@ -344,6 +344,30 @@ static void run_rounds(const diag_options *o, diag_trial *trials, int n_trials, 
     }
 }
 
+/* the final model's per-trial value, if it holds one, put on the trials'
+ * mean (later rounds refit it where only the trials' values count), and
+ * the trials re-evaluated with it */
+static void final_recentre(diag_trial *trials, int n_trials, diag_result *res, effect_use *model, int n_model,
+                           sim_record *rec)
+{
+    double values[DIAG_MAX_TRIALS];
+    int n = 0;
+    int i;
+    for (i = 0; i < n_trials && i < DIAG_MAX_TRIALS; ++i) {
+        if (isfinite(res->after[i].trial_value)) {
+            values[n++] = res->after[i].trial_value;
+        }
+    }
+    if (n != n_trials) {
+        return; /* none held per trial, or a run failed: left as fitted */
+    }
+    diag_recentre_per_trial(model, n_model, values, n);
+    memcpy(res->final_uses, model, sizeof(effect_use) * (size_t)n_model);
+    for (i = 0; i < n_trials; ++i) {
+        diag_eval_uses(&trials[i], model, n_model, &res->after[i], rec);
+    }
+}
+
 int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res)
 {
     effect_use model[TM_MAX_USES];
@@ -375,6 +399,7 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     for (i = 0; i < n_trials; ++i) {
         diag_eval_uses(&trials[i], model, n_model, &res->after[i], rec);
     }
+    final_recentre(trials, n_trials, res, model, n_model, rec);
     res->gap_after = diag_set_gap(res->after, n_trials);
     free(rec);
     /* the runs through diag_eval_uses (fits, checks); the floors' and the
