@@ -751,27 +751,46 @@ static void undecided(diag_round *rd, diag_candidate **c, int a, const int *rv, 
 
 /* Rivals that are other forms of a's own effect (variants that exclude
  * each other: a filter zero phase or causal, a gain on every channel or on
- * one, the touchdown velocity as a scale or one component;
- * effect_variants_exclude) leave the effect decided, only its form open:
- * they are taken out of rv and named in forms ("" when none). */
+ * one, the touchdown velocity as a scale or one component, a clock offset
+ * for the session or per trial; effect_variants_exclude) leave the effect
+ * decided, only its form open: they are taken out of rv and named in
+ * forms ("" when none). The form named is the one with the lowest BIC
+ * (returned: a or one of the forms): a form with more parameters that
+ * fits within the margin of a simpler one does not pay for them (a
+ * per-trial clock offset always fits a little better than one for the
+ * session: it fits each trial's noise too). Forms with as many parameters
+ * as a keep a, the best fit. */
 static int drop_own_forms(diag_candidate **c, int a, int *rv, int n_rv, char *forms, size_t n)
 {
+    int own[3];
+    int n_own = 0;
+    int named = a;
     int kept = 0;
     int i;
     forms[0] = '\0';
     for (i = 0; i < n_rv; ++i) {
         const diag_candidate *b = c[rv[i]];
         if (!b->is_pair && !c[a]->is_pair && b->def == c[a]->def &&
-            effect_variants_exclude(b->def, b->variant, c[a]->variant)) {
-            size_t used = strlen(forms);
-            snprintf(forms + used, n - used, " or %s", b->id);
-            snprintf(c[rv[i]]->verdict, sizeof c[rv[i]]->verdict,
-                     "another form of the same effect, within the margin of %s", c[a]->id);
+            effect_variants_exclude(b->def, b->variant, c[a]->variant) && n_own < 3) {
+            own[n_own++] = rv[i];
+            if (b->k_params < c[named]->k_params && b->dbic < c[named]->dbic) {
+                named = rv[i];
+            }
         } else {
             rv[kept++] = rv[i];
         }
     }
-    return kept;
+    if (kept > 0) {
+        named = a; /* undecided against another effect: a stays the reference */
+    }
+    for (i = 0; i < n_own; ++i) {
+        int f = own[i] == named ? a : own[i];
+        size_t used = strlen(forms);
+        snprintf(forms + used, n - used, " or %s", c[f]->id);
+        snprintf(c[f]->verdict, sizeof c[f]->verdict, "another form of the same effect, within the margin of %s",
+                 c[named]->id);
+    }
+    return kept > 0 ? -1 - kept : named;
 }
 
 int decide_round(diag_round *rd, diag_trial *trials, int n_trials, const diag_options *o, double floor_set,
@@ -784,23 +803,23 @@ int decide_round(diag_round *rd, diag_trial *trials, int n_trials, const diag_op
         int rv[3];
         char forms[200];
         int n_rv = rivals_of(c, n, a, o->rival_margin, trials, n_trials, rv, 3);
-        n_rv = drop_own_forms(c, a, rv, n_rv, forms, sizeof forms);
-        if (n_rv > 0) {
-            undecided(rd, c, a, rv, n_rv, trials, n_trials, floor_set);
+        int named = drop_own_forms(c, a, rv, n_rv, forms, sizeof forms);
+        if (named < 0) {
+            undecided(rd, c, a, rv, -1 - named, trials, n_trials, floor_set);
             return 0;
         }
-        if (passes_heldout(c[a], rd, trials, n_trials, o, calls)) {
-            accept_candidate(c[a], rd);
+        if (passes_heldout(c[named], rd, trials, n_trials, o, calls)) {
+            accept_candidate(c[named], rd);
             if (forms[0] != '\0') {
                 size_t used = strlen(rd->reason);
                 snprintf(rd->reason + used, sizeof rd->reason - used,
-                         "; its form (%s%s) these trials cannot tell apart", c[a]->id, forms);
+                         "; its form (%s%s) these trials cannot tell apart", c[named]->id, forms);
             }
             return 1;
         }
         if (rd->reason[0] == '\0') {
             snprintf(rd->reason, sizeof rd->reason, "%s fits the trials it is fitted to but not held-out ones",
-                     c[a]->id);
+                     c[named]->id);
         }
     }
     return 0;
