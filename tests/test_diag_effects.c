@@ -14,6 +14,7 @@
 #include "core/gm_extra_forces.h"
 #include "core/mat.h"
 #include "core/muscle.h"
+#include "host/diagnose/diag.h"
 #include "host/diagnose/effect.h"
 #include "host/model/gm_load.h"
 #include "host/diagnose/model_spec.h"
@@ -71,6 +72,17 @@ static void test_table(void)
             CHECK_MSG(!p->log_scale || p->lo > 0.0, "%s.%s: log scale with lo <= 0", d->name, p->name);
             CHECK_MSG(strchr(p->name, '_') != NULL, "%s.%s: no unit in the name", d->name, p->name);
         }
+    }
+    TEST_CASE("a round has room for every single and every pair of the pair_top best (diag.h DIAG_MAX_CAND)");
+    {
+        diag_options o;
+        int singles = 0;
+        diag_options_defaults(&o);
+        for (i = 0; i < effect_count; ++i) {
+            singles += effect_table[i]->n_variants > 0 ? effect_table[i]->n_variants : 1;
+        }
+        CHECK_MSG(singles + o.pair_top * (o.pair_top - 1) / 2 <= DIAG_MAX_CAND, "%d singles + %d pairs > %d", singles,
+                  o.pair_top * (o.pair_top - 1) / 2, DIAG_MAX_CAND);
     }
     TEST_CASE("effect ids: parse(id(effect, variant)) round-trips; unknown ids refused");
     for (i = 0; i < effect_count; ++i) {

@@ -53,10 +53,11 @@
 #define DIAG_MAX_TRIALS 8
 #define DIAG_N_CH 3
 /* a round's candidates: the library's 37 (effect, variant) singles, then
- * pairs of the best singles while room is left (accept.c make_pairs). 41
- * keeps the 4 pairs' room the 36 singles left before clock_offset:per_trial;
- * pair_top (6) would ask for 15: docs/STATUS.md, noticed */
-#define DIAG_MAX_CAND 41
+ * the pairs of the pair_top (6) best singles, 15 (accept.c make_pairs).
+ * Until the ninth session there was room for 4 of them only, and the rest
+ * were left out without a word; tests/test_diag_effects.c now checks the
+ * room */
+#define DIAG_MAX_CAND 52
 #define DIAG_MAX_ROUNDS 4
 #define DIAG_MAX_KNOBS 4
 
