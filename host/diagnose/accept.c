@@ -248,15 +248,23 @@ void pair_search(diag_round *rd, diag_trial *trials, int n_trials, const diag_op
         order[i] = cd;
     }
     qsort(order, (size_t)n_pairs, sizeof order[0], cmp_by_bic);
-    for (i = 0; i < n_pairs && i < 2 && !rd->accepted; ++i) {
+    /* the two best by their quick fits, each refined with every parameter
+     * free (knobs too), then judged best BIC first: a quick fit that
+     * converged further (a per-trial value, profiled, converges at once)
+     * must not decide which of two pairs is named */
+    n_pairs = n_pairs < 2 ? n_pairs : 2;
+    for (i = 0; i < n_pairs; ++i) {
         diag_candidate *cd = order[i];
-        double best_single = fmax(rd->cand[cd->member[0]].gain, rd->cand[cd->member[1]].gain);
-        /* every parameter free for the pair's final fit (knobs too) */
         refine_all_free(cd, rd, trials, n_trials, o, bic_null, calls);
         if (rd->winner < 0 || cd->dbic < rd->cand[rd->winner].dbic) {
             rd->winner = (int)(cd - rd->cand);
         }
         diag_progress(o, "  pair %-24s gap %.2f %% (null %.2f %%)\n", cd->id, cd->gap, rd->null_gap);
+    }
+    qsort(order, (size_t)n_pairs, sizeof order[0], cmp_by_bic);
+    for (i = 0; i < n_pairs && !rd->accepted; ++i) {
+        diag_candidate *cd = order[i];
+        double best_single = fmax(rd->cand[cd->member[0]].gain, rd->cand[cd->member[1]].gain);
         if (passes_size(cd, rd, o, floor_set, best_single) && passes_heldout(cd, rd, trials, n_trials, o, calls)) {
             accept_candidate(cd, rd);
         } else if (rd->reason[0] == '\0') {
