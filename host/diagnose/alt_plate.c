@@ -80,13 +80,18 @@ const alt_form alt_lowpass_average = {
 
 /* ------------------------------------------- per-trial draws --- */
 
-static double trial_unit(const alt_where *w, int salt)
+/* SplitMix64's finaliser of z: a uniform value in (0, 1) */
+static double mix_unit(unsigned long long z)
 {
-    unsigned long long z = w->seed * 0x9E3779B97F4A7C15ull + (unsigned long long)(w->trial * 131 + salt) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     z ^= z >> 31;
     return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
+}
+
+static double trial_unit(const alt_where *w, int salt)
+{
+    return mix_unit(w->seed * 0x9E3779B97F4A7C15ull + (unsigned long long)(w->trial * 131 + salt) * 0xBF58476D1CE4E5B9ull);
 }
 
 /* --------------------------------------------- touchdown velocity --- */
@@ -354,18 +359,29 @@ const alt_form alt_clock_drift = {
  * clock_offset:per_trial candidate (a pure shift per trial): kept as its
  * regression here. The two below are timing errors that are not a shift. */
 
-/* one plate channel on the time base t_plate = s t (the load at true time t
- * reported at t / s), read from a copy */
-static void rescale_time(double *y, long n, double dt_s, double s)
+/* the plate's three channels re-timed: sample k reports the load at true
+ * time source_t(k) (linear interpolation, read from a copy) */
+static void retime_plate(sim_record *r, double (*source_t)(long k, double dt_s, double a), double a)
 {
     double src[SIMREC_MAX];
+    double *ch[3] = { r->fz_n, r->fy_n, r->mfz_nm };
+    long n = r->n < SIMREC_MAX ? r->n : SIMREC_MAX;
+    int c;
     long k;
-    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
-        src[k] = y[k];
+    for (c = 0; c < 3; ++c) {
+        for (k = 0; k < n; ++k) {
+            src[k] = ch[c][k];
+        }
+        for (k = 0; k < n; ++k) {
+            ch[c][k] = series_at(src, (int)n, r->dt_s, source_t(k, r->dt_s, a));
+        }
     }
-    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
-        y[k] = series_at(src, (int)n, dt_s, (double)k * dt_s * s);
-    }
+}
+
+/* the time base t_plate = s t: the load at true time t reported at t / s */
+static double stretched_t(long k, double dt_s, double s)
+{
+    return (double)k * dt_s * s;
 }
 
 static void rate_through(sim_record *r, const double *p)
@@ -374,10 +390,7 @@ static void rate_through(sim_record *r, const double *p)
      * touchdown is stamped t / (1 + rate) (the EMG, on its own converter,
      * is not stretched; the offset moves both); a fast clock reads past
      * the record's end, where the last value holds */
-    double s = 1.0 + 1e-2 * p[1];
-    rescale_time(r->fz_n, r->n, r->dt_s, s);
-    rescale_time(r->fy_n, r->n, r->dt_s, s);
-    rescale_time(r->mfz_nm, r->n, r->dt_s, s);
+    retime_plate(r, stretched_t, 1.0 + 1e-2 * p[1]);
 }
 
 static void rate_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
@@ -400,33 +413,15 @@ const alt_form alt_clock_rate = {
  * the same pattern in every trial). The EMG shares the bus: the mean moves
  * it with the plate (the stated touchdown early by the mean, below), the
  * sample-to-sample part is put on the plate's channels (here) */
-static double latency_unit(long k)
+static double latency_t(long k, double dt_s, double mean_s)
 {
-    unsigned long long z = (unsigned long long)k * 0x9E3779B97F4A7C15ull + 0xD6E8FEB86659FD93ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
-}
-
-static void latency_channel(double *y, long n, double dt_s, double mean_s)
-{
-    double src[SIMREC_MAX];
-    long k;
-    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
-        src[k] = y[k];
-    }
-    for (k = 0; k < n && k < SIMREC_MAX; ++k) {
-        y[k] = series_at(src, (int)n, dt_s, (double)k * dt_s - mean_s * (2.0 * latency_unit(k) - 1.0));
-    }
+    double unit = mix_unit((unsigned long long)k * 0x9E3779B97F4A7C15ull + 0xD6E8FEB86659FD93ull);
+    return (double)k * dt_s - mean_s * (2.0 * unit - 1.0);
 }
 
 static void latency_through(sim_record *r, const double *p)
 {
-    double mean_s = 1e-3 * p[0];
-    latency_channel(r->fz_n, r->n, r->dt_s, mean_s);
-    latency_channel(r->fy_n, r->n, r->dt_s, mean_s);
-    latency_channel(r->mfz_nm, r->n, r->dt_s, mean_s);
+    retime_plate(r, latency_t, 1e-3 * p[0]);
 }
 
 static void latency_misstate(trial_model *m, double *td_offset_s, const double *p, const alt_where *w)
