@@ -58,6 +58,11 @@ if [ "$(id -u)" -ne 0 ] || ! have apt-get; then
     exit 1
 fi
 export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq >/dev/null 2>&1 || apt-get update
+# another install running (a `make test` and a `make check` started side by
+# side on a fresh machine both come here): wait up to 10 min for its lock
+# instead of failing at once (it did, ninth session)
+lock="-o DPkg::Lock::Timeout=600"
 # shellcheck disable=SC2086
-apt-get install -y -qq --no-install-recommends $need >/dev/null 2>&1 || apt-get install -y --no-install-recommends $need
+apt-get $lock update -qq >/dev/null 2>&1 || apt-get $lock update
+# shellcheck disable=SC2086
+apt-get $lock install -y -qq --no-install-recommends $need >/dev/null 2>&1 || apt-get $lock install -y --no-install-recommends $need
