@@ -254,13 +254,15 @@ static int run_and_compare(const diag_trial *dt, trial_model *tm, sim_record *re
     int rc;
     if (k < 0) {
         rc = trial_model_run(tm, rec);
-    } else {
-        rc = run_profiled(dt, tm, k, rec, g);
+        diag_compare(dt, rec, g, resid);
+        return rc;
     }
-    if (k < 0 || resid != NULL) {
+    rc = run_profiled(dt, tm, k, rec, g);
+    if (resid != NULL) {
+        /* the residuals at the profiled value, which the comparison resets */
         double v = g->trial_value;
         diag_compare(dt, rec, g, resid);
-        g->trial_value = k < 0 ? NAN : v;
+        g->trial_value = v;
     }
     return rc;
 }

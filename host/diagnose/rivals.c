@@ -762,7 +762,7 @@ static void undecided(diag_round *rd, diag_candidate **c, int a, const int *rv, 
  * as a keep a, the best fit. */
 static int drop_own_forms(diag_candidate **c, int a, int *rv, int n_rv, char *forms, size_t n)
 {
-    int own[3];
+    int own[3] = { 0, 0, 0 };
     int n_own = 0;
     int named = a;
     int kept = 0;
