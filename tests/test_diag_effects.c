@@ -659,6 +659,51 @@ static void test_mat_mass_drop(void)
     CHECK_NEAR(d.effective_mat_mass_kg - d0.effective_mat_mass_kg, m_kg, 1e-12);
 }
 
+/* Why a drop with a hidden shift is answered "A or B" (issue 13): in a
+ * drop the record holds the plate's channels alone (no EMG), and a delay
+ * through the mat (shock_delay) and the plate's clock behind the
+ * kinematics' (clock_offset:common) are the same function of them. The
+ * only channel that would separate them is the EMG, which rides on the
+ * plate's clock (emg_lag_ms): a clock offset shifts it, a delay in the mat
+ * does not. host/diagnose/README.md "Known limits" and docs/STATUS.md
+ * rest the ceiling of the independent matrix's named-correctly line on
+ * this; if the two forms ever differ in a drop, this test says so. */
+static void test_drop_shift_forms(void)
+{
+    static const double delays_ms[] = { 0.4, 2.5, 7.3, 14.0 };
+    const effect_def *shock = effect_find("shock_delay");
+    const effect_def *clock = effect_find("clock_offset");
+    model_spec ds;
+    trial_model base;
+    size_t k;
+    TEST_CASE("a drop: shock_delay(d) and clock_offset:common(d) give the same plate record; only the EMG differs");
+    model_spec_default_drop(&ds, "model.1");
+    ds.v_down_mps = 5.25; /* the self-test's slowest drop */
+    CHECK(model_spec_build(&ds, &base) == 0 && shock != NULL && clock != NULL);
+    CHECK(base.kind == EFFECT_DROP);
+    CHECK(shock->emg_lag_ms == NULL && clock->emg_lag_ms != NULL);
+    for (k = 0; k < sizeof delays_ms / sizeof delays_ms[0]; ++k) {
+        trial_model ts = base;
+        trial_model tc = base;
+        double worst = 0.0;
+        double peak = 0.0;
+        int i;
+        CHECK(trial_model_add(&ts, shock, 0, &delays_ms[k]) == 0 && trial_model_add(&tc, clock, 0, &delays_ms[k]) == 0);
+        CHECK(trial_model_run(&ts, &rec_a) == 0 && trial_model_run(&tc, &rec_b) == 0);
+        CHECK(rec_b.n >= rec_a.n && rec_a.n > 100);
+        for (i = 0; i < rec_a.n; ++i) {
+            peak = fmax(peak, fabs(rec_a.fz_n[i]));
+            worst = fmax(worst, fabs(rec_a.fz_n[i] - rec_b.fz_n[i]));
+            worst = fmax(worst, fabs(rec_a.fy_n[i] - rec_b.fy_n[i]));
+            worst = fmax(worst, fabs(rec_a.mfz_nm[i] - rec_b.mfz_nm[i]));
+        }
+        printf("  delay %.1f ms: largest difference %.3g N of a %.0f N peak\n", delays_ms[k], worst, peak);
+        CHECK(peak > 100.0);
+        CHECK(worst <= 1e-9 * peak);
+        CHECK_NEAR(clock->emg_lag_ms(&delays_ms[k]), delays_ms[k], 1e-12);
+    }
+}
+
 int main(void)
 {
     test_table();
@@ -673,6 +718,7 @@ int main(void)
     test_plate_offset();
     test_velocity_scale();
     test_mat_mass_drop();
+    test_drop_shift_forms();
     test_spec_file();
     return test_summary("test_diag_effects");
 }
