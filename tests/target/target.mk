@@ -40,8 +40,19 @@ TGT_NOFP_m4   := -mgeneral-regs-only
 TGT_CPU_m3    := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 TGT_NOFP_m3   :=
 # -O3, as the host's core (issue 14, seventh pass: 3.6 % fewer Cortex-M4
-# instructions a step than -O2, for 14 KiB more code; core/README.md)
-TGT_CFLAGS    := $(CSTD) $(WARN) -O3 -g -ffreestanding -ffunction-sections -fdata-sections \
+# instructions a step than -O2, for 14 KiB more code; core/README.md).
+# TGT_OPT_PRESSURE (issue 14, eighth pass, tenth session): the four options
+# that keep 64-bit values in the Cortex-M's 13 registers instead of spilling
+# them. GCC schedules before register allocation on ARM (not on x86-64),
+# and that, the hoisting of partial redundancies (tree PRE) and the
+# forwarding of single-use temporaries into their uses (TER) lengthen live
+# ranges; -fira-loop-pressure makes the allocator weigh pressure in loops.
+# Model 3 on the M4: 218 649 -> 200 987 instructions a step, each option
+# measured by leaving it out (core/README.md, "Eighth pass"); code
+# 218 328 -> 210 412 bytes. Results bit for bit the same (target-test's
+# pinned hashes). Instructions, not cycles: qemu has no timing model.
+TGT_OPT_PRESSURE := -fno-schedule-insns -fira-loop-pressure -fno-tree-ter -fno-tree-pre
+TGT_CFLAGS    := $(CSTD) $(WARN) -O3 $(TGT_OPT_PRESSURE) -g -ffreestanding -ffunction-sections -fdata-sections \
                  -DLM_FREESTANDING $(TGT_INC)
 TGT_LDFLAGS   := -nostdlib -T $(TGT_LD_SCRIPT) -Wl,--gc-sections
 TGT_CPUS      := m4 m3
