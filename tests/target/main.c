@@ -18,6 +18,37 @@
 static volatile uint32_t lm_data_probe = 0x1234ABCDu;
 static volatile uint32_t lm_bss_probe;
 
+void *memset(void *dst, int c, size_t n); /* startup.c: the core's one libc call */
+
+/* start-up probe of startup.c's memset, which works a word at a time: every
+ * start (0-3 bytes off a word) and length 0-17 sets exactly its bytes. The
+ * core's one use of it (gm_body.c origin_acc) is overwritten before it is
+ * read, so the trace hashes would not see a wrong memset: this does. */
+static int memset_works(void)
+{
+    static unsigned char buf[24];
+    uint32_t off;
+    uint32_t len;
+    uint32_t i;
+    for (off = 0u; off < 4u; ++off) {
+        for (len = 0u; len < 18u; ++len) {
+            for (i = 0u; i < sizeof buf; ++i) {
+                buf[i] = 0xA5u;
+            }
+            if (memset(&buf[off], 0x13C, len) != &buf[off]) {
+                return 0;
+            }
+            for (i = 0u; i < sizeof buf; ++i) {
+                unsigned char want = ((i >= off) && (i < off + len)) ? 0x3Cu : 0xA5u;
+                if (buf[i] != want) {
+                    return 0;
+                }
+            }
+        }
+    }
+    return 1;
+}
+
 /* the second space-separated word of the command line, or "" */
 static const char *first_arg(char *cmd, uint32_t size)
 {
@@ -55,6 +86,10 @@ int main(void)
     lm_fmt f;
     if ((lm_data_probe != 0x1234ABCDu) || (lm_bss_probe != 0u)) {
         sh_write0("start-up failed: .data not copied or .bss not zeroed\n");
+        return (int)LM_EXIT_STARTUP;
+    }
+    if (!memset_works()) {
+        sh_write0("start-up failed: memset wrong\n");
         return (int)LM_EXIT_STARTUP;
     }
     if (sh_get_cmdline(cmd, sizeof cmd) == 0) {

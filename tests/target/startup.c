@@ -169,12 +169,32 @@ LM_NO_LIBCALL void *memmove(void *dst, const void *src, size_t n)
     return dst;
 }
 
+/* a word at a time between the unaligned ends, as a libc's memset is: the
+ * core's one zeroed local (gm_body.c origin_acc, 112 bytes) costs the step
+ * about 1.2k instructions byte by byte and about 0.3k so (issue 14, eighth
+ * pass; core/README.md). may_alias: the words are stored over objects of
+ * any type. */
+typedef uint32_t __attribute__((may_alias)) lm_word;
+
 LM_NO_LIBCALL void *memset(void *dst, int c, size_t n)
 {
     unsigned char *d = (unsigned char *)dst;
-    size_t i;
-    for (i = 0u; i < n; ++i) {
-        d[i] = (unsigned char)c;
+    const unsigned char b = (unsigned char)c;
+    const uint32_t w = (uint32_t)b * 0x01010101u;
+    size_t left = n;
+    lm_word *dw;
+    while ((left > 0u) && (((uintptr_t)d & 3u) != 0u)) {
+        *d++ = b;
+        --left;
+    }
+    dw = (lm_word *)(void *)d;
+    for (; left >= 4u; left -= 4u) {
+        *dw++ = w;
+    }
+    d = (unsigned char *)dw;
+    while (left > 0u) {
+        *d++ = b;
+        --left;
     }
     return dst;
 }
