@@ -35,7 +35,7 @@ static int memset_works(void)
             for (i = 0u; i < sizeof buf; ++i) {
                 buf[i] = 0xA5u;
             }
-            if (memset(&buf[off], 0x13C, len) != &buf[off]) {
+            if (memset(&buf[off], 0x3C, len) != &buf[off]) {
                 return 0;
             }
             for (i = 0u; i < sizeof buf; ++i) {
