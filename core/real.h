@@ -265,6 +265,15 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
 #else
 #define LM_UNROLL
 #endif
+/* LM_UNROLL_EVERYWHERE: the same, on the Cortex-M too, for the few loops
+ * whose copies pay there for their code (issue 14, eighth pass: two loops
+ * of linsolve.c, -2 008 instructions a model-3 step on the M4 for 4 856
+ * bytes; core/README.md, "Cost of a step") */
+#if defined(__GNUC__) && !defined(__clang__) && (__GNUC__ >= 8)
+#define LM_UNROLL_EVERYWHERE _Pragma("GCC unroll 16")
+#else
+#define LM_UNROLL_EVERYWHERE
+#endif
 
 /* Guarded bodies (issue 14, third pass; core/README.md "Cost of a step"):
  * a function whose every intermediate is bounded once its inputs lie in a
