@@ -114,7 +114,7 @@ LS_STEP void eliminate_base_k(int chk, num_status *st, real_t inv_mb, real_t a[G
         t[j][1] = R_MUL_K(chk, st, a[1][2 + j], inv_mb);
         r[j] = R_SUB_K(chk, st, b[2 + j], R_DOT2_K(chk, st, t[j][0], b[0], t[j][1], b[1]));
     }
-    LM_UNROLL_EVERYWHERE /* on the Cortex-M too (real.h) */
+    LM_UNROLL_EVERYWHERE
     for (i = 1; i < NA; ++i) {
         LM_UNROLL
         for (j = 0; j < i; ++j) {
@@ -158,7 +158,7 @@ LS_STEP int ldlt_schur_k(int chk, num_status *st, const real_t schur_diag[NA], r
         if (!chk && !(r_within(dj, LS_BOX_D) && r_within(dinv[j], LS_BOX_DINV))) {
             return 0;
         }
-        LM_UNROLL_EVERYWHERE /* on the Cortex-M too (real.h) */
+        LM_UNROLL_EVERYWHERE
         for (i = j + 1; i < NA; ++i) {
             real_t v = l[i][j];
             LM_UNROLL

@@ -259,20 +259,20 @@ static inline double r_to_double(real_t x) { return (double)x / 4294967296.0; }
  * host unrolls it fully, which removes its index arithmetic and branches
  * (measured in core/README.md, "Cost of a step"). Not on the Cortex-M,
  * where the copies of the inline 64-bit arithmetic overflow the 256 KiB
- * code budget for a 1 % gain; other compilers ignore it. */
-#if defined(__GNUC__) && !defined(__clang__) && (__GNUC__ >= 8) && !defined(__arm__)
-#define LM_UNROLL _Pragma("GCC unroll 16")
-#else
-#define LM_UNROLL
-#endif
-/* LM_UNROLL_EVERYWHERE: the same, on the Cortex-M too, for the few loops
+ * code budget for a 1 % gain; other compilers ignore it.
+ * LM_UNROLL_EVERYWHERE: the same, on the Cortex-M too, for the few loops
  * whose copies pay there for their code (issue 14, eighth pass: two loops
  * of linsolve.c, -2 008 instructions a model-3 step on the M4 for 4 856
- * bytes; core/README.md, "Cost of a step") */
+ * bytes; core/README.md, "Cost of a step"). */
 #if defined(__GNUC__) && !defined(__clang__) && (__GNUC__ >= 8)
 #define LM_UNROLL_EVERYWHERE _Pragma("GCC unroll 16")
 #else
 #define LM_UNROLL_EVERYWHERE
+#endif
+#if defined(__arm__)
+#define LM_UNROLL
+#else
+#define LM_UNROLL LM_UNROLL_EVERYWHERE
 #endif
 
 /* Guarded bodies (issue 14, third pass; core/README.md "Cost of a step"):
