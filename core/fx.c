@@ -3,6 +3,7 @@
  * contract. Integer-only; no libc calls; every loop has a constant bound.
  */
 #include "fx.h"
+#include "fx_sincos_table.h"
 
 #include <limits.h>
 
@@ -672,23 +673,9 @@ fx_t fx_sqrt_ref(fx_status *st, fx_t a)
  * arithmetic. */
 #define FX_PI_2_Q62 ((uint64_t)7244019458077122842u)
 #define FX_TWO_OVER_PI ((fx_t)2734261102) /* Q32.32 */
-
-/* Signed Q2.62 multiply, truncated: floor(a b / 2^62). Used only with
- * |a|, |b| <= 1 (raw <= 2^62: |r| <= pi/4, r^2, the coefficients and the
- * partial sums of the polynomials below), so |a b| / 2^62 <= 2^62: no
- * overflow. No rounding needed: each truncation is below 2^-62, 2^29
- * times finer than the Q32.32 result. */
-static int64_t fx_mul62(int64_t a, int64_t b)
-{
-#if FX_HAVE_INT128
-    __extension__ typedef __int128 fx_i128;
-    return (int64_t)(((fx_i128)a * b) >> 62);
-#else
-    uint32_t mid;
-    uint64_t hi = fx_smul_hi_parts32(a, b, 0u, &mid); /* bits 64..127 and 32..63 of a b */
-    return (int64_t)((hi << 2) | (mid >> 30));
-#endif
-}
+/* the first |r| (raw) whose row round(|r| 64) would be past the table's
+ * last (j = 50): (50.5 / 64) 2^32 */
+#define FX_SC_R_END ((uint64_t)3388997632u)
 
 /* Round a Q2.62 value to Q32.32. */
 static fx_t fx_q62_to_q32(int64_t v)
@@ -707,55 +694,102 @@ static int64_t fx_floor_shift32(int64_t v)
     return -(int64_t)((fx_mag(v) + 0xFFFFFFFFu) >> 32);
 }
 
-void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out)
+/* sin and cos of x0 + u (or, below, x0 - u), x0 = j/64 (the table's
+ * row), 0 <= u <= 2^-7,
+ * u_raw = u 2^32 (< 2^25), in Q2.62, every product 32 x 32 -> 64 bits
+ * (one UMULL each on a Cortex-M; issue 14, ninth pass):
+ *   sin(x0 + u) = S cos u + C sin u,  cos(x0 + u) = C cos u - S sin u,
+ *   cos u = 1 - u^2/2 + u^4/24,  sin u = u - u^3/6,
+ * with S, C = sin x0, cos x0 from the table. The terms and their scales
+ * (units: the value's 2^-n):
+ *   u2 = u_raw^2 >> 20          u^2 in 2^-44,  < 2^30 (exact but the shift)
+ *   u3 = u2 u_raw >> 25         u^3 in 2^-51,  < 2^30
+ *   u4 = u2 u2 >> 32            u^4 in 2^-56,  < 2^28
+ *   X u = xh u_raw + (xl u_raw >> 32)   in 2^-62 (X = xh 2^32 + xl, Q2.62):
+ *                               exact but for the floor, the leading term
+ *   X u^2/2 = x31 u2 >> 14      (x31: Q1.31)           in 2^-62
+ *   X u^3/6 = x6 u3 >> 21       (x6 = X/6: Q0.32)      in 2^-62
+ *   X u^4/24 = x24 u4 >> 26     (x24 = X/24: Q0.32)    in 2^-62
+ * Each truncation and each table rounding is below 2^-44 of the value
+ * (x31 ~ 2^-32 times u^2/2 < 2^-15); the first terms left out, u^5/120 and
+ * u^6/720, are below 2.5e-13: together under 0.002 of the Q32.32 result's
+ * unit, so the result is the true value rounded, give or take that. Every
+ * partial sum is >= 0 and < 2^62: S, C >= 0 for x0 in [0, 0.79], and the
+ * subtracted terms are far smaller than what they are subtracted from but
+ * at j = 0, where S = 0, C = 2^62 exactly and the cosine's sum is
+ * 2^62 - u2 2^17 + (tiny) <= 2^62: never above 1. */
+static void fx_sincos_row(const fx_sc_row *row, uint32_t u_raw, int below, int64_t *s62, int64_t *c62)
 {
-    /* Taylor coefficients in Q2.62, signs applied; for |r| <= pi/4 the
-     * first omitted terms are r^13/13! < 7e-12 and r^14/14! < 4e-13 */
-    static const int64_t sin_c[5] = { /* 1/3!, 1/5!, ... 1/11! */
-        -768614336404564651, 38430716820228233, -915017067148291,
-        12708570377060, -115532457973 };
-    static const int64_t cos_c[6] = { /* 1/2!, ... 1/12! */
-        -2305843009213693952, 192153584101141163, -6405119470038039,
-        114377133393536, -1270857037706, 9627704831 };
-    fx_t p = fx_mul(st, angle_rad, FX_TWO_OVER_PI);
-    int64_t k = fx_floor_shift32(p + ((fx_t)1 << 31)); /* nearest quadrant */
-    uint64_t uk = fx_mag(k);
-    fx_u128 kp = fx_umul64(uk, FX_PI_2_Q62);
+    uint64_t u2 = ((uint64_t)u_raw * u_raw) >> 20;
+    uint64_t u3 = ((uint64_t)(uint32_t)u2 * u_raw) >> 25;
+    uint64_t u4 = ((uint64_t)(uint32_t)u2 * (uint32_t)u2) >> 32;
+#if FX_HAVE_INT128
+    /* the same floor((X u_raw) / 2^32) in one 64 x 64 product */
+    uint64_t s_u = (uint64_t)(((fx_native_u128)(uint64_t)row->s62 * u_raw) >> 32);
+    uint64_t c_u = (uint64_t)(((fx_native_u128)(uint64_t)row->c62 * u_raw) >> 32);
+#else
+    uint32_t sh = (uint32_t)((uint64_t)row->s62 >> 32);
+    uint32_t ch = (uint32_t)((uint64_t)row->c62 >> 32);
+    uint64_t s_u = (uint64_t)sh * u_raw + (((uint64_t)(uint32_t)row->s62 * u_raw) >> 32);
+    uint64_t c_u = (uint64_t)ch * u_raw + (((uint64_t)(uint32_t)row->c62 * u_raw) >> 32);
+#endif
+    /* X cos u = X - X u^2/2 + X u^4/24, X sin u = X u - X u^3/6 */
+    int64_t s_cos = row->s62 - (int64_t)(((uint64_t)row->s31 * (uint32_t)u2) >> 14) +
+                    (int64_t)(((uint64_t)row->s24 * (uint32_t)u4) >> 26);
+    int64_t c_cos = row->c62 - (int64_t)(((uint64_t)row->c31 * (uint32_t)u2) >> 14) +
+                    (int64_t)(((uint64_t)row->c24 * (uint32_t)u4) >> 26);
+    int64_t s_sin = (int64_t)s_u - (int64_t)(((uint64_t)row->s6 * (uint32_t)u3) >> 21);
+    int64_t c_sin = (int64_t)c_u - (int64_t)(((uint64_t)row->c6 * (uint32_t)u3) >> 21);
+    /* at x0 + u, or (below) at x0 - u: sin u's sign turned */
+    *s62 = below ? (s_cos - c_sin) : (s_cos + c_sin);
+    *c62 = below ? (c_cos + s_sin) : (c_cos - s_sin);
+}
+
+/* r = angle - k pi/2 in Q32.32, k pi/2 rounded from Q2.62 (|k| < 2^31) */
+static fx_t fx_less_quadrants(fx_t angle_rad, int64_t k)
+{
+    fx_u128 kp = fx_umul64(fx_mag(k), FX_PI_2_Q62);
     uint64_t kp32;
-    fx_t r;
-    int64_t r62;
-    int64_t r2;
-    int64_t s;
-    int64_t c;
-    int i;
-    unsigned quadrant;
-    fx_t sn;
-    fx_t cs;
     /* k * pi/2 in Q32.32 = round(kp / 2^30); |k| < 2^31 so it fits. */
     kp = fx_u128_add64(kp, (uint64_t)1u << 29);
     kp32 = (kp.hi << 34) | (kp.lo >> 30);
-    r = (k < 0) ? (angle_rad + (fx_t)kp32) : (angle_rad - (fx_t)kp32);
-    r62 = r * ((int64_t)1 << 30); /* |r| <= ~0.79: exact, no overflow */
-    r2 = fx_mul62(r62, r62);
-    /* Horner in r^2 */
-    s = sin_c[4];
-    for (i = 3; i >= 0; --i) {
-        s = sin_c[i] + fx_mul62(r2, s);
+    return (k < 0) ? (angle_rad + (fx_t)kp32) : (angle_rad - (fx_t)kp32);
+}
+
+void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out)
+{
+    /* |2/pi| < 1: the product cannot overflow (fx_mul's value, no test) */
+    fx_t p = fx_mul_unit(st, angle_rad, FX_TWO_OVER_PI);
+    int64_t k = fx_floor_shift32(p + ((fx_t)1 << 31)); /* nearest quadrant */
+    fx_t r = fx_less_quadrants(angle_rad, k);
+    uint64_t ar = fx_mag(r);
+    uint32_t j;
+    int64_t t;
+    int64_t s;
+    int64_t c;
+    unsigned quadrant;
+    fx_t sn;
+    fx_t cs;
+    if (ar >= FX_SC_R_END) {
+        /* Beyond about 2^20 rad the rounding of p (FX_TWO_OVER_PI is 2/pi
+         * to 2^-33) can put k one quadrant off the nearest: |r| up to
+         * pi/4 + pi/8 < 1.18. One quadrant more (or less) brings |r| back
+         * below 0.79. Never taken for angles below 2^19 rad (the model's
+         * are below 10^2), so there it costs the step one compare. */
+        k += (r > 0) ? 1 : -1;
+        r = fx_less_quadrants(angle_rad, k);
+        ar = fx_mag(r);
     }
-    s = r62 + fx_mul62(r62, fx_mul62(r2, s));
-    c = cos_c[5];
-    for (i = 4; i >= 0; --i) {
-        c = cos_c[i] + fx_mul62(r2, c);
-    }
-    /* |s|, |c| <= 1 exactly (fx.h): for |r| <= pi/4 (+ an ulp) the Horner
-     * sum c is in [-1/2, -0.47] (r2 <= 0.62), so r2 c <= 0 and its floor
-     * (fx_mul62) too: the cosine is at most 2^62 (1 in Q2.62), and at least
-     * 0.7 2^62; the sine's correction has the sign opposite to r, so
-     * |s| <= |r62| + 1 < 2^62. Rounded to Q32.32, 2^62 gives 2^32 = FX_ONE:
-     * no magnitude exceeds it, and the quadrant only swaps and negates. */
-    c = ((int64_t)1 << 62) + fx_mul62(r2, c);
+    /* |r| < 0.789 (raw < FX_SC_R_END): the nearest row j = round(|r| 64)
+     * <= 50 and t = |r| - j/64 in [-2^-7, 2^-7) (raw within +-2^25). A
+     * negative t is the row's angle less u = -t. */
+    j = (uint32_t)((ar + ((uint64_t)1u << 25)) >> 26);
+    j = (j < FX_SC_ROWS) ? j : (FX_SC_ROWS - 1u); /* never: the index kept in the table regardless */
+    t = (int64_t)ar - ((int64_t)j << 26);
+    fx_sincos_row(&fx_sc_table[j], (uint32_t)fx_mag(t), t < 0, &s, &c);
     sn = fx_q62_to_q32(s);
     cs = fx_q62_to_q32(c);
+    sn = (r < 0) ? -sn : sn;
     quadrant = (unsigned)(k & 3);
     switch (quadrant) {
     case 0u:

@@ -86,11 +86,16 @@ fx_t fx_div(fx_status *st, fx_t a, fx_t b);
  * instructions). */
 fx_t fx_sqrt(fx_status *st, fx_t a);
 /* sin and cos of an angle in radians (any angle in range); both at once
- * share the range reduction. Max abs error ≤ 3e-10 (tested over a grid and
- * random angles in ±1000 rad; see tests/test_fx.c). Both are at most 1 in
- * magnitude, exactly (raw |s|, |c| <= FX_ONE; the argument is above the
- * cosine's Horner form in fx.c, the test in tests/test_fx.c): a product
- * with either is an fx_mul_unit, which cannot overflow. */
+ * share the range reduction (r = angle - k pi/2, rounded to Q32.32), then
+ * a 51-row table of sin and cos of j/64 (core/fx_sincos_table.h) and
+ * fourth-order polynomials in the remainder, all products 32 x 32 bits.
+ * Without reduction (|angle| < pi/4) the result is the correctly rounded
+ * value but within 0.003 of a unit of a tie; beyond, within one unit of it
+ * on [-12, 12] rad, and the abs error is at most 3.5e-10 over the whole
+ * range (tests/test_fx.c). Both are at most 1 in magnitude, exactly (raw
+ * |s|, |c| <= FX_ONE; the argument is above fx_sincos_row in fx.c, the
+ * test in tests/test_fx.c): a product with either is an fx_mul_unit,
+ * which cannot overflow. */
 void fx_sincos(fx_status *st, fx_t angle_rad, fx_t *sin_out, fx_t *cos_out);
 fx_t fx_sin(fx_status *st, fx_t angle_rad);
 fx_t fx_cos(fx_status *st, fx_t angle_rad);

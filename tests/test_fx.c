@@ -8,6 +8,7 @@
 #include <stdlib.h>
 
 #include "core/fx.h"
+#include "core/fx_sincos_table.h"
 #include "core/real.h"
 #include "check.h"
 
@@ -535,6 +536,104 @@ static void test_sincos_bound(void)
     CHECK_MSG(bad == 0, "%ld results beyond 1", bad);
 }
 
+/* the table fx_sincos starts from (tools/dev/gen_sincos_table.py) against
+ * long double sinl/cosl (64-bit mantissa: 2^-64 of the value, a quarter of
+ * the Q2.62 unit): each entry within one unit of its rounded value */
+static void test_sincos_table(void)
+{
+    uint32_t j;
+    long bad = 0;
+    TEST_CASE("sin/cos table: every row within 1 unit of sinl/cosl(j/64) in each of its Q formats");
+    for (j = 0; j < FX_SC_ROWS; ++j) {
+        const fx_sc_row *row = &fx_sc_table[j];
+        long double x = (long double)j / 64.0L;
+        long double sv = sinl(x);
+        long double cv = cosl(x);
+        bad += llabs(row->s62 - llroundl(ldexpl(sv, 62))) > 1;
+        bad += llabs(row->c62 - llroundl(ldexpl(cv, 62))) > 1;
+        bad += llabs((long long)row->s31 - llroundl(ldexpl(sv, 31))) > 1;
+        bad += llabs((long long)row->c31 - llroundl(ldexpl(cv, 31))) > 1;
+        bad += llabs((long long)row->s6 - llroundl(ldexpl(sv / 6.0L, 32))) > 1;
+        bad += llabs((long long)row->c6 - llroundl(ldexpl(cv / 6.0L, 32))) > 1;
+        bad += llabs((long long)row->s24 - llroundl(ldexpl(sv / 24.0L, 32))) > 1;
+        bad += llabs((long long)row->c24 - llroundl(ldexpl(cv / 24.0L, 32))) > 1;
+    }
+    CHECK_MSG(bad == 0, "%ld entries off", bad);
+    CHECK(fx_sc_table[0].s62 == 0 && fx_sc_table[0].c62 == ((int64_t)1 << 62)); /* |cos| <= 1 rests on these */
+}
+
+/* within one unit of the correctly rounded sin and cos of the represented
+ * angle (the reduction rounds r to Q32.32: half a unit; the result's own
+ * rounding: another half), on [-12, 12] rad (the model's angles and
+ * more) by a grid of 2^-18 and at random; and over the whole range
+ * (random 64-bit angles, where k pi/2 itself is rounded) within 3.5e-10 */
+static void test_sincos_units(void)
+{
+    fx_status st = { 0u, 0u };
+    long n;
+    long off[3] = { 0, 0, 0 };
+    double worst_big = 0.0;
+    TEST_CASE("sin/cos: within 1 unit of the correctly rounded value on [-12, 12] rad (6.3 M grid + 0.7 M random)");
+    for (n = 0; n < 7000000; ++n) {
+        fx_t a = (n < 6291456) ? (fx_t)(((int64_t)n - 3145728) << 14) : (fx_t)(check_rand64() % 103079215104u) - 51539607552;
+        long double xa = (long double)a / 4294967296.0L;
+        fx_t s;
+        fx_t c;
+        long long ds;
+        long long dc;
+        fx_sincos(&st, a, &s, &c);
+        ds = llabs(s - llroundl(ldexpl(sinl(xa), 32)));
+        dc = llabs(c - llroundl(ldexpl(cosl(xa), 32)));
+        off[(ds > 1) ? 2 : ds]++;
+        off[(dc > 1) ? 2 : dc]++;
+    }
+    printf("  exact %ld, one unit %ld, more %ld\n", off[0], off[1], off[2]);
+    CHECK_MSG(off[2] == 0, "%ld results more than a unit off", off[2]);
+    TEST_CASE("sin/cos: within pi/4 of 0 (no reduction) the correctly rounded value, but within 0.003 unit of a tie");
+    {
+        long wrong = 0;
+        long near_tie = 0;
+        for (n = 0; n < 3000000; ++n) {
+            fx_t a = (fx_t)(check_rand64() % 6746518852u) - 3373259426; /* |a| < pi/4 */
+            long double xa = (long double)a / 4294967296.0L;
+            long double ev[2];
+            fx_t got[2];
+            int i;
+            fx_sincos(&st, a, &got[0], &got[1]);
+            ev[0] = ldexpl(sinl(xa), 32);
+            ev[1] = ldexpl(cosl(xa), 32);
+            for (i = 0; i < 2; ++i) {
+                long double frac = ev[i] - floorl(ev[i]);
+                if (fabsl(frac - 0.5L) < 0.003L) {
+                    near_tie++;
+                } else if (got[i] != llroundl(ev[i])) {
+                    wrong++;
+                }
+            }
+        }
+        printf("  %ld not the rounded value, %ld near a tie (not judged)\n", wrong, near_tie);
+        CHECK_MSG(wrong == 0, "%ld results not the correctly rounded value", wrong);
+    }
+    TEST_CASE("sin/cos: abs error <= 3.5e-10 over the whole range (2 M random 64-bit angles)");
+    for (n = 0; n < 2000000; ++n) {
+        fx_t a = (fx_t)check_rand64();
+        long double xa;
+        fx_t s;
+        fx_t c;
+        double e;
+        a = (a == INT64_MIN) ? FX_MIN_SAT : a;
+        xa = (long double)a / 4294967296.0L;
+        fx_sincos(&st, a, &s, &c);
+        e = fabs((double)((long double)s / 4294967296.0L - sinl(xa)));
+        worst_big = (e > worst_big) ? e : worst_big;
+        e = fabs((double)((long double)c / 4294967296.0L - cosl(xa)));
+        worst_big = (e > worst_big) ? e : worst_big;
+    }
+    printf("  whole range: worst abs error %.3g\n", worst_big);
+    CHECK_MSG(worst_big <= 3.5e-10, "worst %.3g", worst_big);
+    CHECK(st.flags == 0u);
+}
+
 static void test_sincos(void)
 {
     fx_status st;
@@ -570,6 +669,8 @@ static void test_sincos(void)
     CHECK(llabs(fx_cos(&st, FX_CONST(3.141592653589793)) + FX_ONE) <= 1);
     CHECK(st.flags == 0u);
     test_sincos_bound();
+    test_sincos_table();
+    test_sincos_units();
 }
 
 static void test_conv(void)
