@@ -8,7 +8,7 @@ set -u
 OUT=build/check
 mkdir -p "$OUT"
 status=0
-SRC_DIRS="core hal host"
+SRC_DIRS="core hal host tests/target" # tests/target: the Cortex-M start-up and scenarios (cppcheck only: gcc -fanalyzer below needs a host build)
 
 echo "== cppcheck (warnings are errors)"
 # shellcheck disable=SC2086

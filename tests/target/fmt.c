@@ -30,7 +30,11 @@ void lm_fmt_char(lm_fmt *f, char c)
 void lm_fmt_str(lm_fmt *f, const char *s)
 {
     uint32_t i;
+    /* bounded (no unbounded loop on the target); it stops at the
+     * terminator, so a short literal is never read past its end */
+    /* cppcheck-suppress arrayIndexOutOfBoundsCond */
     for (i = 0u; (i < LM_FMT_MAX_STR) && (s[i] != '\0'); ++i) {
+        /* cppcheck-suppress arrayIndexOutOfBounds */
         lm_fmt_char(f, s[i]);
     }
 }

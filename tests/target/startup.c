@@ -61,18 +61,30 @@ __attribute__((section(".vectors"), used)) static const lm_vector lm_vectors[16]
     lm_unexpected_handler, /* SysTick */
 };
 
+/* the 32-bit words from lo up to hi, two linker symbols (or a symbol and
+ * an address in its region), by their addresses: comparing pointers to
+ * different objects, as a C loop over them would, is undefined in C */
+static uint32_t lm_words(const void *lo, const void *hi)
+{
+    uintptr_t a = (uintptr_t)lo;
+    uintptr_t b = (uintptr_t)hi;
+    return (b > a) ? (uint32_t)((b - a) / 4u) : 0u;
+}
+
 LM_NO_LIBCALL void lm_reset_handler(void)
 {
-    uint32_t *src = _sidata;
-    uint32_t *dst = _sdata;
     uint32_t *sp_now = (uint32_t *)__builtin_frame_address(0);
-    uint32_t *paint_end;
+    uint32_t n;
+    uint32_t i;
     int status;
-    while (dst < _edata) { /* bounded by the linker's section sizes */
-        *dst++ = *src++;
+    /* bounded by the linker's section sizes */
+    n = lm_words(_sdata, _edata);
+    for (i = 0u; i < n; ++i) {
+        _sdata[i] = _sidata[i];
     }
-    for (dst = _sbss; dst < _ebss; ++dst) {
-        *dst = 0u;
+    n = lm_words(_sbss, _ebss);
+    for (i = 0u; i < n; ++i) {
+        _sbss[i] = 0u;
     }
 #if defined(LM_TARGET_FPU)
     /* CPACR: full access to CP10 and CP11 */
@@ -80,9 +92,10 @@ LM_NO_LIBCALL void lm_reset_handler(void)
     __asm__ volatile("dsb\n\tisb" ::: "memory");
 #endif
     /* paint the stack below this frame for the high-water mark */
-    paint_end = sp_now - (LM_STACK_PAINT_MARGIN / 4u);
-    for (dst = _sstack; dst < paint_end; ++dst) {
-        *(volatile uint32_t *)dst = LM_STACK_PAINT;
+    n = lm_words(_sstack, sp_now);
+    n = (n > (LM_STACK_PAINT_MARGIN / 4u)) ? (n - (LM_STACK_PAINT_MARGIN / 4u)) : 0u;
+    for (i = 0u; i < n; ++i) {
+        ((volatile uint32_t *)_sstack)[i] = LM_STACK_PAINT;
     }
     status = main();
     sh_exit((uint32_t)status);
@@ -96,10 +109,12 @@ uint32_t lm_stack_size(void)
 uint32_t lm_stack_used(void)
 {
     const volatile uint32_t *p = _sstack;
-    while ((p < _estack) && (*p == LM_STACK_PAINT)) {
-        ++p;
+    uint32_t n = lm_words(_sstack, _estack);
+    uint32_t i = 0u;
+    while ((i < n) && (p[i] == LM_STACK_PAINT)) {
+        ++i;
     }
-    return (uint32_t)((uintptr_t)_estack - (uintptr_t)p);
+    return (n - i) * 4u;
 }
 
 static void lm_report_and_exit(const char *what, uint32_t code) __attribute__((noreturn));
