@@ -575,7 +575,7 @@ static void test_sincos_units(void)
     double worst_big = 0.0;
     TEST_CASE("sin/cos: within 1 unit of the correctly rounded value on [-12, 12] rad (6.3 M grid + 0.7 M random)");
     for (n = 0; n < 7000000; ++n) {
-        fx_t a = (n < 6291456) ? (fx_t)(((int64_t)n - 3145728) << 14) : (fx_t)(check_rand64() % 103079215104u) - 51539607552;
+        fx_t a = (n < 6291456) ? (fx_t)(((int64_t)n - 3145728) * 16384) : (fx_t)(check_rand64() % 103079215104u) - 51539607552;
         long double xa = (long double)a / 4294967296.0L;
         fx_t s;
         fx_t c;
