@@ -122,9 +122,14 @@ static inline real_t r_sqrt(num_status *st, real_t a)
     }
     return sqrt(a);
 }
-/* sin and cos by the fixed build's algorithm (fx_sincos, fx.c) in double
- * (issue 14, sixth pass; it replaced libm's sin and cos, which cost about
- * 170 x86 instructions a pair against about 45 here): the nearest quadrant
+/* sin and cos in double by what was the fixed build's algorithm until issue
+ * 14's ninth pass (fx_sincos, fx.c, now starts from a table of sin and cos
+ * of j/64 instead; a table was not tried here). Each build's sin and cos
+ * are its own type's best (the fixed one correctly rounded but near ties
+ * within pi/4, this one within a few units of double's last place), so
+ * the model around them is the same algorithm in both. This replaced
+ * libm's sin and cos (issue 14, sixth pass), which cost about 170 x86
+ * instructions a pair against about 45 here: the nearest quadrant
  * k = round(a 2/pi) (by the 1.5 2^52 shifter: exact for |a 2/pi| < 2^51),
  * r = a - k pi/2 with pi/2 in two parts (fdlibm's PIO2_1, 33 bits, and its
  * tail: k PIO2_1 is exact for |k| < 2^20, i.e. |a| < 1.6e6 rad, beyond
