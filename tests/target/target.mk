@@ -49,8 +49,9 @@ TGT_NOFP_m3   :=
 # ranges; -fira-loop-pressure makes the allocator weigh pressure in loops.
 # Model 3 on the M4: 218 649 -> 200 987 instructions a step, each option
 # measured by leaving it out (core/README.md, "Eighth pass"); code
-# 218 328 -> 210 412 bytes. Results bit for bit the same (target-test's
-# pinned hashes). Instructions, not cycles: qemu has no timing model.
+# 218 328 -> 210 412 bytes. Results bit for bit the same: target-test
+# requires the M4's and M3's hashes to equal the host build's, whose code
+# the options do not touch. Instructions, not cycles: qemu has no timing model.
 TGT_OPT_PRESSURE := -fno-schedule-insns -fira-loop-pressure -fno-tree-ter -fno-tree-pre
 TGT_CFLAGS    := $(CSTD) $(WARN) -O3 $(TGT_OPT_PRESSURE) -g -ffreestanding -ffunction-sections -fdata-sections \
                  -DLM_FREESTANDING $(TGT_INC)
