@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "host/diagnose/diag.h"
+#include "host/diagnose/run_int.h"
 #include "host/diagnose/setup.h"
 #include "host/diagnose/model_spec.h"
 #include "host/diagnose/synth.h"
@@ -177,6 +178,44 @@ static void test_per_trial_value(void)
     CHECK(effect_fit_params(d, v, 3) == 3 && effect_fit_params(d, v, 1) == 1 && effect_fit_params(d, 0, 3) == 1);
 }
 
+/* A candidate whose run leaves the model's number range gives a gap that
+ * measures the saturation, not the effect: refused, counted, no fit. */
+static void test_saturated_run(void)
+{
+    diag_counter counter;
+    diag_gap g;
+    effect_use u;
+    fit_ctx c;
+    const effect_def *d = NULL;
+    int v = -1;
+    int rc;
+    TEST_CASE("a candidate run that saturates is refused (DIAG_RUN_SATURATED), counted, and is no fit");
+    memset(&counter, 0, sizeof counter);
+    pthread_mutex_init(&counter.lock, NULL);
+    dtr[0].counter = &counter;
+    CHECK(diag_eval_uses(&dtr[0], NULL, 0, &g, &rec) == 0 && rec.num_flags == 0u);
+    CHECK(effect_parse_id("td_velocity:vertical", &d, &v));
+    memset(&u, 0, sizeof u);
+    u.def = d;
+    u.variant = v;
+    u.p[0] = 0.3; /* a plausible misstatement: runs in range */
+    CHECK(diag_eval_uses(&dtr[0], &u, 1, &g, &rec) == 0 && rec.num_flags == 0u);
+    u.p[0] = 30.0; /* 30 m/s faster: finite, but sums and products leave the Q32.32 range */
+    rc = diag_eval_uses(&dtr[0], &u, 1, &g, &rec);
+    printf("  rc %d, flags 0x%02x, gap %.3g %%\n", rc, (unsigned)rec.num_flags, g.combined);
+    CHECK(rc == DIAG_RUN_SATURATED && rec.num_flags != 0u);
+    CHECK(counter.runs == 3 && counter.saturated == 1 && counter.saturated_flags == rec.num_flags);
+    fit_init(&c, dtr, 1, &u, 1);
+    CHECK(isinf(fit_gap(&c)));
+    CHECK(counter.saturated == 2); /* the fit's run, counted too */
+    u.p[0] = 0.3;
+    fit_init(&c, dtr, 1, &u, 1);
+    CHECK(isfinite(fit_gap(&c)));
+    CHECK(counter.runs == 5 && counter.saturated == 2);
+    dtr[0].counter = NULL;
+    pthread_mutex_destroy(&counter.lock);
+}
+
 static void test_shapes(void)
 {
     diag_shape sh[DIAG_N_CH * DIAG_N_PHASES];
@@ -230,6 +269,7 @@ static void test_small_diagnosis(void)
     CHECK(res->gap_after < 0.5 * res->gap_before);
     CHECK(res->gap_before > o.materiality * res->floor);
     CHECK(res->round[0].accepted && res->round[0].cand[res->round[0].winner].heldout_folds == 3);
+    CHECK(res->saturated_runs == 0);
     TEST_CASE("diagnosis: the report names it, writes the extended spec, which then leaves nothing to add");
     {
         char rpath[700];
@@ -268,6 +308,7 @@ int main(void)
     }
     test_round_trip();
     test_per_trial_value();
+    test_saturated_run();
     test_shapes();
     test_small_diagnosis();
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);

@@ -278,10 +278,17 @@ int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, dia
         }
     }
     rc = run_and_compare(dt, &tm, rec, g, NULL);
+    if (rc == 0 && rec->num_flags != 0u) {
+        rc = DIAG_RUN_SATURATED;
+    }
     diag_count_sims(1);
     if (dt->counter != NULL) {
         pthread_mutex_lock(&dt->counter->lock);
         dt->counter->runs++;
+        if (rc == DIAG_RUN_SATURATED) {
+            dt->counter->saturated++;
+            dt->counter->saturated_flags |= rec->num_flags;
+        }
         pthread_mutex_unlock(&dt->counter->lock);
     }
     return rc;

@@ -91,6 +91,8 @@ void diag_options_defaults(diag_options *o);
 typedef struct diag_counter {
     pthread_mutex_t lock;
     long runs;
+    long saturated;         /* runs refused: they raised number flags */
+    uint32_t saturated_flags; /* the union of those runs' flags (FX_F_*) */
 } diag_counter;
 
 /* one trial prepared for the comparison */
@@ -208,6 +210,8 @@ typedef struct diag_result {
     char pruned[2][64];
     diag_evidence ev;
     long sims;
+    long saturated_runs;                /* candidate runs refused: they saturated (diag_eval_uses) */
+    uint32_t saturated_flags;           /* the union of their number flags (FX_F_*) */
     double seconds;
 } diag_result;
 
@@ -219,7 +223,14 @@ int diag_trial_prepare(diag_trial *dt, const trial_data *t, const trial_model *b
 void diag_compare(const diag_trial *dt, const sim_record *r, diag_gap *g, double (*resid)[TRIAL_MAX_SAMPLES]);
 /* Simulated channel value at sample k of the trial (interpolated). */
 double diag_sim_at(const diag_trial *dt, const sim_record *r, int ch, int k);
-/* Run the base with uses, compare. Returns 0, or -1 if the run failed. */
+/* Run the base with uses, compare. Returns 0; -1 if the run failed (a
+ * non-finite force, or out of memory); DIAG_RUN_SATURATED if it raised
+ * number flags (the fixed-point range left, a division by zero, a square
+ * root of a negative number: in the double build the values that would
+ * have saturated). Such a run's gap measures the saturation, not the
+ * effect, so the fits take it as failed (fit.c) and the trial's counter
+ * counts it. g is filled in every case. */
+#define DIAG_RUN_SATURATED 2
 int diag_eval_uses(const diag_trial *dt, const effect_use *uses, int n_uses, diag_gap *g, sim_record *rec);
 /* The per-trial use of uses (effect_per_trial) put on the mean of the n
  * trials' values it profiled to, when every one stays in its window. */
@@ -249,6 +260,9 @@ typedef struct diag_base_fault {
     int nonfinite;      /* its force went non-finite */
     uint32_t num_flags; /* its run's number flags */
 } diag_base_fault;
+
+/* the number flags (core/fx.h FX_F_*) in words, ", "-separated ("" for none) */
+void diag_flag_words(uint32_t flags, char *buf, size_t n);
 
 /* diag_run's first step: every trial's floor and weights, the base model's
  * gap per trial (before[n_trials]) and for the set, the set's floor (both

@@ -33,7 +33,8 @@ static void uses_to_x(const fit_ctx *c, const effect_use *uses, double *x)
  * own error level. Against the plain mean of gap^2 it keeps one trial whose
  * landing reacts abruptly to a parameter (a collapse that comes a little
  * earlier or later) from hiding the valley the other trials show. NaN if a
- * run fails. */
+ * run fails or saturates (diag_eval_uses): parameters that take the model
+ * out of its number range are no fit, however small their gap. */
 #define FIT_EPS_PCT 0.02
 
 double fit_objective(const double *x, void *vctx)

@@ -692,6 +692,14 @@ static void report_conclusion(FILE *out, const diag_options *o, const diag_resul
             fprintf(out, "Base knob refitted: %s.\n", desc);
         }
     }
+    if (res->saturated_runs > 0) {
+        char words[200];
+        diag_flag_words(res->saturated_flags, words, sizeof words);
+        fprintf(out,
+                "\nRefused: %ld candidate run(s) saturated (%s, flags 0x%02x) and were taken as failed fits; the "
+                "candidates were fitted where the model stays in its number range.\n",
+                res->saturated_runs, words, (unsigned)res->saturated_flags);
+    }
     fprintf(out, "\nCost: %ld model runs in %.1f s.\n", res->sims, res->seconds);
 }
 

@@ -271,7 +271,7 @@ int diag_base_gap(diag_trial *trials, int n_trials, int threads, diag_gap *befor
         int rc = diag_eval_uses(&trials[i], NULL, 0, &before[i], rec);
         if (fault != NULL && fault->trial < 0 && (rc != 0 || rec->num_flags != 0u)) {
             fault->trial = i;
-            fault->nonfinite = (rc != 0);
+            fault->nonfinite = (rc != 0 && rc != DIAG_RUN_SATURATED);
             fault->num_flags = rec->num_flags;
         }
     }
@@ -280,8 +280,7 @@ int diag_base_gap(diag_trial *trials, int n_trials, int threads, diag_gap *befor
     return 0;
 }
 
-/* the number flags in words (core/fx.h FX_F_*) */
-static void flag_words(uint32_t flags, char *buf, size_t n)
+void diag_flag_words(uint32_t flags, char *buf, size_t n)
 {
     static const struct {
         uint32_t bit;
@@ -310,7 +309,7 @@ static int base_fault_message(const diag_base_fault *f, const diag_trial *trials
     if (f->trial < 0) {
         return 0;
     }
-    flag_words(f->num_flags, words, sizeof words);
+    diag_flag_words(f->num_flags, words, sizeof words);
     snprintf(buf, n,
              "the base model's run for trial %.100s failed (%s%s%.150s, flags 0x%02x): the model saturates or "
              "diverges with these parameters (for instance a stiff spring on a light mat layer is unstable "
@@ -439,6 +438,8 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     }
     pthread_mutex_init(&counter.lock, NULL);
     counter.runs = 0;
+    counter.saturated = 0;
+    counter.saturated_flags = 0u;
     for (i = 0; i < n_trials; ++i) {
         trials[i].counter = &counter;
     }
@@ -461,6 +462,8 @@ int diag_run(const diag_options *o, diag_trial *trials, int n_trials, diag_resul
     /* the runs through diag_eval_uses (fits, checks); the floors' and the
      * effective-sample runs are counted process-wide only */
     res->sims = counter.runs + (long)n_trials * 13;
+    res->saturated_runs = counter.saturated;
+    res->saturated_flags = counter.saturated_flags;
     for (i = 0; i < n_trials; ++i) {
         trials[i].counter = NULL;
     }

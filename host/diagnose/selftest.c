@@ -39,6 +39,8 @@ typedef struct st_tally {
     int errors;
     int sized, size_below, size_above;        /* independent forms: selftest_size.c */
     long sims;
+    long saturated_runs;
+    int saturated_cases;
     double case_seconds;
 } st_tally;
 
@@ -65,6 +67,8 @@ static int named_some_input(const st_case *c)
 static void tally_case(const st_row *r, const st_case *c, st_tally *t)
 {
     t->sims += c->sims;
+    t->saturated_runs += c->saturated_runs;
+    t->saturated_cases += c->saturated_runs > 0;
     t->case_seconds += c->seconds;
     if (c->verdict == V_ERROR) {
         t->errors++;
@@ -362,6 +366,8 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
         print_acceptance(out, o, &t, pass);
         fprintf(out, "\nRun time: %.1f s wall for %d cases (%ld model runs, %.1f s of case time: %.2f s a case).\n",
                 seconds, n_cases, t.sims, t.case_seconds, n_cases ? t.case_seconds / n_cases : 0.0);
+        fprintf(out, "Candidate runs refused because they saturated: %ld, in %d of %d cases.\n", t.saturated_runs,
+                t.saturated_cases, n_cases);
     }
     if (o->keep_dir == NULL) {
         rmdir(dir);

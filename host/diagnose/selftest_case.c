@@ -144,6 +144,7 @@ static void collect(const diag_result *res, st_case *c)
     c->gap_after = res->gap_after;
     c->floor = res->floor;
     c->sims = res->sims;
+    c->saturated_runs = res->saturated_runs;
     for (i = 0; i < res->n_final_uses && c->n_named < ST_MAX_NAMED; ++i) {
         const effect_use *u = &res->final_uses[i];
         if (u->def->kinds & EFFECT_KNOB) {

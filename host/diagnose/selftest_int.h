@@ -70,6 +70,7 @@ typedef struct st_case {
     int size_clipped;
     double seconds;
     long sims;
+    long saturated_runs; /* candidate runs refused as saturated (diag_result) */
     char error[256];
 } st_case;
 
