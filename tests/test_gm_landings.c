@@ -8,7 +8,11 @@
  *     feet on the mat (some contact point loaded at every step from first
  *     contact until the vertical GRF first falls back below 10 % of its
  *     peak), vertical mat deformation below the mat's 0.20 m depth, peak
- *     VGRF of the thesis's order (within a factor 2 of the measured peak).
+ *     VGRF of the thesis's order (within a factor 2 of the measured peak),
+ *     knees, hips, shoulders and hands above the mat's surface;
+ *   - and a touchdown posture no trial gives (the front somersault with
+ *     its trunk 40 deg from the vertical, sole pitched 91 deg) falls
+ *     through the mat, and the summary says so.
  * The measured numbers are printed so the test log records them.
  */
 #include <math.h>
@@ -42,7 +46,7 @@ static void one(const char *trial, int model)
     gm_spec spec;
     gm_trial_refs refs;
     gm_run_info iq, id;
-    double ss = 0.0, peak = 0.0, worst_deg = 0.0, max_def = 0.0;
+    double ss = 0.0, peak = 0.0, worst_deg = 0.0, max_def = 0.0, lowest_m = INFINITY;
     int i, j, first = -1, unload = -1, gaps = 0, finite = 1;
     char name[128];
     tq.n = td.n = 0;
@@ -80,18 +84,38 @@ static void one(const char *trial, int model)
         if (first >= 0 && unload < 0 && tq.s[i].grf_vert_n > 0.5 * peak) unload = -2; /* past the rise */
         if (unload == -2 && tq.s[i].grf_vert_n < 0.1 * peak) unload = i;
         if (tq.s[i].mat_def_vert_m > max_def) max_def = tq.s[i].mat_def_vert_m;
+        if (tq.s[i].lowest_body_y_m < lowest_m) lowest_m = tq.s[i].lowest_body_y_m;
     }
     if (unload < 0) unload = tq.n;
     for (i = first; first >= 0 && i < unload; ++i) {
         gaps += tq.s[i].contact_bits == 0;
     }
     printf("  %s m%d: first contact step %d, loaded until step %d of %d, %d steps without contact; max mat "
-           "deformation %.4f m; peak VGRF %.0f N (measured %.0f N)\n",
-           trial, model, first, unload, tq.n, gaps, max_def, peak, refs.measured.v[GQ_PEAK_VGRF]);
+           "deformation %.4f m; peak VGRF %.0f N (measured %.0f N); knee, hip, shoulder, hand at least %.3f m "
+           "above the mat\n",
+           trial, model, first, unload, tq.n, gaps, max_def, peak, refs.measured.v[GQ_PEAK_VGRF], lowest_m);
     CHECK(first >= 0 && first < tq.n / 10);
     CHECK(gaps == 0);
     CHECK(max_def < spec.mat_depth_m);
     CHECK(peak > 0.5 * refs.measured.v[GQ_PEAK_VGRF] && peak < 2.0 * refs.measured.v[GQ_PEAK_VGRF]);
+    CHECK(lowest_m > 0.0 && isfinite(lowest_m));
+}
+
+static void falls_through(void)
+{
+    gm_spec spec;
+    gm_trial_refs refs;
+    gm_summary sum;
+    TEST_CASE("front somersault with the trunk 40 deg from the vertical: falls through the mat, and is said to");
+    CHECK(gm_load(NULL, "front-somersault", 3, &spec, &refs) == 0);
+    spec.td.have_trunk_angle = 1;
+    spec.td.trunk_deg = 40.0;
+    gm_touchdown_d(&spec);
+    gm_summary_init(&sum);
+    gm_run_q(&spec, spec.td.duration_s, gm_summary_add, &sum, NULL);
+    printf("  lowest: the %s, %.3f m above the mat at t = %.4f s\n", gm_body_point_names[sum.lowest_body_point],
+           sum.lowest_body_y_m, sum.lowest_body_t_s);
+    CHECK(sum.samples > 0 && gm_summary_body_below_surface(&sum));
 }
 
 int main(void)
@@ -103,5 +127,6 @@ int main(void)
             one(trials[t], m);
         }
     }
+    falls_through();
     return test_summary("test_gm_landings");
 }

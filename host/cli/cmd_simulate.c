@@ -322,6 +322,23 @@ static void print_md(const gm_spec *spec, const gm_trial_refs *refs, const sim_a
            info->model_flags, info->num_flags, info->num_events, (unsigned long long)info->state_hash);
 }
 
+/* The model has contact only under the foot: a knee, hip, shoulder or
+ * hand below the mat's undeformed surface is a fall through the mat, not a
+ * landing, and the summary's numbers are of that (a touchdown posture
+ * outside what the trial data can give, for instance). Said in words; the
+ * numbers are still printed, since they are what the model did. */
+static void body_below_surface_note(FILE *f, const char *prefix, const gm_summary *s)
+{
+    if (!gm_summary_body_below_surface(s)) {
+        return;
+    }
+    fprintf(f,
+            "%sthe %s went %.3f m below the mat's undeformed surface (at t = %.4f s). The model has contact only "
+            "under the foot, so this is a fall through the mat, not a landing it models: read the numbers as "
+            "those of a failed landing, and check the touchdown posture.\n",
+            prefix, gm_body_point_names[s->lowest_body_point], -s->lowest_body_y_m, s->lowest_body_t_s);
+}
+
 int cmd_simulate(int argc, char **argv)
 {
     static io_landing exported;
@@ -375,10 +392,12 @@ int cmd_simulate(int argc, char **argv)
         gm_inv_print(stdout, &ctx.inv);
         return gm_inv_ok(&ctx.inv) ? CLI_OK : CLI_FAIL;
     }
+    body_below_surface_note(stderr, "landing simulate: warning: ", &ctx.summary);
     if (strcmp(a.format, "csv") == 0) {
         print_csv(&spec, &refs, &a, &ctx);
     } else {
         print_md(&spec, &refs, &a, duration, &ctx, &info);
+        body_below_surface_note(stdout, "\n**Not a landing:** ", &ctx.summary);
     }
     return CLI_OK;
 }

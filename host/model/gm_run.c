@@ -5,9 +5,11 @@
  */
 #include "gm_run.h"
 
+#include <math.h>
 #include <stddef.h>
 
 #include "core/gm.h"
+#include "core/gm_body.h"
 #include "gm_build.h"
 
 #define gm_run LM_NS(gm_run)
@@ -57,6 +59,30 @@ void gm_to_sample(const gm_data *d, gm_sample *s)
     s->contact_bits = (int)(s->contact_flags + 0.5);
     s->flags = o->flags;
     s->num_flags = d->num.flags;
+    s->lowest_body_y_m = NAN;
+    s->lowest_body_point = 0;
+}
+
+/* The lowest of the knee, hip, shoulder and hand at the state in d: the
+ * core's own kinematics on a copy (its scratch and flags are the copy's,
+ * so the run's bits and flags are untouched). */
+static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scratch, gm_sample *s)
+{
+    double y[GM_BP_COUNT];
+    int i;
+    *scratch = *d;
+    gm_kinematics(m, scratch);
+    y[GM_BP_KNEE] = r_to_double(scratch->work.origin[GM_THIGH].y);
+    y[GM_BP_HIP] = r_to_double(scratch->work.origin[GM_TRUNK].y);
+    y[GM_BP_SHOULDER] = r_to_double(scratch->work.origin[GM_ARM].y);
+    y[GM_BP_HAND] = y[GM_BP_SHOULDER] + r_to_double(scratch->work.to_distal[GM_ARM].y);
+    s->lowest_body_point = 0;
+    for (i = 1; i < GM_BP_COUNT; ++i) {
+        if (y[i] < y[s->lowest_body_point]) {
+            s->lowest_body_point = i;
+        }
+    }
+    s->lowest_body_y_m = y[s->lowest_body_point];
 }
 
 long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info)
@@ -65,15 +91,25 @@ long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, 
      * several threads at once */
     gm_model model;
     gm_data data;
+    gm_data scratch;
     long n = (long)(duration_s / spec->dt_s + 0.5);
     long k;
     gm_build(spec, &model);
     gm_init(&model, &data);
     for (k = 0; k < n; ++k) {
+        gm_sample s;
+        if (cb != NULL) {
+            /* at the state the step starts from, whose time and outputs
+             * the sample carries */
+            lowest_body_point(&model, &data, &scratch, &s);
+        }
         gm_step(&model, &data);
         if (cb != NULL) {
-            gm_sample s;
+            double low_y_m = s.lowest_body_y_m;
+            int low_point = s.lowest_body_point;
             gm_to_sample(&data, &s);
+            s.lowest_body_y_m = low_y_m;
+            s.lowest_body_point = low_point;
             cb(ctx, &s);
         }
     }

@@ -32,7 +32,12 @@ void gm_summary_init(gm_summary *s)
     s->v[GQ_MIN_ANKLE] = 1e9;
     s->v[GQ_MIN_KNEE] = 1e9;
     s->v[GQ_MIN_HIP] = 1e9;
+    s->lowest_body_y_m = INFINITY;
 }
+
+const char *const gm_body_point_names[GM_BP_COUNT] = { "knee", "hip", "shoulder", "hand" };
+
+int gm_summary_body_below_surface(const gm_summary *s) { return s->lowest_body_y_m < 0.0; }
 
 static void peak(double *dst, double v) { if (fabs(v) > fabs(*dst)) *dst = v; }
 
@@ -74,4 +79,9 @@ void gm_summary_add(void *summary, const gm_sample *x)
     s->v[GQ_MEAN_WOBBLE_THIGH] = s->wob_sum[1] / (double)s->samples;
     s->flags |= x->flags;
     s->num_flags |= x->num_flags;
+    if (x->lowest_body_y_m < s->lowest_body_y_m) { /* (false for NAN) */
+        s->lowest_body_y_m = x->lowest_body_y_m;
+        s->lowest_body_point = x->lowest_body_point;
+        s->lowest_body_t_s = x->time_s;
+    }
 }

@@ -31,7 +31,16 @@ typedef struct gm_summary {
     uint32_t num_flags;
     double wob_sum[3];
     int first_contact_seen;
+    /* the lowest the knee, hip, shoulder or hand came (gm_sample's
+     * lowest_body_y_m; +inf if no sample had it), which and when */
+    double lowest_body_y_m;
+    int lowest_body_point;
+    double lowest_body_t_s;
 } gm_summary;
+
+/* 1 if the body away from the foot went below the mat's undeformed
+ * surface: the numbers are then of a landing the model does not hold */
+int gm_summary_body_below_surface(const gm_summary *s);
 
 void gm_summary_init(gm_summary *s);
 /* gm_sample_fn: add one step */
