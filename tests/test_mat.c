@@ -3,10 +3,12 @@
  * checks of the drop test (energy, impulse, convergence, fixed vs double).
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "core/mat.h"
 #include "host/model/drop_run.h"
+#include "host/model/mat_step.h"
 #include "check.h"
 
 static mat_spring spring(int law, double k, double r)
@@ -348,6 +350,59 @@ static void test_peaks_final(void)
     }
 }
 
+/* A 10 g layer between two equal undamped springs under a 24 kg
+ * impactor at the drop model's 10 us step, with k set for a layer omega dt
+ * of w (sqrt(2 k / m) dt = w) */
+static drop_spec light_layer(double w)
+{
+    drop_spec s = one_spring(0.0, 0.0, 24.0, 5.25);
+    double m = 0.01;
+    double k = 0.5 * m * (w / s.dt_s) * (w / s.dt_s);
+    s.n_springs = 2;
+    s.stiffness_n_per_m[0] = k;
+    s.stiffness_n_per_m[1] = k;
+    s.layer_mass_kg[0] = m;
+    s.t_max_s = 0.05;
+    return s;
+}
+
+static void test_step_bound(void)
+{
+    static const double w[5] = { 1.0, 1.9, 2.1, 2.5, 3.0 };
+    int i;
+    TEST_CASE("mat_step: a light layer's omega dt; beyond Euler's 2 the drop's numbers are not the model's, below "
+              "they are");
+    for (i = 0; i < 5; ++i) {
+        drop_spec s = light_layer(w[i]);
+        mat_step_check c = mat_step_worst(s.n_springs, s.stiffness_n_per_m, s.layer_mass_kg, s.dt_s);
+        drop_result r;
+        drop_result fine;
+        char why[300];
+        double off;
+        int wrong;
+        drop_run_d(&s, &r, NULL, NULL);
+        s.dt_s /= 10.0; /* the same model at a tenth of the step: omega dt w / 10 */
+        drop_run_d(&s, &fine, NULL, NULL);
+        off = fabs(r.peak_vert_n - fine.peak_vert_n) / fine.peak_vert_n;
+        /* wrong: flagged, not finite, or half as far again as the converged peak */
+        wrong = r.num_flags != 0u || !isfinite(r.peak_vert_n) || off > 0.5;
+        mat_step_describe(&c, MAT_STEP_LIMIT_EULER, "semi-implicit Euler", why, sizeof why);
+        printf("  omega dt %.2f: layer %d, bound %.4f; peak %.4g N at 10 us, %.4g N at 1 us (%.3g), flags 0x%02x\n",
+               w[i], c.layer, c.omega_dt, r.peak_vert_n, fine.peak_vert_n, off, (unsigned)r.num_flags);
+        CHECK(c.layer == 0 && fabs(c.omega_dt - w[i]) < 1e-9 * w[i]);
+        CHECK(fine.num_flags == 0u && isfinite(fine.peak_vert_n));
+        CHECK_MSG(wrong == (w[i] > MAT_STEP_LIMIT_EULER), "omega dt %.2f", w[i]);
+        if (!wrong) {
+            CHECK_MSG(off < 0.03, "omega dt %.2f: %.3g off the converged peak", w[i], off);
+        }
+        CHECK((why[0] != '\0') == (w[i] > MAT_STEP_LIMIT_EULER));
+    }
+    {
+        mat_step_check none = mat_step_worst(1, (const double[]){ 1e5 }, NULL, 1e-5);
+        CHECK(none.layer == -1 && none.omega_dt == 0.0);
+    }
+}
+
 int main(void)
 {
     test_laws();
@@ -355,5 +410,6 @@ int main(void)
     test_drop_physics();
     test_inert_tail();
     test_peaks_final();
+    test_step_bound();
     return test_summary("test_mat");
 }

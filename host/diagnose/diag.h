@@ -205,7 +205,7 @@ typedef struct diag_result {
     char tell_apart[600];
     double tell_apart_pct;              /* the most the rivals differ on any trial tried (%) */
     char stopped[200];                  /* why the rounds stopped after an addition ("": a round's reason) */
-    char base_error[512];               /* why nothing was compared (diag_run returned -1), or "" */
+    char base_error[900];               /* why nothing was compared (diag_run returned -1), or "" */
     int n_pruned;                       /* added, then taken out: no longer paid with the others in */
     char pruned[2][64];
     diag_evidence ev;

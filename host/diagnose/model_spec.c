@@ -11,6 +11,7 @@
 #include "host/model/gm_load.h"
 #include "host/model/ini.h"
 #include "host/model/mat_data.h"
+#include "host/model/mat_step.h"
 #include "host/model/numtext.h"
 
 void model_spec_default_landing(model_spec *s, const char *trial, int model)
@@ -303,6 +304,33 @@ static const char *apply_override(const char *key, double v, trial_model *tm)
     return NULL;
 }
 
+/* A mat layer the model's integrator cannot follow at its step gives
+ * numbers that are not the model's (host/model/mat_step.h: a drop's peak
+ * 2-3 x the converged one, or a divergence): refused with the layer. The
+ * effective mat, with the spec's effects applied, is what is checked. */
+static int mat_step_refused(const model_spec *s, const trial_model *tm)
+{
+    mat_step_check c;
+    char why[300];
+    if (tm->kind == EFFECT_LANDING) {
+        gm_spec g;
+        trial_model_gm_spec(tm, &g);
+        c = mat_step_worst(g.mat.n_springs, g.mat.stiffness_n_per_m, g.mat.layer_mass_kg, g.dt_s);
+        mat_step_describe(&c, MAT_STEP_LIMIT_RK4, "the gymnast model's Runge-Kutta", why, sizeof why);
+    } else {
+        drop_spec d;
+        trial_model_drop_spec(tm, &d);
+        c = mat_step_worst(d.n_springs, d.stiffness_n_per_m, d.layer_mass_kg, d.dt_s);
+        mat_step_describe(&c, MAT_STEP_LIMIT_EULER, "the drop model's semi-implicit Euler", why, sizeof why);
+    }
+    if (why[0] == '\0') {
+        return 0;
+    }
+    fprintf(stderr, "%s: error: %s; at this step the model's numbers would not be its own (see host/model/mat_step.h)\n",
+            s->path[0] != '\0' ? s->path : "model spec", why);
+    return 1;
+}
+
 int model_spec_build(const model_spec *s, trial_model *tm)
 {
     int errors = 0;
@@ -347,6 +375,9 @@ int model_spec_build(const model_spec *s, trial_model *tm)
         if (trial_model_add(tm, s->use[i].def, s->use[i].variant, s->use[i].p) != 0) {
             errors++;
         }
+    }
+    if (errors == 0) {
+        errors += mat_step_refused(s, tm);
     }
     return errors;
 }

@@ -16,6 +16,7 @@
 
 #include "core/fx.h"
 #include "hal/clock.h"
+#include "host/model/mat_step.h"
 
 /* at most this many candidates are refined with everything free */
 #define REFINE_MAX 6
@@ -300,22 +301,39 @@ void diag_flag_words(uint32_t flags, char *buf, size_t n)
     }
 }
 
+/* why a base run may have failed: a mat layer its integrator cannot
+ * follow at the model's step (host/model/mat_step.h), or "" */
+static void base_fault_hint(const trial_model *tm, char *buf, size_t n)
+{
+    mat_step_check c;
+    if (tm->kind == EFFECT_DROP) {
+        c = mat_step_worst(tm->drop.n_springs, tm->drop.stiffness_n_per_m, tm->drop.layer_mass_kg, tm->drop.dt_s);
+        mat_step_describe(&c, MAT_STEP_LIMIT_EULER, "the drop model's semi-implicit Euler", buf, n);
+    } else {
+        c = mat_step_worst(tm->gm.mat.n_springs, tm->gm.mat.stiffness_n_per_m, tm->gm.mat.layer_mass_kg,
+                           tm->gm.dt_s);
+        mat_step_describe(&c, MAT_STEP_LIMIT_RK4, "the gymnast model's Runge-Kutta", buf, n);
+    }
+}
+
 /* A base model whose own run fails has gaps and floors that measure
  * nothing (a diverging drop gave a gap of 1.6e117 % and then named
  * effects against it): say which trial and how, and compare nothing. */
 static int base_fault_message(const diag_base_fault *f, const diag_trial *trials, char *buf, size_t n)
 {
     char words[200];
+    char hint[300];
     if (f->trial < 0) {
         return 0;
     }
     diag_flag_words(f->num_flags, words, sizeof words);
+    base_fault_hint(&trials[f->trial].base, hint, sizeof hint);
     snprintf(buf, n,
              "the base model's run for trial %.100s failed (%s%s%.150s, flags 0x%02x): the model saturates or "
-             "diverges with these parameters (for instance a stiff spring on a light mat layer is unstable "
-             "at the model's step); nothing is compared",
+             "diverges with these parameters (%.300s); nothing is compared",
              trials[f->trial].data->name, f->nonfinite ? "a non-finite force" : "",
-             (f->nonfinite && words[0] != '\0') ? "; " : "", words, (unsigned)f->num_flags);
+             (f->nonfinite && words[0] != '\0') ? "; " : "", words, (unsigned)f->num_flags,
+             hint[0] != '\0' ? hint : "for instance a light mat layer under heavy damping is unstable at the model's step: the check of a mat before its runs, host/model/mat_step.h, bounds the springs' stiffness only");
     return 1;
 }
 

@@ -69,9 +69,10 @@ expect_grep "a drop sidecar says it is a drop" "$D/drop-4.30.log.ini" '^kind = d
 expect_status "diagnose of two drop tests on the single-spring mat" 0 \
     "$LANDING" diagnose --trial "$D/drop-4.30.log" --trial "$D/drop-6.50.log" --threads 2
 expect_grep "  ... adds the mat's effective mass" "$T_TMP/out" '^\*\*Added: mat effective mass\*\* .*3\.0[0-9] kg'
-# a base model that diverges (a 10 g layer between two 1e9 N/m springs,
-# undamped: unstable at the drop's 10 us step) is refused, not compared: its
-# gaps were 1.6e117 % and effects were named against them
+# a mat layer the model's step cannot follow (a 10 g layer between two 1e9
+# N/m springs: omega dt 4.47 at the drop's 10 us step, beyond semi-implicit
+# Euler's 2) is refused when the spec is read, naming the layer: its runs
+# diverged, and gave gaps of 1.6e117 % that effects were named against
 cat > "$D/diverges.ini" <<'INI'
 [spec]
 kind = drop ; test: an unstable mat
@@ -83,8 +84,24 @@ mat.spring.0.damping = 0 ; test
 mat.spring.1.damping = 0 ; test
 mat.layer.0.mass_kg = 0.01 ; test
 INI
-expect_status "diagnose against a base model that diverges fails" 1 \
+expect_status "diagnose against a mat layer its step cannot follow fails" 1 \
     "$LANDING" diagnose --trial "$D/drop-4.30.log" --base "$D/diverges.ini" --rounds 1
+expect_grep "  ... naming the layer and its omega dt" "$T_TMP/err" "diverges.ini: error: mat layer 0 \(0.01 kg between springs of 1e\+09 and 1e\+09 N/m\) oscillates at omega dt >= 4.47, beyond the 2 at which the drop model's semi-implicit Euler is stable"
+if [ -s "$T_TMP/out" ]; then fail "  ... and prints no report" "$(head -c 200 "$T_TMP/out")"; else pass "  ... and prints no report"; fi
+# a base model whose run diverges though its springs pass that check (the
+# same light layer under heavy damping, 1e7) is refused after its run, not
+# compared
+cat > "$D/damped.ini" <<'INI'
+[spec]
+kind = drop ; test: an unstable mat
+mat_model = model.3 ; data/mat/ch3-models.ini
+[override]
+mat.spring.0.damping = 1e7 ; test
+mat.spring.1.damping = 1e7 ; test
+mat.layer.0.mass_kg = 0.01 ; test
+INI
+expect_status "diagnose against a base model that diverges fails" 1 \
+    "$LANDING" diagnose --trial "$D/drop-4.30.log" --base "$D/damped.ini" --rounds 1
 expect_grep "  ... naming the trial and what overflowed" "$T_TMP/err" "the base model's run for trial drop-4.30.log failed \(.*out of range.*flags 0x0[0-9a-f]\): the model saturates or diverges"
 if [ -s "$T_TMP/out" ]; then fail "  ... and prints no report" "$(head -c 200 "$T_TMP/out")"; else pass "  ... and prints no report"; fi
 
