@@ -374,7 +374,8 @@ static void test_step_bound(void)
               "they are");
     for (i = 0; i < 5; ++i) {
         drop_spec s = light_layer(w[i]);
-        mat_step_check c = mat_step_worst(s.n_springs, s.stiffness_n_per_m, s.layer_mass_kg, s.dt_s);
+        mat_step_check c =
+            mat_step_worst(s.n_springs, s.law, s.stiffness_n_per_m, s.damping, s.layer_mass_kg, s.dt_s, MAT_STEP_EULER);
         drop_result r;
         drop_result fine;
         char why[300];
@@ -386,21 +387,63 @@ static void test_step_bound(void)
         off = fabs(r.peak_vert_n - fine.peak_vert_n) / fine.peak_vert_n;
         /* wrong: flagged, not finite, or half as far again as the converged peak */
         wrong = r.num_flags != 0u || !isfinite(r.peak_vert_n) || off > 0.5;
-        mat_step_describe(&c, MAT_STEP_LIMIT_EULER, "semi-implicit Euler", why, sizeof why);
+        mat_step_describe(&c, MAT_STEP_EULER, why, sizeof why);
         printf("  omega dt %.2f: layer %d, bound %.4f; peak %.4g N at 10 us, %.4g N at 1 us (%.3g), flags 0x%02x\n",
                w[i], c.layer, c.omega_dt, r.peak_vert_n, fine.peak_vert_n, off, (unsigned)r.num_flags);
-        CHECK(c.layer == 0 && fabs(c.omega_dt - w[i]) < 1e-9 * w[i]);
+        CHECK(c.layer == 0 && fabs(c.omega_dt - w[i]) < 1e-9 * w[i] && c.damping_dt == 0.0);
         CHECK(fine.num_flags == 0u && isfinite(fine.peak_vert_n));
-        CHECK_MSG(wrong == (w[i] > MAT_STEP_LIMIT_EULER), "omega dt %.2f", w[i]);
+        CHECK_MSG(wrong == (w[i] > 2.0), "omega dt %.2f", w[i]);
         if (!wrong) {
             CHECK_MSG(off < 0.03, "omega dt %.2f: %.3g off the converged peak", w[i], off);
         }
-        CHECK((why[0] != '\0') == (w[i] > MAT_STEP_LIMIT_EULER));
+        CHECK((why[0] != '\0') == (w[i] > 2.0));
     }
     {
-        mat_step_check none = mat_step_worst(1, (const double[]){ 1e5 }, NULL, 1e-5);
-        CHECK(none.layer == -1 && none.omega_dt == 0.0);
+        static const int law[1] = { 0 };
+        mat_step_check none = mat_step_worst(1, law, (const double[]){ 1e5 }, (const double[]){ 0.0 }, NULL, 1e-5,
+                                             MAT_STEP_EULER);
+        CHECK(none.layer == -1 && none.growth == 0.0);
     }
+}
+
+/* the growth a step against the limits known in closed form */
+static void test_step_growth(void)
+{
+    static const int kv[2] = { 1, 1 };
+    static const int hc[2] = { 0, 0 };
+    double k[2];
+    double c[2];
+    double m[1] = { 1.0 };
+    char why[300];
+    mat_step_check r;
+    TEST_CASE("mat_step: undamped limits 2 (Euler) and 2 sqrt 2 (RK4); linear damping counts, Hunt-Crossley's not");
+    /* omega h = 2 sqrt 2 - 1e-6 and + 1e-6 with h = 1, m = 1: k_total = w^2 */
+    k[0] = k[1] = 0.5 * (2.0 * sqrt(2.0) - 1e-6) * (2.0 * sqrt(2.0) - 1e-6);
+    c[0] = c[1] = 0.0;
+    r = mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_RK4);
+    CHECK_MSG(r.growth <= 1.0, "%.12f", r.growth);
+    k[0] = k[1] = 0.5 * (2.0 * sqrt(2.0) + 1e-6) * (2.0 * sqrt(2.0) + 1e-6);
+    r = mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_RK4);
+    CHECK_MSG(r.growth > 1.0, "%.12f", r.growth);
+    k[0] = k[1] = 0.5 * 1.999 * 1.999;
+    r = mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_EULER);
+    mat_step_describe(&r, MAT_STEP_EULER, why, sizeof why);
+    CHECK(fabs(r.growth - 1.0) < 1e-9 && why[0] == '\0');
+    k[0] = k[1] = 0.5 * 2.001 * 2.001;
+    r = mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_EULER);
+    CHECK(r.growth > 1.01);
+    /* a stiff-free, damped layer: RK4's real-axis limit 2.785, Euler's c h / m < 2 */
+    k[0] = k[1] = 0.0;
+    c[0] = c[1] = 0.5 * 2.7;
+    CHECK(mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_RK4).growth <= 1.0 + 1e-12); /* (the root 0: neutral) */
+    c[0] = c[1] = 0.5 * 2.9;
+    CHECK(mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_RK4).growth > 1.0);
+    c[0] = c[1] = 0.5 * 1.9;
+    CHECK(mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_EULER).growth <= 1.0 + 1e-12);
+    c[0] = c[1] = 0.5 * 2.1;
+    CHECK(mat_step_worst(2, kv, k, c, m, 1.0, MAT_STEP_EULER).growth > 1.0);
+    r = mat_step_worst(2, hc, k, c, m, 1.0, MAT_STEP_EULER);
+    CHECK(r.c_ns_per_m == 0.0 && r.growth <= 1.0 + 1e-12);
 }
 
 int main(void)
@@ -411,5 +454,6 @@ int main(void)
     test_inert_tail();
     test_peaks_final();
     test_step_bound();
+    test_step_growth();
     return test_summary("test_mat");
 }

@@ -315,13 +315,15 @@ static int mat_step_refused(const model_spec *s, const trial_model *tm)
     if (tm->kind == EFFECT_LANDING) {
         gm_spec g;
         trial_model_gm_spec(tm, &g);
-        c = mat_step_worst(g.mat.n_springs, g.mat.stiffness_n_per_m, g.mat.layer_mass_kg, g.dt_s);
-        mat_step_describe(&c, MAT_STEP_LIMIT_RK4, "the gymnast model's Runge-Kutta", why, sizeof why);
+        c = mat_step_worst(g.mat.n_springs, g.mat.law, g.mat.stiffness_n_per_m, g.mat.damping, g.mat.layer_mass_kg,
+                           g.dt_s, MAT_STEP_RK4);
+        mat_step_describe(&c, MAT_STEP_RK4, why, sizeof why);
     } else {
         drop_spec d;
         trial_model_drop_spec(tm, &d);
-        c = mat_step_worst(d.n_springs, d.stiffness_n_per_m, d.layer_mass_kg, d.dt_s);
-        mat_step_describe(&c, MAT_STEP_LIMIT_EULER, "the drop model's semi-implicit Euler", why, sizeof why);
+        c = mat_step_worst(d.n_springs, d.law, d.stiffness_n_per_m, d.damping, d.layer_mass_kg, d.dt_s,
+                           MAT_STEP_EULER);
+        mat_step_describe(&c, MAT_STEP_EULER, why, sizeof why);
     }
     if (why[0] == '\0') {
         return 0;

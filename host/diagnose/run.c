@@ -307,12 +307,13 @@ static void base_fault_hint(const trial_model *tm, char *buf, size_t n)
 {
     mat_step_check c;
     if (tm->kind == EFFECT_DROP) {
-        c = mat_step_worst(tm->drop.n_springs, tm->drop.stiffness_n_per_m, tm->drop.layer_mass_kg, tm->drop.dt_s);
-        mat_step_describe(&c, MAT_STEP_LIMIT_EULER, "the drop model's semi-implicit Euler", buf, n);
+        c = mat_step_worst(tm->drop.n_springs, tm->drop.law, tm->drop.stiffness_n_per_m, tm->drop.damping,
+                           tm->drop.layer_mass_kg, tm->drop.dt_s, MAT_STEP_EULER);
+        mat_step_describe(&c, MAT_STEP_EULER, buf, n);
     } else {
-        c = mat_step_worst(tm->gm.mat.n_springs, tm->gm.mat.stiffness_n_per_m, tm->gm.mat.layer_mass_kg,
-                           tm->gm.dt_s);
-        mat_step_describe(&c, MAT_STEP_LIMIT_RK4, "the gymnast model's Runge-Kutta", buf, n);
+        c = mat_step_worst(tm->gm.mat.n_springs, tm->gm.mat.law, tm->gm.mat.stiffness_n_per_m, tm->gm.mat.damping,
+                           tm->gm.mat.layer_mass_kg, tm->gm.dt_s, MAT_STEP_RK4);
+        mat_step_describe(&c, MAT_STEP_RK4, buf, n);
     }
 }
 

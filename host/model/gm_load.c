@@ -9,6 +9,7 @@
 
 #include "data_src.h"
 #include "ini.h"
+#include "mat_step.h"
 
 static const char *const muscle_sections[GM_SPEC_NM] = {
     "muscle.ankle_ext", "muscle.ankle_flex", "muscle.knee_ext", "muscle.knee_flex",
@@ -155,6 +156,8 @@ static void read_model(ini_doc *d, gm_spec *s)
             num(d, "mat", key, 0.01, 1000.0, &s->mat.layer_mass_kg[i]);
         }
     }
+    mat_step_ini_check(d, "mat", s->mat.n_springs, s->mat.law, s->mat.stiffness_n_per_m, s->mat.damping,
+                       s->mat.layer_mass_kg, s->dt_s, MAT_STEP_RK4);
     ini_get_enum(d, "mat", "horizontal.law", 1, hlaws, &s->mat.horiz_law);
     num(d, "mat", "horizontal.k1", 0.0, 1e9, &s->mat.horiz_k1);
     ini_get_number(d, "mat", "horizontal.k2", 0, 0.0, 2e9, &s->mat.horiz_k2);

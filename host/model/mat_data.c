@@ -2,6 +2,7 @@
  * mat_data.c — [model.*] sections → drop_spec. See mat_data.h.
  */
 #include "mat_data.h"
+#include "mat_step.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -63,6 +64,10 @@ int mat_data_read_model(ini_doc *doc, const char *section, drop_spec *spec, mat_
         }
     }
     spec->t_max_s = 0.15;
+    if (doc->errors == errors_before) {
+        mat_step_ini_check(doc, section, spec->n_springs, spec->law, spec->stiffness_n_per_m, spec->damping,
+                           spec->layer_mass_kg, spec->dt_s, MAT_STEP_EULER);
+    }
     ini_report_unused(doc, section);
     return doc->errors == errors_before;
 }

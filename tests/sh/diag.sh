@@ -71,8 +71,9 @@ expect_status "diagnose of two drop tests on the single-spring mat" 0 \
 expect_grep "  ... adds the mat's effective mass" "$T_TMP/out" '^\*\*Added: mat effective mass\*\* .*3\.0[0-9] kg'
 # a mat layer the model's step cannot follow (a 10 g layer between two 1e9
 # N/m springs: omega dt 4.47 at the drop's 10 us step, beyond semi-implicit
-# Euler's 2) is refused when the spec is read, naming the layer: its runs
-# diverged, and gave gaps of 1.6e117 % that effects were named against
+# Euler's 2; its mode grows x17.9 a step) is refused when the spec is read,
+# naming the layer: its runs diverged, and gave gaps of 1.6e117 % that
+# effects were named against
 cat > "$D/diverges.ini" <<'INI'
 [spec]
 kind = drop ; test: an unstable mat
@@ -86,10 +87,11 @@ mat.layer.0.mass_kg = 0.01 ; test
 INI
 expect_status "diagnose against a mat layer its step cannot follow fails" 1 \
     "$LANDING" diagnose --trial "$D/drop-4.30.log" --base "$D/diverges.ini" --rounds 1
-expect_grep "  ... naming the layer and its omega dt" "$T_TMP/err" "diverges.ini: error: mat layer 0 \(0.01 kg between springs of 1e\+09 and 1e\+09 N/m\) oscillates at omega dt >= 4.47, beyond the 2 at which the drop model's semi-implicit Euler is stable"
+expect_grep "  ... naming the layer and its omega dt" "$T_TMP/err" "diverges.ini: error: mat layer 0 \(0.01 kg on springs of 2e\+09 N/m and 0 N s/m of linear damping together\) grows x17.9 a step under the drop model's semi-implicit Euler \(omega dt 4.47, c dt / m 0\)"
 if [ -s "$T_TMP/out" ]; then fail "  ... and prints no report" "$(head -c 200 "$T_TMP/out")"; else pass "  ... and prints no report"; fi
-# a base model whose run diverges though its springs pass that check (the
-# same light layer under heavy damping, 1e7) is refused after its run, not
+# a base model whose run diverges though its mat passes that check (the
+# same light layer under heavy Hunt-Crossley damping, 1e7, which grows with
+# the compression and is not in the check) is refused after its run, not
 # compared
 cat > "$D/damped.ini" <<'INI'
 [spec]
