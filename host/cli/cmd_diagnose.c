@@ -24,7 +24,7 @@ static void help(void)
            "                        [--window S] [--fit-base KNOB,...] [--materiality K]\n"
            "                        [--rounds N] [--threads N] [--no-heldout]\n"
            "       landing diagnose --self-test [--independent] [--full] [--format md|csv] [--cases N]\n"
-           "                        [--threads N] [--only TEXT] [--keep DIR] [--progress]\n"
+           "                        [--threads N] [--only TEXT] [--keep DIR] [--progress] [--follow-up]\n"
            "       landing diagnose --list | --effect-sizes\n\n"
            "Compares the base model with recorded trials (candump -l logs with their LOG.ini\n"
            "sidecars), says where and how they disagree, fits every candidate effect of the\n"
@@ -51,6 +51,9 @@ static void help(void)
            "                    contains TEXT\n"
            "  --progress        self-test: a line on stderr as each case ends (its verdict, what was\n"
            "                    named, the gaps), every row's first case first\n"
+           "  --follow-up       self-test: an undecided case records the trial its diagnosis asked for\n"
+           "                    (same generator, same hidden effect) and is diagnosed again with it;\n"
+           "                    reported in a table of its own (the matrix counts the three trials)\n"
            "  --opensim DIR     also write, per trial, the measured ground reaction and the base and\n"
            "                    extended models' landings as OpenSim .mot files and CSV (docs/OPENSIM.md)\n\n"
            "A trial without EMG frames (force plate only) is read as complete; the EMG comparison\n"
@@ -110,7 +113,7 @@ typedef struct diag_cli {
     const char *logs[DIAG_MAX_TRIALS];
     int n_logs;
     const char *base_path, *out_dir, *keep_dir, *only, *opensim_dir;
-    int csv, self_test, independent, sizes, full, cases, progress;
+    int csv, self_test, independent, sizes, full, cases, progress, follow_up;
     double window;
     diag_options o;
 } diag_cli;
@@ -146,6 +149,7 @@ static int parse_one(int opt, const char *arg, diag_cli *c)
     case 'K': c->keep_dir = arg; return CLI_OK;
     case 'O': c->only = arg; return CLI_OK;
     case 'P': c->progress = 1; return CLI_OK;
+    case 'U': c->follow_up = 1; return CLI_OK;
     case 'l': list_effects(); return -1;
     case 'Z': c->sizes = 1; return CLI_OK;
     case 'h': help(); return -1;
@@ -166,7 +170,7 @@ static int parse_args(int argc, char **argv, diag_cli *c)
         { "format", required_argument, NULL, 'f' },    { "cases", required_argument, NULL, 'c' },
         { "list", no_argument, NULL, 'l' },            { "keep", required_argument, NULL, 'K' },
         { "only", required_argument, NULL, 'O' },      { "effect-sizes", no_argument, NULL, 'Z' },
-        { "progress", no_argument, NULL, 'P' },
+        { "progress", no_argument, NULL, 'P' },        { "follow-up", no_argument, NULL, 'U' },
         { "help", no_argument, NULL, 'h' },            { NULL, 0, NULL, 0 } };
     int opt;
     memset(c, 0, sizeof *c);
@@ -182,6 +186,9 @@ static int parse_args(int argc, char **argv, diag_cli *c)
     }
     if (optind < argc) {
         return cli_usage_error("diagnose", "unexpected argument '%s'", argv[optind]);
+    }
+    if (c->follow_up && !c->self_test) {
+        return cli_usage_error("diagnose", "--follow-up is an option of --self-test");
     }
     if (c->independent && !c->self_test && !c->sizes) {
         return cli_usage_error("diagnose", "--independent is an option of --self-test and --effect-sizes");
@@ -201,6 +208,7 @@ static int run_self_test(const diag_cli *c)
     so.keep_dir = c->keep_dir;
     so.only = c->only;
     so.progress = c->progress;
+    so.follow_up = c->follow_up;
     so.diag = c->o;
     return diag_selftest_run(&so, stdout) == 0 ? CLI_OK : CLI_FAIL;
 }

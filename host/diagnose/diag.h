@@ -161,6 +161,20 @@ typedef struct diag_candidate {
     char verdict[160];
 } diag_candidate;
 
+/* A trial that is not among the diagnosed ones: trial `trial`'s
+ * conditions with one changed (rivals.c proposes it to tell two rivals
+ * apart; the self-test can record it, selftest_case.c) */
+enum diag_probe_kind { DIAG_PROBE_NONE = 0, DIAG_PROBE_SLOWER, DIAG_PROBE_FASTER, DIAG_PROBE_SOFTER_MAT }; /* NONE: a zeroed probe */
+typedef struct diag_probe {
+    int kind;     /* enum diag_probe_kind */
+    int trial;    /* whose conditions it changes */
+    double value; /* SLOWER, FASTER: the vertical touchdown (impact) velocity, m/s; SOFTER_MAT: the mat
+                     springs' stiffness factor */
+} diag_probe;
+
+/* tm (a trial's model) moved to the probe's conditions */
+void diag_probe_apply(trial_model *tm, const diag_probe *p);
+
 typedef struct diag_round {
     int n_cand;
     diag_candidate cand[DIAG_MAX_CAND];
@@ -175,6 +189,7 @@ typedef struct diag_round {
     int rival[3];
     char tell_apart[600];      /* undecided: the trial that would tell them apart */
     double tell_apart_pct;     /*   and how far apart the two predict plate forces there (%; 0: identical) */
+    diag_probe probe;          /*   that trial, when the two differ there by the floor or more */
     char reason[256];
 } diag_round;
 
@@ -204,6 +219,7 @@ typedef struct diag_result {
     char undecided[4][64];
     char tell_apart[600];
     double tell_apart_pct;              /* the most the rivals differ on any trial tried (%) */
+    diag_probe probe;                   /* the trial that would tell them apart (kind NONE: none does) */
     char stopped[200];                  /* why the rounds stopped after an addition ("": a round's reason) */
     char base_error[900];               /* why nothing was compared (diag_run returned -1), or "" */
     int n_pruned;                       /* added, then taken out: no longer paid with the others in */

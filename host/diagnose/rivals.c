@@ -483,16 +483,15 @@ static void describe_fit(diag_candidate *cd, const diag_trial *trials, int n_tri
 
 /* ------------------------------------------- telling rivals apart --- */
 
-typedef struct probe {
-    int trial;
-    int kind;      /* 0 slower, 1 faster, 2 a softer mat */
-    double value;  /* the velocity, or the stiffness factor */
-} probe;
+typedef diag_probe probe;
 
-static void probe_base(trial_model *tm, const probe *p)
+void diag_probe_apply(trial_model *tm, const diag_probe *p)
 {
     int i;
-    if (p->kind == 2) {
+    if (p->kind == DIAG_PROBE_NONE) {
+        return;
+    }
+    if (p->kind == DIAG_PROBE_SOFTER_MAT) {
         for (i = 0; i < 4; ++i) {
             tm->gm.mat.stiffness_n_per_m[i] *= p->value;
             tm->drop.stiffness_n_per_m[i] *= p->value;
@@ -514,7 +513,7 @@ static double probe_difference(const diag_trial *dt, const probe *p, const diag_
     int nch = 0;
     int ch;
     int i;
-    probe_base(&ma, p);
+    diag_probe_apply(&ma, p);
     mb = ma;
     for (i = 0; i < a->n_uses; ++i) {
         trial_model_add(&ma, a->uses[i].def, a->uses[i].variant, a->uses[i].p);
@@ -549,7 +548,7 @@ static double probe_difference(const diag_trial *dt, const probe *p, const diag_
 static void probe_words(char *buf, size_t n, const diag_trial *dt, const probe *p)
 {
     const char *name = dt->data->name;
-    if (p->kind == 2) {
+    if (p->kind == DIAG_PROBE_SOFTER_MAT) {
         snprintf(buf, n, "%s on a mat %.0f %% softer (a thicker or softer mat)", name, 100.0 * (1.0 - p->value));
     } else if (dt->base.kind == EFFECT_LANDING) {
         snprintf(buf, n, "a landing like %s at %.1f m/s vertical touchdown velocity (stated %.1f)", name, p->value,
@@ -565,7 +564,7 @@ static void tell_apart(diag_round *rd, const diag_candidate *a, const diag_candi
 {
     sim_record *ra = malloc(sizeof *ra);
     sim_record *rb = malloc(sizeof *rb);
-    probe best = { 0, -1, 0.0 };
+    probe best = { DIAG_PROBE_NONE, 0, 0.0 };
     double best_d = -1.0;
     double here = 0.0;
     char words[200];
@@ -579,8 +578,9 @@ static void tell_apart(diag_round *rd, const diag_candidate *a, const diag_candi
     for (i = 0; i < n_trials; ++i) {
         const diag_trial *dt = &trials[i];
         double v = dt->base.kind == EFFECT_LANDING ? dt->base.gm.td.v_down_mps : dt->base.drop.v_down_mps;
-        probe ps[3] = { { i, 0, 0.75 * v }, { i, 1, 1.25 * v }, { i, 2, 0.6 } };
-        probe same = { i, 2, 1.0 };
+        probe ps[3] = { { DIAG_PROBE_SLOWER, i, 0.75 * v }, { DIAG_PROBE_FASTER, i, 1.25 * v },
+                        { DIAG_PROBE_SOFTER_MAT, i, 0.6 } };
+        probe same = { DIAG_PROBE_SOFTER_MAT, i, 1.0 };
         here += probe_difference(dt, &same, a, b, ra, rb) / n_trials;
         for (k = 0; k < 3; ++k) {
             double d = probe_difference(dt, &ps[k], a, b, ra, rb);
@@ -592,12 +592,14 @@ static void tell_apart(diag_round *rd, const diag_candidate *a, const diag_candi
     }
     free(ra);
     free(rb);
-    if (best.kind < 0) {
+    rd->probe.kind = DIAG_PROBE_NONE;
+    if (best.kind == DIAG_PROBE_NONE) {
         return;
     }
     probe_words(words, sizeof words, &trials[best.trial], &best);
     rd->tell_apart_pct = best_d;
     if (best_d >= floor_set) {
+        rd->probe = best;
         snprintf(rd->tell_apart, sizeof rd->tell_apart,
                  "%.200s would tell them apart: %.60s and %.60s predict plate forces %.1f %% apart there (%.1f %% on "
                  "these trials; noise floor %.1f %%)",

@@ -382,6 +382,7 @@ static void note_undecided(diag_result *res, const diag_round *rd)
     }
     memcpy(res->tell_apart, rd->tell_apart, sizeof res->tell_apart);
     res->tell_apart_pct = rd->tell_apart_pct;
+    res->probe = rd->probe;
 }
 
 static void run_rounds(const diag_options *o, diag_trial *trials, int n_trials, diag_result *res, effect_use *model,

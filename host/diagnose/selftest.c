@@ -364,6 +364,9 @@ int diag_selftest_run(const diag_selftest_options *o, FILE *out)
         print_cases(out, rows, cases, n_cases);
         print_confusion(out, rows, n_rows, cases, n_cases);
         print_acceptance(out, o, &t, pass);
+        if (o->follow_up) {
+            st_print_follow_ups(out, rows, cases, n_cases);
+        }
         fprintf(out, "\nRun time: %.1f s wall for %d cases (%ld model runs, %.1f s of case time: %.2f s a case).\n",
                 seconds, n_cases, t.sims, t.case_seconds, n_cases ? t.case_seconds / n_cases : 0.0);
         fprintf(out, "Candidate runs refused because they saturated: %ld, in %d of %d cases.\n", t.saturated_runs,

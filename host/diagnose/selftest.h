@@ -46,6 +46,8 @@ typedef struct diag_selftest_options {
     const char *only;     /* run only rows whose name contains this (NULL: all) */
     int progress;         /* 1: a line on stderr as each case ends (a long matrix stopped early
                              still leaves its finished cases) */
+    int follow_up;        /* 1: an undecided case records the trial its diagnosis asked for and is
+                             diagnosed again with it (reported apart; the matrix counts the three) */
     diag_options diag;    /* the diagnosis's options (threads forced to 1 per case) */
 } diag_selftest_options;
 

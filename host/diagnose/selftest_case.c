@@ -77,6 +77,11 @@ static int make_dir(const st_job *job, int index, st_work *w, st_case *c)
  * of the independent generator (the truth without uses, altered) */
 int st_write_trial(const st_job *job, st_work *w, st_case *c, int j)
 {
+    return st_write_trial_as(job, w, c, j, j, NULL);
+}
+
+int st_write_trial_as(const st_job *job, st_work *w, st_case *c, int slot, int j, const diag_probe *probe)
+{
     const st_row *r = &job->rows[c->row];
     const char *base_name = r->drop ? ST_DROP_BASE : skills[(c->index + j) % 4];
     trial_model tm;
@@ -90,30 +95,35 @@ int st_write_trial(const st_job *job, st_work *w, st_case *c, int j)
         return -1;
     }
     tm.use_double = 0; /* the trials come from the product's fixed-point build */
+    if (probe != NULL) {
+        diag_probe_apply(&tm, probe);
+    }
     synth_sensor_defaults(&sens);
     sens.add_kinematic_error = r->kind == ROW_NONE_KIN;
     memset(&meta, 0, sizeof meta);
-    meta.seed = c->seed * 16ull + (unsigned long long)j;
+    meta.seed = c->seed * 16ull + (unsigned long long)slot;
     meta.base_name = base_name;
     meta.base_note = "diagnose --self-test";
     {
         char dir[sizeof w->dir];
         snprintf(dir, sizeof dir, "%s", w->dir); /* not an overlapping source */
+        const char *tail = probe != NULL ? "-probe" : "";
         if (r->drop) {
-            snprintf(w->logs[j], sizeof w->logs[j], "%s/%d-drop-%.2f.log", dir, j + 1, drop_v_mps[j % 3]);
+            snprintf(w->logs[slot], sizeof w->logs[slot], "%s/%d-drop-%.2f%s.log", dir, slot + 1,
+                     probe != NULL ? tm.drop.v_down_mps : drop_v_mps[j % 3], tail);
         } else {
-            snprintf(w->logs[j], sizeof w->logs[j], "%s/%d-%s.log", dir, j + 1, base_name);
+            snprintf(w->logs[slot], sizeof w->logs[slot], "%s/%d-%s%s.log", dir, slot + 1, base_name, tail);
         }
     }
     if (r->form != NULL) {
-        alt_where where = { j, c->seed };
+        alt_where where = { slot, c->seed };
         if (alt_prepare(&w->alt, r->form, c->p[0], &tm, &where, err, sizeof err) != 0) {
             snprintf(c->error, sizeof c->error, "%.250s", err);
             return -1;
         }
-        rc = synth_write_alt(&w->alt.truth, &sens, &meta, &w->alt.alter, w->logs[j], err, sizeof err);
+        rc = synth_write_alt(&w->alt.truth, &sens, &meta, &w->alt.alter, w->logs[slot], err, sizeof err);
     } else {
-        rc = synth_write(&tm, &sens, &meta, w->logs[j], err, sizeof err);
+        rc = synth_write(&tm, &sens, &meta, w->logs[slot], err, sizeof err);
     }
     if (rc != 0) {
         snprintf(c->error, sizeof c->error, "synth: %.240s", err);
@@ -136,8 +146,7 @@ int st_read_trials(st_work *w, st_case *c)
     return 0;
 }
 
-/* what the diagnosis named (effects and inputs, not knobs) and left undecided */
-static void collect(const diag_result *res, st_case *c)
+void st_collect(const diag_result *res, st_case *c)
 {
     int i;
     c->gap_before = res->gap_before;
@@ -184,7 +193,7 @@ static void keep_report(const st_job *job, st_work *w, const diag_options *o)
 static void remove_case(const st_work *w)
 {
     int j;
-    for (j = 0; j < ST_TRIALS; ++j) {
+    for (j = 0; j < ST_SLOTS; ++j) {
         char side[720];
         if (w->logs[j][0] == '\0') {
             continue;
@@ -325,9 +334,13 @@ void st_run_case(void *vjob, int task)
                 snprintf(c->error, sizeof c->error, "diagnosis failed: %.200s",
                          w->res.base_error[0] != '\0' ? w->res.base_error : "nothing could be compared");
             } else {
-                collect(&w->res, c);
+                st_collect(&w->res, c);
                 if (job->o->keep_dir != NULL) {
                     keep_report(job, w, &o);
+                }
+                st_classify(r, c);
+                if (job->o->follow_up && c->verdict == V_UNDECIDED && w->res.probe.kind != DIAG_PROBE_NONE) {
+                    st_follow_up(job, w, c, &o);
                 }
             }
         }

@@ -26,6 +26,7 @@ enum {
 enum { V_CORRECT = 0, V_OTHER, V_NOTHING, V_UNDECIDED, V_ERROR, V_COUNT };
 
 #define ST_TRIALS 3
+#define ST_SLOTS (ST_TRIALS + 1) /* the case's trials, and the one a follow-up records (selftest_follow.c) */
 #define ST_MAX_ROWS 96
 #define ST_MAX_CASES 1200
 #define ST_MAX_NAMED 4
@@ -71,6 +72,18 @@ typedef struct st_case {
     double seconds;
     long sims;
     long saturated_runs; /* candidate runs refused as saturated (diag_result) */
+    /* --follow-up (selftest_follow.c): an undecided case's diagnosis named a
+     * trial that would tell its rivals apart (fu_probe); that trial,
+     * recorded by the same generator with the same hidden effect, and the
+     * case's three diagnosed together: what they then named. The case's
+     * verdict above stays the three trials'. */
+    int followed;             /* 1: it asked for a trial and the follow-up ran */
+    diag_probe fu_probe;
+    double fu_predicted_pct;  /* how far apart its rivals predicted that trial's plate forces (%) */
+    int fu_verdict;           /* V_*, classified as the case itself */
+    char fu_named[200];       /* what the four named, or the undecided list, or "nothing" */
+    double fu_gap_before, fu_gap_after, fu_floor;
+    char fu_error[160];       /* why the follow-up did not run ("" if it did, or was not asked for) */
     char error[256];
 } st_case;
 
@@ -103,10 +116,11 @@ void st_classify(const st_row *r, st_case *c);
 /* everything one case holds */
 typedef struct st_work {
     char dir[600];
-    char logs[ST_TRIALS][700];
-    trial_data data[ST_TRIALS];
-    diag_trial trials[ST_TRIALS];
+    char logs[ST_SLOTS][700];
+    trial_data data[ST_SLOTS];
+    diag_trial trials[ST_SLOTS];
     diag_result res;
+    diag_result res_follow;   /* the follow-up's diagnosis (selftest_follow.c) */
     alt_trial alt;
     model_spec truth, base;
 } st_work;
@@ -115,6 +129,17 @@ typedef struct st_work {
 void st_run_case(void *vjob, int index);
 /* trial j's log and sidecar with the case's hidden parameters (c->p) */
 int st_write_trial(const st_job *job, st_work *w, st_case *c, int j);
+/* the same into log slot `slot` with trial j's conditions moved to the
+ * probe's (NULL: none; a probe trial's log is named "...-probe.log") */
+int st_write_trial_as(const st_job *job, st_work *w, st_case *c, int slot, int j, const diag_probe *probe);
+/* what a diagnosis named (effects and inputs, not knobs) and left undecided, into c */
+void st_collect(const diag_result *res, st_case *c);
+
+/* selftest_follow.c: the follow-up of an undecided case whose diagnosis
+ * (w->res) named a trial that tells its rivals apart */
+void st_follow_up(const st_job *job, st_work *w, st_case *c, const diag_options *o);
+/* the follow-ups' table and their tally (nothing when none ran) */
+void st_print_follow_ups(FILE *out, const st_row *rows, const st_case *cases, int n_cases);
 /* the case's logs read back and set up against its base */
 int st_read_trials(st_work *w, st_case *c);
 
