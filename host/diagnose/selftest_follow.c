@@ -16,8 +16,10 @@
  */
 #include "selftest_int.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "setup.h"
 
@@ -36,6 +38,29 @@ static void describe(char *buf, size_t n, const st_case *t)
     for (k = 0; k < t->n_named && used < n; ++k) {
         used += (size_t)snprintf(buf + used, n - used, "%s%s (%.3g)", k ? ", " : "", t->named[k], t->named_p0[k]);
     }
+}
+
+/* --keep: the four trials' report (its figures and extended spec too) in
+ * the case's directory's follow-up/ */
+static void keep_report(st_work *w, const diag_options *o)
+{
+    char sub[700];
+    char path[800];
+    FILE *f;
+    diag_report_files files;
+    snprintf(sub, sizeof sub, "%.600s/follow-up", w->dir);
+    if (mkdir(sub, 0777) != 0 && errno != EEXIST) {
+        return;
+    }
+    snprintf(path, sizeof path, "%s/report.md", sub);
+    f = fopen(path, "w");
+    if (f == NULL) {
+        return;
+    }
+    memset(&files, 0, sizeof files);
+    files.dir = sub;
+    diag_report(f, o, w->trials, ST_SLOTS, &w->res_follow, &w->base, &files);
+    fclose(f);
 }
 
 void st_follow_up(const st_job *job, st_work *w, st_case *c, const diag_options *o)
@@ -77,6 +102,9 @@ void st_follow_up(const st_job *job, st_work *w, st_case *c, const diag_options 
     c->fu_gap_before = t.gap_before;
     c->fu_gap_after = t.gap_after;
     c->fu_floor = t.floor;
+    if (job->o->keep_dir != NULL) {
+        keep_report(w, o);
+    }
 }
 
 static void probe_words(char *buf, size_t n, const st_case *c)

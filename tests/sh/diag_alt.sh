@@ -94,6 +94,38 @@ for row in drop:plate_gain@one_load_cell drop:plate_gain@load_dependent drop:pla
         fail "  ... $row: lines and table agree" "lines $ok_p, table '$ok_t'"; fi
 done
 
+# --- --follow-up: the trial an undecided case asked for, recorded and diagnosed -----
+# (selftest_follow.c) mat_layer@kelvin_voigt's landing case 1 is undecided between bone and
+# mat_layer and asks for trial 1 at a faster touchdown; the follow-up records it with the same
+# generator and hidden effect, and diagnoses the four. What they name is the generator's answer,
+# not asserted here; the test holds the mechanism: the trial recorded is the one asked for, the
+# four were diagnosed, and the matrix's own counts do not change.
+expect_status "--follow-up outside --self-test is a usage error" 2 "$LANDING" diagnose --trial x.log --follow-up
+expect_grep "  ... saying so" "$T_TMP/err" 'follow-up is an option of --self-test'
+nice "$LANDING" diagnose --self-test --independent --only 'mat_layer@kelvin_voigt' --cases 2 --follow-up \
+    --keep "$D/fu" --threads 1 >"$D/fu.md" 2>"$D/fu.err"
+nice "$LANDING" diagnose --self-test --independent --only 'mat_layer@kelvin_voigt' --cases 2 --format csv \
+    --threads 1 >"$D/nofu.csv" 2>/dev/null
+fu=$(grep '^| mat_layer@kelvin_voigt | 1 | ' "$D/fu.md" | grep 'trial asked' -v | grep ' m/s ' | head -n 1)
+v=$(printf '%s\n' "$fu" | sed -n 's/.* | trial \([0-9]\) at \([0-9.]*\) m\/s (\(slower\|faster\)) | .*/\1 \2/p')
+if [ -n "$v" ]; then pass "--follow-up: the undecided case asked for a trial at another velocity ($v)"; else
+    fail "--follow-up: the undecided case's row" "got '$fu'"; fi
+if printf '%s\n' "$fu" | grep -Eq '\| (correct|other|nothing|undecided) \|$'; then
+    pass "  ... and was diagnosed again with it ($(printf '%s\n' "$fu" | awk -F'|' '{print $7 "->" $10}'))"; else
+    fail "  ... diagnosed again" "got '$fu'"; fi
+probe=$(ls "$D"/fu/case-*-mat_layer_kelvin_voigt/4-*-probe.log.ini 2>/dev/null | head -n 1)
+pv=$(sed -n 's/^vertical_velocity_mps = \([0-9.]*\) .*/\1/p' "$probe" 2>/dev/null)
+if [ -n "$probe" ] && awk -v a="$pv" -v b="${v##* }" 'BEGIN { exit !(a + 0 > 0 && (a - b) ^ 2 < 1e-4) }'; then
+    pass "  ... the trial recorded is the one asked for ($pv m/s)"; else
+    fail "  ... the trial recorded" "sidecar '$probe' says '$pv', asked '${v##* }'"; fi
+expect_grep "  ... with the hidden effect of the case" "$probe" '^effects = mat_layer@kelvin_voigt '
+if [ -s "$(dirname "$probe")/follow-up/report.md" ]; then pass "  ... its report kept (--keep)"; else
+    fail "  ... its report kept" "no follow-up/report.md"; fi
+if [ "$(sed -n 's/^\(mat_layer@kelvin_voigt,.*\)$/\1/p' "$D/fu.md")" = "$(grep '^mat_layer@kelvin_voigt,' "$D/nofu.csv")" ] &&
+    grep -q '^mat_layer@kelvin_voigt,' "$D/nofu.csv"; then
+    pass "  ... the matrix's counts are those of the three trials (the same as without --follow-up)"; else
+    fail "  ... the matrix's counts unchanged" "$(grep '^mat_layer@kelvin_voigt,' "$D/fu.md" "$D/nofu.csv")"; fi
+
 # --- the reduced alternate-form matrix ----------------------------------------
 expect_status "diagnose --effect-sizes --independent runs" 0 \
     nice "$LANDING" diagnose --effect-sizes --independent --only drop:mat_mass --threads 2
