@@ -9,7 +9,7 @@
  *     contact until the vertical GRF first falls back below 10 % of its
  *     peak), vertical mat deformation below the mat's 0.20 m depth, peak
  *     VGRF of the thesis's order (within a factor 2 of the measured peak),
- *     knees, hips, shoulders and hands above the mat's surface;
+ *     knees, hips, shoulders and elbows above the mat's surface;
  *   - and a touchdown posture no trial gives (the front somersault with
  *     its trunk 40 deg from the vertical, sole pitched 91 deg) falls
  *     through the mat, and the summary says so.
@@ -91,7 +91,7 @@ static void one(const char *trial, int model)
         gaps += tq.s[i].contact_bits == 0;
     }
     printf("  %s m%d: first contact step %d, loaded until step %d of %d, %d steps without contact; max mat "
-           "deformation %.4f m; peak VGRF %.0f N (measured %.0f N); knee, hip, shoulder, hand at least %.3f m "
+           "deformation %.4f m; peak VGRF %.0f N (measured %.0f N); knee, hip, shoulder, elbow at least %.3f m "
            "above the mat\n",
            trial, model, first, unload, tq.n, gaps, max_def, peak, refs.measured.v[GQ_PEAK_VGRF], lowest_m);
     CHECK(first >= 0 && first < tq.n / 10);

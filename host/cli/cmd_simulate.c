@@ -323,7 +323,7 @@ static void print_md(const gm_spec *spec, const gm_trial_refs *refs, const sim_a
 }
 
 /* The model has contact only under the foot: a knee, hip, shoulder or
- * hand below the mat's undeformed surface is a fall through the mat, not a
+ * elbow below the mat's undeformed surface is a fall through the mat, not a
  * landing, and the summary's numbers are of that (a touchdown posture
  * outside what the trial data can give, for instance). Said in words; the
  * numbers are still printed, since they are what the model did. */

@@ -63,7 +63,7 @@ void gm_to_sample(const gm_data *d, gm_sample *s)
     s->lowest_body_point = 0;
 }
 
-/* The lowest of the knee, hip, shoulder and hand at the state in d: the
+/* The lowest of the knee, hip, shoulder and elbow at the state in d: the
  * core's own kinematics on a copy (its scratch and flags are the copy's,
  * so the run's bits and flags are untouched). */
 static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scratch, gm_sample *s)
@@ -75,7 +75,7 @@ static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scra
     y[GM_BP_KNEE] = r_to_double(scratch->work.origin[GM_THIGH].y);
     y[GM_BP_HIP] = r_to_double(scratch->work.origin[GM_TRUNK].y);
     y[GM_BP_SHOULDER] = r_to_double(scratch->work.origin[GM_ARM].y);
-    y[GM_BP_HAND] = y[GM_BP_SHOULDER] + r_to_double(scratch->work.to_distal[GM_ARM].y);
+    y[GM_BP_ELBOW] = y[GM_BP_SHOULDER] + r_to_double(scratch->work.to_distal[GM_ARM].y); /* the arm body's distal point */
     s->lowest_body_point = 0;
     for (i = 1; i < GM_BP_COUNT; ++i) {
         if (y[i] < y[s->lowest_body_point]) {

@@ -139,13 +139,13 @@ typedef struct gm_sample {
     /* the lowest of the body's points away from the foot (enum
      * gm_body_point) after the step, in m above the mat's undeformed
      * surface: the model has contact only under the foot, so a knee, hip,
-     * shoulder or hand below it is a landing the model does not hold
+     * shoulder or elbow below it is a landing the model does not hold
      * (gm_run fills it; NAN where not computed) */
     double lowest_body_y_m;
     int lowest_body_point;
 } gm_sample;
 
-enum gm_body_point { GM_BP_KNEE = 0, GM_BP_HIP, GM_BP_SHOULDER, GM_BP_HAND, GM_BP_COUNT };
+enum gm_body_point { GM_BP_KNEE = 0, GM_BP_HIP, GM_BP_SHOULDER, GM_BP_ELBOW, GM_BP_COUNT };
 extern const char *const gm_body_point_names[GM_BP_COUNT];
 
 typedef void (*gm_sample_fn)(void *ctx, const gm_sample *s);

@@ -35,7 +35,7 @@ void gm_summary_init(gm_summary *s)
     s->lowest_body_y_m = INFINITY;
 }
 
-const char *const gm_body_point_names[GM_BP_COUNT] = { "knee", "hip", "shoulder", "hand" };
+const char *const gm_body_point_names[GM_BP_COUNT] = { "knee", "hip", "shoulder", "elbow" };
 
 int gm_summary_body_below_surface(const gm_summary *s) { return s->lowest_body_y_m < 0.0; }
 

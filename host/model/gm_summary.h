@@ -31,7 +31,7 @@ typedef struct gm_summary {
     uint32_t num_flags;
     double wob_sum[3];
     int first_contact_seen;
-    /* the lowest the knee, hip, shoulder or hand came (gm_sample's
+    /* the lowest the knee, hip, shoulder or elbow came (gm_sample's
      * lowest_body_y_m; +inf if no sample had it), which and when */
     double lowest_body_y_m;
     int lowest_body_point;
