@@ -96,6 +96,7 @@ void st_follow_up(const st_job *job, st_work *w, st_case *c, const diag_options 
     t.equivalent = 0;
     st_collect(&w->res_follow, &t);
     st_classify(r, &t);
+    c->sims += w->res_follow.sims; /* the case's cost includes its follow-up */
     c->followed = 1;
     c->fu_verdict = t.verdict;
     describe(c->fu_named, sizeof c->fu_named, &t);
