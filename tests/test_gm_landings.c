@@ -55,7 +55,7 @@ static void one(const char *trial, int model)
     TEST_CASE(name);
     CHECK(gm_load(NULL, trial, model, &spec, &refs) == 0);
     gm_touchdown_d(&spec);
-    gm_run_q(&spec, spec.td.duration_s, keep, &tq, &iq);
+    gm_run_heights_q(&spec, spec.td.duration_s, keep, &tq, &iq);
     gm_run_d(&spec, spec.td.duration_s, keep, &td, &id);
     CHECK(tq.n == td.n && tq.n > 0);
     for (i = 0; i < tq.n && i < td.n; ++i) {
@@ -112,7 +112,7 @@ static void falls_through(void)
     spec.td.trunk_deg = 40.0;
     gm_touchdown_d(&spec);
     gm_summary_init(&sum);
-    gm_run_q(&spec, spec.td.duration_s, gm_summary_add, &sum, NULL);
+    gm_run_heights_q(&spec, spec.td.duration_s, gm_summary_add, &sum, NULL);
     printf("  lowest: the %s, %.3f m above the mat at t = %.4f s\n", gm_body_point_names[sum.lowest_body_point],
            sum.lowest_body_y_m, sum.lowest_body_t_s);
     CHECK(sum.samples > 0 && gm_summary_body_below_surface(&sum));

@@ -375,9 +375,9 @@ int cmd_simulate(int argc, char **argv)
         ctx.opensim = &exported;
     }
     if (a.use_double) {
-        gm_run_d(&spec, duration, on_sample, &ctx, &info);
+        gm_run_heights_d(&spec, duration, on_sample, &ctx, &info);
     } else {
-        gm_run_q(&spec, duration, on_sample, &ctx, &info);
+        gm_run_heights_q(&spec, duration, on_sample, &ctx, &info);
     }
     if (a.opensim_prefix != NULL && write_opensim(&exported, a.opensim_prefix, spec.td.name, a.model) != 0) {
         return CLI_FAIL;

@@ -13,6 +13,7 @@
 #include "gm_build.h"
 
 #define gm_run LM_NS(gm_run)
+#define gm_run_heights LM_NS(gm_run_heights)
 
 static void fnv(uint64_t *h, const void *p, size_t n)
 {
@@ -85,7 +86,7 @@ static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scra
     s->lowest_body_y_m = y[s->lowest_body_point];
 }
 
-long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info)
+static long run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info, int heights)
 {
     /* on the caller's stack, not static: optimisers run landings on
      * several threads at once */
@@ -98,7 +99,9 @@ long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, 
     gm_init(&model, &data);
     for (k = 0; k < n; ++k) {
         gm_sample s;
-        if (cb != NULL) {
+        s.lowest_body_y_m = NAN;
+        s.lowest_body_point = 0;
+        if (cb != NULL && heights) {
             /* at the state the step starts from, whose time and outputs
              * the sample carries */
             lowest_body_point(&model, &data, &scratch, &s);
@@ -121,4 +124,14 @@ long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, 
         info->state_hash = gm_state_hash(&data);
     }
     return n;
+}
+
+long gm_run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info)
+{
+    return run(spec, duration_s, cb, ctx, info, 0);
+}
+
+long gm_run_heights(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info)
+{
+    return run(spec, duration_s, cb, ctx, info, 1);
 }
