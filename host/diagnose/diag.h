@@ -187,7 +187,7 @@ typedef struct diag_round {
     double neff;               /* effective sample count of the null residuals */
     int n_rivals;              /* undecided: the winner and these rivals explain the trials alike */
     int rival[3];
-    char tell_apart[600];      /* undecided: the trial that would tell them apart */
+    char tell_apart[800];      /* undecided: the trial that would tell them apart */
     double tell_apart_pct;     /*   and how far apart the two predict plate forces there (%; 0: identical) */
     diag_probe probe;          /*   that trial, when the two differ there by the floor or more */
     char reason[256];
@@ -217,7 +217,7 @@ typedef struct diag_result {
     int within_noise;                   /* the base's gap was within materiality x floor */
     int n_undecided;                    /* the last round's rivals it could not tell apart */
     char undecided[4][64];
-    char tell_apart[600];
+    char tell_apart[800];
     double tell_apart_pct;              /* the most the rivals differ on any trial tried (%) */
     diag_probe probe;                   /* the trial that would tell them apart (kind NONE: none does) */
     char stopped[200];                  /* why the rounds stopped after an addition ("": a round's reason) */

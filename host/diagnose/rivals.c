@@ -602,7 +602,9 @@ static void tell_apart(diag_round *rd, const diag_candidate *a, const diag_candi
         rd->probe = best;
         snprintf(rd->tell_apart, sizeof rd->tell_apart,
                  "%.200s would tell them apart: %.60s and %.60s predict plate forces %.1f %% apart there (%.1f %% on "
-                 "these trials; noise floor %.1f %%)",
+                 "these trials; noise floor %.1f %%). That is a prediction of these two forms: if the effect is in "
+                 "a form neither holds, that trial can favour the wrong one (host/diagnose/README.md, Known "
+                 "limits)",
                  words, a->id, b->id, best_d, here, floor_set);
     } else {
         snprintf(rd->tell_apart, sizeof rd->tell_apart,
