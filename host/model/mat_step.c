@@ -22,21 +22,18 @@ static double euler_growth(double w2, double d)
     return fmax(cabs(half_trace + root), cabs(half_trace - root));
 }
 
+/* classical RK4's amplification of y' = lambda y at z = lambda h */
+static double rk4_factor(double complex z)
+{
+    return cabs(1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0))));
+}
+
 /* classical RK4 on the same: |R(z)| at z = lambda h for both roots of
  * lambda^2 + (c/m) lambda + k/m = 0, i.e. z^2 + d z + w2 = 0 */
 static double rk4_growth(double w2, double d)
 {
     double complex root = csqrt(0.25 * d * d - w2);
-    double complex z[2];
-    double worst = 0.0;
-    int i;
-    z[0] = -0.5 * d + root;
-    z[1] = -0.5 * d - root;
-    for (i = 0; i < 2; ++i) {
-        double complex r = 1.0 + z[i] * (1.0 + z[i] * (0.5 + z[i] * (1.0 / 6.0 + z[i] / 24.0)));
-        worst = fmax(worst, cabs(r));
-    }
-    return worst;
+    return fmax(rk4_factor(-0.5 * d + root), rk4_factor(-0.5 * d - root));
 }
 
 mat_step_check mat_step_worst(int n_springs, const int *law, const double *k_n_per_m, const double *damping,
