@@ -11,7 +11,6 @@
 #include "host/model/gm_load.h"
 #include "host/model/ini.h"
 #include "host/model/mat_data.h"
-#include "host/model/mat_step.h"
 #include "host/model/numtext.h"
 
 void model_spec_default_landing(model_spec *s, const char *trial, int model)
@@ -310,21 +309,8 @@ static const char *apply_override(const char *key, double v, trial_model *tm)
  * effective mat, with the spec's effects applied, is what is checked. */
 static int mat_step_refused(const model_spec *s, const trial_model *tm)
 {
-    mat_step_check c;
     char why[300];
-    if (tm->kind == EFFECT_LANDING) {
-        gm_spec g;
-        trial_model_gm_spec(tm, &g);
-        c = mat_step_worst(g.mat.n_springs, g.mat.law, g.mat.stiffness_n_per_m, g.mat.damping, g.mat.layer_mass_kg,
-                           g.dt_s, MAT_STEP_RK4);
-        mat_step_describe(&c, MAT_STEP_RK4, why, sizeof why);
-    } else {
-        drop_spec d;
-        trial_model_drop_spec(tm, &d);
-        c = mat_step_worst(d.n_springs, d.law, d.stiffness_n_per_m, d.damping, d.layer_mass_kg, d.dt_s,
-                           MAT_STEP_EULER);
-        mat_step_describe(&c, MAT_STEP_EULER, why, sizeof why);
-    }
+    trial_model_mat_step(tm, why, sizeof why);
     if (why[0] == '\0') {
         return 0;
     }

@@ -16,7 +16,6 @@
 
 #include "core/fx.h"
 #include "hal/clock.h"
-#include "host/model/mat_step.h"
 
 /* at most this many candidates are refined with everything free */
 #define REFINE_MAX 6
@@ -301,22 +300,6 @@ void diag_flag_words(uint32_t flags, char *buf, size_t n)
     }
 }
 
-/* why a base run may have failed: a mat layer its integrator cannot
- * follow at the model's step (host/model/mat_step.h), or "" */
-static void base_fault_hint(const trial_model *tm, char *buf, size_t n)
-{
-    mat_step_check c;
-    if (tm->kind == EFFECT_DROP) {
-        c = mat_step_worst(tm->drop.n_springs, tm->drop.law, tm->drop.stiffness_n_per_m, tm->drop.damping,
-                           tm->drop.layer_mass_kg, tm->drop.dt_s, MAT_STEP_EULER);
-        mat_step_describe(&c, MAT_STEP_EULER, buf, n);
-    } else {
-        c = mat_step_worst(tm->gm.mat.n_springs, tm->gm.mat.law, tm->gm.mat.stiffness_n_per_m, tm->gm.mat.damping,
-                           tm->gm.mat.layer_mass_kg, tm->gm.dt_s, MAT_STEP_RK4);
-        mat_step_describe(&c, MAT_STEP_RK4, buf, n);
-    }
-}
-
 /* A base model whose own run fails has gaps and floors that measure
  * nothing (a diverging drop gave a gap of 1.6e117 % and then named
  * effects against it): say which trial and how, and compare nothing. */
@@ -328,7 +311,7 @@ static int base_fault_message(const diag_base_fault *f, const diag_trial *trials
         return 0;
     }
     diag_flag_words(f->num_flags, words, sizeof words);
-    base_fault_hint(&trials[f->trial].base, hint, sizeof hint);
+    trial_model_mat_step(&trials[f->trial].base, hint, sizeof hint); /* a layer the step cannot follow, or "" */
     snprintf(buf, n,
              "the base model's run for trial %.100s failed (%s%s%.150s, flags 0x%02x): the model saturates or "
              "diverges with these parameters (%.300s); nothing is compared",

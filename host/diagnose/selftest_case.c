@@ -173,21 +173,20 @@ void st_collect(const diag_result *res, st_case *c)
  * trial tried (within a tenth of the floor) and the truth is among them */
 #define EQUIVALENT_SHARE_OF_FLOOR 0.1
 
-static void keep_report(const st_job *job, st_work *w, const diag_options *o)
+void st_keep_report(const char *dir, st_work *w, int n_trials, const diag_result *res, const diag_options *o)
 {
     char path[800];
     FILE *f;
     diag_report_files files;
-    snprintf(path, sizeof path, "%s/report.md", w->dir);
+    snprintf(path, sizeof path, "%.700s/report.md", dir);
     f = fopen(path, "w");
     if (f == NULL) {
         return;
     }
     memset(&files, 0, sizeof files);
-    files.dir = w->dir;
-    diag_report(f, o, w->trials, ST_TRIALS, &w->res, &w->base, &files);
+    files.dir = dir;
+    diag_report(f, o, w->trials, n_trials, res, &w->base, &files);
     fclose(f);
-    (void)job;
 }
 
 static void remove_case(const st_work *w)
@@ -336,7 +335,7 @@ void st_run_case(void *vjob, int task)
             } else {
                 st_collect(&w->res, c);
                 if (job->o->keep_dir != NULL) {
-                    keep_report(job, w, &o);
+                    st_keep_report(w->dir, w, ST_TRIALS, &w->res, &o);
                 }
                 st_classify(r, c);
                 if (job->o->follow_up && c->verdict == V_UNDECIDED && w->res.probe.kind != DIAG_PROBE_NONE) {

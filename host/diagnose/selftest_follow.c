@@ -40,27 +40,15 @@ static void describe(char *buf, size_t n, const st_case *t)
     }
 }
 
-/* --keep: the four trials' report (its figures and extended spec too) in
- * the case's directory's follow-up/ */
+/* --keep: the four trials' report in the case's directory's follow-up/ */
 static void keep_report(st_work *w, const diag_options *o)
 {
     char sub[700];
-    char path[800];
-    FILE *f;
-    diag_report_files files;
     snprintf(sub, sizeof sub, "%.600s/follow-up", w->dir);
     if (mkdir(sub, 0777) != 0 && errno != EEXIST) {
         return;
     }
-    snprintf(path, sizeof path, "%s/report.md", sub);
-    f = fopen(path, "w");
-    if (f == NULL) {
-        return;
-    }
-    memset(&files, 0, sizeof files);
-    files.dir = sub;
-    diag_report(f, o, w->trials, ST_SLOTS, &w->res_follow, &w->base, &files);
-    fclose(f);
+    st_keep_report(sub, w, ST_SLOTS, &w->res_follow, o);
 }
 
 void st_follow_up(const st_job *job, st_work *w, st_case *c, const diag_options *o)

@@ -132,6 +132,9 @@ int st_write_trial(const st_job *job, st_work *w, st_case *c, int j);
 /* the same into log slot `slot` with trial j's conditions moved to the
  * probe's (NULL: none; a probe trial's log is named "...-probe.log") */
 int st_write_trial_as(const st_job *job, st_work *w, st_case *c, int slot, int j, const diag_probe *probe);
+/* --keep: a diagnosis of w's first n_trials trials reported into dir
+ * (report.md, its figures, the extended spec) */
+void st_keep_report(const char *dir, st_work *w, int n_trials, const diag_result *res, const diag_options *o);
 /* what a diagnosis named (effects and inputs, not knobs) and left undecided, into c */
 void st_collect(const diag_result *res, st_case *c);
 

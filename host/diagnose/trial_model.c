@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "host/model/mat_step.h"
 #include "host/model/touchdown.h"
 
 effect_base trial_model_base(const trial_model *tm)
@@ -43,6 +44,24 @@ void trial_model_gm_spec(const trial_model *tm, gm_spec *out)
         }
     }
     gm_touchdown_d(out);
+}
+
+void trial_model_mat_step(const trial_model *tm, char *why, size_t n)
+{
+    mat_step_check c;
+    if (tm->kind == EFFECT_LANDING) {
+        gm_spec g;
+        trial_model_gm_spec(tm, &g);
+        c = mat_step_worst(g.mat.n_springs, g.mat.law, g.mat.stiffness_n_per_m, g.mat.damping, g.mat.layer_mass_kg,
+                           g.dt_s, MAT_STEP_RK4);
+        mat_step_describe(&c, MAT_STEP_RK4, why, n);
+    } else {
+        drop_spec d;
+        trial_model_drop_spec(tm, &d);
+        c = mat_step_worst(d.n_springs, d.law, d.stiffness_n_per_m, d.damping, d.layer_mass_kg, d.dt_s,
+                           MAT_STEP_EULER);
+        mat_step_describe(&c, MAT_STEP_EULER, why, n);
+    }
 }
 
 void trial_model_drop_spec(const trial_model *tm, drop_spec *out)

@@ -7,6 +7,8 @@
 #define LM_DIAGNOSE_TRIAL_MODEL_H
 
 #include "effect.h"
+#include <stddef.h>
+
 #include "host/model/plate_record.h"
 
 #define TM_MAX_USES 8
@@ -33,6 +35,11 @@ int trial_model_add(trial_model *tm, const effect_def *def, int variant, const d
  * computed (landing). */
 void trial_model_gm_spec(const trial_model *tm, gm_spec *out);
 void trial_model_drop_spec(const trial_model *tm, drop_spec *out);
+
+/* Whether the effective mat's layers can be integrated at the model's
+ * step (host/model/mat_step.h, with the model's integrator): "" if so,
+ * else one sentence on the worst layer (n bytes at most) */
+void trial_model_mat_step(const trial_model *tm, char *why, size_t n);
 
 /* Run it: returns 0, or -1 if the run failed (non-finite output). */
 int trial_model_run(const trial_model *tm, sim_record *rec);
