@@ -140,7 +140,6 @@ static void print_table(FILE *out, const st_row *rows, int n_rows, const st_case
 
 static void print_cases(FILE *out, const st_row *rows, const st_case *cases, int n_cases)
 {
-    static const char *const vname[V_COUNT] = { "correct", "other", "nothing", "undecided", "error" };
     int i;
     fprintf(out, "Cases (hidden -> named):\n\n| row | case | hidden parameters | named | undecided between | gap before -> "
                  "after (%%) | floor (%%) | verdict | s |\n|---|---:|---|---|---|---|---:|---|---:|\n");
@@ -177,7 +176,7 @@ static void print_cases(FILE *out, const st_row *rows, const st_case *cases, int
             fprintf(out, "%s%s", k ? " or " : "", c->undecided[k]);
         }
         fprintf(out, " | %.2f -> %.2f | %.2f | %s | %.1f |\n", c->gap_before, c->gap_after, c->floor,
-                vname[c->verdict], c->seconds);
+                st_verdict_names[c->verdict], c->seconds);
     }
 }
 

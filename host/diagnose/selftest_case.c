@@ -247,6 +247,8 @@ static int namings(const st_row *r, const st_case *c)
     return n;
 }
 
+const char *const st_verdict_names[V_COUNT] = { "correct", "other", "nothing", "undecided", "error" };
+
 void st_classify(const st_row *r, st_case *c)
 {
     int i;
@@ -284,7 +286,6 @@ void st_classify(const st_row *r, st_case *c)
 /* one line as a case ends: enough to tally a matrix that was stopped early */
 static void print_progress(st_job *job, const st_row *r, const st_case *c)
 {
-    static const char *const vname[V_COUNT] = { "correct", "other", "nothing", "undecided", "error" };
     char line[512];
     int n = 0;
     int done;
@@ -293,7 +294,7 @@ static void print_progress(st_job *job, const st_row *r, const st_case *c)
     done = ++job->done;
     pthread_mutex_unlock(&job->done_lock);
     n += snprintf(line + n, sizeof line - (size_t)n, "case %d/%d: %s #%d: %s; named", done, job->n_cases, r->name,
-                  c->index, vname[c->verdict]);
+                  c->index, st_verdict_names[c->verdict]);
     for (k = 0; k < c->n_named && n < (int)sizeof line - 80; ++k) {
         n += snprintf(line + n, sizeof line - (size_t)n, " %s", c->named[k]);
     }

@@ -109,7 +109,6 @@ static void probe_words(char *buf, size_t n, const st_case *c)
 
 void st_print_follow_ups(FILE *out, const st_row *rows, const st_case *cases, int n_cases)
 {
-    static const char *const vname[V_COUNT] = { "correct", "other", "nothing", "undecided", "error" };
     int cnt[V_COUNT] = { 0, 0, 0, 0, 0 };
     int single_cnt[V_COUNT] = { 0, 0, 0, 0, 0 };
     int undecided = 0, asked = 0, failed = 0, single_ok = 0, single_total = 0;
@@ -155,7 +154,7 @@ void st_print_follow_ups(FILE *out, const st_row *rows, const st_case *cases, in
             continue;
         }
         fprintf(out, " | %s | %.1f | %s | %.2f -> %.2f | %.2f | %s |\n", words, c->fu_predicted_pct, c->fu_named,
-                c->fu_gap_before, c->fu_gap_after, c->fu_floor, vname[c->fu_verdict]);
+                c->fu_gap_before, c->fu_gap_after, c->fu_floor, st_verdict_names[c->fu_verdict]);
     }
     fprintf(out, "\nOf %d undecided cases, %d asked for a trial (%d could not be run). With it: %d correct, %d "
                  "other, %d nothing, %d still undecided. Single effects: named correctly %d of %d in three trials; "

@@ -112,6 +112,8 @@ int st_row_is_input(const st_row *r);
  * undecided: correct, other (a wrong effect, or only one of a pair),
  * nothing, undecided */
 void st_classify(const st_row *r, st_case *c);
+/* a verdict's word (V_*) */
+extern const char *const st_verdict_names[V_COUNT];
 
 /* everything one case holds */
 typedef struct st_work {

@@ -67,7 +67,7 @@ void gm_to_sample(const gm_data *d, gm_sample *s)
 /* The lowest of the knee, hip, shoulder and elbow at the state in d: the
  * core's own kinematics on a copy (its scratch and flags are the copy's,
  * so the run's bits and flags are untouched). */
-static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scratch, gm_sample *s)
+static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scratch, double *y_m, int *point)
 {
     double y[GM_BP_COUNT];
     int i;
@@ -77,13 +77,13 @@ static void lowest_body_point(const gm_model *m, const gm_data *d, gm_data *scra
     y[GM_BP_HIP] = r_to_double(scratch->work.origin[GM_TRUNK].y);
     y[GM_BP_SHOULDER] = r_to_double(scratch->work.origin[GM_ARM].y);
     y[GM_BP_ELBOW] = y[GM_BP_SHOULDER] + r_to_double(scratch->work.to_distal[GM_ARM].y); /* the arm body's distal point */
-    s->lowest_body_point = 0;
+    *point = 0;
     for (i = 1; i < GM_BP_COUNT; ++i) {
-        if (y[i] < y[s->lowest_body_point]) {
-            s->lowest_body_point = i;
+        if (y[i] < y[*point]) {
+            *point = i;
         }
     }
-    s->lowest_body_y_m = y[s->lowest_body_point];
+    *y_m = y[*point];
 }
 
 static long run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *ctx, gm_run_info *info, int heights)
@@ -98,18 +98,16 @@ static long run(const gm_spec *spec, double duration_s, gm_sample_fn cb, void *c
     gm_build(spec, &model);
     gm_init(&model, &data);
     for (k = 0; k < n; ++k) {
-        gm_sample s;
-        s.lowest_body_y_m = NAN;
-        s.lowest_body_point = 0;
+        double low_y_m = NAN;
+        int low_point = 0;
         if (cb != NULL && heights) {
             /* at the state the step starts from, whose time and outputs
              * the sample carries */
-            lowest_body_point(&model, &data, &scratch, &s);
+            lowest_body_point(&model, &data, &scratch, &low_y_m, &low_point);
         }
         gm_step(&model, &data);
         if (cb != NULL) {
-            double low_y_m = s.lowest_body_y_m;
-            int low_point = s.lowest_body_point;
+            gm_sample s;
             gm_to_sample(&data, &s);
             s.lowest_body_y_m = low_y_m;
             s.lowest_body_point = low_point;
